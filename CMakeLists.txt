@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(cassie_irl CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(catkin REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES cassie_irl_core
+)
+
+# ---------------------------------------------------------------- ROS-free core
+add_library(cassie_irl_core
+  src/model/mujoco_model.cpp
+  src/model/cassie_index.cpp
+  src/model/loop_closure.cpp
+  src/model/urdf_model.cpp
+  src/sim/motor_model.cpp
+  src/sim/terrain.cpp
+  src/sim/sim_config.cpp
+  src/sim/cassie_sim.cpp
+)
+target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
+target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(cassie_irl_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads)
+
+# ---------------------------------------------------------------- programs
+add_executable(cassie_run src/apps/cassie_run.cpp)
+target_link_libraries(cassie_run cassie_irl_core)
+
+add_executable(bench_sim bench/bench_sim.cpp)
+target_link_libraries(bench_sim cassie_irl_core)
+
+install(TARGETS cassie_irl_core cassie_run
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/cassie_irl/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY urdf config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------- tests (no roscore)
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_core
+    test/test_main.cpp
+    test/test_model.cpp
+    test/test_motor_model.cpp
+    test/test_terrain.cpp
+    test/test_cassie_sim.cpp
+    test/test_config.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_core cassie_irl_core)
+endif()

@@ -1,0 +1,157 @@
+// Physics throughput of the project's Cassie model, on one core, in one run:
+//   - bare mj_step with a plain PD written to ctrl, on flat ground and on every terrain
+//   - the same loop on MuJoCo Menagerie's Cassie (path given as an argument), for the ratio
+//   - CassieSim's full loop (PD + motor model every step, snapshot every control period) over
+//     bare mj_step on the same model: the overhead
+// Each episode starts at the standing pose and runs 0.5 s of simulated time before a reset, so
+// both models see the same mix of standing and folding contacts.
+//
+//   bench_sim [--menagerie PATH/scene.xml] [--seconds S]
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cassie_irl/model/cassie_layout.h"
+#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/sim/cassie_sim.h"
+
+using namespace cassie_irl;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr double kEpisodeSeconds = 0.5;
+
+struct PdLoop {
+  std::vector<int> qadr, dadr, act;
+  std::vector<double> target, kp, kd, gear, limit;
+};
+
+// a plain PD on the motors, the same code for both models
+void applyPd(const mjModel* m, mjData* d, const PdLoop& pd) {
+  for (std::size_t k = 0; k < pd.act.size(); ++k) {
+    const double tau = pd.kp[k] * (pd.target[k] - d->qpos[pd.qadr[k]]) - pd.kd[k] * d->qvel[pd.dadr[k]];
+    d->ctrl[pd.act[k]] = std::clamp(tau / pd.gear[k], -pd.limit[k], pd.limit[k]);
+  }
+}
+
+PdLoop makePd(const mjModel* m, const mjData* d_stand, const std::vector<std::string>& joints) {
+  PdLoop pd;
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const int j = model::requireId(m, mjOBJ_JOINT, joints[k]);
+    int a = -1;
+    for (int i = 0; i < m->nu; ++i) {
+      if (m->actuator_trnid[2 * i] == j) a = i;
+    }
+    if (a < 0) throw std::runtime_error("no actuator drives " + joints[k]);
+    pd.qadr.push_back(m->jnt_qposadr[j]);
+    pd.dadr.push_back(m->jnt_dofadr[j]);
+    pd.act.push_back(a);
+    pd.target.push_back(d_stand->qpos[m->jnt_qposadr[j]]);
+    pd.kp.push_back(model::motorSpec(k).kp);
+    pd.kd.push_back(model::motorSpec(k).kd);
+    pd.gear.push_back(model::motorSpec(k).gear);
+    pd.limit.push_back(model::motorSpec(k).motor_torque_limit);
+  }
+  return pd;
+}
+
+// steps/s of bare mj_step + plain PD, resetting to qpos_stand every episode
+double bareRate(const mjModel* m, const std::vector<double>& qpos_stand, const PdLoop& pd, double seconds) {
+  model::MjDataPtr d = model::makeData(m);
+  const int per_episode = static_cast<int>(kEpisodeSeconds / m->opt.timestep);
+  long steps = 0;
+  const auto t0 = Clock::now();
+  double elapsed = 0.0;
+  while (elapsed < seconds) {
+    mj_resetData(m, d.get());
+    std::copy(qpos_stand.begin(), qpos_stand.end(), d->qpos);
+    for (int i = 0; i < per_episode; ++i) {
+      applyPd(m, d.get(), pd);
+      mj_step(m, d.get());
+    }
+    steps += per_episode;
+    elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  return steps / elapsed;
+}
+
+// steps/s of CassieSim's own loop (PD + motor model per step, snapshot per control period)
+double cassieSimRate(sim::CassieSim& s, double seconds) {
+  const int periods = static_cast<int>(kEpisodeSeconds / (s.config().control_steps * s.physicsTimestep()));
+  long steps = 0;
+  const auto t0 = Clock::now();
+  double elapsed = 0.0;
+  while (elapsed < seconds) {
+    sim::ResetOptions r;
+    r.on_gantry = false;
+    s.reset(r);
+    for (int i = 0; i < periods; ++i) s.stepControl();
+    steps += static_cast<long>(periods) * s.config().control_steps;
+    elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  return steps / elapsed;
+}
+
+std::vector<std::string> motorJoints(const char* sep) {
+  std::vector<std::string> out;
+  for (auto name : model::kMotorNames) {
+    std::string s(name);
+    std::replace(s.begin(), s.end(), '_', sep[0]);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string menagerie;
+  double seconds = 3.0;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--menagerie") && i + 1 < argc) menagerie = argv[++i];
+    else if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::stod(argv[++i]);
+    else {
+      std::cerr << "usage: bench_sim [--menagerie PATH/scene.xml] [--seconds S]\n";
+      return 1;
+    }
+  }
+  std::cout << std::fixed << std::setprecision(0);
+  std::cout << "bench_sim: physics steps/s on one core (dt 0.5 ms), " << seconds
+            << " s per figure, episodes of " << kEpisodeSeconds << " s from standing\n";
+
+  sim::SimConfig cfg = sim::loadSimConfig(sim::resolvePath("config/sim.yaml"));
+  double flat_bare = 0.0;
+  for (const char* terrain : sim::kTerrainNames) {
+    cfg.terrain = terrain;
+    cfg.start_on_gantry = false;
+    sim::CassieSim s(cfg);
+    std::vector<double> stand(s.data()->qpos, s.data()->qpos + s.model()->nq);
+    PdLoop pd = makePd(s.model(), s.data(), motorJoints("_"));
+    const double bare = bareRate(s.model(), stand, pd, seconds);
+    const double full = cassieSimRate(s, seconds);
+    if (std::string(terrain) == "flat") flat_bare = bare;
+    std::cout << "  cassie_irl " << std::setw(8) << terrain << ": bare mj_step+PD " << std::setw(7)
+              << bare << "   CassieSim loop " << std::setw(7) << full << "   overhead "
+              << std::setprecision(1) << 100.0 * (bare / full - 1.0) << "%\n"
+              << std::setprecision(0);
+  }
+  if (!menagerie.empty()) {
+    model::LoadedModel ref = model::loadMjcf(menagerie);
+    model::MjDataPtr d = model::makeData(ref.model.get());
+    if (ref.model->nkey > 0) mj_resetDataKeyframe(ref.model.get(), d.get(), 0);
+    std::vector<double> stand(d->qpos, d->qpos + ref.model->nq);
+    PdLoop pd = makePd(ref.model.get(), d.get(), motorJoints("-"));
+    const double rate = bareRate(ref.model.get(), stand, pd, seconds);
+    std::cout << "  menagerie      flat: bare mj_step+PD " << std::setw(7) << rate << "\n"
+              << "  ratio cassie_irl / menagerie (flat, bare): " << std::setprecision(2)
+              << flat_bare / rate << "\n";
+  } else {
+    std::cout << "  (pass --menagerie PATH/scene.xml for the reference model's figure)\n";
+  }
+  return 0;
+}

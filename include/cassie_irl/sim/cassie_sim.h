@@ -1,0 +1,124 @@
+// CassieSim: Cassie in MuJoCo 2.2 with the 2 kHz joint PD loop and motor model, terrains, the
+// gantry, and a sensor snapshot of what Cassie's sensors and state estimator report.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "cassie_irl/model/cassie_index.h"
+#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/sim/motor_model.h"
+#include "cassie_irl/sim/sim_config.h"
+#include "cassie_irl/sim/terrain.h"
+
+namespace cassie_irl::sim {
+
+using Vec3 = std::array<double, 3>;
+using Quat = std::array<double, 4>;  // w, x, y, z
+using JointArray = std::array<double, model::kNumJoints>;
+
+// one reading of the robot, taken at the end of a control period
+struct SensorSnapshot {
+  std::uint64_t step = 0;  // control steps since reset
+  double time = 0.0;       // simulated seconds since reset
+  JointArray q{};          // state joints (rad), order of kJointNames
+  JointArray qd{};         // (rad/s)
+  MotorArray motor_torque{};  // joint-side torque delivered by each motor (N m)
+  // IMU at the pelvis (frame of the imu site, aligned with the pelvis)
+  Quat imu_orientation{1, 0, 0, 0};
+  Vec3 imu_gyro{};           // rad/s, IMU frame
+  Vec3 imu_accelerometer{};  // m/s^2, IMU frame (specific force: +9.81 up at rest)
+  // state estimate (ground truth here): pelvis origin in the world frame
+  Vec3 pelvis_position{};
+  Quat pelvis_orientation{1, 0, 0, 0};
+  Vec3 pelvis_linear_velocity{};   // world frame
+  Vec3 pelvis_angular_velocity{};  // pelvis frame
+  // per foot [left, right]: contact wrench on the foot from the ground, world frame, force
+  // (N) then torque (N m) about the foot point; the foot point's world position; touch (N)
+  std::array<std::array<double, 6>, model::kNumLegs> foot_wrench{};
+  std::array<Vec3, model::kNumLegs> foot_position{};
+  std::array<double, model::kNumLegs> foot_touch{};
+  // whole body
+  Vec3 com_position{};
+  Vec3 com_velocity{};
+  Vec3 angular_momentum{};  // about the CoM, world frame
+  bool on_gantry = false;
+};
+
+// result of stepping; never throws inside the loop
+enum class StepStatus { kOk, kUnstable };
+
+struct ResetOptions {
+  std::optional<std::string> terrain;       // keep the current one when empty
+  std::optional<std::uint64_t> terrain_seed;
+  double x = 0.0, y = 0.0, yaw = 0.0;       // pelvis placement on the ground (m, m, rad)
+  std::optional<bool> on_gantry;            // default: config.start_on_gantry
+};
+
+class CassieSim {
+ public:
+  // loads the model named by config.model_path; throws ModelError / ConfigError with the fix
+  explicit CassieSim(const SimConfig& config);
+
+  // back to the standing pose, springs at rest, loops closed, feet on the ground
+  void reset(const ResetOptions& options = {});
+  // regenerates the terrain (takes effect immediately; call reset() to re-place the robot)
+  void setTerrain(const std::string& name, std::uint64_t seed);
+
+  // the command held until the next call; throws InvalidArgument on non-finite values
+  void setTarget(const PdTarget& target);
+  // the same, never throws: a non-finite target is replaced by the damping command and false
+  // is returned
+  bool setTargetSafe(const PdTarget& target) noexcept;
+  const PdTarget& target() const { return target_; }
+  // the standing posture's motor positions with the published gains
+  PdTarget standingTarget() const;
+
+  // integrates one control period (config.control_steps physics steps) and takes the snapshot
+  StepStatus stepControl();
+  // integrates n physics steps under the PD/motor loop and takes the snapshot
+  StepStatus stepPhysics(int n);
+
+  void holdOnGantry();   // weld the pelvis where it is now
+  void releaseGantry();
+  bool onGantry() const;
+
+  const SensorSnapshot& sensors() const { return snapshot_; }
+  const SimConfig& config() const { return config_; }
+  TerrainType terrain() const { return terrain_type_; }
+  const Heightfield& heightfield() const { return heightfield_; }
+  const std::string& lastError() const { return last_error_; }
+  double physicsTimestep() const { return model_->opt.timestep; }
+  std::uint64_t controlStep() const { return snapshot_.step; }
+
+  // raw MuJoCo access (read-mostly; benchmarks, tests, viewers)
+  const mjModel* model() const { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const model::CassieIndex& index() const { return index_; }
+
+ private:
+  void applyTerrain();
+  void computeStandingQpos();
+  void takeSnapshot();
+  bool stateFinite() const;
+
+  SimConfig config_;
+  model::MjModelPtr model_;
+  model::MjDataPtr data_;
+  model::CassieIndex index_;
+  MotorModel motors_;
+  PdTarget target_;
+  TerrainType terrain_type_ = TerrainType::kFlat;
+  Heightfield heightfield_;
+  std::vector<mjtNum> standing_qpos_;  // at the origin, feet on z = 0
+  std::mt19937_64 noise_rng_;
+  SensorSnapshot snapshot_;
+  std::string last_error_;
+  std::array<double, model::kNumMotors> q_motor_{}, qd_motor_{}, ctrl_{};
+};
+
+}  // namespace cassie_irl::sim

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The whole test suite: installs what is missing, builds, runs every gtest (and, as they come,
+# rostests) through catkin, and exits non-zero when any test fails.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/scripts/install_deps.sh"
+"$root/scripts/build.sh"
+cd "$root/catkin_ws"
+export ROS_HOME="$root/catkin_ws/build/ros_home"
+mkdir -p "$ROS_HOME"
+rm -rf build/test_results
+# run_tests exits 0 even when a test fails; catkin_test_results gives the verdict
+catkin_make run_tests -j"${CASSIE_IRL_JOBS:-2}" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+  -DPython3_EXECUTABLE=/usr/bin/python3
+catkin_test_results build/test_results --verbose

@@ -1,0 +1,160 @@
+// The main job for now: Cassie held on the gantry under standing PD targets, then released on
+// the configured terrain. Prints a summary and writes a results folder (summary.yaml, trace.csv).
+//
+//   cassie_run [config/cassie_run.yaml] [--terrain NAME] [--seed N] [--out DIR]
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/sim/cassie_sim.h"
+
+namespace fs = std::filesystem;
+using namespace cassie_irl;
+
+namespace {
+
+struct RunConfig {
+  std::string sim_config = "config/sim.yaml";
+  double gantry_seconds = 2.0;
+  double released_seconds = 10.0;
+  double fall_height = 0.55;
+  std::string results_dir = "results";
+};
+
+RunConfig loadRunConfig(const std::string& path) {
+  RunConfig c;
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("cannot read run config '" + path + "': " + e.what());
+  }
+  if (n["sim_config"]) c.sim_config = n["sim_config"].as<std::string>();
+  if (n["gantry_seconds"]) c.gantry_seconds = n["gantry_seconds"].as<double>();
+  if (n["released_seconds"]) c.released_seconds = n["released_seconds"].as<double>();
+  if (n["fall_height"]) c.fall_height = n["fall_height"].as<double>();
+  if (n["results_dir"]) c.results_dir = n["results_dir"].as<std::string>();
+  return c;
+}
+
+std::string timestamp() {
+  const std::time_t t = std::time(nullptr);
+  std::ostringstream s;
+  s << std::put_time(std::gmtime(&t), "%Y%m%d-%H%M%S");
+  return s.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::string config_path = sim::resolvePath("config/cassie_run.yaml");
+    std::optional<std::string> terrain, out_dir;
+    std::optional<std::uint64_t> seed;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw ConfigError("option " + a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--terrain") terrain = value();
+      else if (a == "--seed") seed = std::stoull(value());
+      else if (a == "--out") out_dir = value();
+      else if (a == "-h" || a == "--help") {
+        std::cout << "usage: cassie_run [run_config.yaml] [--terrain NAME] [--seed N] [--out DIR]\n";
+        return 0;
+      } else config_path = a;
+    }
+    const RunConfig run = loadRunConfig(config_path);
+    sim::SimConfig sc = sim::loadSimConfig(sim::resolvePath(run.sim_config), &std::cout);
+    if (terrain) sc.terrain = *terrain, sim::terrainFromName(*terrain);
+    if (seed) sc.terrain_seed = *seed;
+
+    const auto wall0 = std::chrono::steady_clock::now();
+    sim::CassieSim sim(sc);
+    const fs::path dir = out_dir ? fs::path(*out_dir)
+                                 : fs::path(sim::resolvePath(run.results_dir)) / ("run-" + timestamp());
+    fs::create_directories(dir);
+    std::ofstream trace(dir / "trace.csv");
+    trace << "time,on_gantry,pelvis_x,pelvis_y,pelvis_z,com_x,com_y,com_z,left_fz,right_fz,"
+             "max_motor_error\n";
+
+    const sim::PdTarget stand = sim.standingTarget();
+    sim.setTarget(stand);
+    const double dt_control = sc.control_steps * sim.physicsTimestep();
+    const int gantry_steps = static_cast<int>(std::round(run.gantry_seconds / dt_control));
+    const int free_steps = static_cast<int>(std::round(run.released_seconds / dt_control));
+    double gantry_max_error = 0.0, released_at = -1.0, fell_at = -1.0;
+    bool unstable = false;
+    std::uint64_t physics_steps = 0;
+    for (int k = 0; k < gantry_steps + free_steps; ++k) {
+      if (k == gantry_steps) {
+        sim.releaseGantry();
+        released_at = sim.sensors().time;
+      }
+      if (sim.stepControl() != sim::StepStatus::kOk) {
+        unstable = true;
+        std::cerr << "[cassie_run] " << sim.lastError() << "\n";
+        break;
+      }
+      physics_steps += sc.control_steps;
+      const sim::SensorSnapshot& s = sim.sensors();
+      double err = 0.0;
+      for (std::size_t m = 0; m < model::kNumMotors; ++m) {
+        err = std::max(err, std::abs(s.q[model::kMotorToJoint[m]] - stand.q[m]));
+      }
+      if (s.on_gantry) gantry_max_error = std::max(gantry_max_error, err);
+      trace << s.time << "," << s.on_gantry << "," << s.pelvis_position[0] << ","
+            << s.pelvis_position[1] << "," << s.pelvis_position[2] << "," << s.com_position[0]
+            << "," << s.com_position[1] << "," << s.com_position[2] << "," << s.foot_wrench[0][2]
+            << "," << s.foot_wrench[1][2] << "," << err << "\n";
+      if (!s.on_gantry && s.pelvis_position[2] < run.fall_height) {
+        fell_at = s.time;
+        break;
+      }
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double stayed_up = released_at < 0 ? 0.0
+                             : (fell_at < 0 ? sim.sensors().time - released_at : fell_at - released_at);
+
+    YAML::Emitter y;
+    y << YAML::BeginMap;
+    y << YAML::Key << "terrain" << YAML::Value << sim::terrainName(sim.terrain());
+    y << YAML::Key << "terrain_seed" << YAML::Value << sc.terrain_seed;
+    y << YAML::Key << "controller" << YAML::Value << "fixed standing PD targets (published gains)";
+    y << YAML::Key << "gantry_seconds" << YAML::Value << run.gantry_seconds;
+    y << YAML::Key << "gantry_max_motor_error_rad" << YAML::Value << gantry_max_error;
+    y << YAML::Key << "released_at_s" << YAML::Value << released_at;
+    y << YAML::Key << "fell" << YAML::Value << (fell_at >= 0);
+    y << YAML::Key << "stayed_up_after_release_s" << YAML::Value << stayed_up;
+    y << YAML::Key << "unstable" << YAML::Value << unstable;
+    y << YAML::Key << "mujoco_warnings" << YAML::Value << model::describeWarnings(sim.data());
+    y << YAML::Key << "physics_steps" << YAML::Value << physics_steps;
+    y << YAML::Key << "wall_seconds" << YAML::Value << wall;
+    y << YAML::Key << "realtime_factor" << YAML::Value << physics_steps * sim.physicsTimestep() / wall;
+    y << YAML::EndMap;
+    std::ofstream(dir / "summary.yaml") << y.c_str() << "\n";
+
+    std::cout << "\n== cassie_run: " << sim::terrainName(sim.terrain()) << " terrain (seed "
+              << sc.terrain_seed << ") ==\n"
+              << "  gantry " << run.gantry_seconds << " s: max motor error " << std::fixed
+              << std::setprecision(4) << gantry_max_error << " rad\n"
+              << "  released under fixed standing PD targets: "
+              << (fell_at >= 0 ? "fell after " : "stayed up for ") << std::setprecision(2)
+              << stayed_up << " s (a balancing controller comes with the gait issue)\n"
+              << "  " << physics_steps << " physics steps in " << wall << " s wall ("
+              << physics_steps * sim.physicsTimestep() / wall << "x real time)\n"
+              << "  results: " << dir.string() << "\n";
+    return unstable ? 2 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "[cassie_run] error: " << e.what() << "\n";
+    return 1;
+  }
+}

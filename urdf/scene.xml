@@ -1,0 +1,26 @@
+<!-- The simulation scene: the project's Cassie, a ground plane, a heightfield that CassieSim fills
+     at reset (flat terrain uses the plane and switches the heightfield off), and the gantry. -->
+<mujoco model="cassie_irl_scene">
+  <include file="cassie.xml"/>
+  <statistic center="0 0 0.7" extent="1.5"/>
+  <visual>
+    <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
+  </visual>
+  <asset>
+    <!-- 201 x 201 samples over 20 m x 20 m (0.1 m cells); z_top is set per terrain at run time,
+         0.4 m here (the highest cap) so the compiled bounding volume covers every terrain -->
+    <hfield name="terrain" nrow="201" ncol="201" size="10 10 0.4 0.1"/>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" width="300" height="300"/>
+    <material name="grid" texture="grid" texrepeat="10 10" texuniform="true"/>
+  </asset>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="0 0 0.1" material="grid" contype="8" conaffinity="15" condim="3"/>
+    <geom name="terrain" type="hfield" hfield="terrain" material="grid" contype="8" conaffinity="15" condim="3"/>
+    <!-- gantry: a mocap frame the pelvis is welded to while the robot is held -->
+    <body name="gantry" mocap="true" pos="0 0 1.0"/>
+  </worldbody>
+  <equality>
+    <weld name="gantry" body1="pelvis" body2="gantry" active="false" solref="0.01 1"/>
+  </equality>
+</mujoco>
