@@ -120,9 +120,9 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::cout << std::fixed << std::setprecision(0);
   std::cout << "bench_sim: physics steps/s on one core (dt 0.5 ms), " << seconds
             << " s per figure, episodes of " << kEpisodeSeconds << " s from standing\n";
+  std::cout << std::fixed << std::setprecision(0);
 
   sim::SimConfig cfg = sim::loadSimConfig(sim::resolvePath("config/sim.yaml"));
   double flat_bare = 0.0;

@@ -94,23 +94,32 @@ TEST_F(CassieSimTest, GantryHoldsThePelvisAndReleaseDropsIt) {
   expectClean(s);
 }
 
-TEST_F(CassieSimTest, FootWrenchCarriesTheWeightWhenStanding) {
+TEST_F(CassieSimTest, FootWrenchesBalanceTheMomentum) {
+  // Released at the standing pose, only the feet touch the ground for the first 0.2 s, so the
+  // impulse of the two foot wrenches minus gravity equals the change of the CoM momentum.
   SimConfig c = config();
   c.start_on_gantry = false;
   CassieSim s(c);
-  // average the vertical ground force over the first 0.15 s of free standing
-  double fz = 0.0, touch = 0.0;
-  const int n = 5;
-  for (int i = 0; i < n; ++i) {
-    s.stepControl();
-    fz += s.sensors().foot_wrench[0][2] + s.sensors().foot_wrench[1][2];
-    touch += s.sensors().foot_touch[0] + s.sensors().foot_touch[1];
+  const double mass = mj_getTotalmass(s.model());
+  const double dt = s.physicsTimestep();
+  const Vec3 v0 = s.sensors().com_velocity;
+  Vec3 impulse{};
+  double touch = 0.0, normal = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    // forces at the start of each step act over that step
+    const SensorSnapshot& snap = s.sensors();
+    for (int a = 0; a < 3; ++a) impulse[a] += (snap.foot_wrench[0][a] + snap.foot_wrench[1][a]) * dt;
+    impulse[2] -= mass * 9.81 * dt;
+    touch += snap.foot_touch[0] + snap.foot_touch[1];
+    normal += snap.foot_wrench[0][2] + snap.foot_wrench[1][2];
+    ASSERT_EQ(s.stepPhysics(1), StepStatus::kOk);
   }
-  const double weight = 33.312 * 9.81;
-  EXPECT_NEAR(fz / n, weight, 0.25 * weight);
-  EXPECT_NEAR(touch / n, fz / n, 0.05 * weight);  // touch sensors see the same normal force
-  EXPECT_GT(s.sensors().foot_wrench[0][2], 0.0);
-  EXPECT_GT(s.sensors().foot_wrench[1][2], 0.0);
+  const Vec3 v1 = s.sensors().com_velocity;
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(impulse[a], mass * (v1[a] - v0[a]), 0.02 * mass * 9.81 * 0.2) << "axis " << a;
+  }
+  EXPECT_GT(normal / 400, 0.3 * mass * 9.81);  // the feet carry a good part of the weight
+  EXPECT_NEAR(touch, normal, 0.02 * normal);   // the touch sensors see the same normal force
 }
 
 TEST_F(CassieSimTest, StandingPoseHasClosedLoopsAndFeetOnTheGround) {

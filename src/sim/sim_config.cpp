@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <ostream>
 #include <sstream>
 
@@ -79,7 +80,9 @@ void require(bool ok, const std::string& file, const std::string& what) {
 
 std::string packageRoot() {
   if (const char* env = std::getenv("CASSIE_IRL_ROOT"); env && *env) return env;
-  return CASSIE_IRL_SOURCE_DIR;
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::weakly_canonical(CASSIE_IRL_SOURCE_DIR, ec);
+  return ec ? std::string(CASSIE_IRL_SOURCE_DIR) : p.string();
 }
 
 std::string resolvePath(const std::string& path) {
