@@ -25,11 +25,15 @@ add_library(cassie_irl_core
   src/model/mujoco_model.cpp
   src/model/cassie_index.cpp
   src/model/loop_closure.cpp
+  src/model/standing_pose.cpp
   src/model/urdf_model.cpp
   src/sim/motor_model.cpp
   src/sim/terrain.cpp
   src/sim/sim_config.cpp
   src/sim/cassie_sim.cpp
+  src/gait/gait_generator.cpp
+  src/gait/cassie_ik.cpp
+  src/gait/reference_trajectory.cpp
 )
 target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -38,6 +42,9 @@ target_link_libraries(cassie_irl_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-c
 # ---------------------------------------------------------------- programs
 add_executable(cassie_run src/apps/cassie_run.cpp)
 target_link_libraries(cassie_run cassie_irl_core)
+
+add_executable(make_gait src/apps/make_gait.cpp)
+target_link_libraries(make_gait cassie_irl_core)
 
 add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim cassie_irl_core)
@@ -58,6 +65,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_terrain.cpp
     test/test_cassie_sim.cpp
     test/test_config.cpp
+    test/test_gait.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_core cassie_irl_core)
 endif()

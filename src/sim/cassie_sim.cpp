@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "cassie_irl/common/errors.h"
-#include "cassie_irl/model/loop_closure.h"
+#include "cassie_irl/model/standing_pose.h"
 
 namespace cassie_irl::sim {
 namespace {
@@ -13,15 +13,7 @@ using model::kNumJoints;
 using model::kNumLegs;
 using model::kNumMotors;
 
-// the state joints a leg's motors drive, per leg [hip roll, hip yaw, hip pitch, knee, foot]
-MotorArray mirroredMotors(const std::array<double, 5>& left) {
-  MotorArray q{};
-  for (std::size_t i = 0; i < 5; ++i) {
-    q[i] = left[i];
-    q[5 + i] = (i < 2) ? -left[i] : left[i];  // roll and yaw mirror through the sagittal plane
-  }
-  return q;
-}
+using model::mirroredMotors;
 
 void setGeomEnabled(mjModel* m, int geom, bool enabled) {
   if (geom < 0) return;
@@ -48,50 +40,8 @@ CassieSim::CassieSim(const SimConfig& config)
 }
 
 void CassieSim::computeStandingQpos() {
-  mjModel* m = model_.get();
-  mjData* d = data_.get();
-  mj_resetData(m, d);
-  mjtNum* qpos = d->qpos + index_.pelvis_qpos;
-  qpos[0] = 0.0, qpos[1] = 0.0, qpos[2] = 1.0;
-  qpos[3] = 1.0, qpos[4] = 0.0, qpos[5] = 0.0, qpos[6] = 0.0;
-  const MotorArray motors = mirroredMotors(config_.standing.motors);
-  for (std::size_t k = 0; k < kNumMotors; ++k) d->qpos[index_.motor_qpos[k]] = motors[k];
-  // start the foot four-bar near its parallelogram posture (crank follows the foot, the plantar
-  // rod counter-rotates) so the solver lands on the branch inside the crank's joint range
-  for (const char* side : {"left", "right"}) {
-    const std::string s(side);
-    const double foot = d->qpos[m->jnt_qposadr[model::requireId(m, mjOBJ_JOINT, s + "_foot")]];
-    d->qpos[m->jnt_qposadr[model::requireId(m, mjOBJ_JOINT, s + "_foot_crank")]] = foot;
-    d->qpos[m->jnt_qposadr[model::requireId(m, mjOBJ_JOINT, s + "_plantar_rod")]] = -foot;
-  }
-  const model::LoopClosureResult closed = model::closeLoops(m, d, model::cassieLoopDofs(m));
-  if (closed.max_violation > 1e-6) {
-    throw ModelError("cannot close Cassie's achilles/plantar rod loops at the standing pose "
-                     "(remaining gap " + std::to_string(closed.max_violation) +
-                     " m); check standing.motors in the config is a reachable posture");
-  }
-  for (int j = 0; j < m->njnt; ++j) {
-    const double q = d->qpos[m->jnt_qposadr[j]];
-    if (m->jnt_limited[j] && (q < m->jnt_range[2 * j] - 1e-6 || q > m->jnt_range[2 * j + 1] + 1e-6)) {
-      throw ModelError("the standing pose puts joint '" + std::string(mj_id2name(m, mjOBJ_JOINT, j)) +
-                       "' at " + std::to_string(q) + " rad, outside its range; check standing.motors");
-    }
-  }
-  // put the lowest point of the foot capsules on z = 0 (plus the clearance)
-  mj_kinematics(m, d);
-  double lowest = 1e9;
-  for (std::size_t l = 0; l < kNumLegs; ++l) {
-    for (int g = 0; g < m->ngeom; ++g) {
-      if (m->geom_bodyid[g] != index_.foot_body[l] || m->geom_contype[g] == 0) continue;
-      const mjtNum* c = d->geom_xpos + 3 * g;
-      const mjtNum* axis = d->geom_xmat + 9 * g;  // column 3 is the capsule axis
-      const double half = m->geom_size[3 * g + 1];
-      const double dz = std::abs(axis[8]) * half;
-      lowest = std::min(lowest, c[2] - dz - m->geom_size[3 * g]);
-    }
-  }
-  qpos[2] -= lowest - config_.standing.ground_clearance;
-  standing_qpos_.assign(d->qpos, d->qpos + m->nq);
+  standing_qpos_ = model::standingQpos(model_.get(), index_, config_.standing.motors,
+                                       config_.standing.ground_clearance);
 }
 
 void CassieSim::applyTerrain() {

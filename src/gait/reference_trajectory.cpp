@@ -1,0 +1,178 @@
+#include "cassie_irl/gait/reference_trajectory.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/gait/cassie_ik.h"
+
+namespace cassie_irl::gait {
+namespace {
+
+constexpr const char* kMagic = "# cassie_irl reference trajectory v1";
+
+IkTarget targetFor(const GaitSample& g, const CassieIk& ik) {
+  IkTarget t;
+  t.pelvis_position = g.pelvis_position;
+  for (int leg = 0; leg < 2; ++leg) {
+    t.feet[leg].position = g.foot_position[leg] + Eigen::Vector3d(0, 0, ik.footPointHeight());
+    t.feet[leg].heading = 0.0;
+  }
+  return t;
+}
+
+}  // namespace
+
+ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik,
+                                   ReferenceReport* report) {
+  const GaitGenerator gen(params);
+  ReferenceTrajectory traj;
+  const mjModel* m = ik.model();
+  traj.nq = m->nq;
+  traj.nv = m->nv;
+  traj.control_dt = params.control_dt;
+  traj.forward_progression = params.stride;
+  traj.params = params;
+  ReferenceReport rep;
+  Eigen::VectorXd q = ik.standingQpos();
+  // two passes over the first sample settle the warm start before recording
+  for (int i = -1; i < params.samples_per_cycle; ++i) {
+    const double t = std::max(0, i) * params.control_dt;
+    const GaitSample g = gen.sample(t);
+    const IkTarget target = targetFor(g, ik);
+    const IkResult res = ik.solve(target, q);
+    if (i < 0) continue;
+    rep.all_converged &= res.converged;
+    rep.within_limits &= res.within_limits;
+    rep.max_foot_error = std::max(rep.max_foot_error, res.foot_position_error);
+    rep.max_foot_orientation_error = std::max(rep.max_foot_orientation_error, res.foot_orientation_error);
+    rep.max_loop_violation = std::max(rep.max_loop_violation, res.loop_violation);
+    ReferenceSample s;
+    s.phase = g.phase;
+    s.time = t;
+    s.qpos = q;
+    s.qvel = ik.velocity(target, q, g.pelvis_velocity, Eigen::Vector3d::Zero(), g.foot_velocity);
+    const model::CassieIndex& ix = ik.index();
+    for (std::size_t k = 0; k < model::kNumMotors; ++k) s.motor_target[k] = q(ix.motor_qpos[k]);
+    s.com = ik.com(q);
+    s.stance = g.stance;
+    traj.samples.push_back(std::move(s));
+  }
+  if (report) *report = rep;
+  return traj;
+}
+
+void ReferenceTrajectory::save(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) throw ConfigError("cannot write reference trajectory '" + path + "'");
+  f << kMagic << "\n";
+  f << "# nq: " << nq << "\n# nv: " << nv << "\n# samples: " << size() << "\n";
+  f << std::setprecision(12);
+  f << "# control_dt: " << control_dt << "\n# forward_progression: " << forward_progression << "\n";
+  f << "# gait.samples_per_cycle: " << params.samples_per_cycle << "\n"
+    << "# gait.stride: " << params.stride << "\n# gait.step_height: " << params.step_height << "\n"
+    << "# gait.pelvis_height: " << params.pelvis_height << "\n"
+    << "# gait.lateral_sway: " << params.lateral_sway << "\n"
+    << "# gait.foot_spacing: " << params.foot_spacing << "\n"
+    << "# gait.swing_fraction: " << params.swing_fraction << "\n"
+    << "# gait.foot_x_offset: " << params.foot_x_offset << "\n";
+  f << "phase,time";
+  for (int i = 0; i < nq; ++i) f << ",qpos" << i;
+  for (int i = 0; i < nv; ++i) f << ",qvel" << i;
+  for (auto name : model::kMotorNames) f << ",target_" << name;
+  f << ",com_x,com_y,com_z,stance_left,stance_right\n";
+  for (const ReferenceSample& s : samples) {
+    f << s.phase << "," << s.time;
+    for (int i = 0; i < nq; ++i) f << "," << s.qpos(i);
+    for (int i = 0; i < nv; ++i) f << "," << s.qvel(i);
+    for (double v : s.motor_target) f << "," << v;
+    f << "," << s.com.x() << "," << s.com.y() << "," << s.com.z() << "," << s.stance[0] << ","
+      << s.stance[1] << "\n";
+  }
+  if (!f) throw ConfigError("writing reference trajectory '" + path + "' failed (disk full?)");
+}
+
+ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) {
+    throw ConfigError("reference trajectory '" + path + "' does not exist or cannot be read; "
+                      "make one with make_gait (see the README) or point the config at "
+                      "config/gait/walk.traj");
+  }
+  auto fail = [&](int line, const std::string& what) {
+    throw ConfigError("reference trajectory '" + path + "', line " + std::to_string(line) + ": " + what);
+  };
+  std::string line;
+  int lineno = 1;
+  if (!std::getline(f, line) || line != kMagic) {
+    fail(1, "not a cassie_irl reference trajectory (expected the first line '" + std::string(kMagic) + "')");
+  }
+  std::map<std::string, std::string> meta;
+  while (std::getline(f, line)) {
+    ++lineno;
+    if (line.rfind("# ", 0) != 0) break;
+    const auto colon = line.find(": ");
+    if (colon != std::string::npos) meta[line.substr(2, colon - 2)] = line.substr(colon + 2);
+  }
+  ReferenceTrajectory t;
+  try {
+    t.nq = std::stoi(meta.at("nq"));
+    t.nv = std::stoi(meta.at("nv"));
+    t.control_dt = std::stod(meta.at("control_dt"));
+    t.forward_progression = std::stod(meta.at("forward_progression"));
+    auto opt = [&](const char* k, auto& v) {
+      if (meta.count(k)) v = static_cast<std::decay_t<decltype(v)>>(std::stod(meta[k]));
+    };
+    opt("gait.samples_per_cycle", t.params.samples_per_cycle);
+    opt("gait.stride", t.params.stride);
+    opt("gait.step_height", t.params.step_height);
+    opt("gait.pelvis_height", t.params.pelvis_height);
+    opt("gait.lateral_sway", t.params.lateral_sway);
+    opt("gait.foot_spacing", t.params.foot_spacing);
+    opt("gait.swing_fraction", t.params.swing_fraction);
+    opt("gait.foot_x_offset", t.params.foot_x_offset);
+    t.params.control_dt = t.control_dt;
+  } catch (const std::exception&) {
+    fail(lineno, "the header lacks nq, nv, control_dt or forward_progression, or one is not a number");
+  }
+  if (t.nq <= 0 || t.nv <= 0 || !(t.control_dt > 0)) fail(lineno, "nq, nv and control_dt must be positive");
+  const int columns = 2 + t.nq + t.nv + static_cast<int>(model::kNumMotors) + 3 + 2;
+  // `line` holds the column-name header
+  while (std::getline(f, line)) {
+    ++lineno;
+    if (line.empty()) continue;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      if (end == cell.c_str() || !std::isfinite(x)) fail(lineno, "value '" + cell + "' is not a finite number");
+      v.push_back(x);
+    }
+    if (static_cast<int>(v.size()) != columns) {
+      fail(lineno, "has " + std::to_string(v.size()) + " columns, expected " + std::to_string(columns) +
+                       " (phase, time, qpos[nq], qvel[nv], 10 motor targets, com[3], 2 stance flags)");
+    }
+    ReferenceSample s;
+    int c = 0;
+    s.phase = v[c++];
+    s.time = v[c++];
+    s.qpos = Eigen::Map<Eigen::VectorXd>(v.data() + c, t.nq);
+    c += t.nq;
+    s.qvel = Eigen::Map<Eigen::VectorXd>(v.data() + c, t.nv);
+    c += t.nv;
+    for (double& m : s.motor_target) m = v[c++];
+    s.com = Eigen::Vector3d(v[c], v[c + 1], v[c + 2]);
+    c += 3;
+    s.stance = {v[c] != 0.0, v[c + 1] != 0.0};
+    t.samples.push_back(std::move(s));
+  }
+  if (t.size() < 4) fail(lineno, "holds " + std::to_string(t.size()) + " samples; a cycle needs at least 4");
+  return t;
+}
+
+}  // namespace cassie_irl::gait
