@@ -98,6 +98,36 @@ void CassieSim::reset(const ResetOptions& options) {
   takeSnapshot();
 }
 
+void CassieSim::resetToState(const std::vector<double>& qpos, const std::vector<double>& qvel,
+                             const PdTarget& target) {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  if (qpos.size() != static_cast<std::size_t>(m->nq) || qvel.size() != static_cast<std::size_t>(m->nv)) {
+    throw InvalidArgument("resetToState needs qpos of size " + std::to_string(m->nq) + " and qvel of size " +
+                          std::to_string(m->nv) + ", got " + std::to_string(qpos.size()) + " and " +
+                          std::to_string(qvel.size()));
+  }
+  for (double v : qpos) {
+    if (!std::isfinite(v)) throw InvalidArgument("resetToState: qpos holds a non-finite value");
+  }
+  for (double v : qvel) {
+    if (!std::isfinite(v)) throw InvalidArgument("resetToState: qvel holds a non-finite value");
+  }
+  target.validate();
+  mj_resetData(m, d);
+  std::copy(qpos.begin(), qpos.end(), d->qpos);
+  std::copy(qvel.begin(), qvel.end(), d->qvel);
+  mjtNum* pelvis = d->qpos + index_.pelvis_qpos;
+  pelvis[2] += heightfield_.heightAt(pelvis[0], pelvis[1]);
+  m->eq_active[index_.gantry_eq] = 0;
+  motors_.reset();
+  target_ = target;
+  last_error_.clear();
+  mj_forward(m, d);
+  snapshot_ = SensorSnapshot{};
+  takeSnapshot();
+}
+
 PdTarget CassieSim::standingTarget() const {
   return PdTarget::withDefaultGains(mirroredMotors(config_.standing.motors));
 }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "cassie_irl/model/cassie_index.h"
 #include "cassie_irl/model/mujoco_model.h"
@@ -65,6 +66,11 @@ class CassieSim {
 
   // back to the standing pose, springs at rest, loops closed, feet on the ground
   void reset(const ResetOptions& options = {});
+  // places the robot in a given full configuration (qpos size nq, qvel size nv, MuJoCo layout),
+  // off the gantry, motors idle, the given target held; the terrain height under the pelvis is
+  // added to its z. Throws InvalidArgument on a size mismatch or a non-finite value.
+  void resetToState(const std::vector<double>& qpos, const std::vector<double>& qvel,
+                    const PdTarget& target);
   // regenerates the terrain (takes effect immediately; call reset() to re-place the robot)
   void setTerrain(const std::string& name, std::uint64_t seed);
 

@@ -1,0 +1,122 @@
+// The stage-1 imitation MDP (Xie et al. 2018 style): Cassie tracks a reference gait with a
+// residual on the reference motor targets, a = a-hat + delta-a, held for one control period.
+//
+// Observation layout (kObsDim = 69, all from the robot state a Cassie reports, plus the clock):
+//   [ 0, 14)  q, the 14 state joints (rad), order of model::kJointNames
+//   [14, 28)  q-dot (rad/s)
+//   [28, 32)  pelvis orientation quaternion (w, x, y, z)
+//   [32, 35)  pelvis angular velocity, pelvis frame (rad/s)
+//   [35]      pelvis height above the terrain under it (m)
+//   [36, 39)  pelvis linear velocity, world frame (m/s)
+//   [39, 53)  reference q-hat at the next phase
+//   [53, 67)  reference q-hat-dot at the next phase
+//   [67, 69)  sin, cos of 2 pi x the next phase
+// Action: delta-a in R^10 (rad), motor order of model::kMotorNames, added to the next phase's
+// reference motor targets; PD with the published gains.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cassie_irl/gait/reference_trajectory.h"
+#include "cassie_irl/sim/cassie_sim.h"
+
+namespace cassie_irl::env {
+
+constexpr int kObsDim = 69;
+constexpr int kActDim = static_cast<int>(model::kNumMotors);
+using Action = std::array<double, model::kNumMotors>;
+
+// r_I = c_joint e^{-E_joint} + c_com e^{-E_com} + c_orient e^{-E_orient}, with
+//   E_joint  = joint_scale * sum_m w_m (q_m - q-hat_m)^2 over the 10 motor joints
+//   E_com    = com_scale * |p_com - p-hat_com|       (m)
+//   E_orient = orient_scale * |p_o - p-hat_o|        (quaternion distance, sign-aligned)
+// defaults: the published Cassie imitation reward (0.5, 0.3, 0.1; 30; w per leg
+// [0.15, 0.15, 0.1, 0.05, 0.05])
+struct ImitationRewardConfig {
+  double c_joint = 0.5;
+  double c_com = 0.3;
+  double c_orient = 0.1;
+  double joint_scale = 30.0;
+  std::array<double, 5> joint_weights = {0.15, 0.15, 0.1, 0.05, 0.05};
+  double com_scale = 1.0;
+  double orient_scale = 1.0;
+  double maximum() const { return c_joint + c_com + c_orient; }
+};
+
+struct ImitationTerms {
+  double joint = 0.0, com = 0.0, orient = 0.0;  // the three weighted exponentials
+  double total = 0.0;
+};
+
+// the reward of a state against a reference sample whose pelvis/CoM x is shifted by x_offset
+ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::ReferenceSample& ref,
+                               const model::CassieIndex& ix, double x_offset,
+                               const ImitationRewardConfig& c);
+
+// writes the observation (kObsDim values) for a state and the reference at the next phase
+void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample& next,
+                      const model::CassieIndex& ix, double terrain_height, double* out);
+
+struct ImitationEnvConfig {
+  sim::SimConfig sim;
+  std::string trajectory = "config/gait/walk.traj";
+  int episode_steps = 400;      // time limit in control steps
+  double min_height = 0.4;      // terminate when the pelvis is lower (m above the terrain)
+  double min_reward = 0.3;      // terminate when a step's r_I is lower
+  bool random_phase = true;     // reset at a random phase of the cycle
+  std::uint64_t seed = 0;
+  ImitationRewardConfig reward;
+};
+
+// reads the env keys (and the sim config file it names) from YAML; throws ConfigError
+ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream* log = nullptr);
+
+struct StepResult {
+  double reward = 0.0;
+  bool terminated = false;  // fell or lost the reference: no bootstrapping
+  bool truncated = false;   // time limit
+  ImitationTerms terms;
+};
+
+class ImitationEnv {
+ public:
+  explicit ImitationEnv(const ImitationEnvConfig& config,
+                        std::shared_ptr<const gait::ReferenceTrajectory> reference = nullptr);
+
+  // starts an episode; writes the first observation
+  void reset(double* obs);
+  // one control period under a = a-hat + delta-a; writes the next observation. Throws
+  // InvalidArgument when the action holds a non-finite value.
+  StepResult step(const Action& delta_a, double* obs);
+  // the same from a vector; throws InvalidArgument when its size is not 10
+  StepResult step(const std::vector<double>& delta_a, double* obs);
+
+  int phase() const { return phase_; }
+  int steps() const { return steps_; }
+  const sim::CassieSim& sim() const { return sim_; }
+  sim::CassieSim& sim() { return sim_; }
+  const gait::ReferenceTrajectory& reference() const { return *reference_; }
+  const ImitationEnvConfig& config() const { return config_; }
+  // the reference sample the next action aims at, with its x offset (for controllers)
+  const gait::ReferenceSample& nextReference() const;
+  double referenceXOffset(int steps_ahead) const;
+
+ private:
+  void observe(double* obs) const;
+
+  ImitationEnvConfig config_;
+  std::shared_ptr<const gait::ReferenceTrajectory> reference_;
+  sim::CassieSim sim_;
+  std::mt19937_64 rng_;
+  int phase_ = 0;    // index of the current reference sample
+  int cycles_ = 0;   // completed cycles since reset (x offset = cycles * progression)
+  int steps_ = 0;
+  double x0_ = 0.0;  // episode start offset of the reference
+};
+
+}  // namespace cassie_irl::env

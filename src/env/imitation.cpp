@@ -1,0 +1,201 @@
+#include "cassie_irl/env/imitation.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <ostream>
+
+#include "cassie_irl/common/errors.h"
+
+namespace cassie_irl::env {
+namespace {
+
+using model::kNumJoints;
+using model::kNumMotors;
+
+double quatDistance(const sim::Quat& q, const Eigen::Vector4d& r) {
+  // |q - r| with the sign of r chosen to match q (q and -q are the same rotation)
+  double plus = 0.0, minus = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    plus += (q[i] - r(i)) * (q[i] - r(i));
+    minus += (q[i] + r(i)) * (q[i] + r(i));
+  }
+  return std::sqrt(std::min(plus, minus));
+}
+
+}  // namespace
+
+ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::ReferenceSample& ref,
+                               const model::CassieIndex& ix, double x_offset,
+                               const ImitationRewardConfig& c) {
+  double e_joint = 0.0;
+  for (std::size_t m = 0; m < kNumMotors; ++m) {
+    const double dq = s.q[model::kMotorToJoint[m]] - ref.qpos(ix.motor_qpos[m]);
+    e_joint += c.joint_weights[m % 5] * dq * dq;
+  }
+  e_joint *= c.joint_scale;
+  const Eigen::Vector3d com(s.com_position[0], s.com_position[1], s.com_position[2]);
+  const Eigen::Vector3d ref_com = ref.com + Eigen::Vector3d(x_offset, 0, 0);
+  const double e_com = c.com_scale * (com - ref_com).norm();
+  const double e_orient = c.orient_scale * quatDistance(s.pelvis_orientation, ref.qpos.segment<4>(ix.pelvis_qpos + 3));
+  ImitationTerms t;
+  t.joint = c.c_joint * std::exp(-e_joint);
+  t.com = c.c_com * std::exp(-e_com);
+  t.orient = c.c_orient * std::exp(-e_orient);
+  t.total = t.joint + t.com + t.orient;
+  return t;
+}
+
+void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample& next,
+                      const model::CassieIndex& ix, double terrain_height, double* out) {
+  int k = 0;
+  for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.q[j];
+  for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.qd[j];
+  for (double v : s.pelvis_orientation) out[k++] = v;
+  for (double v : s.pelvis_angular_velocity) out[k++] = v;
+  out[k++] = s.pelvis_position[2] - terrain_height;
+  for (double v : s.pelvis_linear_velocity) out[k++] = v;
+  for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = next.qpos(ix.joint_qpos[j]);
+  for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = next.qvel(ix.joint_dof[j]);
+  out[k++] = std::sin(2 * M_PI * next.phase);
+  out[k++] = std::cos(2 * M_PI * next.phase);
+}
+
+ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream* log) {
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("cannot read imitation env config '" + path + "': " + e.what());
+  }
+  ImitationEnvConfig c;
+  std::string sim_path = "config/sim.yaml";
+  auto read = [&](const YAML::Node& node, const std::string& key, auto& value) {
+    if (node && node[key]) {
+      try {
+        value = node[key].as<std::decay_t<decltype(value)>>();
+      } catch (const YAML::Exception&) {
+        throw ConfigError("config '" + path + "': key '" + key + "' has the wrong type");
+      }
+    }
+    if (log) *log << "  " << key << ": " << value << (node && node[key] ? "" : "  (default)") << "\n";
+  };
+  if (log) *log << "[imitation env config] " << path << "\n";
+  read(n, "sim_config", sim_path);
+  read(n, "trajectory", c.trajectory);
+  read(n, "episode_steps", c.episode_steps);
+  read(n, "min_height", c.min_height);
+  read(n, "min_reward", c.min_reward);
+  read(n, "random_phase", c.random_phase);
+  read(n, "seed", c.seed);
+  const YAML::Node r = n["reward"];
+  read(r, "c_joint", c.reward.c_joint);
+  read(r, "c_com", c.reward.c_com);
+  read(r, "c_orient", c.reward.c_orient);
+  read(r, "joint_scale", c.reward.joint_scale);
+  read(r, "com_scale", c.reward.com_scale);
+  read(r, "orient_scale", c.reward.orient_scale);
+  if (r && r["joint_weights"]) c.reward.joint_weights = r["joint_weights"].as<std::array<double, 5>>();
+  if (c.episode_steps < 1) throw ConfigError("config '" + path + "': episode_steps must be >= 1");
+  c.sim = sim::loadSimConfig(sim::resolvePath(sim_path), log);
+  return c;
+}
+
+ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
+                           std::shared_ptr<const gait::ReferenceTrajectory> reference)
+    : config_(config),
+      reference_(reference ? std::move(reference)
+                           : std::make_shared<const gait::ReferenceTrajectory>(
+                                 gait::ReferenceTrajectory::load(sim::resolvePath(config.trajectory)))),
+      sim_(config.sim),
+      rng_(config.seed) {
+  const mjModel* m = sim_.model();
+  if (reference_->nq != m->nq || reference_->nv != m->nv) {
+    throw ConfigError("reference trajectory has nq = " + std::to_string(reference_->nq) + ", nv = " +
+                      std::to_string(reference_->nv) + " but the simulation model has nq = " +
+                      std::to_string(m->nq) + ", nv = " + std::to_string(m->nv) +
+                      "; regenerate it with make_gait for this model");
+  }
+  const double dt = config.sim.control_steps * sim_.physicsTimestep();
+  if (std::abs(dt - reference_->control_dt) > 1e-9) {
+    throw ConfigError("reference trajectory is sampled every " + std::to_string(reference_->control_dt) +
+                      " s but the control period is " + std::to_string(dt) +
+                      " s; regenerate it with control_dt matching control_steps x 0.5 ms");
+  }
+}
+
+const gait::ReferenceSample& ImitationEnv::nextReference() const {
+  return reference_->samples[(phase_ + 1) % reference_->size()];
+}
+
+double ImitationEnv::referenceXOffset(int steps_ahead) const {
+  const int n = reference_->size();
+  return x0_ + ((phase_ + steps_ahead) / n + cycles_) * reference_->forward_progression;
+}
+
+void ImitationEnv::observe(double* obs) const {
+  const sim::SensorSnapshot& s = sim_.sensors();
+  buildObservation(s, nextReference(), sim_.index(),
+                   sim_.heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]), obs);
+}
+
+void ImitationEnv::reset(double* obs) {
+  const int n = reference_->size();
+  phase_ = config_.random_phase ? std::uniform_int_distribution<int>(0, n - 1)(rng_) : 0;
+  cycles_ = 0;
+  steps_ = 0;
+  x0_ = 0.0;
+  const gait::ReferenceSample& s = reference_->samples[phase_];
+  sim::MotorArray q{};
+  std::copy(s.motor_target.begin(), s.motor_target.end(), q.begin());
+  sim_.resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
+                    std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()),
+                    sim::PdTarget::withDefaultGains(q));
+  observe(obs);
+}
+
+StepResult ImitationEnv::step(const std::vector<double>& delta_a, double* obs) {
+  if (delta_a.size() != kNumMotors) {
+    throw InvalidArgument("imitation action has " + std::to_string(delta_a.size()) +
+                          " entries; it is a residual for the 10 motors (order: model::kMotorNames)");
+  }
+  Action a{};
+  std::copy(delta_a.begin(), delta_a.end(), a.begin());
+  return step(a, obs);
+}
+
+StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
+  for (std::size_t k = 0; k < kNumMotors; ++k) {
+    if (!std::isfinite(delta_a[k])) {
+      throw InvalidArgument("imitation action for motor " + std::string(model::kMotorNames[k]) +
+                            " is not finite; the policy produced NaN/Inf");
+    }
+  }
+  const int n = reference_->size();
+  int next = phase_ + 1;
+  if (next == n) {
+    next = 0;
+    ++cycles_;
+  }
+  const gait::ReferenceSample& ref = reference_->samples[next];
+  sim::MotorArray q{};
+  for (std::size_t k = 0; k < kNumMotors; ++k) q[k] = ref.motor_target[k] + delta_a[k];
+  sim_.setTarget(sim::PdTarget::withDefaultGains(q));
+  const sim::StepStatus status = sim_.stepControl();
+  phase_ = next;
+  ++steps_;
+
+  StepResult r;
+  const sim::SensorSnapshot& s = sim_.sensors();
+  r.terms = imitationReward(s, ref, sim_.index(), x0_ + cycles_ * reference_->forward_progression,
+                            config_.reward);
+  r.reward = r.terms.total;
+  const double ground = sim_.heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
+  r.terminated = status != sim::StepStatus::kOk || s.pelvis_position[2] - ground < config_.min_height ||
+                 r.reward < config_.min_reward;
+  r.truncated = !r.terminated && steps_ >= config_.episode_steps;
+  observe(obs);
+  return r;
+}
+
+}  // namespace cassie_irl::env
