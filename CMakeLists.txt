@@ -8,16 +8,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs sensor_msgs geometry_msgs nav_msgs rosgraph_msgs visualization_msgs
+  tf2_ros message_generation nodelet pluginlib)
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 
+# ---------------------------------------------------------------- messages and services
+add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg)
+add_service_files(FILES ResetEpisode.srv SetTerrain.srv SetGantry.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES cassie_irl_core
+  LIBRARIES cassie_irl_core cassie_irl_ros
+  CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs rosgraph_msgs
+    visualization_msgs tf2_ros message_runtime nodelet
 )
 
 # ---------------------------------------------------------------- ROS-free core
@@ -34,6 +43,10 @@ add_library(cassie_irl_core
   src/gait/gait_generator.cpp
   src/gait/cassie_ik.cpp
   src/gait/reference_trajectory.cpp
+  src/control/fixed_target_controller.cpp
+  src/control/policy_network.cpp
+  src/control/policy_controller.cpp
+  src/control/controller_factory.cpp
 )
 target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -48,6 +61,35 @@ target_link_libraries(make_gait cassie_irl_core)
 
 add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim cassie_irl_core)
+
+# ---------------------------------------------------------------- ROS graph (ros/ + nodes/)
+# only these targets see ROS headers; the core above stays ROS-free
+add_library(cassie_irl_ros
+  src/ros/conversions.cpp
+  src/ros/sim_bridge.cpp
+  src/ros/policy_node.cpp
+)
+target_include_directories(cassie_irl_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
+target_link_libraries(cassie_irl_ros PUBLIC cassie_irl_core ${catkin_LIBRARIES})
+add_dependencies(cassie_irl_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_library(cassie_irl_nodelets src/ros/nodelets.cpp)
+target_link_libraries(cassie_irl_nodelets cassie_irl_ros)
+
+add_executable(sim_bridge nodes/sim_bridge.cpp)
+target_link_libraries(sim_bridge cassie_irl_ros)
+add_executable(policy nodes/policy.cpp)
+target_link_libraries(policy cassie_irl_ros)
+
+add_executable(bench_graph bench/bench_graph.cpp)
+target_link_libraries(bench_graph cassie_irl_ros)
+
+install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY msg srv rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 install(TARGETS cassie_irl_core cassie_run
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -21,6 +21,9 @@
   <depend>tf2_ros</depend>
   <depend>urdf</depend>
   <depend>rosbag</depend>
+  <depend>visualization_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
@@ -31,4 +34,8 @@
   <depend>urdfdom</depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -10,6 +10,7 @@ packages=(
   catkin libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
   libnav-msgs-dev libros-rosgraph-msgs-dev ros-std-msgs ros-sensor-msgs ros-geometry-msgs
   ros-nav-msgs ros-rosgraph-msgs ros-message-generation ros-message-runtime
+  libvisualization-msgs-dev ros-visualization-msgs
   libtf2-ros-dev liburdf-dev liburdfdom-dev librosbag-dev librostest-dev libgtest-dev
   libnodeletlib-dev libnodeletlib-tools rosout python3-roslaunch python3-rostopic
   python3-rosbag python3-rostest python3-rosnode python3-rosservice python3-rosmsg

@@ -1,0 +1,10 @@
+# policy node (loaded into its private namespace by launch/sim.launch).
+mode: stand                    # stand (hold the standing PD target; the gantry holds the robot) | policy
+policy_file: ""                # mode policy: a cassie_irl_mlp_v1 YAML network (package-relative)
+sim_config: config/sim.yaml    # the standing posture (standing.motors)
+urdf: urdf/cassie.urdf         # joint limits the targets are clamped to
+action_scale: 0.1              # rad per unit of network output (residual on the standing targets)
+phase_period: 0.8              # s, reference phase clock of the observation
+stale_timeout: 0.05            # s wall clock without a state -> damping command
+watchdog_rate: 200.0           # Hz: staleness check and damping re-send rate
+damping_kd_scale: 1.0          # damping command: kd = scale x published kd, kp = 0

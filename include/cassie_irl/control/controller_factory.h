@@ -1,0 +1,27 @@
+// Builds the controller a policy node runs, by mode name. Adding a controller is one entry in
+// makeController().
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cassie_irl/control/controller.h"
+#include "cassie_irl/control/policy_controller.h"
+#include "cassie_irl/sim/sim_config.h"
+
+namespace cassie_irl::control {
+
+struct ControllerSpec {
+  std::string mode = "stand";        // stand | policy
+  std::string policy_file;           // mode policy: a network file (policy_network.h)
+  sim::StandingPose standing;        // the standing posture (config/sim.yaml standing.motors)
+  double action_scale = 0.1;         // mode policy
+  double phase_period = 0.8;         // mode policy
+};
+
+std::vector<std::string> controllerModes();
+// throws ConfigError naming the valid modes for an unknown mode, or the policy file's problem
+std::unique_ptr<Controller> makeController(const ControllerSpec& spec);
+
+}  // namespace cassie_irl::control

@@ -1,0 +1,31 @@
+// A controller that answers every state with one fixed PD target (the standing posture by
+// default). It does not balance: the gantry must hold the robot. The policy node's `stand` mode
+// until a balancing controller is plugged into the factory.
+#pragma once
+
+#include <string>
+
+#include "cassie_irl/control/controller.h"
+#include "cassie_irl/sim/sim_config.h"
+
+namespace cassie_irl::control {
+
+// the standing posture's motor targets (left leg mirrored to the right: roll and yaw change sign)
+// with the published gains: what CassieSim::standingTarget() holds for the same pose
+sim::PdTarget standingPdTarget(const sim::StandingPose& pose);
+
+class FixedTargetController : public Controller {
+ public:
+  // throws InvalidArgument when the target holds a non-finite value or a negative gain
+  explicit FixedTargetController(const sim::PdTarget& target, std::string name = "fixed_target");
+
+  void reset() override {}
+  sim::PdTarget act(const sim::SensorSnapshot& state) noexcept override { return target_; }
+  std::string name() const override { return name_; }
+
+ private:
+  sim::PdTarget target_;
+  std::string name_;
+};
+
+}  // namespace cassie_irl::control

@@ -1,0 +1,60 @@
+// A policy network behind an interface, so the file format can change (a later issue brings
+// LibTorch checkpoints) without touching the controller or the policy node.
+//
+// The format read now, `cassie_irl_mlp_v1` (YAML): a multilayer perceptron
+//   format: cassie_irl_mlp_v1
+//   input_mean: [...]            # optional, input_size entries (default 0)
+//   input_std: [...]             # optional, input_size entries > 0 (default 1)
+//   layers:                      # applied in order: y = act(W x + b)
+//     - weights: [[...], ...]    # out x in, row-major (one list per output)
+//       bias: [...]              # out
+//       activation: tanh         # tanh | relu | linear
+// evaluated in double precision with Eigen.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cassie_irl::control {
+
+class PolicyNetwork {
+ public:
+  virtual ~PolicyNetwork() = default;
+  virtual int inputSize() const = 0;
+  virtual int outputSize() const = 0;
+  // out = f(in); in has inputSize() entries, out is resized to outputSize(); no allocation after
+  // the first call with a given out
+  virtual void evaluate(const Eigen::VectorXd& in, Eigen::VectorXd& out) const noexcept = 0;
+  virtual std::string describe() const = 0;
+};
+
+class MlpNetwork : public PolicyNetwork {
+ public:
+  enum class Activation { kTanh, kRelu, kLinear };
+  struct Layer {
+    Eigen::MatrixXd weights;
+    Eigen::VectorXd bias;
+    Activation activation = Activation::kLinear;
+  };
+
+  // throws InvalidArgument when consecutive layers' sizes do not chain or a value is not finite
+  MlpNetwork(std::vector<Layer> layers, Eigen::VectorXd input_mean, Eigen::VectorXd input_std);
+
+  int inputSize() const override;
+  int outputSize() const override;
+  void evaluate(const Eigen::VectorXd& in, Eigen::VectorXd& out) const noexcept override;
+  std::string describe() const override;
+
+ private:
+  std::vector<Layer> layers_;
+  Eigen::VectorXd input_mean_, input_std_;
+  mutable std::vector<Eigen::VectorXd> buffers_;
+};
+
+// reads a network file; throws ConfigError naming the file and the problem (missing file, bad
+// YAML, unknown format or activation, sizes that do not chain)
+std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path);
+
+}  // namespace cassie_irl::control

@@ -1,0 +1,38 @@
+// Reading a node's private parameters with defaults, logging each value and marking the ones
+// that were defaulted (as the core's YAML loaders do).
+#pragma once
+
+#include <ros/ros.h>
+
+#include <sstream>
+#include <string>
+
+#include "cassie_irl/common/errors.h"
+
+namespace cassie_irl::graph {
+
+class ParamReader {
+ public:
+  explicit ParamReader(const ::ros::NodeHandle& pnh) : pnh_(pnh) {}
+
+  // value keeps its default when the parameter is not set; throws ConfigError when it is set
+  // with the wrong type
+  template <typename T>
+  void read(const std::string& name, T& value) {
+    const bool present = pnh_.hasParam(name);
+    if (present && !pnh_.getParam(name, value)) {
+      throw ConfigError("parameter " + pnh_.resolveName(name) + " has the wrong type");
+    }
+    log_ << "  " << name << ": " << std::boolalpha << value << (present ? "" : "  (default)") << "\n";
+  }
+  void require(bool ok, const std::string& name, const std::string& what) const {
+    if (!ok) throw ConfigError("parameter " + pnh_.resolveName(name) + " must be " + what);
+  }
+  std::string log() const { return log_.str(); }
+
+ private:
+  ::ros::NodeHandle pnh_;
+  std::ostringstream log_;
+};
+
+}  // namespace cassie_irl::graph

@@ -1,0 +1,62 @@
+// policy: turns the state stream into PD targets through a control::Controller (a built-in mode
+// or a network file), and owns the safety of the command it sends:
+//   - every target is clamped to the URDF joint limits of the motor joints;
+//   - a state with a non-finite value or wrong array sizes is rejected (throttled warning) and
+//     answered with the damping command;
+//   - when no state arrives for ~stale_timeout (wall clock), the damping command is sent at
+//     ~watchdog_rate until states return.
+// Topics: state (CassieState, in), pd_target (PDTarget). Parameters: config/policy.yaml.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+
+#include "cassie_irl/control/controller.h"
+#include "cassie_irl/ros/conversions.h"
+
+namespace cassie_irl::graph {
+
+struct PolicyNodeConfig {
+  std::string mode = "stand";          // control::controllerModes()
+  std::string policy_file;             // mode policy
+  std::string sim_config = "config/sim.yaml";  // the standing posture
+  std::string urdf = "urdf/cassie.urdf";       // joint limits
+  double action_scale = 0.1;
+  double phase_period = 0.8;
+  double stale_timeout = 0.05;         // s wall clock without a state -> damping
+  double watchdog_rate = 200.0;        // Hz: how often staleness is checked / damping re-sent
+  double damping_kd_scale = 1.0;
+};
+
+PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh);
+
+class PolicyNode {
+ public:
+  PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh);
+
+ private:
+  void onState(const CassieState::ConstPtr& msg);
+  void onWatchdog(const ::ros::WallTimerEvent&);
+  void sendDamping(const std_msgs::Header& header, std::uint64_t episode, std::uint64_t step);
+
+  PolicyNodeConfig config_;
+  std::unique_ptr<control::Controller> controller_;
+  sim::MotorArray lower_{}, upper_{};
+  ::ros::Subscriber state_sub_;
+  ::ros::Publisher target_pub_;
+  ::ros::WallTimer watchdog_;
+
+  std::mutex mutex_;
+  sim::SensorSnapshot snapshot_;
+  ::ros::WallTime last_state_;
+  bool seen_state_ = false;
+  bool stale_ = false;
+  std::uint64_t last_episode_ = 0, last_step_ = 0;
+  std_msgs::Header last_header_;
+  std::uint64_t rejected_ = 0;
+};
+
+}  // namespace cassie_irl::graph

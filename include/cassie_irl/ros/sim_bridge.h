@@ -1,0 +1,131 @@
+// sim_bridge: owns CassieSim and serves it on the robot's topics, as a hardware driver would.
+//
+//   lockstep  publish a state, wait for the PD target stamped with that step (timeout: apply the
+//             last target, count a miss), integrate one control period, publish /clock
+//   realtime  the PD loop at wall-clock rate (2 kHz), the newest target applied at the next tick,
+//             a state every control period
+//
+// Topics (relative to the node's namespace): state (CassieState), pd_target (PDTarget, in),
+// joint_states, imu, odom, left_foot_wrench, right_foot_wrench, com_marker, terrain_marker
+// (latched), /tf, /clock (lockstep), ~stats (BridgeStats, 1 Hz). Services: reset_episode,
+// set_terrain, set_gantry. Parameters: config/sim_bridge.yaml.
+#pragma once
+
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "cassie_irl/ros/conversions.h"
+#include <cassie_irl/ResetEpisode.h>
+#include <cassie_irl/SetGantry.h>
+#include <cassie_irl/SetTerrain.h>
+
+namespace cassie_irl::graph {
+
+struct SimBridgeConfig {
+  std::string mode = "lockstep";  // lockstep | realtime
+  sim::SimConfig sim;
+  double target_timeout = 0.1;    // lockstep: s (wall) to wait for the matching PD target
+  int wait_for_subscribers = 1;   // lockstep: start once state has this many subscribers and
+                                  // pd_target a publisher (0: start at once)
+  double physics_rate = 2000.0;   // realtime: PD-loop ticks per second (wall clock)
+  std::uint64_t max_episode_steps = 0;  // 0: no time limit
+  double fall_height = 0.55;      // m: pelvis below it ends the episode (not on the gantry)
+  bool auto_reset = true;         // start a new episode after a done state
+  double release_after = -1.0;    // s of episode time after which the gantry lets go (< 0: never)
+  std::uint64_t max_control_steps = 0;  // stop stepping after this many (0: run until shutdown)
+  bool publish_clock = true;      // lockstep: /clock from simulated time
+  bool publish_ecosystem = true;  // joint_states, imu, odom, wrenches, tf, markers
+  int ecosystem_decimation = 1;   // publish those every n-th state
+  int terrain_marker_stride = 2;
+};
+
+// reads the node's private parameters: ~sim_config (a CassieSim YAML file, package-relative) then
+// the overrides in config/sim_bridge.yaml; throws ConfigError naming the parameter
+SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh);
+
+class SimBridge {
+ public:
+  // nh: the topics' namespace; pnh: private parameters. Throws ConfigError / ModelError.
+  SimBridge(::ros::NodeHandle nh, ::ros::NodeHandle pnh);
+  ~SimBridge();
+  // starts the simulation thread
+  void start();
+  void stop();
+
+ private:
+  struct Request {
+    std::function<void()> work;
+    std::promise<void>* done;
+  };
+
+  void lockstepLoop();
+  void realtimeLoop();
+  void onTarget(const PDTarget::ConstPtr& msg);
+  bool onReset(ResetEpisode::Request& req, ResetEpisode::Response& res);
+  bool onSetTerrain(SetTerrain::Request& req, SetTerrain::Response& res);
+  bool onSetGantry(SetGantry::Request& req, SetGantry::Response& res);
+  // runs work on the simulation thread between steps; false on timeout
+  bool runOnSimThread(std::function<void()> work, double timeout_s);
+  void drainRequests();
+
+  void startEpisode(const sim::ResetOptions& options);
+  void publishState(const ::ros::Time& stamp);
+  void publishEcosystem(const CassieState& state);
+  void publishTerrain(const ::ros::Time& stamp);
+  void publishStats();
+  void endOfStepChecks(sim::StepStatus status);
+
+  ::ros::NodeHandle nh_, pnh_;
+  SimBridgeConfig config_;
+  std::unique_ptr<sim::CassieSim> sim_;
+
+  ::ros::Publisher state_pub_, clock_pub_, stats_pub_, joint_pub_, imu_pub_, odom_pub_;
+  ::ros::Publisher wrench_pub_[model::kNumLegs], com_pub_, terrain_pub_;
+  ::ros::Subscriber target_sub_;
+  ::ros::ServiceServer reset_srv_, terrain_srv_, gantry_srv_;
+  ::ros::WallTimer stats_timer_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+
+  // episode bookkeeping (sim thread)
+  std::atomic<std::uint64_t> episode_{0};
+  std::uint64_t step_ = 0;
+  bool sim_started_ = false;
+  bool restarted_ = false;  // a new episode began: its first state is due
+  std::uint64_t terrain_seed_ = 0;
+  StateMeta meta_;
+  double sim_clock_ = 0.0;  // s of simulated time since start, monotonic across episodes
+  bool released_ = false;
+
+  // the newest target from the subscriber
+  std::mutex target_mutex_;
+  std::condition_variable target_cv_;
+  PDTarget::ConstPtr latest_target_;
+  bool target_fresh_ = false;
+  std::uint64_t expect_episode_ = 0, expect_step_ = 0;
+  ::ros::WallTime state_sent_;
+
+  std::mutex request_mutex_;
+  std::deque<Request> requests_;
+
+  // figures
+  std::mutex stats_mutex_;
+  std::uint64_t control_steps_ = 0, missed_ = 0, stale_ = 0, physics_steps_ = 0;
+  std::uint64_t window_controls_ = 0, window_physics_ = 0;
+  std::vector<double> window_rtt_us_, window_tick_us_;
+  double window_late_max_us_ = 0.0;
+  ::ros::WallTime window_start_;
+};
+
+}  // namespace cassie_irl::graph

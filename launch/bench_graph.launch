@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<!-- The graph benchmark (bench/bench_graph.cpp): sim_bridge + policy as nodes or nodelets, and
+     the bench node printing control steps/s against in-process, round trip, realtime rates.
+       roslaunch cassie_irl bench_graph.launch transport:=tcpros
+       roslaunch cassie_irl bench_graph.launch transport:=nodelet
+       roslaunch cassie_irl bench_graph.launch mode:=realtime -->
+<launch>
+  <arg name="transport" default="tcpros" doc="tcpros (two nodes) | nodelet (one manager)"/>
+  <arg name="mode" default="lockstep" doc="lockstep (throughput, round trip) | realtime (rates, jitter)"/>
+  <arg name="steps" default="3000" doc="lockstep: measured control steps"/>
+  <arg name="warmup" default="100" doc="lockstep: control steps before measuring"/>
+  <arg name="seconds" default="5" doc="realtime: seconds measured"/>
+
+  <group ns="cassie">
+    <include file="$(find cassie_irl)/launch/graph.launch">
+      <arg name="mode" value="$(arg mode)"/>
+      <arg name="nodelet" value="$(eval transport == 'nodelet')"/>
+      <arg name="wait_for_subscribers" value="2"/>
+      <arg name="max_control_steps" value="$(eval warmup + steps + 5 if mode == 'lockstep' else 0)"/>
+    </include>
+    <node pkg="cassie_irl" type="bench_graph" name="bench_graph" output="screen" required="true">
+      <param name="mode" value="$(arg mode)"/>
+      <param name="transport" value="$(arg transport)"/>
+      <param name="steps" value="$(arg steps)"/>
+      <param name="warmup" value="$(arg warmup)"/>
+      <param name="seconds" value="$(arg seconds)"/>
+      <param name="stats_topic" value="sim_bridge/stats"/>
+    </node>
+  </group>
+</launch>

@@ -1,0 +1,51 @@
+<?xml version="1.0"?>
+<!-- sim_bridge + policy in the current namespace, as two nodes (TCPROS) or two nodelets in one
+     manager (zero-copy); parameters from config/sim_bridge.yaml and config/policy.yaml plus the
+     overrides given as arguments. Included by sim.launch, record.launch and bench_graph.launch. -->
+<launch>
+  <arg name="mode" default="lockstep" doc="sim_bridge mode: lockstep | realtime"/>
+  <arg name="terrain" default="flat" doc="flat | random | gradual | gravel | sine"/>
+  <arg name="seed" default="0" doc="terrain seed"/>
+  <arg name="policy_mode" default="stand" doc="policy node mode: stand | policy"/>
+  <arg name="policy_file" default="" doc="mode policy: a cassie_irl_mlp_v1 network file (package-relative or absolute)"/>
+  <arg name="nodelet" default="false" doc="run sim_bridge and policy as nodelets in one manager"/>
+  <arg name="max_control_steps" default="0" doc="stop stepping after this many control steps (0: never)"/>
+  <arg name="wait_for_subscribers" default="1" doc="lockstep: state subscribers to wait for before stepping"/>
+  <arg name="bridge_config" default="$(find cassie_irl)/config/sim_bridge.yaml" doc="sim_bridge parameter file"/>
+  <arg name="policy_config" default="$(find cassie_irl)/config/policy.yaml" doc="policy parameter file"/>
+
+  <group unless="$(arg nodelet)">
+    <node pkg="cassie_irl" type="sim_bridge" name="sim_bridge" output="screen" required="true">
+      <rosparam command="load" file="$(arg bridge_config)"/>
+      <param name="mode" value="$(arg mode)"/>
+      <param name="terrain" value="$(arg terrain)"/>
+      <param name="terrain_seed" value="$(arg seed)"/>
+      <param name="max_control_steps" value="$(arg max_control_steps)"/>
+      <param name="lockstep/wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
+    </node>
+    <node pkg="cassie_irl" type="policy" name="policy" output="screen" required="true">
+      <rosparam command="load" file="$(arg policy_config)"/>
+      <param name="mode" value="$(arg policy_mode)"/>
+      <param name="policy_file" value="$(arg policy_file)"/>
+    </node>
+  </group>
+
+  <group if="$(arg nodelet)">
+    <node pkg="nodelet" type="nodelet" name="cassie_manager" args="manager" output="screen" required="true">
+      <param name="num_worker_threads" value="4"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="sim_bridge" args="load cassie_irl/SimBridgeNodelet cassie_manager" output="screen" required="true">
+      <rosparam command="load" file="$(arg bridge_config)"/>
+      <param name="mode" value="$(arg mode)"/>
+      <param name="terrain" value="$(arg terrain)"/>
+      <param name="terrain_seed" value="$(arg seed)"/>
+      <param name="max_control_steps" value="$(arg max_control_steps)"/>
+      <param name="lockstep/wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="policy" args="load cassie_irl/PolicyNodelet cassie_manager" output="screen" required="true">
+      <rosparam command="load" file="$(arg policy_config)"/>
+      <param name="mode" value="$(arg policy_mode)"/>
+      <param name="policy_file" value="$(arg policy_file)"/>
+    </node>
+  </group>
+</launch>

@@ -1,0 +1,31 @@
+#include "cassie_irl/control/controller_factory.h"
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/control/fixed_target_controller.h"
+
+namespace cassie_irl::control {
+
+std::vector<std::string> controllerModes() { return {"stand", "policy"}; }
+
+std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
+  // holds the standing posture; the gantry keeps the robot up
+  if (spec.mode == "stand") {
+    return std::make_unique<FixedTargetController>(standingPdTarget(spec.standing), "stand");
+  }
+  if (spec.mode == "policy") {
+    PolicyControllerConfig config;
+    config.base = standingPdTarget(spec.standing);
+    config.action_scale = spec.action_scale;
+    config.phase_period = spec.phase_period;
+    try {
+      return std::make_unique<PolicyController>(loadPolicyNetwork(spec.policy_file), config);
+    } catch (const InvalidArgument& e) {
+      throw ConfigError("policy file '" + spec.policy_file + "': " + e.what());
+    }
+  }
+  std::string modes;
+  for (const std::string& m : controllerModes()) modes += (modes.empty() ? "" : " | ") + m;
+  throw ConfigError("unknown controller mode '" + spec.mode + "' (valid: " + modes + ")");
+}
+
+}  // namespace cassie_irl::control

@@ -1,0 +1,121 @@
+#include "cassie_irl/ros/policy_node.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "cassie_irl/control/controller_factory.h"
+#include "cassie_irl/model/urdf_model.h"
+#include "cassie_irl/ros/params.h"
+
+namespace cassie_irl::graph {
+
+PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
+  ParamReader p(pnh);
+  PolicyNodeConfig c;
+  p.read("mode", c.mode);
+  p.read("policy_file", c.policy_file);
+  p.read("sim_config", c.sim_config);
+  p.read("urdf", c.urdf);
+  p.read("action_scale", c.action_scale);
+  p.read("phase_period", c.phase_period);
+  p.require(c.phase_period > 0.0, "phase_period", "> 0");
+  p.read("stale_timeout", c.stale_timeout);
+  p.require(c.stale_timeout > 0.0, "stale_timeout", "> 0");
+  p.read("watchdog_rate", c.watchdog_rate);
+  p.require(c.watchdog_rate > 0.0, "watchdog_rate", "> 0");
+  p.read("damping_kd_scale", c.damping_kd_scale);
+  p.require(c.damping_kd_scale >= 0.0, "damping_kd_scale", ">= 0");
+  ROS_INFO_STREAM("policy parameters (" << pnh.getNamespace() << "):\n" << p.log());
+  return c;
+}
+
+PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
+    : config_(loadPolicyNodeConfig(pnh)) {
+  control::ControllerSpec spec;
+  spec.mode = config_.mode;
+  spec.policy_file = config_.policy_file.empty() ? "" : sim::resolvePath(config_.policy_file);
+  spec.standing = sim::loadSimConfig(sim::resolvePath(config_.sim_config)).standing;
+  spec.action_scale = config_.action_scale;
+  spec.phase_period = config_.phase_period;
+  controller_ = control::makeController(spec);
+  controller_->reset();
+
+  // joint limits of the motor joints, from the robot description
+  const model::UrdfModel urdf(sim::resolvePath(config_.urdf));
+  for (std::size_t m = 0; m < model::kNumMotors; ++m) {
+    const auto [lo, hi] = urdf.limits(std::string(model::kMotorNames[m]));
+    lower_[m] = lo;
+    upper_[m] = hi;
+  }
+  ROS_INFO_STREAM("policy: controller " << controller_->name() << "; stale timeout "
+                                        << config_.stale_timeout << " s");
+
+  target_pub_ = nh.advertise<PDTarget>("pd_target", 10);
+  state_sub_ = nh.subscribe("state", 10, &PolicyNode::onState, this,
+                            ::ros::TransportHints().tcpNoDelay());
+  watchdog_ = nh.createWallTimer(::ros::WallDuration(1.0 / config_.watchdog_rate),
+                                 &PolicyNode::onWatchdog, this);
+}
+
+void PolicyNode::sendDamping(const std_msgs::Header& header, std::uint64_t episode,
+                             std::uint64_t step) {
+  auto out = boost::make_shared<PDTarget>();
+  createPdTargetMsg(sim::PdTarget::damping(config_.damping_kd_scale), header, episode, step,
+                    PDTarget::MODE_DAMPING, *out);
+  target_pub_.publish(out);
+}
+
+void PolicyNode::onState(const CassieState::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string error;
+  if (!readStateMsg(*msg, snapshot_, &error)) {
+    ++rejected_;
+    ROS_WARN_STREAM_THROTTLE(1.0, "policy: rejected state (episode " << msg->episode << ", step "
+                             << msg->step << "): " << error << "; sending the damping command ("
+                             << rejected_ << " rejected so far)");
+    sendDamping(msg->header, msg->episode, msg->step);
+    return;
+  }
+  last_state_ = ::ros::WallTime::now();
+  last_header_ = msg->header;
+  last_episode_ = msg->episode;
+  last_step_ = msg->step;
+  seen_state_ = true;
+  if (stale_) {
+    ROS_INFO("policy: states are back; controller output resumes");
+    stale_ = false;
+  }
+  if (msg->step == 0) controller_->reset();
+  sim::PdTarget t = controller_->act(snapshot_);
+  // safety: joint limits, and nothing non-finite leaves the node
+  bool finite = true;
+  for (std::size_t m = 0; m < model::kNumMotors; ++m) {
+    t.q[m] = std::clamp(t.q[m], lower_[m], upper_[m]);
+    finite = finite && std::isfinite(t.q[m]) && std::isfinite(t.qd[m]) && std::isfinite(t.kp[m]) &&
+             std::isfinite(t.kd[m]) && std::isfinite(t.tau_ff[m]) && t.kp[m] >= 0 && t.kd[m] >= 0;
+  }
+  if (!finite) {
+    ROS_WARN_THROTTLE(1.0, "policy: the controller produced a non-finite or negative-gain target; damping");
+    sendDamping(msg->header, msg->episode, msg->step);
+    return;
+  }
+  auto out = boost::make_shared<PDTarget>();
+  createPdTargetMsg(t, msg->header, msg->episode, msg->step, PDTarget::MODE_CONTROL, *out);
+  target_pub_.publish(out);
+}
+
+void PolicyNode::onWatchdog(const ::ros::WallTimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // before the first state there is nothing to answer; the driver's own watchdog holds the robot
+  if (!seen_state_) return;
+  if ((::ros::WallTime::now() - last_state_).toSec() < config_.stale_timeout) return;
+  if (!stale_) {
+    ROS_WARN_STREAM("policy: no state for " << config_.stale_timeout
+                    << " s; sending the damping command until states return");
+    stale_ = true;
+  }
+  sendDamping(last_header_, last_episode_, last_step_);
+}
+
+}  // namespace cassie_irl::graph
