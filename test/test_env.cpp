@@ -192,3 +192,22 @@ TEST(VecEnv, MatchesSteppingEachEnvironmentAlone) {
   }
   EXPECT_THROW(vec.step(std::vector<double>(5, 0.0)), InvalidArgument);
 }
+
+TEST(ImitationEnv, RunsOnEveryTerrain) {
+  for (const char* terrain : sim::kTerrainNames) {
+    ImitationEnvConfig c = config();
+    c.sim.terrain = terrain;
+    c.sim.terrain_seed = 5;
+    ImitationEnv e(c);
+    std::vector<double> obs(kObsDim);
+    e.reset(obs.data());
+    EXPECT_NEAR(obs[35], e.sim().sensors().pelvis_position[2], 1e-9) << "spawn area is flat";
+    for (int i = 0; i < 5; ++i) {
+      const StepResult r = e.step(Action{}, obs.data());
+      for (double v : obs) ASSERT_TRUE(std::isfinite(v)) << terrain;
+      EXPECT_GT(r.reward, 0.0);
+      if (r.terminated) break;
+    }
+    EXPECT_FALSE(model::hasWarnings(e.sim().data())) << terrain;
+  }
+}

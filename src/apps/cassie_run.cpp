@@ -4,7 +4,10 @@
 //   cassie_run [config/cassie_run.yaml] [--terrain NAME] [--seed N] [--out DIR]
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <chrono>
+#include <memory>
+#include <vector>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -13,6 +16,7 @@
 #include <iostream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/control/standing_controller.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
 namespace fs = std::filesystem;
@@ -20,7 +24,15 @@ using namespace cassie_irl;
 
 namespace {
 
+struct Push {
+  double time = 0.0;      // s after release
+  double duration = 0.2;  // s
+  std::array<double, 3> force{};  // N, world frame, at the pelvis
+};
+
 struct RunConfig {
+  std::string controller = "stand";  // stand (balancing controller) | fixed (standing PD targets)
+  std::vector<Push> pushes;
   std::string sim_config = "config/sim.yaml";
   double gantry_seconds = 2.0;
   double released_seconds = 10.0;
@@ -35,6 +47,17 @@ RunConfig loadRunConfig(const std::string& path) {
     n = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     throw ConfigError("cannot read run config '" + path + "': " + e.what());
+  }
+  if (n["controller"]) c.controller = n["controller"].as<std::string>();
+  if (c.controller != "stand" && c.controller != "fixed") {
+    throw ConfigError("run config '" + path + "': controller must be 'stand' or 'fixed', got '" + c.controller + "'");
+  }
+  for (const auto& p : n["pushes"]) {
+    Push push;
+    push.time = p["time"].as<double>();
+    if (p["duration"]) push.duration = p["duration"].as<double>();
+    push.force = p["force"].as<std::array<double, 3>>();
+    c.pushes.push_back(push);
   }
   if (n["sim_config"]) c.sim_config = n["sim_config"].as<std::string>();
   if (n["gantry_seconds"]) c.gantry_seconds = n["gantry_seconds"].as<double>();
@@ -56,7 +79,7 @@ std::string timestamp() {
 int main(int argc, char** argv) {
   try {
     std::string config_path = sim::resolvePath("config/cassie_run.yaml");
-    std::optional<std::string> terrain, out_dir;
+    std::optional<std::string> terrain, out_dir, controller;
     std::optional<std::uint64_t> seed;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -67,12 +90,17 @@ int main(int argc, char** argv) {
       if (a == "--terrain") terrain = value();
       else if (a == "--seed") seed = std::stoull(value());
       else if (a == "--out") out_dir = value();
+      else if (a == "--controller") controller = value();
       else if (a == "-h" || a == "--help") {
-        std::cout << "usage: cassie_run [run_config.yaml] [--terrain NAME] [--seed N] [--out DIR]\n";
+        std::cout << "usage: cassie_run [run_config.yaml] [--terrain NAME] [--seed N] [--controller stand|fixed] [--out DIR]\n";
         return 0;
       } else config_path = a;
     }
-    const RunConfig run = loadRunConfig(config_path);
+    RunConfig run = loadRunConfig(config_path);
+    if (controller) {
+      if (*controller != "stand" && *controller != "fixed") throw ConfigError("--controller must be stand or fixed");
+      run.controller = *controller;
+    }
     sim::SimConfig sc = sim::loadSimConfig(sim::resolvePath(run.sim_config), &std::cout);
     if (terrain) sc.terrain = *terrain, sim::terrainFromName(*terrain);
     if (seed) sc.terrain_seed = *seed;
@@ -88,6 +116,9 @@ int main(int argc, char** argv) {
 
     const sim::PdTarget stand = sim.standingTarget();
     sim.setTarget(stand);
+    std::unique_ptr<control::StandingController> balance;
+    if (run.controller == "stand") balance = std::make_unique<control::StandingController>();
+    double min_z = 1e9, max_z = -1e9;
     const double dt_control = sc.control_steps * sim.physicsTimestep();
     const int gantry_steps = static_cast<int>(std::round(run.gantry_seconds / dt_control));
     const int free_steps = static_cast<int>(std::round(run.released_seconds / dt_control));
@@ -99,6 +130,18 @@ int main(int argc, char** argv) {
         sim.releaseGantry();
         released_at = sim.sensors().time;
       }
+      // pushes at the pelvis, timed from the release
+      mjtNum* f = sim.data()->xfrc_applied + 6 * sim.index().pelvis_body;
+      for (int a = 0; a < 3; ++a) f[a] = 0.0;
+      if (released_at >= 0) {
+        const double since = sim.sensors().time - released_at;
+        for (const Push& p : run.pushes) {
+          if (since >= p.time && since < p.time + p.duration) {
+            for (int a = 0; a < 3; ++a) f[a] += p.force[a];
+          }
+        }
+      }
+      if (balance && released_at >= 0) sim.setTarget(balance->act(sim.sensors()));
       if (sim.stepControl() != sim::StepStatus::kOk) {
         unstable = true;
         std::cerr << "[cassie_run] " << sim.lastError() << "\n";
@@ -111,6 +154,10 @@ int main(int argc, char** argv) {
         err = std::max(err, std::abs(s.q[model::kMotorToJoint[m]] - stand.q[m]));
       }
       if (s.on_gantry) gantry_max_error = std::max(gantry_max_error, err);
+      if (!s.on_gantry && s.time - released_at > 1.0) {
+        min_z = std::min(min_z, s.pelvis_position[2]);
+        max_z = std::max(max_z, s.pelvis_position[2]);
+      }
       trace << s.time << "," << s.on_gantry << "," << s.pelvis_position[0] << ","
             << s.pelvis_position[1] << "," << s.pelvis_position[2] << "," << s.com_position[0]
             << "," << s.com_position[1] << "," << s.com_position[2] << "," << s.foot_wrench[0][2]
@@ -128,7 +175,10 @@ int main(int argc, char** argv) {
     y << YAML::BeginMap;
     y << YAML::Key << "terrain" << YAML::Value << sim::terrainName(sim.terrain());
     y << YAML::Key << "terrain_seed" << YAML::Value << sc.terrain_seed;
-    y << YAML::Key << "controller" << YAML::Value << "fixed standing PD targets (published gains)";
+    y << YAML::Key << "controller" << YAML::Value
+      << (balance ? "stand (balancing standing controller)" : "fixed standing PD targets (published gains)");
+    y << YAML::Key << "pushes" << YAML::Value << static_cast<int>(run.pushes.size());
+    y << YAML::Key << "pelvis_height_range_m" << YAML::Value << YAML::Flow << std::vector<double>{min_z, max_z};
     y << YAML::Key << "gantry_seconds" << YAML::Value << run.gantry_seconds;
     y << YAML::Key << "gantry_max_motor_error_rad" << YAML::Value << gantry_max_error;
     y << YAML::Key << "released_at_s" << YAML::Value << released_at;
@@ -146,9 +196,11 @@ int main(int argc, char** argv) {
               << sc.terrain_seed << ") ==\n"
               << "  gantry " << run.gantry_seconds << " s: max motor error " << std::fixed
               << std::setprecision(4) << gantry_max_error << " rad\n"
-              << "  released under fixed standing PD targets: "
-              << (fell_at >= 0 ? "fell after " : "stayed up for ") << std::setprecision(2)
-              << stayed_up << " s (a balancing controller comes with the gait issue)\n"
+              << "  released under " << (balance ? "the balancing standing controller" : "fixed standing PD targets")
+              << " with " << run.pushes.size() << " pushes: " << (fell_at >= 0 ? "fell after " : "stayed up for ")
+              << std::setprecision(2) << stayed_up << " s";
+    if (max_z > 0) std::cout << ", pelvis height " << std::setprecision(3) << min_z << "-" << max_z << " m";
+    std::cout << "\n"
               << "  " << physics_steps << " physics steps in " << wall << " s wall ("
               << physics_steps * sim.physicsTimestep() / wall << "x real time)\n"
               << "  results: " << dir.string() << "\n";
