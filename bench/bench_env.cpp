@@ -1,6 +1,7 @@
 // Imitation-environment throughput: control steps per second with one environment on one core
 // and with N environments on two worker threads, on flat and rough terrain, plus the share of
-// time spent outside mj_step (measured against bare mj_step on the same model in the same run).
+// time spent outside mj_step (CassieSim's profiling clock around every mj_step call) and, as the
+// machine's own ceiling, the scaling of two unsynchronised single-env loops run at once.
 //
 //   bench_env [--seconds S] [--envs N]
 #include <chrono>
@@ -8,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <random>
+#include <thread>
 
 #include "cassie_irl/env/vec_env.h"
 
@@ -34,26 +36,20 @@ double rate(env::VecEnv& vec, double seconds) {
   return steps / elapsed;
 }
 
-// bare mj_step/s on the env's own model from its current state (a reset walking pose)
-double bareRate(env::ImitationEnv& e, double seconds) {
-  std::vector<double> obs(env::kObsDim);
-  e.reset(obs.data());
-  const mjModel* m = e.sim().model();
-  model::MjDataPtr d = model::makeData(m);
-  std::vector<double> q0(e.sim().data()->qpos, e.sim().data()->qpos + m->nq);
-  std::vector<double> v0(e.sim().data()->qvel, e.sim().data()->qvel + m->nv);
-  long steps = 0;
-  const auto t0 = Clock::now();
-  double elapsed = 0.0;
-  while (elapsed < seconds) {
-    mj_resetData(m, d.get());
-    std::copy(q0.begin(), q0.end(), d->qpos);
-    std::copy(v0.begin(), v0.end(), d->qvel);
-    for (int i = 0; i < 600; ++i) mj_step(m, d.get());  // 10 control periods, like an episode start
-    steps += 600;
-    elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+// the machine's own ceiling: two unsynchronised single-env loops on two threads at once
+double independentPairRate(const env::ImitationEnvConfig& c, double seconds) {
+  double rates[2] = {0, 0};
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 2; ++k) {
+    threads.emplace_back([&, k] {
+      env::ImitationEnvConfig ck = c;
+      ck.seed = c.seed + 100 + k;
+      env::VecEnv one(ck, 1, 1);
+      rates[k] = rate(one, seconds);
+    });
   }
-  return steps / elapsed;
+  for (auto& t : threads) t.join();
+  return rates[0] + rates[1];
 }
 
 }  // namespace
@@ -75,14 +71,18 @@ int main(int argc, char** argv) {
     env::ImitationEnvConfig c = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
     c.sim.terrain = terrain;
     env::VecEnv one(c, 1, 1);
+    one.env(0).sim().setProfiling(true);
+    const auto t0 = Clock::now();
     const double r1 = rate(one, seconds);
-    const double bare = bareRate(one.env(0), seconds) / c.sim.control_steps;
+    const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double outside = 1.0 - one.env(0).sim().mjStepSeconds() / total;
     env::VecEnv many(c, envs, 2);
     const double rn = rate(many, seconds);
+    const double pair = independentPairRate(c, seconds);
     std::cout << "  " << std::setw(6) << terrain << ": 1 env 1 core " << std::setw(5) << r1
               << "   " << envs << " envs 2 threads " << std::setw(5) << rn << "   scaling "
-              << std::setprecision(2) << rn / r1 << "x   bare mj_step equivalent " << std::setprecision(0)
-              << bare << "   time outside mj_step " << std::setprecision(1) << 100.0 * (1.0 - r1 / bare)
+              << std::setprecision(2) << rn / r1 << "x (two independent loops: " << pair / r1
+              << "x)   time outside mj_step (1 env) " << std::setprecision(1) << 100.0 * outside
               << "%\n" << std::setprecision(0);
   }
   return 0;

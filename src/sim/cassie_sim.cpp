@@ -1,6 +1,7 @@
 #include "cassie_irl/sim/cassie_sim.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "cassie_irl/common/errors.h"
@@ -179,7 +180,13 @@ StepStatus CassieSim::stepPhysics(int n) {
     }
     motors_.update(target_, q_motor_.data(), qd_motor_.data(), ctrl_.data());
     for (std::size_t k = 0; k < kNumMotors; ++k) d->ctrl[index_.motor_actuator[k]] = ctrl_[k];
-    mj_step(m, d);
+    if (profiling_) {
+      const auto t0 = std::chrono::steady_clock::now();
+      mj_step(m, d);
+      mj_step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    } else {
+      mj_step(m, d);
+    }
   }
   StepStatus status = StepStatus::kOk;
   if (d->warning[mjWARN_BADQACC].number > bad_before || !stateFinite()) {

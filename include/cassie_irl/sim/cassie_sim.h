@@ -100,6 +100,10 @@ class CassieSim {
   double physicsTimestep() const { return model_->opt.timestep; }
   std::uint64_t controlStep() const { return snapshot_.step; }
 
+  // benchmarks: when on, the wall time spent inside mj_step is accumulated
+  void setProfiling(bool on) { profiling_ = on; }
+  double mjStepSeconds() const { return mj_step_seconds_; }
+
   // raw MuJoCo access (read-mostly; benchmarks, tests, viewers)
   const mjModel* model() const { return model_.get(); }
   mjData* data() { return data_.get(); }
@@ -125,6 +129,8 @@ class CassieSim {
   SensorSnapshot snapshot_;
   std::string last_error_;
   std::array<double, model::kNumMotors> q_motor_{}, qd_motor_{}, ctrl_{};
+  bool profiling_ = false;
+  double mj_step_seconds_ = 0.0;
 };
 
 }  // namespace cassie_irl::sim
