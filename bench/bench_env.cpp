@@ -22,7 +22,7 @@ namespace {
 double rate(env::VecEnv& vec, double seconds) {
   std::mt19937 rng(0);
   std::normal_distribution<double> n(0.0, 0.02);
-  std::vector<double> actions(static_cast<std::size_t>(vec.size()) * env::kActDim);
+  std::vector<double> actions(static_cast<std::size_t>(vec.size()) * vec.actDim());
   vec.reset();
   long steps = 0;
   const auto t0 = Clock::now();
@@ -71,11 +71,11 @@ int main(int argc, char** argv) {
     env::ImitationEnvConfig c = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
     c.sim.terrain = terrain;
     env::VecEnv one(c, 1, 1);
-    one.env(0).sim().setProfiling(true);
+    static_cast<env::ImitationEnv&>(one.env(0)).sim().setProfiling(true);
     const auto t0 = Clock::now();
     const double r1 = rate(one, seconds);
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();
-    const double outside = 1.0 - one.env(0).sim().mjStepSeconds() / total;
+    const double outside = 1.0 - static_cast<env::ImitationEnv&>(one.env(0)).sim().mjStepSeconds() / total;
     env::VecEnv many(c, envs, 2);
     const double rn = rate(many, seconds);
     const double pair = independentPairRate(c, seconds);

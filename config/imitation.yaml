@@ -5,6 +5,7 @@ episode_steps: 400          # control steps (12 s)
 min_height: 0.4             # m: pelvis lower than this above the terrain ends the episode
 min_reward: 0.3             # a step reward lower than this ends the episode
 random_phase: true
+action_scale: 0.25          # rad of residual per unit of policy output (tanh)
 seed: 0
 reward:                     # published Cassie imitation reward
   c_joint: 0.5

@@ -87,6 +87,7 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
   read(n, "min_height", c.min_height);
   read(n, "min_reward", c.min_reward);
   read(n, "random_phase", c.random_phase);
+  read(n, "action_scale", c.action_scale);
   read(n, "seed", c.seed);
   const YAML::Node r = n["reward"];
   read(r, "c_joint", c.reward.c_joint);
@@ -164,6 +165,12 @@ StepResult ImitationEnv::step(const std::vector<double>& delta_a, double* obs) {
   return step(a, obs);
 }
 
+StepResult ImitationEnv::step(const double* delta_a, double* obs) {
+  Action a{};
+  std::copy_n(delta_a, kNumMotors, a.begin());
+  return step(a, obs);
+}
+
 StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
   for (std::size_t k = 0; k < kNumMotors; ++k) {
     if (!std::isfinite(delta_a[k])) {
@@ -187,9 +194,9 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
 
   StepResult r;
   const sim::SensorSnapshot& s = sim_.sensors();
-  r.terms = imitationReward(s, ref, sim_.index(), x0_ + cycles_ * reference_->forward_progression,
-                            config_.reward);
-  r.reward = r.terms.total;
+  terms_ = imitationReward(s, ref, sim_.index(), x0_ + cycles_ * reference_->forward_progression,
+                           config_.reward);
+  r.reward = terms_.total;
   const double ground = sim_.heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
   r.terminated = status != sim::StepStatus::kOk || s.pelvis_position[2] - ground < config_.min_height ||
                  r.reward < config_.min_reward;

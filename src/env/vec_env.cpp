@@ -7,6 +7,10 @@
 
 namespace cassie_irl::env {
 
+VecEnv::VecEnv(std::vector<std::unique_ptr<Env>> envs, int threads) : envs_(std::move(envs)) {
+  init(threads);
+}
+
 VecEnv::VecEnv(const ImitationEnvConfig& config, int num_envs, int threads) {
   if (num_envs < 1) throw InvalidArgument("VecEnv needs at least one environment");
   auto reference = std::make_shared<const gait::ReferenceTrajectory>(
@@ -16,12 +20,25 @@ VecEnv::VecEnv(const ImitationEnvConfig& config, int num_envs, int threads) {
     c.seed = config.seed + static_cast<std::uint64_t>(i);
     envs_.push_back(std::make_unique<ImitationEnv>(c, reference));
   }
-  obs_.assign(static_cast<std::size_t>(num_envs) * kObsDim, 0.0);
+  init(threads);
+}
+
+void VecEnv::init(int threads) {
+  if (envs_.empty()) throw InvalidArgument("VecEnv needs at least one environment");
+  obs_dim_ = envs_[0]->obsDim();
+  act_dim_ = envs_[0]->actDim();
+  for (const auto& e : envs_) {
+    if (e->obsDim() != obs_dim_ || e->actDim() != act_dim_) {
+      throw InvalidArgument("VecEnv: all environments must have the same observation and action sizes");
+    }
+  }
+  const int num_envs = size();
+  obs_.assign(static_cast<std::size_t>(num_envs) * obs_dim_, 0.0);
   final_obs_ = obs_;
   rewards_.assign(num_envs, 0.0);
   terminated_.assign(num_envs, 0);
   truncated_.assign(num_envs, 0);
-  actions_.assign(static_cast<std::size_t>(num_envs) * kActDim, 0.0);
+  actions_.assign(static_cast<std::size_t>(num_envs) * act_dim_, 0.0);
   const int n_workers = std::min(threads, num_envs);
   for (int w = 0; n_workers > 1 && w < n_workers; ++w) workers_.emplace_back([this, w] { workerLoop(w); });
 }
@@ -72,22 +89,20 @@ void VecEnv::runParallel(const std::function<void(int)>& job) {
 
 void VecEnv::reset() {
   runParallel([this](int i) {
-    envs_[i]->reset(obs_.data() + static_cast<std::size_t>(i) * kObsDim);
+    envs_[i]->reset(obs_.data() + static_cast<std::size_t>(i) * obs_dim_);
     terminated_[i] = truncated_[i] = 0;
     rewards_[i] = 0.0;
   });
 }
 
 void VecEnv::stepOne(int i) {
-  Action a{};
-  std::copy_n(actions_.begin() + static_cast<std::ptrdiff_t>(i) * kActDim, kActDim, a.begin());
-  double* obs = obs_.data() + static_cast<std::size_t>(i) * kObsDim;
-  const StepResult r = envs_[i]->step(a, obs);
+  double* obs = obs_.data() + static_cast<std::size_t>(i) * obs_dim_;
+  const StepResult r = envs_[i]->step(actions_.data() + static_cast<std::size_t>(i) * act_dim_, obs);
   rewards_[i] = r.reward;
   terminated_[i] = r.terminated;
   truncated_[i] = r.truncated;
   if (r.terminated || r.truncated) {
-    std::copy_n(obs, kObsDim, final_obs_.begin() + static_cast<std::ptrdiff_t>(i) * kObsDim);
+    std::copy_n(obs, obs_dim_, final_obs_.begin() + static_cast<std::ptrdiff_t>(i) * obs_dim_);
     envs_[i]->reset(obs);
   }
 }
@@ -95,7 +110,7 @@ void VecEnv::stepOne(int i) {
 void VecEnv::step(const std::vector<double>& actions) {
   if (actions.size() != actions_.size()) {
     throw InvalidArgument("VecEnv::step needs " + std::to_string(actions_.size()) + " actions (" +
-                          std::to_string(size()) + " envs x " + std::to_string(kActDim) + "), got " +
+                          std::to_string(size()) + " envs x " + std::to_string(act_dim_) + "), got " +
                           std::to_string(actions.size()));
   }
   for (double v : actions) {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "cassie_irl/env/env.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
@@ -69,6 +70,7 @@ struct ImitationEnvConfig {
   double min_height = 0.4;      // terminate when the pelvis is lower (m above the terrain)
   double min_reward = 0.3;      // terminate when a step's r_I is lower
   bool random_phase = true;     // reset at a random phase of the cycle
+  double action_scale = 0.25;   // rad of residual per unit of policy output
   std::uint64_t seed = 0;
   ImitationRewardConfig reward;
 };
@@ -76,26 +78,25 @@ struct ImitationEnvConfig {
 // reads the env keys (and the sim config file it names) from YAML; throws ConfigError
 ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream* log = nullptr);
 
-struct StepResult {
-  double reward = 0.0;
-  bool terminated = false;  // fell or lost the reference: no bootstrapping
-  bool truncated = false;   // time limit
-  ImitationTerms terms;
-};
-
-class ImitationEnv {
+class ImitationEnv : public Env {
  public:
   explicit ImitationEnv(const ImitationEnvConfig& config,
                         std::shared_ptr<const gait::ReferenceTrajectory> reference = nullptr);
 
+  int obsDim() const override { return kObsDim; }
+  int actDim() const override { return kActDim; }
+  double actionScale(int) const override { return config_.action_scale; }
   // starts an episode; writes the first observation
-  void reset(double* obs);
+  void reset(double* obs) override;
+  StepResult step(const double* delta_a, double* obs) override;
   // one control period under a = a-hat + delta-a; writes the next observation. Throws
   // InvalidArgument when the action holds a non-finite value.
   StepResult step(const Action& delta_a, double* obs);
   // the same from a vector; throws InvalidArgument when its size is not 10
   StepResult step(const std::vector<double>& delta_a, double* obs);
 
+  // the three terms of the last step's r_I
+  const ImitationTerms& lastTerms() const { return terms_; }
   int phase() const { return phase_; }
   int steps() const { return steps_; }
   const sim::CassieSim& sim() const { return sim_; }
@@ -117,6 +118,7 @@ class ImitationEnv {
   int cycles_ = 0;   // completed cycles since reset (x offset = cycles * progression)
   int steps_ = 0;
   double x0_ = 0.0;  // episode start offset of the reference
+  ImitationTerms terms_;
 };
 
 }  // namespace cassie_irl::env
