@@ -111,3 +111,20 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_core cassie_irl_core)
 endif()
+
+# ---------------------------------------------------------------- rostests (the ROS graph)
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(CASSIE_IRL_ARTIFACTS ${CMAKE_BINARY_DIR}/test_artifacts)
+  file(MAKE_DIRECTORY ${CASSIE_IRL_ARTIFACTS})
+  foreach(t lockstep realtime policy_safety tf)
+    add_rostest_gtest(test_${t} test/rostest/${t}.test test/rostest/test_${t}.cpp)
+    target_link_libraries(test_${t} cassie_irl_ros ${GTEST_LIBRARIES})
+    add_dependencies(test_${t} sim_bridge policy)
+  endforeach()
+  add_rostest(test/rostest/bag.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}
+    DEPENDENCIES sim_bridge policy)
+  add_rostest(test/rostest/rviz_screenshot.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}
+    DEPENDENCIES sim_bridge policy)
+endif()
+# ---------------------------------------------------------------- end rostests

@@ -11,6 +11,7 @@ noise:
   enabled: false
   seed: 1
 lockstep:
+  realtime_factor: 0.0          # pace simulated time at this x wall time (0: as fast as possible)
   target_timeout: 0.1          # s (wall) to wait for the PD target of a step; then a miss
   wait_for_subscribers: 1      # start once state has this many subscribers and pd_target a
                                # publisher (0: at once)

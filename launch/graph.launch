@@ -11,6 +11,7 @@
   <arg name="nodelet" default="false" doc="run sim_bridge and policy as nodelets in one manager"/>
   <arg name="max_control_steps" default="0" doc="stop stepping after this many control steps (0: never)"/>
   <arg name="wait_for_subscribers" default="1" doc="lockstep: state subscribers to wait for before stepping"/>
+  <arg name="realtime_factor" default="0" doc="lockstep: pace simulated time at this x wall time (0: as fast as possible)"/>
   <arg name="bridge_config" default="$(find cassie_irl)/config/sim_bridge.yaml" doc="sim_bridge parameter file"/>
   <arg name="policy_config" default="$(find cassie_irl)/config/policy.yaml" doc="policy parameter file"/>
 
@@ -22,6 +23,7 @@
       <param name="terrain_seed" value="$(arg seed)"/>
       <param name="max_control_steps" value="$(arg max_control_steps)"/>
       <param name="lockstep/wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
+      <param name="lockstep/realtime_factor" value="$(arg realtime_factor)"/>
     </node>
     <node pkg="cassie_irl" type="policy" name="policy" output="screen" required="true">
       <rosparam command="load" file="$(arg policy_config)"/>
@@ -41,6 +43,7 @@
       <param name="terrain_seed" value="$(arg seed)"/>
       <param name="max_control_steps" value="$(arg max_control_steps)"/>
       <param name="lockstep/wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
+      <param name="lockstep/realtime_factor" value="$(arg realtime_factor)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="policy" args="load cassie_irl/PolicyNodelet cassie_manager" output="screen" required="true">
       <rosparam command="load" file="$(arg policy_config)"/>

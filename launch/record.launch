@@ -11,6 +11,8 @@
   <arg name="policy_mode" default="stand" doc="policy node mode: stand | policy"/>
   <arg name="policy_file" default="" doc="mode policy: a cassie_irl_mlp_v1 network file"/>
   <arg name="rviz" default="false" doc="open rviz too"/>
+  <arg name="nodelet" default="false" doc="run sim_bridge and policy as nodelets in one manager"/>
+  <arg name="realtime_factor" default="1.0" doc="lockstep: simulated time per wall time (0: as fast as possible)"/>
 
   <include file="$(find cassie_irl)/launch/sim.launch">
     <arg name="mode" value="$(arg mode)"/>
@@ -19,6 +21,8 @@
     <arg name="policy_mode" value="$(arg policy_mode)"/>
     <arg name="policy_file" value="$(arg policy_file)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="nodelet" value="$(arg nodelet)"/>
+    <arg name="realtime_factor" value="$(arg realtime_factor)"/>
   </include>
   <group if="$(eval duration > 0)">
     <node pkg="rosbag" type="record" name="record" args="-a -O $(arg bag) --duration=$(arg duration)" output="screen"/>

@@ -11,6 +11,7 @@
   <arg name="policy_mode" default="stand" doc="policy node mode: stand | policy"/>
   <arg name="policy_file" default="" doc="mode policy: a cassie_irl_mlp_v1 network file"/>
   <arg name="nodelet" default="false" doc="run sim_bridge and policy as nodelets in one manager"/>
+  <arg name="realtime_factor" default="1.0" doc="lockstep: simulated time per wall time (0: as fast as possible)"/>
   <arg name="rviz" default="false" doc="open rviz with rviz/cassie.rviz"/>
 
   <param name="use_sim_time" value="$(eval mode == 'lockstep')"/>
@@ -23,6 +24,7 @@
       <arg name="policy_mode" value="$(arg policy_mode)"/>
       <arg name="policy_file" value="$(arg policy_file)"/>
       <arg name="nodelet" value="$(arg nodelet)"/>
+      <arg name="realtime_factor" value="$(arg realtime_factor)"/>
     </include>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
   </group>

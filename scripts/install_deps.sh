@@ -20,7 +20,7 @@ packages=(
   # networks: LibTorch 1.13 (CPU) on OpenBLAS
   libtorch-dev libopenblas0-openmp
   # headless rviz screenshots and report figures
-  xvfb xauth imagemagick python3-matplotlib python3-numpy
+  xvfb xauth imagemagick python3-matplotlib python3-numpy python3-pil
 )
 
 missing=()

@@ -74,6 +74,8 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.require(c.target_timeout > 0.0, "lockstep/target_timeout", "> 0");
   p.read("lockstep/wait_for_subscribers", c.wait_for_subscribers);
   p.require(c.wait_for_subscribers >= 0, "lockstep/wait_for_subscribers", ">= 0");
+  p.read("lockstep/realtime_factor", c.realtime_factor);
+  p.require(c.realtime_factor >= 0.0, "lockstep/realtime_factor", ">= 0");
   p.read("realtime/physics_rate", c.physics_rate);
   p.require(c.physics_rate > 0.0 && c.physics_rate <= 20000.0, "realtime/physics_rate", "in (0, 20000]");
   int max_steps = 0;
@@ -390,6 +392,7 @@ void SimBridge::lockstepLoop() {
   ROS_INFO("sim_bridge (lockstep): stepping");
   const double period = sim_->physicsTimestep() * sim_->config().control_steps;
   restarted_ = false;
+  const ::ros::WallTime paced_start = ::ros::WallTime::now();
   publishState(::ros::Time(sim_clock_));
   while (running_ && ::ros::ok()) {
     // the answer to the state just published, or the last target on timeout
@@ -428,7 +431,7 @@ void SimBridge::lockstepLoop() {
       publishState(::ros::Time(sim_clock_));
       continue;
     }
-    if (config_.max_control_steps > 0 && step_ >= config_.max_control_steps) {
+    if (config_.max_control_steps > 0 && stepped_ >= config_.max_control_steps) {
       // hold still (services still answered) until shutdown
       while (running_ && ::ros::ok() && !restarted_) {
         drainRequests();
@@ -445,8 +448,15 @@ void SimBridge::lockstepLoop() {
       sim_->releaseGantry();
       released_ = true;
     }
+    if (config_.realtime_factor > 0.0) {
+      // paced: simulated time runs at realtime_factor x wall time
+      const ::ros::WallTime due = paced_start + ::ros::WallDuration(stepped_ * period / config_.realtime_factor);
+      const ::ros::WallDuration wait = due - ::ros::WallTime::now();
+      if (wait > ::ros::WallDuration(0)) wait.sleep();
+    }
     const sim::StepStatus status = sim_->stepControl();
     ++step_;
+    ++stepped_;
     sim_clock_ += period;
     {
       std::lock_guard<std::mutex> s(stats_mutex_);

@@ -36,12 +36,14 @@ struct SimBridgeConfig {
   double target_timeout = 0.1;    // lockstep: s (wall) to wait for the matching PD target
   int wait_for_subscribers = 1;   // lockstep: start once state has this many subscribers and
                                   // pd_target a publisher (0: start at once)
+  double realtime_factor = 0.0;   // lockstep: pace simulated time at this x wall time (0: flat out)
   double physics_rate = 2000.0;   // realtime: PD-loop ticks per second (wall clock)
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
   double fall_height = 0.55;      // m: pelvis below it ends the episode (not on the gantry)
   bool auto_reset = true;         // start a new episode after a done state
   double release_after = -1.0;    // s of episode time after which the gantry lets go (< 0: never)
-  std::uint64_t max_control_steps = 0;  // stop stepping after this many (0: run until shutdown)
+  std::uint64_t max_control_steps = 0;  // lockstep: stop stepping after this many control
+                                        // periods in all (0: run until shutdown)
   bool publish_clock = true;      // lockstep: /clock from simulated time
   bool publish_ecosystem = true;  // joint_states, imu, odom, wrenches, tf, markers
   int ecosystem_decimation = 1;   // publish those every n-th state
@@ -101,6 +103,7 @@ class SimBridge {
   // episode bookkeeping (sim thread)
   std::atomic<std::uint64_t> episode_{0};
   std::uint64_t step_ = 0;
+  std::uint64_t stepped_ = 0;  // control periods integrated since start (all episodes)
   bool sim_started_ = false;
   bool restarted_ = false;  // a new episode began: its first state is due
   std::uint64_t terrain_seed_ = 0;
