@@ -122,6 +122,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${t} cassie_irl_ros ${GTEST_LIBRARIES})
     add_dependencies(test_${t} sim_bridge policy)
   endforeach()
+  catkin_add_gtest(test_control test/test_main.cpp test/test_control.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_control cassie_irl_core)
   add_rostest(test/rostest/bag.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}
     DEPENDENCIES sim_bridge policy)
   add_rostest(test/rostest/rviz_screenshot.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}
