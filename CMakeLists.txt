@@ -40,13 +40,17 @@ add_library(cassie_irl_core
   src/sim/terrain.cpp
   src/sim/sim_config.cpp
   src/sim/cassie_sim.cpp
-  src/gait/gait_generator.cpp
-  src/gait/cassie_ik.cpp
-  src/gait/reference_trajectory.cpp
   src/control/fixed_target_controller.cpp
   src/control/policy_network.cpp
   src/control/policy_controller.cpp
   src/control/controller_factory.cpp
+  src/gait/gait_generator.cpp
+  src/gait/cassie_ik.cpp
+  src/gait/reference_trajectory.cpp
+  src/env/imitation.cpp
+  src/env/vec_env.cpp
+  src/env/pendulum.cpp
+  src/control/standing_controller.cpp
 )
 target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -59,8 +63,28 @@ target_link_libraries(cassie_run cassie_irl_core)
 add_executable(make_gait src/apps/make_gait.cpp)
 target_link_libraries(make_gait cassie_irl_core)
 
+add_executable(bench_env bench/bench_env.cpp)
+target_link_libraries(bench_env cassie_irl_core)
+
 add_executable(bench_sim bench/bench_sim.cpp)
 target_link_libraries(bench_sim cassie_irl_core)
+
+# ---------------------------------------------------------------- learners (LibTorch, ROS-free)
+# Torch stays in this library: each translation unit with <torch/torch.h> costs ~30 s to build
+find_package(Torch REQUIRED)
+add_library(cassie_irl_learn
+  src/nn/networks.cpp
+  src/rl/replay_buffer.cpp
+  src/rl/sac.cpp
+  src/rl/learner.cpp
+)
+target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
+
+add_executable(train_sac src/apps/train_sac.cpp)
+target_link_libraries(train_sac cassie_irl_learn)
+
+add_executable(bench_sac bench/bench_sac.cpp)
+target_link_libraries(bench_sac cassie_irl_learn)
 
 # ---------------------------------------------------------------- ROS graph (ros/ + nodes/)
 # only these targets see ROS headers; the core above stays ROS-free
@@ -91,7 +115,7 @@ install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY msg srv rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-install(TARGETS cassie_irl_core cassie_run
+install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -108,8 +132,15 @@ if(CATKIN_ENABLE_TESTING)
     test/test_cassie_sim.cpp
     test/test_config.cpp
     test/test_gait.cpp
+    test/test_env.cpp
+    test/test_standing.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_core cassie_irl_core)
+  catkin_add_gtest(test_learn
+    test/test_main.cpp
+    test/test_sac.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_learn cassie_irl_learn)
 endif()
 
 # ---------------------------------------------------------------- rostests (the ROS graph)

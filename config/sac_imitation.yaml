@@ -1,0 +1,29 @@
+# Stage one: the imitation expert, SAC with the paper's sizes (256x256, batch 512, Adam 3e-4,
+# gamma 0.99, replay 1e6) on the imitation MDP on flat ground.
+env: imitation
+env_config: config/imitation.yaml
+num_envs: 4                   # environments stepped per iteration, on env_threads workers
+env_threads: 2
+sac:
+  hidden: [256, 256]
+  batch: 512
+  gamma: 0.99
+  tau: 0.005
+  lr_policy: 3.0e-4
+  lr_critic: 3.0e-4
+  lr_alpha: 3.0e-4
+  init_alpha: 0.2
+  torch_threads: 2
+  seed: 0
+learner:
+  total_steps: 3000000
+  start_steps: 10000
+  update_after: 5000
+  updates_per_step: 0.25      # one update per 4 transitions (one per iteration of 4 envs)
+  replay_capacity: 1000000
+  eval_every: 20000
+  eval_episodes: 5
+  checkpoint_every: 20000
+  log_every: 4000
+  out_dir: results/expert
+  seed: 0

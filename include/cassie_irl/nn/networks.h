@@ -1,0 +1,72 @@
+// LibTorch networks of the learners. Include only from nn/ and rl/ sources: <torch/torch.h> is
+// heavy to compile, so no widely included header pulls it in.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cassie_irl::nn {
+
+struct MlpConfig {
+  std::vector<int> hidden = {256, 256};
+  std::string activation = "relu";  // relu | tanh | elu
+};
+
+// throws ConfigError naming the value when the activation is unknown or a layer is empty
+void validate(const MlpConfig& config);
+
+class MlpImpl : public torch::nn::Module {
+ public:
+  MlpImpl(int in, int out, const MlpConfig& config);
+  torch::Tensor forward(torch::Tensor x);
+  int inputSize() const { return in_; }
+  int outputSize() const { return out_; }
+
+ private:
+  torch::nn::Sequential net_;
+  int in_, out_;
+};
+TORCH_MODULE(Mlp);
+
+// tanh-squashed Gaussian: a = tanh(u), u ~ N(mean(s), std(s))
+class SquashedGaussianPolicyImpl : public torch::nn::Module {
+ public:
+  SquashedGaussianPolicyImpl(int obs_dim, int act_dim, const MlpConfig& config);
+  // mean and log-std of u (log-std clamped to [-5, 2])
+  std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor obs);
+  // a reparameterised sample and its log-probability (batch x 1)
+  std::pair<torch::Tensor, torch::Tensor> sample(torch::Tensor obs);
+  // log-probability of given squashed actions in (-1, 1) (batch x 1)
+  torch::Tensor logProb(torch::Tensor obs, torch::Tensor action);
+  torch::Tensor deterministic(torch::Tensor obs);
+  int obsDim() const { return obs_dim_; }
+  int actDim() const { return act_dim_; }
+
+ private:
+  Mlp trunk_{nullptr};
+  int obs_dim_, act_dim_;
+};
+TORCH_MODULE(SquashedGaussianPolicy);
+
+// two independent Q(s, a) networks
+class TwinQImpl : public torch::nn::Module {
+ public:
+  TwinQImpl(int obs_dim, int act_dim, const MlpConfig& config);
+  std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor obs, torch::Tensor action);
+
+ private:
+  Mlp q1_{nullptr}, q2_{nullptr};
+};
+TORCH_MODULE(TwinQ);
+
+// target <- (1 - tau) target + tau source, parameter by parameter
+void polyakUpdate(torch::nn::Module& target, const torch::nn::Module& source, double tau);
+// target <- source
+void hardUpdate(torch::nn::Module& target, const torch::nn::Module& source);
+// true when every parameter is finite
+bool allFinite(const torch::nn::Module& module);
+
+}  // namespace cassie_irl::nn

@@ -1,0 +1,96 @@
+// The learner loop shared by SAC (and, later, IPMD): samples from a SampleSource into a replay
+// buffer, updates at a configured update-to-data ratio, evaluates, logs metrics to CSV and the
+// console (progress bar, ETA), checkpoints atomically and resumes from the last checkpoint.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cassie_irl/env/vec_env.h"
+#include "cassie_irl/rl/sac.h"
+
+namespace cassie_irl::rl {
+
+// where transitions come from: in-process environments (VecEnvSource) or, through the ROS
+// graph, a stream of states and PD targets (the sac_trainer node)
+class SampleSource {
+ public:
+  virtual ~SampleSource() = default;
+  virtual int numEnvs() const = 0;
+  virtual int obsDim() const = 0;
+  virtual int actDim() const = 0;
+  virtual void reset() = 0;
+  // policy outputs in [-1, 1], numEnvs x actDim
+  virtual void step(const std::vector<double>& actions) = 0;
+  virtual const std::vector<double>& obs() const = 0;
+  virtual const std::vector<double>& finalObs() const = 0;
+  virtual const std::vector<double>& rewards() const = 0;
+  virtual const std::vector<char>& terminated() const = 0;
+  virtual const std::vector<char>& truncated() const = 0;
+};
+
+// the fast path: a VecEnv on worker threads, actions scaled to each env's units
+class VecEnvSource : public SampleSource {
+ public:
+  explicit VecEnvSource(env::VecEnv& vec);
+  int numEnvs() const override { return vec_.size(); }
+  int obsDim() const override { return vec_.obsDim(); }
+  int actDim() const override { return vec_.actDim(); }
+  void reset() override { vec_.reset(); }
+  void step(const std::vector<double>& actions) override;
+  const std::vector<double>& obs() const override { return vec_.obs(); }
+  const std::vector<double>& finalObs() const override { return vec_.finalObs(); }
+  const std::vector<double>& rewards() const override { return vec_.rewards(); }
+  const std::vector<char>& terminated() const override { return vec_.terminated(); }
+  const std::vector<char>& truncated() const override { return vec_.truncated(); }
+
+ private:
+  env::VecEnv& vec_;
+  std::vector<double> scale_, scaled_;
+};
+
+struct LearnerConfig {
+  long total_steps = 100000;      // environment transitions
+  long start_steps = 5000;        // uniform random actions before the policy acts
+  long update_after = 1000;       // transitions in the buffer before the first update
+  double updates_per_step = 1.0;  // update-to-data ratio
+  long replay_capacity = 1000000;
+  long eval_every = 10000;
+  int eval_episodes = 5;
+  long checkpoint_every = 50000;
+  long log_every = 2000;
+  std::string out_dir;            // metrics.csv, checkpoint.pt, replay.bin, learner_state.yaml, policy.pt
+  bool resume = true;             // continue from out_dir's checkpoint when there is one
+  bool progress = true;           // progress bar on stderr
+  std::uint64_t seed = 0;
+};
+
+// reads the `learner:` keys of a YAML file; every key optional; throws ConfigError
+LearnerConfig loadLearnerConfig(const std::string& path, std::ostream* log = nullptr);
+
+struct EvalResult {
+  long step = 0;
+  double mean_return = 0.0, std_return = 0.0, mean_length = 0.0;
+};
+
+// runs `episodes` episodes of the policy (mean action when deterministic) on env
+EvalResult evaluatePolicy(Sac& sac, env::Env& env, int episodes, bool deterministic = true);
+
+struct TrainResult {
+  long steps = 0;
+  long updates = 0;
+  double wall_seconds = 0.0;
+  std::vector<EvalResult> evals;
+  bool resumed = false;
+};
+
+// trains until config.total_steps transitions; `eval` is called every eval_every steps. Throws
+// SimulationError, keeping the last good checkpoint, when an update produces non-finite values.
+TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& config,
+                     const std::function<EvalResult(Sac&)>& eval);
+
+}  // namespace cassie_irl::rl

@@ -1,0 +1,70 @@
+// Soft Actor-Critic (Haarnoja et al. 2018) with twin critics, Polyak targets and automatic
+// entropy temperature. The header is LibTorch-free (pimpl) so tools and nodes stay light.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cassie_irl/rl/replay_buffer.h"
+
+namespace cassie_irl::rl {
+
+struct NetworkSizes {
+  std::vector<int> hidden = {256, 256};
+  std::string activation = "relu";
+};
+
+struct SacConfig {
+  NetworkSizes policy, critic;
+  double gamma = 0.99;
+  double tau = 0.005;          // Polyak factor of the target critics
+  double lr_policy = 3e-4, lr_critic = 3e-4, lr_alpha = 3e-4;
+  int batch = 512;
+  double init_alpha = 1.0;
+  bool auto_alpha = true;      // target entropy -dim(A)
+  int torch_threads = 1;
+  std::string device = "cpu";  // cpu | cuda (where LibTorch has CUDA)
+  std::uint64_t seed = 0;
+};
+
+// reads the `sac:` keys of a YAML node file; every key optional; throws ConfigError
+SacConfig loadSacConfig(const std::string& path, std::ostream* log = nullptr);
+
+struct SacMetrics {
+  double q_loss = 0.0, policy_loss = 0.0, alpha = 0.0, entropy = 0.0, q_mean = 0.0;
+};
+
+class Sac {
+ public:
+  Sac(int obs_dim, int act_dim, const SacConfig& config);
+  ~Sac();
+  Sac(const Sac&) = delete;
+  Sac& operator=(const Sac&) = delete;
+
+  // actions in [-1, 1] for n observations (row-major), sampled or the mean
+  void act(const double* obs, int n, double* actions, bool deterministic);
+  // one gradient step of critics, policy and temperature on a batch drawn from the buffer
+  SacMetrics update(const ReplayBuffer& buffer);
+  long updates() const;
+
+  // everything a resumed run needs: networks, optimisers, temperature, update counter, RNG
+  // states, and the config; written to path.tmp and renamed, so a crash never corrupts it.
+  // Throws ConfigError when the file cannot be written, read, or holds other network shapes.
+  void save(const std::string& path) const;
+  void load(const std::string& path);
+  // the policy alone (for deployment): a small file loadable by loadPolicy
+  void savePolicy(const std::string& path) const;
+  int obsDim() const;
+  int actDim() const;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cassie_irl::rl

@@ -1,0 +1,121 @@
+// Trains a SAC agent on the pendulum or on the stage-1 Cassie imitation MDP, in process.
+//
+//   train_sac config/sac_imitation.yaml [--out DIR] [--steps N] [--no-resume]
+//
+// The config names the task (env: pendulum | imitation), the number of environments and
+// worker threads, and holds `sac:` and `learner:` sections. The out folder gets metrics.csv,
+// checkpoint.pt (+ replay.bin, learner_state.yaml) for resuming, policy.pt, and
+// provenance.yaml (config, command, commit, samples, seed, wall time, final evaluation).
+#include <malloc.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/pendulum.h"
+#include "cassie_irl/rl/learner.h"
+
+using namespace cassie_irl;
+
+namespace {
+
+std::string gitCommit() {
+  std::string out;
+  if (FILE* p = popen(("git -C '" + sim::packageRoot() + "' rev-parse --short HEAD 2>/dev/null").c_str(), "r")) {
+    char buf[64];
+    if (fgets(buf, sizeof(buf), p)) out = buf;
+    pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // glibc returns big blocks to the OS between updates otherwise (measured 2x slower steps)
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+  try {
+    if (argc < 2) {
+      std::cerr << "usage: train_sac CONFIG.yaml [--out DIR] [--steps N] [--no-resume]\n";
+      return 1;
+    }
+    const std::string config_path = argv[1];
+    std::string command;
+    for (int i = 0; i < argc; ++i) command += std::string(i ? " " : "") + argv[i];
+    rl::LearnerConfig lc = rl::loadLearnerConfig(config_path, &std::cout);
+    for (int i = 2; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--out" && i + 1 < argc) lc.out_dir = argv[++i];
+      else if (a == "--steps" && i + 1 < argc) lc.total_steps = std::stol(argv[++i]);
+      else if (a == "--no-resume") lc.resume = false;
+      else throw ConfigError("unknown option '" + a + "'");
+    }
+    if (lc.out_dir.empty()) lc.out_dir = sim::resolvePath("results/sac");
+    const rl::SacConfig sc = rl::loadSacConfig(config_path, &std::cout);
+    const YAML::Node root = YAML::LoadFile(config_path);
+    const std::string task = root["env"] ? root["env"].as<std::string>() : "imitation";
+    const int num_envs = root["num_envs"] ? root["num_envs"].as<int>() : 1;
+    const int threads = root["env_threads"] ? root["env_threads"].as<int>() : 1;
+
+    std::vector<std::unique_ptr<env::Env>> envs;
+    std::unique_ptr<env::Env> eval_env;
+    if (task == "pendulum") {
+      for (int i = 0; i < num_envs; ++i) envs.push_back(std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, lc.seed + i}));
+      eval_env = std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 10000 + lc.seed});
+    } else if (task == "imitation") {
+      const std::string env_cfg = root["env_config"] ? root["env_config"].as<std::string>() : "config/imitation.yaml";
+      env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(env_cfg), &std::cout);
+      auto reference = std::make_shared<const gait::ReferenceTrajectory>(
+          gait::ReferenceTrajectory::load(sim::resolvePath(ec.trajectory)));
+      for (int i = 0; i < num_envs; ++i) {
+        env::ImitationEnvConfig c = ec;
+        c.seed = lc.seed + i;
+        envs.push_back(std::make_unique<env::ImitationEnv>(c, reference));
+      }
+      env::ImitationEnvConfig c = ec;
+      c.seed = 10000 + lc.seed;
+      eval_env = std::make_unique<env::ImitationEnv>(c, reference);
+    } else {
+      throw ConfigError("config '" + config_path + "': env must be pendulum or imitation, got '" + task + "'");
+    }
+    env::VecEnv vec(std::move(envs), threads);
+    rl::VecEnvSource source(vec);
+    rl::Sac sac(source.obsDim(), source.actDim(), sc);
+    std::cout << "[train_sac] " << task << ": " << num_envs << " envs on " << threads << " threads, "
+              << lc.total_steps << " steps -> " << lc.out_dir << "\n";
+    const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
+      return rl::evaluatePolicy(s, *eval_env, lc.eval_episodes);
+    });
+    const rl::EvalResult final_eval = rl::evaluatePolicy(sac, *eval_env, 10);
+
+    YAML::Emitter y;
+    y << YAML::BeginMap;
+    y << YAML::Key << "task" << YAML::Value << task;
+    y << YAML::Key << "config" << YAML::Value << config_path;
+    y << YAML::Key << "command" << YAML::Value << command;
+    y << YAML::Key << "commit" << YAML::Value << gitCommit();
+    y << YAML::Key << "seed" << YAML::Value << lc.seed;
+    y << YAML::Key << "samples" << YAML::Value << r.steps;
+    y << YAML::Key << "updates" << YAML::Value << r.updates;
+    y << YAML::Key << "wall_seconds_this_sitting" << YAML::Value << r.wall_seconds;
+    y << YAML::Key << "resumed" << YAML::Value << r.resumed;
+    y << YAML::Key << "final_eval_10_episodes" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "mean_return" << YAML::Value << final_eval.mean_return << YAML::Key << "std_return" << YAML::Value
+      << final_eval.std_return << YAML::Key << "mean_length" << YAML::Value << final_eval.mean_length << YAML::EndMap;
+    y << YAML::EndMap;
+    std::ofstream(lc.out_dir + "/provenance.yaml") << y.c_str() << "\n";
+    std::cout << "[train_sac] done: " << r.steps << " samples, " << r.updates << " updates, " << r.wall_seconds
+              << " s; final eval (10 episodes) return " << final_eval.mean_return << " +- " << final_eval.std_return
+              << ", length " << final_eval.mean_length << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "[train_sac] error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,261 @@
+#include "cassie_irl/rl/learner.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "cassie_irl/common/errors.h"
+
+namespace fs = std::filesystem;
+
+namespace cassie_irl::rl {
+
+VecEnvSource::VecEnvSource(env::VecEnv& vec) : vec_(vec) {
+  scale_.resize(vec.actDim());
+  for (int k = 0; k < vec.actDim(); ++k) scale_[k] = vec.env(0).actionScale(k);
+  scaled_.resize(static_cast<std::size_t>(vec.size()) * vec.actDim());
+}
+
+void VecEnvSource::step(const std::vector<double>& actions) {
+  const int a = vec_.actDim();
+  for (std::size_t i = 0; i < actions.size(); ++i) scaled_[i] = actions[i] * scale_[i % a];
+  vec_.step(scaled_);
+}
+
+LearnerConfig loadLearnerConfig(const std::string& path, std::ostream* log) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("cannot read learner config '" + path + "': " + e.what());
+  }
+  const YAML::Node n = root["learner"] ? root["learner"] : root;
+  LearnerConfig c;
+  auto read = [&](const char* key, auto& v) {
+    if (n[key]) {
+      try {
+        v = n[key].as<std::decay_t<decltype(v)>>();
+      } catch (const YAML::Exception&) {
+        throw ConfigError("learner config '" + path + "': key '" + key + "' has the wrong type");
+      }
+    }
+    if (log) *log << "  learner." << key << ": " << v << (n[key] ? "" : "  (default)") << "\n";
+  };
+  read("total_steps", c.total_steps);
+  read("start_steps", c.start_steps);
+  read("update_after", c.update_after);
+  read("updates_per_step", c.updates_per_step);
+  read("replay_capacity", c.replay_capacity);
+  read("eval_every", c.eval_every);
+  read("eval_episodes", c.eval_episodes);
+  read("checkpoint_every", c.checkpoint_every);
+  read("log_every", c.log_every);
+  read("out_dir", c.out_dir);
+  read("resume", c.resume);
+  read("seed", c.seed);
+  if (c.total_steps < 1 || c.replay_capacity < 1 || c.updates_per_step < 0) {
+    throw ConfigError("learner config '" + path + "': total_steps and replay_capacity must be >= 1, updates_per_step >= 0");
+  }
+  return c;
+}
+
+EvalResult evaluatePolicy(Sac& sac, env::Env& env, int episodes, bool deterministic) {
+  std::vector<double> obs(env.obsDim()), a(env.actDim()), scaled(env.actDim());
+  std::vector<double> returns;
+  double length = 0.0;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset(obs.data());
+    double ret = 0.0;
+    for (;;) {
+      sac.act(obs.data(), 1, a.data(), deterministic);
+      for (int k = 0; k < env.actDim(); ++k) scaled[k] = a[k] * env.actionScale(k);
+      const env::StepResult r = env.step(scaled.data(), obs.data());
+      ret += r.reward;
+      length += 1.0;
+      if (r.terminated || r.truncated) break;
+    }
+    returns.push_back(ret);
+  }
+  EvalResult out;
+  out.mean_return = std::accumulate(returns.begin(), returns.end(), 0.0) / episodes;
+  double var = 0.0;
+  for (double r : returns) var += (r - out.mean_return) * (r - out.mean_return);
+  out.std_return = std::sqrt(var / episodes);
+  out.mean_length = length / episodes;
+  return out;
+}
+
+namespace {
+
+std::string duration(double s) {
+  std::ostringstream o;
+  const long t = static_cast<long>(s);
+  if (t >= 3600) o << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
+  else o << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
+  return o.str();
+}
+
+struct LearnerState {
+  long steps = 0, episodes = 0;
+  std::vector<EvalResult> evals;
+};
+
+void saveState(const std::string& path, const LearnerState& st) {
+  YAML::Emitter y;
+  y << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << st.steps << YAML::Key << "episodes"
+    << YAML::Value << st.episodes << YAML::Key << "evals" << YAML::Value << YAML::BeginSeq;
+  for (const EvalResult& e : st.evals) {
+    y << YAML::Flow << std::vector<double>{double(e.step), e.mean_return, e.std_return, e.mean_length};
+  }
+  y << YAML::EndSeq << YAML::EndMap;
+  const std::string tmp = path + ".tmp";
+  std::ofstream(tmp) << y.c_str() << "\n";
+  fs::rename(tmp, path);
+}
+
+LearnerState loadState(const std::string& path) {
+  const YAML::Node n = YAML::LoadFile(path);
+  LearnerState st;
+  st.steps = n["steps"].as<long>();
+  st.episodes = n["episodes"].as<long>();
+  for (const auto& e : n["evals"]) {
+    const auto v = e.as<std::vector<double>>();
+    st.evals.push_back(EvalResult{static_cast<long>(v[0]), v[1], v[2], v[3]});
+  }
+  return st;
+}
+
+}  // namespace
+
+TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
+                     const std::function<EvalResult(Sac&)>& eval) {
+  if (c.out_dir.empty()) throw ConfigError("learner.out_dir must name a folder for metrics and checkpoints");
+  fs::create_directories(c.out_dir);
+  const std::string ckpt = c.out_dir + "/checkpoint.pt", replay = c.out_dir + "/replay.bin",
+                    state_file = c.out_dir + "/learner_state.yaml";
+  const int n = source.numEnvs(), od = source.obsDim(), ad = source.actDim();
+  ReplayBuffer buffer(c.replay_capacity, od, ad);
+  LearnerState st;
+  TrainResult result;
+  if (c.resume && fs::exists(ckpt) && fs::exists(state_file)) {
+    sac.load(ckpt);
+    if (fs::exists(replay)) buffer.load(replay);
+    st = loadState(state_file);
+    result.resumed = true;
+    std::cerr << "[learner] resumed from " << ckpt << " at step " << st.steps << "\n";
+  }
+  const bool append = result.resumed && fs::exists(c.out_dir + "/metrics.csv");
+  std::ofstream csv(c.out_dir + "/metrics.csv", append ? std::ios::app : std::ios::trunc);
+  if (!append) {
+    csv << "step,episodes,train_return,eval_return,eval_std,eval_length,q_loss,policy_loss,alpha,entropy,q_mean,"
+           "samples_per_s,updates_per_s\n";
+  }
+
+  std::mt19937_64 rng(c.seed + static_cast<std::uint64_t>(st.steps));
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<double> actions(static_cast<std::size_t>(n) * ad), prev_obs;
+  std::vector<double> episode_return(n, 0.0);
+  std::deque<double> recent;
+  SacMetrics metrics;
+  double credit = 0.0;
+  long updates_since_log = 0, steps_since_log = 0;
+  const auto t_start = std::chrono::steady_clock::now();
+  auto t_log = t_start;
+  const long first_step = st.steps;
+  source.reset();
+
+  auto checkpoint = [&] {
+    sac.save(ckpt);
+    buffer.save(replay);
+    saveState(state_file, st);
+    sac.savePolicy(c.out_dir + "/policy.pt");
+  };
+
+  while (st.steps < c.total_steps) {
+    prev_obs = source.obs();
+    if (st.steps < c.start_steps) {
+      for (double& a : actions) a = uniform(rng);
+    } else {
+      sac.act(prev_obs.data(), n, actions.data(), false);
+    }
+    source.step(actions);
+    for (int i = 0; i < n; ++i) {
+      const bool done = source.terminated()[i] || source.truncated()[i];
+      const double* next = (done ? source.finalObs().data() : source.obs().data()) + static_cast<std::size_t>(i) * od;
+      buffer.add(prev_obs.data() + static_cast<std::size_t>(i) * od, actions.data() + static_cast<std::size_t>(i) * ad,
+                 source.rewards()[i], next, source.terminated()[i]);
+      episode_return[i] += source.rewards()[i];
+      if (done) {
+        recent.push_back(episode_return[i]);
+        if (recent.size() > 20) recent.pop_front();
+        episode_return[i] = 0.0;
+        ++st.episodes;
+      }
+    }
+    st.steps += n;
+    steps_since_log += n;
+    if (buffer.size() >= c.update_after) {
+      credit += n * c.updates_per_step;
+      while (credit >= 1.0) {
+        metrics = sac.update(buffer);
+        credit -= 1.0;
+        ++updates_since_log;
+        if (!std::isfinite(metrics.q_loss) || !std::isfinite(metrics.policy_loss)) {
+          throw SimulationError("SAC diverged at step " + std::to_string(st.steps) +
+                                " (non-finite loss); the last good checkpoint is kept at " + ckpt +
+                                ". Lower the learning rates or check the rewards.");
+        }
+      }
+    }
+    const bool do_eval = c.eval_every > 0 && st.steps % c.eval_every < static_cast<long>(n);
+    const bool do_log = do_eval || st.steps % c.log_every < static_cast<long>(n) || st.steps >= c.total_steps;
+    EvalResult ev{st.steps, NAN, NAN, NAN};
+    if (do_eval) {
+      ev = eval(sac);
+      ev.step = st.steps;
+      st.evals.push_back(ev);
+    }
+    if (do_log) {
+      const auto now = std::chrono::steady_clock::now();
+      const double dt = std::chrono::duration<double>(now - t_log).count();
+      t_log = now;
+      const double train_ret = recent.empty() ? NAN : std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
+      csv << st.steps << "," << st.episodes << "," << train_ret << "," << ev.mean_return << "," << ev.std_return << ","
+          << ev.mean_length << "," << metrics.q_loss << "," << metrics.policy_loss << "," << metrics.alpha << ","
+          << metrics.entropy << "," << metrics.q_mean << "," << steps_since_log / dt << "," << updates_since_log / dt
+          << "\n" << std::flush;
+      if (c.progress) {
+        const double elapsed = std::chrono::duration<double>(now - t_start).count();
+        const double frac = double(st.steps) / c.total_steps;
+        const double eta = elapsed / std::max(1e-9, double(st.steps - first_step)) * (c.total_steps - st.steps);
+        const int bar = static_cast<int>(frac * 30);
+        std::cerr << "\r[" << std::string(bar, '#') << std::string(30 - bar, '.') << "] " << std::setw(3)
+                  << static_cast<int>(100 * frac) << "% " << st.steps << "/" << c.total_steps << "  "
+                  << std::fixed << std::setprecision(0) << steps_since_log / dt << " samples/s "
+                  << updates_since_log / dt << " updates/s  return " << std::setprecision(1) << train_ret
+                  << (do_eval ? "  eval " + std::to_string(ev.mean_return) : std::string()) << "  ETA "
+                  << duration(eta) << "   " << std::flush;
+      }
+      steps_since_log = updates_since_log = 0;
+    }
+    if (c.checkpoint_every > 0 && st.steps % c.checkpoint_every < static_cast<long>(n)) checkpoint();
+  }
+  checkpoint();
+  if (c.progress) std::cerr << "\n";
+  result.steps = st.steps;
+  result.updates = sac.updates();
+  result.evals = st.evals;
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return result;
+}
+
+}  // namespace cassie_irl::rl

@@ -1,0 +1,292 @@
+#include "cassie_irl/rl/sac.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <ostream>
+#include <sstream>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/nn/networks.h"
+
+namespace cassie_irl::rl {
+namespace {
+
+nn::MlpConfig mlp(const NetworkSizes& s) { return nn::MlpConfig{s.hidden, s.activation}; }
+
+torch::Tensor rows(const ReplayBuffer& b, const std::vector<long>& idx, int width,
+                   const float* (ReplayBuffer::*row)(long) const) {
+  torch::Tensor t = torch::empty({static_cast<long>(idx.size()), width});
+  float* out = t.data_ptr<float>();
+  for (std::size_t i = 0; i < idx.size(); ++i) std::copy_n((b.*row)(idx[i]), width, out + i * width);
+  return t;
+}
+
+torch::Tensor bytesToTensor(const std::string& s) {
+  torch::Tensor t = torch::empty({static_cast<long>(s.size())}, torch::kUInt8);
+  std::copy(s.begin(), s.end(), t.data_ptr<std::uint8_t>());
+  return t;
+}
+std::string tensorToBytes(const torch::Tensor& t) {
+  const auto* p = t.data_ptr<std::uint8_t>();
+  return std::string(p, p + t.numel());
+}
+
+}  // namespace
+
+struct Sac::Impl {
+  Impl(int obs_dim, int act_dim, const SacConfig& c)
+      : config(c),
+        obs_dim(obs_dim),
+        act_dim(act_dim),
+        device(c.device == "cuda" && torch::cuda::is_available() ? torch::kCUDA : torch::kCPU),
+        policy(obs_dim, act_dim, mlp(c.policy)),
+        critic(obs_dim, act_dim, mlp(c.critic)),
+        target(obs_dim, act_dim, mlp(c.critic)),
+        log_alpha(torch::full({1}, std::log(c.init_alpha)).set_requires_grad(true)),
+        policy_opt(policy->parameters(), torch::optim::AdamOptions(c.lr_policy)),
+        critic_opt(critic->parameters(), torch::optim::AdamOptions(c.lr_critic)),
+        alpha_opt(std::vector<torch::Tensor>{log_alpha}, torch::optim::AdamOptions(c.lr_alpha)),
+        rng(c.seed) {
+    if (c.device == "cuda" && device != torch::kCUDA) {
+      throw ConfigError("device: cuda was asked for but this LibTorch build has no CUDA; use device: cpu");
+    }
+    nn::hardUpdate(*target, *critic);
+    for (auto& p : target->parameters()) p.set_requires_grad(false);
+    policy->to(device), critic->to(device), target->to(device);
+  }
+
+  SacConfig config;
+  int obs_dim, act_dim;
+  torch::Device device;
+  nn::SquashedGaussianPolicy policy;
+  nn::TwinQ critic, target;
+  torch::Tensor log_alpha;
+  torch::optim::Adam policy_opt, critic_opt, alpha_opt;
+  std::mt19937_64 rng;
+  long updates = 0;
+};
+
+SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("cannot read SAC config '" + path + "': " + e.what());
+  }
+  const YAML::Node n = root["sac"] ? root["sac"] : root;
+  SacConfig c;
+  auto read = [&](const char* key, auto& v) {
+    if (n[key]) {
+      try {
+        v = n[key].as<std::decay_t<decltype(v)>>();
+      } catch (const YAML::Exception&) {
+        throw ConfigError("SAC config '" + path + "': key '" + key + "' has the wrong type");
+      }
+    }
+  };
+  read("gamma", c.gamma);
+  read("tau", c.tau);
+  read("lr_policy", c.lr_policy);
+  read("lr_critic", c.lr_critic);
+  read("lr_alpha", c.lr_alpha);
+  read("batch", c.batch);
+  read("init_alpha", c.init_alpha);
+  read("auto_alpha", c.auto_alpha);
+  read("torch_threads", c.torch_threads);
+  read("device", c.device);
+  read("seed", c.seed);
+  if (n["hidden"]) c.policy.hidden = c.critic.hidden = n["hidden"].as<std::vector<int>>();
+  if (n["activation"]) c.policy.activation = c.critic.activation = n["activation"].as<std::string>();
+  if (log) {
+    *log << "[sac config] " << path << ": gamma " << c.gamma << ", tau " << c.tau << ", lr " << c.lr_policy
+         << "/" << c.lr_critic << "/" << c.lr_alpha << ", batch " << c.batch << ", hidden";
+    for (int h : c.policy.hidden) *log << " " << h;
+    *log << ", threads " << c.torch_threads << ", device " << c.device << "\n";
+  }
+  if (c.batch < 1 || !(c.gamma > 0 && c.gamma <= 1) || !(c.tau > 0 && c.tau <= 1)) {
+    throw ConfigError("SAC config '" + path + "': batch >= 1, gamma in (0, 1] and tau in (0, 1] required");
+  }
+  return c;
+}
+
+Sac::Sac(int obs_dim, int act_dim, const SacConfig& config) {
+  torch::manual_seed(config.seed);
+  at::set_num_threads(config.torch_threads);
+  impl_ = std::make_unique<Impl>(obs_dim, act_dim, config);
+}
+
+Sac::~Sac() = default;
+long Sac::updates() const { return impl_->updates; }
+int Sac::obsDim() const { return impl_->obs_dim; }
+int Sac::actDim() const { return impl_->act_dim; }
+
+void Sac::act(const double* obs, int n, double* actions, bool deterministic) {
+  Impl& s = *impl_;
+  torch::NoGradGuard no_grad;
+  torch::Tensor o = torch::empty({n, s.obs_dim});
+  float* p = o.data_ptr<float>();
+  for (long i = 0; i < static_cast<long>(n) * s.obs_dim; ++i) p[i] = static_cast<float>(obs[i]);
+  o = o.to(s.device);
+  torch::Tensor a = deterministic ? s.policy->deterministic(o) : s.policy->sample(o).first;
+  a = a.to(torch::kCPU).contiguous();
+  const float* q = a.data_ptr<float>();
+  for (long i = 0; i < static_cast<long>(n) * s.act_dim; ++i) actions[i] = q[i];
+}
+
+SacMetrics Sac::update(const ReplayBuffer& buffer) {
+  Impl& s = *impl_;
+  const SacConfig& c = s.config;
+  std::uniform_int_distribution<long> pick(0, buffer.size() - 1);
+  std::vector<long> idx(c.batch);
+  for (long& i : idx) i = pick(s.rng);
+  const torch::Tensor obs = rows(buffer, idx, s.obs_dim, &ReplayBuffer::obs).to(s.device);
+  const torch::Tensor next = rows(buffer, idx, s.obs_dim, &ReplayBuffer::nextObs).to(s.device);
+  const torch::Tensor act = rows(buffer, idx, s.act_dim, &ReplayBuffer::action).to(s.device);
+  torch::Tensor rew = torch::empty({c.batch, 1}), done = torch::empty({c.batch, 1});
+  float* rp = rew.data_ptr<float>();
+  float* dp = done.data_ptr<float>();
+  for (int i = 0; i < c.batch; ++i) {
+    rp[i] = buffer.reward(idx[i]);
+    dp[i] = buffer.terminated(idx[i]);
+  }
+  rew = rew.to(s.device), done = done.to(s.device);
+  const torch::Tensor alpha = s.log_alpha.exp().detach().to(s.device);
+
+  // critics: soft Bellman target with the twin minimum
+  torch::Tensor target;
+  {
+    torch::NoGradGuard no_grad;
+    auto [next_a, next_logp] = s.policy->sample(next);
+    auto [t1, t2] = s.target->forward(next, next_a);
+    target = rew + c.gamma * (1.0 - done) * (torch::min(t1, t2) - alpha * next_logp);
+  }
+  auto [q1, q2] = s.critic->forward(obs, act);
+  const torch::Tensor q_loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
+  s.critic_opt.zero_grad();
+  q_loss.backward();
+  s.critic_opt.step();
+
+  // policy: maximise the soft value
+  auto [a, logp] = s.policy->sample(obs);
+  auto [p1, p2] = s.critic->forward(obs, a);
+  const torch::Tensor policy_loss = (alpha * logp - torch::min(p1, p2)).mean();
+  s.policy_opt.zero_grad();
+  policy_loss.backward();
+  s.policy_opt.step();
+
+  // temperature: match the target entropy -dim(A)
+  SacMetrics m;
+  if (c.auto_alpha) {
+    const torch::Tensor alpha_loss =
+        -(s.log_alpha.to(s.device) * (logp.detach() - static_cast<double>(s.act_dim))).mean();
+    s.alpha_opt.zero_grad();
+    alpha_loss.backward();
+    s.alpha_opt.step();
+  }
+  nn::polyakUpdate(*s.target, *s.critic, c.tau);
+  ++s.updates;
+  m.q_loss = q_loss.item<double>();
+  m.policy_loss = policy_loss.item<double>();
+  m.alpha = s.log_alpha.exp().item<double>();
+  m.entropy = -logp.mean().item<double>();
+  m.q_mean = q1.mean().item<double>();
+  return m;
+}
+
+void Sac::save(const std::string& path) const {
+  const Impl& s = *impl_;
+  torch::serialize::OutputArchive ar;
+  auto sub = [&](const char* key, auto&& saveable) {
+    torch::serialize::OutputArchive a;
+    saveable.save(a);
+    ar.write(key, a);
+  };
+  sub("policy", *s.policy);
+  sub("critic", *s.critic);
+  sub("target", *s.target);
+  sub("policy_opt", s.policy_opt);
+  sub("critic_opt", s.critic_opt);
+  sub("alpha_opt", s.alpha_opt);
+  ar.write("log_alpha", s.log_alpha.detach().clone());
+  ar.write("updates", torch::tensor({static_cast<int64_t>(s.updates)}));
+  ar.write("dims", torch::tensor({static_cast<int64_t>(s.obs_dim), static_cast<int64_t>(s.act_dim)}));
+  std::vector<int64_t> shape(s.config.policy.hidden.begin(), s.config.policy.hidden.end());
+  shape.insert(shape.end(), s.config.critic.hidden.begin(), s.config.critic.hidden.end());
+  ar.write("hidden", torch::tensor(shape));
+  std::ostringstream rng;
+  rng << s.rng;
+  ar.write("rng", bytesToTensor(rng.str()));
+  {
+    auto gen = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(gen.mutex());
+    ar.write("torch_rng", gen.get_state());
+  }
+  const std::string tmp = path + ".tmp";
+  try {
+    ar.save_to(tmp);
+  } catch (const std::exception& e) {
+    throw ConfigError("cannot write checkpoint '" + tmp + "': " + e.what());
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ConfigError("cannot move checkpoint into place at '" + path + "'");
+}
+
+void Sac::load(const std::string& path) {
+  Impl& s = *impl_;
+  torch::serialize::InputArchive ar;
+  try {
+    ar.load_from(path);
+  } catch (const std::exception& e) {
+    throw ConfigError("cannot read checkpoint '" + path + "' (missing or not a cassie_irl SAC checkpoint)");
+  }
+  torch::Tensor dims, hidden;
+  ar.read("dims", dims);
+  ar.read("hidden", hidden);
+  std::vector<int64_t> shape(s.config.policy.hidden.begin(), s.config.policy.hidden.end());
+  shape.insert(shape.end(), s.config.critic.hidden.begin(), s.config.critic.hidden.end());
+  if (dims[0].item<int64_t>() != s.obs_dim || dims[1].item<int64_t>() != s.act_dim ||
+      hidden.numel() != static_cast<int64_t>(shape.size()) ||
+      !torch::equal(hidden, torch::tensor(shape))) {
+    throw ConfigError("checkpoint '" + path + "' holds networks of another shape (obs " +
+                      std::to_string(dims[0].item<int64_t>()) + ", act " + std::to_string(dims[1].item<int64_t>()) +
+                      "); load it with the config it was trained with");
+  }
+  auto sub = [&](const char* key, auto&& loadable) {
+    torch::serialize::InputArchive a;
+    ar.read(key, a);
+    loadable.load(a);
+  };
+  sub("policy", *s.policy);
+  sub("critic", *s.critic);
+  sub("target", *s.target);
+  sub("policy_opt", s.policy_opt);
+  sub("critic_opt", s.critic_opt);
+  sub("alpha_opt", s.alpha_opt);
+  torch::Tensor la, upd, rng, trng;
+  ar.read("log_alpha", la);
+  {
+    torch::NoGradGuard no_grad;
+    s.log_alpha.copy_(la);
+  }
+  ar.read("updates", upd);
+  s.updates = upd[0].item<int64_t>();
+  ar.read("rng", rng);
+  std::istringstream in(tensorToBytes(rng));
+  in >> s.rng;
+  ar.read("torch_rng", trng);
+  auto gen = at::detail::getDefaultCPUGenerator();
+  std::lock_guard<std::mutex> lock(gen.mutex());
+  gen.set_state(trng);
+}
+
+void Sac::savePolicy(const std::string& path) const {
+  torch::serialize::OutputArchive ar;
+  impl_->policy->save(ar);
+  ar.write("dims", torch::tensor({static_cast<int64_t>(impl_->obs_dim), static_cast<int64_t>(impl_->act_dim)}));
+  const std::string tmp = path + ".tmp";
+  ar.save_to(tmp);
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+}  // namespace cassie_irl::rl

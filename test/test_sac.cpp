@@ -1,0 +1,107 @@
+// SAC learns pendulum swing-up (a task with a known reward) within a CI budget, and a
+// checkpoint round trip continues a run exactly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/env/pendulum.h"
+
+#include <cmath>
+#include <random>
+#include "cassie_irl/rl/learner.h"
+
+using namespace cassie_irl;
+
+namespace {
+
+rl::SacConfig smallSac(std::uint64_t seed) {
+  rl::SacConfig c;
+  c.policy.hidden = c.critic.hidden = {64, 64};
+  c.batch = 128;
+  c.seed = seed;
+  return c;
+}
+
+std::vector<std::unique_ptr<env::Env>> pendulums(int n, std::uint64_t seed) {
+  std::vector<std::unique_ptr<env::Env>> envs;
+  for (int i = 0; i < n; ++i) envs.push_back(std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, seed + i}));
+  return envs;
+}
+
+}  // namespace
+
+TEST(Sac, LearnsPendulumSwingUp) {
+  env::VecEnv vec(pendulums(1, 1), 1);
+  rl::VecEnvSource source(vec);
+  rl::Sac sac(3, 1, smallSac(1));
+  rl::LearnerConfig lc;
+  lc.total_steps = 12000;
+  lc.start_steps = 1000;
+  lc.update_after = 500;
+  lc.eval_every = 2000;
+  lc.eval_episodes = 5;
+  lc.checkpoint_every = 0;
+  lc.out_dir = "/tmp/cassie_irl_test_sac";
+  lc.resume = false;
+  lc.progress = false;
+  std::filesystem::remove_all(lc.out_dir);
+  env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
+  // the random policy's score on the same evaluation episodes, for reference
+  const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
+    return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);
+  });
+  ASSERT_FALSE(r.evals.empty());
+  std::cout << "[ sac ] pendulum, " << r.steps << " steps, " << r.updates << " updates, " << r.wall_seconds
+            << " s wall; eval returns:";
+  for (const auto& e : r.evals) std::cout << " " << e.mean_return;
+  std::cout << "\n";
+  EXPECT_GT(r.evals.back().mean_return, -400.0);
+}
+
+TEST(Sac, CheckpointRoundTripContinuesExactly) {
+  rl::ReplayBuffer buffer(2000, 3, 1);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    double o[3] = {g(rng), g(rng), g(rng)}, n[3] = {g(rng), g(rng), g(rng)}, a = std::tanh(g(rng));
+    buffer.add(o, &a, g(rng), n, i % 50 == 0);
+  }
+  rl::Sac a(3, 1, smallSac(7));
+  for (int i = 0; i < 20; ++i) a.update(buffer);
+  const std::string path = "/tmp/cassie_irl_test_ckpt.pt";
+  a.save(path);
+  const rl::SacMetrics next_a = a.update(buffer);
+
+  rl::Sac b(3, 1, smallSac(123));  // another seed: everything must come from the checkpoint
+  b.load(path);
+  EXPECT_EQ(b.updates(), 20);
+  const rl::SacMetrics next_b = b.update(buffer);
+  EXPECT_EQ(next_a.q_loss, next_b.q_loss);
+  EXPECT_EQ(next_a.policy_loss, next_b.policy_loss);
+  EXPECT_EQ(next_a.alpha, next_b.alpha);
+  double obs[3] = {0.1, -0.2, 0.3}, act_a, act_b;
+  a.act(obs, 1, &act_a, true);
+  b.act(obs, 1, &act_b, true);
+  EXPECT_EQ(act_a, act_b);
+}
+
+TEST(Sac, RefusesCheckpointsOfAnotherShapeOrMissingFiles) {
+  rl::Sac a(3, 1, smallSac(1));
+  const std::string path = "/tmp/cassie_irl_test_ckpt_shape.pt";
+  a.save(path);
+  rl::SacConfig other = smallSac(1);
+  other.policy.hidden = {32, 32};
+  rl::Sac b(3, 1, other);
+  try {
+    b.load(path);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("another shape"), std::string::npos) << e.what();
+  }
+  rl::Sac c(4, 1, smallSac(1));
+  EXPECT_THROW(c.load(path), ConfigError);
+  EXPECT_THROW(a.load("/nonexistent/ckpt.pt"), ConfigError);
+  // no temporary file is left behind by an atomic save
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
