@@ -1,5 +1,5 @@
 # policy node (loaded into its private namespace by launch/sim.launch).
-mode: stand                    # stand (hold the standing PD target; the gantry holds the robot) | policy
+mode: stand                    # stand (balancing standing controller) | hold (fixed standing PD targets; the gantry holds the robot) | policy
 policy_file: ""                # mode policy: a cassie_irl_mlp_v1 YAML network (package-relative)
 sim_config: config/sim.yaml    # the standing posture (standing.motors)
 urdf: urdf/cassie.urdf         # joint limits the targets are clamped to

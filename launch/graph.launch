@@ -6,7 +6,7 @@
   <arg name="mode" default="lockstep" doc="sim_bridge mode: lockstep | realtime"/>
   <arg name="terrain" default="flat" doc="flat | random | gradual | gravel | sine"/>
   <arg name="seed" default="0" doc="terrain seed"/>
-  <arg name="policy_mode" default="stand" doc="policy node mode: stand | policy"/>
+  <arg name="policy_mode" default="stand" doc="policy node mode: stand (balancing controller) | hold (fixed standing targets, gantry) | policy"/>
   <arg name="policy_file" default="" doc="mode policy: a cassie_irl_mlp_v1 network file (package-relative or absolute)"/>
   <arg name="nodelet" default="false" doc="run sim_bridge and policy as nodelets in one manager"/>
   <arg name="max_control_steps" default="0" doc="stop stepping after this many control steps (0: never)"/>

@@ -7,6 +7,7 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/controller_factory.h"
+#include "cassie_irl/control/standing_controller.h"
 #include "cassie_irl/control/fixed_target_controller.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
@@ -26,8 +27,10 @@ TEST(FixedTargetController, HoldsCassieSimsStandingTarget) {
   const sim::SimConfig config;
   sim::CassieSim sim(config);
   const sim::PdTarget expected = sim.standingTarget();
-  auto controller = control::makeController({});
-  EXPECT_EQ(controller->name(), "stand");
+  control::ControllerSpec spec;
+  spec.mode = "hold";
+  auto controller = control::makeController(spec);
+  EXPECT_EQ(controller->name(), "hold");
   const sim::PdTarget t = controller->act(sim.sensors());
   for (std::size_t m = 0; m < model::kNumMotors; ++m) {
     EXPECT_DOUBLE_EQ(t.q[m], expected.q[m]) << m;
@@ -40,6 +43,12 @@ TEST(FixedTargetController, RefusesANonFiniteTarget) {
   sim::PdTarget t = sim::PdTarget::damping();
   t.q[2] = std::nan("");
   EXPECT_THROW(control::FixedTargetController c(t), InvalidArgument);
+}
+
+TEST(ControllerFactory, StandModeIsTheBalancingController) {
+  auto controller = control::makeController({});
+  EXPECT_EQ(controller->name(), "stand");
+  EXPECT_NE(dynamic_cast<control::StandingController*>(controller.get()), nullptr);
 }
 
 TEST(ControllerFactory, UnknownModeNamesTheValidOnes) {

@@ -2,15 +2,18 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/fixed_target_controller.h"
+#include "cassie_irl/control/standing_controller.h"
 
 namespace cassie_irl::control {
 
-std::vector<std::string> controllerModes() { return {"stand", "policy"}; }
+std::vector<std::string> controllerModes() { return {"stand", "hold", "policy"}; }
 
 std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
-  // holds the standing posture; the gantry keeps the robot up
-  if (spec.mode == "stand") {
-    return std::make_unique<FixedTargetController>(standingPdTarget(spec.standing), "stand");
+  // balances standing: IK posture, feed-forward and CoM/tilt feedback (standing_controller.h)
+  if (spec.mode == "stand") return std::make_unique<StandingController>();
+  // holds the standing posture with fixed PD targets; only the gantry keeps the robot up
+  if (spec.mode == "hold") {
+    return std::make_unique<FixedTargetController>(standingPdTarget(spec.standing), "hold");
   }
   if (spec.mode == "policy") {
     PolicyControllerConfig config;

@@ -13,7 +13,7 @@
 namespace cassie_irl::control {
 
 struct ControllerSpec {
-  std::string mode = "stand";        // stand | policy
+  std::string mode = "stand";        // stand (balancing) | hold (fixed targets, gantry) | policy
   std::string policy_file;           // mode policy: a network file (policy_network.h)
   sim::StandingPose standing;        // the standing posture (config/sim.yaml standing.motors)
   double action_scale = 0.1;         // mode policy
