@@ -13,7 +13,7 @@
 #include <iostream>
 #include <mutex>
 
-#include "cassie_irl/control/fixed_target_controller.h"
+#include "cassie_irl/control/controller_factory.h"
 #include "cassie_irl/ros/conversions.h"
 
 using namespace cassie_irl;
@@ -41,11 +41,13 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "bench_graph");
   ros::NodeHandle nh, pnh("~");
+  std::string policy_mode = "hold";
   std::string mode = "lockstep", transport = "tcpros", sim_config = "config/sim.yaml",
               stats_topic = "/sim_bridge/stats";
   int warmup = 100, steps = 2000;
   double seconds = 5.0;
   pnh.param("mode", mode, mode);
+  pnh.param("policy_mode", policy_mode, policy_mode);
   pnh.param("transport", transport, transport);
   pnh.param("sim_config", sim_config, sim_config);
   pnh.param("stats_topic", stats_topic, stats_topic);
@@ -138,7 +140,12 @@ int main(int argc, char** argv) {
   sim::SimConfig config = sim::loadSimConfig(sim::resolvePath(sim_config));
   sim::CassieSim cassie(config);
   cassie.reset();
-  control::FixedTargetController controller(control::standingPdTarget(config.standing), "stand");
+  // the same controller the policy node runs, so the ratio isolates the graph's cost
+  control::ControllerSpec spec;
+  spec.mode = policy_mode;
+  spec.standing = config.standing;
+  const std::unique_ptr<control::Controller> made = control::makeController(spec);
+  control::Controller& controller = *made;
   for (int i = 0; i < warmup; ++i) {
     cassie.setTargetSafe(controller.act(cassie.sensors()));
     cassie.stepControl();

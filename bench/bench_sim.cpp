@@ -146,10 +146,29 @@ int main(int argc, char** argv) {
     if (ref.model->nkey > 0) mj_resetDataKeyframe(ref.model.get(), d.get(), 0);
     std::vector<double> stand(d->qpos, d->qpos + ref.model->nq);
     PdLoop pd = makePd(ref.model.get(), d.get(), motorJoints("-"));
-    const double rate = bareRate(ref.model.get(), stand, pd, seconds);
-    std::cout << "  menagerie      flat: bare mj_step+PD " << std::setw(7) << rate << "\n"
-              << "  ratio cassie_irl / menagerie (flat, bare): " << std::setprecision(2)
-              << flat_bare / rate << "\n";
+    // the two models alternately, several rounds, so machine load hits both alike
+    cfg.terrain = "flat";
+    sim::CassieSim ours(cfg);
+    std::vector<double> our_stand(ours.data()->qpos, ours.data()->qpos + ours.model()->nq);
+    PdLoop our_pd = makePd(ours.model(), ours.data(), motorJoints("_"));
+    std::vector<double> ratios, ref_rates, our_rates;
+    const int rounds = 7;
+    for (int r = 0; r < rounds; ++r) {
+      our_rates.push_back(bareRate(ours.model(), our_stand, our_pd, seconds / rounds));
+      ref_rates.push_back(bareRate(ref.model.get(), stand, pd, seconds / rounds));
+      ratios.push_back(our_rates.back() / ref_rates.back());
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    std::cout << "  menagerie      flat: bare mj_step+PD " << std::setw(7) << median(ref_rates)
+              << "   (cassie_irl flat in the same rounds: " << median(our_rates) << ")\n"
+              << "  ratio cassie_irl / menagerie (flat, bare), median of " << rounds
+              << " alternating rounds: " << std::setprecision(2) << median(ratios) << "  [min "
+              << *std::min_element(ratios.begin(), ratios.end()) << ", max "
+              << *std::max_element(ratios.begin(), ratios.end()) << "]\n";
+    (void)flat_bare;
   } else {
     std::cout << "  (pass --menagerie PATH/scene.xml for the reference model's figure)\n";
   }

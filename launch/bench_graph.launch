@@ -10,6 +10,7 @@
   <arg name="steps" default="3000" doc="lockstep: measured control steps"/>
   <arg name="warmup" default="100" doc="lockstep: control steps before measuring"/>
   <arg name="seconds" default="5" doc="realtime: seconds measured"/>
+  <arg name="policy_mode" default="hold" doc="controller of the policy node and of the in-process loop: hold (fixed targets: isolates the transport) | stand (balancing controller, its IK included)"/>
 
   <group ns="cassie">
     <include file="$(find cassie_irl)/launch/graph.launch">
@@ -17,10 +18,12 @@
       <arg name="nodelet" value="$(eval transport == 'nodelet')"/>
       <arg name="wait_for_subscribers" value="2"/>
       <arg name="max_control_steps" value="$(eval warmup + steps + 5 if mode == 'lockstep' else 0)"/>
+      <arg name="policy_mode" value="$(arg policy_mode)"/>
     </include>
     <node pkg="cassie_irl" type="bench_graph" name="bench_graph" output="screen" required="true">
       <param name="mode" value="$(arg mode)"/>
       <param name="transport" value="$(arg transport)"/>
+      <param name="policy_mode" value="$(arg policy_mode)"/>
       <param name="steps" value="$(arg steps)"/>
       <param name="warmup" value="$(arg warmup)"/>
       <param name="seconds" value="$(arg seconds)"/>

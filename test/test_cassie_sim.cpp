@@ -207,3 +207,33 @@ TEST_F(CassieSimTest, BadConfigurationsGiveClearErrors) {
     EXPECT_NE(std::string(e.what()).find("floor"), std::string::npos) << e.what();
   }
 }
+
+TEST_F(CassieSimTest, SkippingSensorsInsideTheControlPeriodLeavesTheDynamicsUnchanged) {
+  // CassieSim integrates with sensors skipped and reads them once per period; the trajectory
+  // must be bit-identical to plain mj_step under the same PD/motor loop
+  SimConfig c = config();
+  c.start_on_gantry = false;
+  CassieSim s(c);
+  const mjModel* m = s.model();
+  mjData* ref = mj_copyData(nullptr, m, s.data());
+  MotorModel motors(c.motor);
+  const PdTarget target = s.standingTarget();
+  const model::CassieIndex& ix = s.index();
+  for (int period = 0; period < 5; ++period) {
+    ASSERT_EQ(s.stepControl(), StepStatus::kOk);
+    for (int i = 0; i < c.control_steps; ++i) {
+      MotorArray q{}, qd{}, ctrl{};
+      for (std::size_t k = 0; k < model::kNumMotors; ++k) {
+        q[k] = ref->qpos[ix.motor_qpos[k]];
+        qd[k] = ref->qvel[ix.motor_dof[k]];
+      }
+      motors.update(target, q.data(), qd.data(), ctrl.data());
+      for (std::size_t k = 0; k < model::kNumMotors; ++k) ref->ctrl[ix.motor_actuator[k]] = ctrl[k];
+      mj_step(m, ref);
+    }
+    mj_forward(m, ref);  // as the snapshot does (it also sets the solver's warm start)
+    for (int i = 0; i < m->nq; ++i) ASSERT_EQ(s.data()->qpos[i], ref->qpos[i]) << "period " << period << " qpos " << i;
+    for (int i = 0; i < m->nv; ++i) ASSERT_EQ(s.data()->qvel[i], ref->qvel[i]) << "period " << period << " qvel " << i;
+  }
+  mj_deleteData(ref);
+}

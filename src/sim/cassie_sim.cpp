@@ -23,6 +23,21 @@ void setGeomEnabled(mjModel* m, int geom, bool enabled) {
   m->geom_rgba[4 * geom + 3] = enabled ? 1.0f : 0.0f;
 }
 
+// mj_step without the sensors: they are read once per control period, in takeSnapshot(), by a
+// full mj_forward. Evaluating them at all 60 physics steps cost 13-15 % of the step (measured);
+// the dynamics are unchanged. Euler is the integrator of the project's model.
+void physicsStep(const mjModel* m, mjData* d) {
+  if (m->opt.integrator != mjINT_EULER) {
+    mj_step(m, d);
+    return;
+  }
+  mj_checkPos(m, d);
+  mj_checkVel(m, d);
+  mj_forwardSkip(m, d, mjSTAGE_NONE, /*skipsensor=*/1);
+  mj_checkAcc(m, d);
+  mj_Euler(m, d);
+}
+
 }  // namespace
 
 CassieSim::CassieSim(const SimConfig& config)
@@ -182,10 +197,10 @@ StepStatus CassieSim::stepPhysics(int n) {
     for (std::size_t k = 0; k < kNumMotors; ++k) d->ctrl[index_.motor_actuator[k]] = ctrl_[k];
     if (profiling_) {
       const auto t0 = std::chrono::steady_clock::now();
-      mj_step(m, d);
+      physicsStep(m, d);
       mj_step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     } else {
-      mj_step(m, d);
+      physicsStep(m, d);
     }
   }
   StepStatus status = StepStatus::kOk;
