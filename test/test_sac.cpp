@@ -52,11 +52,25 @@ TEST(Sac, LearnsPendulumSwingUp) {
     return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);
   });
   ASSERT_FALSE(r.evals.empty());
+  // a uniformly random policy on the same evaluation episodes
+  env::PendulumEnv random_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
+  std::mt19937 rng(0);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  double random_return = 0.0, obs[3];
+  for (int e = 0; e < lc.eval_episodes; ++e) {
+    random_env.reset(obs);
+    for (int t = 0; t < 200; ++t) {
+      const double a = u(rng);
+      random_return += random_env.step(&a, obs).reward / lc.eval_episodes;
+    }
+  }
+  std::cout << "[ sac ] random policy on the evaluation episodes: " << random_return << "\n";
   std::cout << "[ sac ] pendulum, " << r.steps << " steps, " << r.updates << " updates, " << r.wall_seconds
             << " s wall; eval returns:";
   for (const auto& e : r.evals) std::cout << " " << e.mean_return;
   std::cout << "\n";
   EXPECT_GT(r.evals.back().mean_return, -400.0);
+  EXPECT_GT(r.evals.back().mean_return, 0.5 * random_return);  // at least halves the cost
 }
 
 TEST(Sac, CheckpointRoundTripContinuesExactly) {

@@ -42,9 +42,9 @@ int main(int argc, char** argv) {
               << traj.forward_progression / traj.period() << " m/s), pelvis height " << zmin << "-"
               << zmax << " m\n"
               << "  IK: all converged " << std::boolalpha << rep.all_converged << ", within limits "
-              << rep.within_limits << ", worst foot error " << rep.max_foot_error * 1e3
-              << " mm, sole/heading " << rep.max_foot_orientation_error << " rad, loop gap "
-              << rep.max_loop_violation * 1e3 << " mm\n";
+              << rep.within_limits << std::scientific << std::setprecision(1) << ", worst foot error "
+              << rep.max_foot_error * 1e3 << " mm, sole/heading " << rep.max_foot_orientation_error
+              << " rad, loop gap " << rep.max_loop_violation * 1e3 << " mm\n";
     return rep.all_converged && rep.within_limits ? 0 : 3;
   } catch (const std::exception& e) {
     std::cerr << "[make_gait] error: " << e.what() << "\n";
