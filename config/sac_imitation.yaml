@@ -3,7 +3,7 @@
 env: imitation
 env_config: config/imitation.yaml
 num_envs: 4                   # environments stepped per iteration, on env_threads workers
-env_threads: 2
+env_threads: 1                # one core steps the environments, the other runs the updates
 sac:
   hidden: [256, 256]
   batch: 512
@@ -13,7 +13,7 @@ sac:
   lr_critic: 3.0e-4
   lr_alpha: 3.0e-4
   init_alpha: 0.2
-  torch_threads: 2
+  torch_threads: 1
   seed: 0
 learner:
   total_steps: 3000000
@@ -25,5 +25,7 @@ learner:
   eval_episodes: 5
   checkpoint_every: 20000
   log_every: 4000
+  concurrent: true            # updates on their own thread while the environments step
+  max_lag: 200                # updates the learner may fall behind the ratio before sampling waits
   out_dir: results/expert
   seed: 0

@@ -73,6 +73,38 @@ TEST(Sac, LearnsPendulumSwingUp) {
   EXPECT_GT(r.evals.back().mean_return, 0.5 * random_return);  // at least halves the cost
 }
 
+TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
+  // updates on their own thread while the environment steps: not bit-reproducible, so the bar is
+  // the same as for the synchronous run and the ratio is checked
+  env::VecEnv vec(pendulums(1, 2), 1);
+  rl::VecEnvSource source(vec);
+  rl::Sac sac(3, 1, smallSac(2));
+  rl::LearnerConfig lc;
+  lc.total_steps = 12000;
+  lc.start_steps = 1000;
+  lc.update_after = 500;
+  lc.eval_every = 4000;
+  lc.eval_episodes = 5;
+  lc.checkpoint_every = 6000;
+  lc.out_dir = "/tmp/cassie_irl_test_sac_concurrent";
+  lc.resume = false;
+  lc.progress = false;
+  lc.concurrent = true;
+  lc.max_lag = 50;
+  std::filesystem::remove_all(lc.out_dir);
+  env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
+  const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
+    return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);
+  });
+  std::cout << "[ sac ] concurrent: " << r.updates << " updates for " << r.steps << " steps in " << r.wall_seconds
+            << " s; eval returns:";
+  for (const auto& e : r.evals) std::cout << " " << e.mean_return;
+  std::cout << "\n";
+  EXPECT_NEAR(static_cast<double>(r.updates), 11500.0, 60.0);  // ratio 1 after update_after, within max_lag
+  EXPECT_GT(r.evals.back().mean_return, -400.0);
+  EXPECT_TRUE(std::filesystem::exists(lc.out_dir + "/checkpoint.pt"));
+}
+
 TEST(Sac, CheckpointRoundTripContinuesExactly) {
   rl::ReplayBuffer buffer(2000, 3, 1);
   std::mt19937 rng(4);

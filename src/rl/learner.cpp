@@ -2,7 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <chrono>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <deque>
 #include <filesystem>
@@ -61,6 +64,8 @@ LearnerConfig loadLearnerConfig(const std::string& path, std::ostream* log) {
   read("log_every", c.log_every);
   read("out_dir", c.out_dir);
   read("resume", c.resume);
+  read("concurrent", c.concurrent);
+  read("max_lag", c.max_lag);
   read("seed", c.seed);
   if (c.total_steps < 1 || c.replay_capacity < 1 || c.updates_per_step < 0) {
     throw ConfigError("learner config '" + path + "': total_steps and replay_capacity must be >= 1, updates_per_step >= 0");
@@ -167,20 +172,82 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
   std::deque<double> recent;
   SacMetrics metrics;
   double credit = 0.0;
-  long updates_since_log = 0, steps_since_log = 0;
+  long updates_since_log = 0, steps_since_log = 0;  // updates: the count at the last log
   const auto t_start = std::chrono::steady_clock::now();
   auto t_log = t_start;
   const long first_step = st.steps;
   source.reset();
 
+  // with concurrent updates: the buffer is shared under buffer_mutex, and a checkpoint takes
+  // update_mutex so it never lands in the middle of a gradient step
+  std::mutex buffer_mutex, update_mutex, metrics_mutex;
+  std::atomic<long> shared_steps{st.steps}, sitting_updates{0};
+  std::atomic<bool> stop{false};
+  std::string learner_error;
+  const long updates_at_start = sac.updates();
+  auto allowedUpdates = [&](long steps) {
+    return static_cast<long>(std::max(0L, steps - c.update_after) * c.updates_per_step);
+  };
   auto checkpoint = [&] {
+    std::lock_guard<std::mutex> u(update_mutex);
+    std::lock_guard<std::mutex> b(buffer_mutex);
     sac.save(ckpt);
     buffer.save(replay);
     saveState(state_file, st);
     sac.savePolicy(c.out_dir + "/policy.pt");
   };
+  auto diverged = [&](const SacMetrics& m) {
+    return !std::isfinite(m.q_loss) || !std::isfinite(m.policy_loss);
+  };
+  std::thread learner;
+  if (c.concurrent) {
+    sac.enableActorCopy();
+    learner = std::thread([&] {
+      long since_sync = 0;
+      while (!stop) {
+        if (sitting_updates < allowedUpdates(shared_steps) - allowedUpdates(first_step)) {
+          SacMetrics m;
+          {
+            std::lock_guard<std::mutex> u(update_mutex);
+            m = sac.update(buffer, &buffer_mutex);
+          }
+          if (diverged(m)) {
+            learner_error = "non-finite loss";
+            stop = true;
+            break;
+          }
+          {
+            std::lock_guard<std::mutex> lock(metrics_mutex);
+            metrics = m;
+          }
+          ++sitting_updates;
+          if (++since_sync >= 10) {
+            sac.syncActor();
+            since_sync = 0;
+          }
+        } else {
+          std::this_thread::sleep_for(std::chrono::microseconds(200));
+        }
+      }
+    });
+  }
+  auto failIfDiverged = [&] {
+    if (!learner_error.empty() || (!c.concurrent && diverged(metrics))) {
+      stop = true;
+      if (learner.joinable()) learner.join();
+      throw SimulationError("SAC diverged at step " + std::to_string(st.steps) +
+                            " (non-finite loss); the last good checkpoint is kept at " + ckpt +
+                            ". Lower the learning rates or check the rewards.");
+    }
+  };
 
   while (st.steps < c.total_steps) {
+    // concurrent: do not run ahead of the learner by more than max_lag updates
+    while (c.concurrent && !stop &&
+           allowedUpdates(st.steps) - allowedUpdates(first_step) - sitting_updates > c.max_lag) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    failIfDiverged();
     prev_obs = source.obs();
     if (st.steps < c.start_steps) {
       for (double& a : actions) a = uniform(rng);
@@ -188,13 +255,19 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
       sac.act(prev_obs.data(), n, actions.data(), false);
     }
     source.step(actions);
+    {
+      std::unique_lock<std::mutex> lock(buffer_mutex, std::defer_lock);
+      if (c.concurrent) lock.lock();
+      for (int i = 0; i < n; ++i) {
+        const bool done = source.terminated()[i] || source.truncated()[i];
+        const double* next = (done ? source.finalObs().data() : source.obs().data()) + static_cast<std::size_t>(i) * od;
+        buffer.add(prev_obs.data() + static_cast<std::size_t>(i) * od, actions.data() + static_cast<std::size_t>(i) * ad,
+                   source.rewards()[i], next, source.terminated()[i]);
+      }
+    }
     for (int i = 0; i < n; ++i) {
-      const bool done = source.terminated()[i] || source.truncated()[i];
-      const double* next = (done ? source.finalObs().data() : source.obs().data()) + static_cast<std::size_t>(i) * od;
-      buffer.add(prev_obs.data() + static_cast<std::size_t>(i) * od, actions.data() + static_cast<std::size_t>(i) * ad,
-                 source.rewards()[i], next, source.terminated()[i]);
       episode_return[i] += source.rewards()[i];
-      if (done) {
+      if (source.terminated()[i] || source.truncated()[i]) {
         recent.push_back(episode_return[i]);
         if (recent.size() > 20) recent.pop_front();
         episode_return[i] = 0.0;
@@ -202,18 +275,15 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
       }
     }
     st.steps += n;
+    shared_steps = st.steps;
     steps_since_log += n;
-    if (buffer.size() >= c.update_after) {
+    if (!c.concurrent && buffer.size() >= c.update_after) {
       credit += n * c.updates_per_step;
       while (credit >= 1.0) {
         metrics = sac.update(buffer);
         credit -= 1.0;
-        ++updates_since_log;
-        if (!std::isfinite(metrics.q_loss) || !std::isfinite(metrics.policy_loss)) {
-          throw SimulationError("SAC diverged at step " + std::to_string(st.steps) +
-                                " (non-finite loss); the last good checkpoint is kept at " + ckpt +
-                                ". Lower the learning rates or check the rewards.");
-        }
+        ++sitting_updates;
+        failIfDiverged();
       }
     }
     const bool do_eval = c.eval_every > 0 && st.steps % c.eval_every < static_cast<long>(n);
@@ -228,11 +298,18 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
       const auto now = std::chrono::steady_clock::now();
       const double dt = std::chrono::duration<double>(now - t_log).count();
       t_log = now;
+      const long updates_now = sitting_updates;
+      const double ups = (updates_now - updates_since_log) / dt;
+      updates_since_log = updates_now;
+      SacMetrics m;
+      {
+        std::lock_guard<std::mutex> lock(metrics_mutex);
+        m = metrics;
+      }
       const double train_ret = recent.empty() ? NAN : std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
       csv << st.steps << "," << st.episodes << "," << train_ret << "," << ev.mean_return << "," << ev.std_return << ","
-          << ev.mean_length << "," << metrics.q_loss << "," << metrics.policy_loss << "," << metrics.alpha << ","
-          << metrics.entropy << "," << metrics.q_mean << "," << steps_since_log / dt << "," << updates_since_log / dt
-          << "\n" << std::flush;
+          << ev.mean_length << "," << m.q_loss << "," << m.policy_loss << "," << m.alpha << ","
+          << m.entropy << "," << m.q_mean << "," << steps_since_log / dt << "," << ups << "\n" << std::flush;
       if (c.progress) {
         const double elapsed = std::chrono::duration<double>(now - t_start).count();
         const double frac = double(st.steps) / c.total_steps;
@@ -240,15 +317,19 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
         const int bar = static_cast<int>(frac * 30);
         std::cerr << "\r[" << std::string(bar, '#') << std::string(30 - bar, '.') << "] " << std::setw(3)
                   << static_cast<int>(100 * frac) << "% " << st.steps << "/" << c.total_steps << "  "
-                  << std::fixed << std::setprecision(0) << steps_since_log / dt << " samples/s "
-                  << updates_since_log / dt << " updates/s  return " << std::setprecision(1) << train_ret
+                  << std::fixed << std::setprecision(0) << steps_since_log / dt << " samples/s " << ups
+                  << " updates/s  return " << std::setprecision(1) << train_ret
                   << (do_eval ? "  eval " + std::to_string(ev.mean_return) : std::string()) << "  ETA "
                   << duration(eta) << "   " << std::flush;
       }
-      steps_since_log = updates_since_log = 0;
+      steps_since_log = 0;
     }
     if (c.checkpoint_every > 0 && st.steps % c.checkpoint_every < static_cast<long>(n)) checkpoint();
   }
+  stop = true;
+  if (learner.joinable()) learner.join();
+  failIfDiverged();
+  (void)updates_at_start;
   checkpoint();
   if (c.progress) std::cerr << "\n";
   result.steps = st.steps;

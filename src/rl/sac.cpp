@@ -66,6 +66,8 @@ struct Sac::Impl {
   torch::optim::Adam policy_opt, critic_opt, alpha_opt;
   std::mt19937_64 rng;
   long updates = 0;
+  nn::SquashedGaussianPolicy actor{nullptr};  // the acting copy (enableActorCopy)
+  std::mutex actor_mutex;
 };
 
 SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
@@ -122,22 +124,42 @@ long Sac::updates() const { return impl_->updates; }
 int Sac::obsDim() const { return impl_->obs_dim; }
 int Sac::actDim() const { return impl_->act_dim; }
 
+void Sac::enableActorCopy() {
+  Impl& s = *impl_;
+  std::lock_guard<std::mutex> lock(s.actor_mutex);
+  s.actor = nn::SquashedGaussianPolicy(s.obs_dim, s.act_dim, mlp(s.config.policy));
+  s.actor->to(s.device);
+  nn::hardUpdate(*s.actor, *s.policy);
+}
+
+void Sac::syncActor() {
+  Impl& s = *impl_;
+  std::lock_guard<std::mutex> lock(s.actor_mutex);
+  if (!s.actor.is_empty()) nn::hardUpdate(*s.actor, *s.policy);
+}
+
 void Sac::act(const double* obs, int n, double* actions, bool deterministic) {
   Impl& s = *impl_;
   torch::NoGradGuard no_grad;
+  std::unique_lock<std::mutex> lock(s.actor_mutex, std::defer_lock);
+  const bool copy = !s.actor.is_empty();
+  if (copy) lock.lock();
+  nn::SquashedGaussianPolicy& policy = copy ? s.actor : s.policy;
   torch::Tensor o = torch::empty({n, s.obs_dim});
   float* p = o.data_ptr<float>();
   for (long i = 0; i < static_cast<long>(n) * s.obs_dim; ++i) p[i] = static_cast<float>(obs[i]);
   o = o.to(s.device);
-  torch::Tensor a = deterministic ? s.policy->deterministic(o) : s.policy->sample(o).first;
+  torch::Tensor a = deterministic ? policy->deterministic(o) : policy->sample(o).first;
   a = a.to(torch::kCPU).contiguous();
   const float* q = a.data_ptr<float>();
   for (long i = 0; i < static_cast<long>(n) * s.act_dim; ++i) actions[i] = q[i];
 }
 
-SacMetrics Sac::update(const ReplayBuffer& buffer) {
+SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex) {
   Impl& s = *impl_;
   const SacConfig& c = s.config;
+  std::unique_lock<std::mutex> gather;
+  if (buffer_mutex) gather = std::unique_lock<std::mutex>(*buffer_mutex);
   std::uniform_int_distribution<long> pick(0, buffer.size() - 1);
   std::vector<long> idx(c.batch);
   for (long& i : idx) i = pick(s.rng);
@@ -151,6 +173,7 @@ SacMetrics Sac::update(const ReplayBuffer& buffer) {
     rp[i] = buffer.reward(idx[i]);
     dp[i] = buffer.terminated(idx[i]);
   }
+  if (gather.owns_lock()) gather.unlock();
   rew = rew.to(s.device), done = done.to(s.device);
   const torch::Tensor alpha = s.log_alpha.exp().detach().to(s.device);
 
@@ -275,9 +298,12 @@ void Sac::load(const std::string& path) {
   std::istringstream in(tensorToBytes(rng));
   in >> s.rng;
   ar.read("torch_rng", trng);
-  auto gen = at::detail::getDefaultCPUGenerator();
-  std::lock_guard<std::mutex> lock(gen.mutex());
-  gen.set_state(trng);
+  {
+    auto gen = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(gen.mutex());
+    gen.set_state(trng);
+  }
+  syncActor();
 }
 
 void Sac::savePolicy(const std::string& path) const {

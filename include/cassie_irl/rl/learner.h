@@ -66,6 +66,11 @@ struct LearnerConfig {
   std::string out_dir;            // metrics.csv, checkpoint.pt, replay.bin, learner_state.yaml, policy.pt
   bool resume = true;             // continue from out_dir's checkpoint when there is one
   bool progress = true;           // progress bar on stderr
+  // updates on their own thread while the environments step (sampling never waits for a
+  // gradient step); the update-to-data ratio is kept within max_lag updates. Not bit-
+  // reproducible; false runs sampling and updates in turn, deterministically.
+  bool concurrent = false;
+  long max_lag = 200;
   std::uint64_t seed = 0;
 };
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -46,8 +47,13 @@ class Sac {
 
   // actions in [-1, 1] for n observations (row-major), sampled or the mean
   void act(const double* obs, int n, double* actions, bool deterministic);
-  // one gradient step of critics, policy and temperature on a batch drawn from the buffer
-  SacMetrics update(const ReplayBuffer& buffer);
+  // one gradient step of critics, policy and temperature on a batch drawn from the buffer; when
+  // buffer_mutex is given it is held while the batch is gathered (an actor may be adding)
+  SacMetrics update(const ReplayBuffer& buffer, std::mutex* buffer_mutex = nullptr);
+  // for an actor on another thread: act() then reads a copy of the policy, refreshed by
+  // syncActor(), so acting never races with an update
+  void enableActorCopy();
+  void syncActor();
   long updates() const;
 
   // everything a resumed run needs: networks, optimisers, temperature, update counter, RNG
