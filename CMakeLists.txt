@@ -51,6 +51,7 @@ add_library(cassie_irl_core
   src/env/vec_env.cpp
   src/env/pendulum.cpp
   src/control/standing_controller.cpp
+  src/control/imitation_policy_controller.cpp
 )
 target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/control/imitation_policy_controller.h"
+#include "cassie_irl/env/imitation.h"
 #include "cassie_irl/env/pendulum.h"
 
 #include <cmath>
@@ -150,4 +152,40 @@ TEST(Sac, RefusesCheckpointsOfAnotherShapeOrMissingFiles) {
   EXPECT_THROW(a.load("/nonexistent/ckpt.pt"), ConfigError);
   // no temporary file is left behind by an atomic save
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
+TEST(Sac, ExportedPolicyRunsInTheImitationControllerAsInTheMdp) {
+  // a (randomly initialised) SAC policy of the imitation MDP, exported to the Eigen MLP format
+  rl::SacConfig sc = smallSac(5);
+  rl::Sac sac(env::kObsDim, env::kActDim, sc);
+  const std::string path = "/tmp/cassie_irl_test_policy_mlp.yaml";
+  sac.exportPolicyMlp(path, {{"action_scale", "0.25"}});
+  control::ImitationPolicyConfig pc;
+  pc.policy_file = path;
+  control::ImitationPolicyController ctl(pc);
+  EXPECT_DOUBLE_EQ(ctl.actionScale(), 0.25);
+
+  env::ImitationEnvConfig ec = env::loadImitationEnvConfig("config/imitation.yaml");
+  ec.random_phase = false;  // phase 0, as the controller's clock
+  env::ImitationEnv e(ec);
+  std::vector<double> obs(env::kObsDim), a(env::kActDim);
+  e.reset(obs.data());
+  for (int step = 0; step < 5; ++step) {
+    // what the MDP's policy would command, and what the controller commands from the state
+    sac.act(obs.data(), 1, a.data(), true);
+    const gait::ReferenceSample& next = e.nextReference();
+    const sim::PdTarget t = ctl.act(e.sim().sensors());
+    for (int k = 0; k < env::kActDim; ++k) {
+      EXPECT_NEAR(t.q[k], next.motor_target[k] + 0.25 * a[k], 1e-5) << "step " << step << " motor " << k;
+    }
+    env::Action da{};
+    for (int k = 0; k < env::kActDim; ++k) da[k] = 0.25 * a[k];
+    if (e.step(da, obs.data()).terminated) break;
+  }
+  // a file without action_scale, or of another size, is refused with the reason
+  sac.exportPolicyMlp(path);
+  EXPECT_THROW(control::ImitationPolicyController{pc}, ConfigError);
+  rl::Sac small(3, 1, smallSac(5));
+  small.exportPolicyMlp(path, {{"action_scale", "2"}});
+  EXPECT_THROW(control::ImitationPolicyController{pc}, ConfigError);
 }

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
@@ -93,6 +94,13 @@ int main(int argc, char** argv) {
       return rl::evaluatePolicy(s, *eval_env, lc.eval_episodes);
     });
     const rl::EvalResult final_eval = rl::evaluatePolicy(sac, *eval_env, 10);
+    // the deterministic policy for the policy node (Eigen, no LibTorch): mode imitation
+    std::ostringstream scale;
+    scale << eval_env->actionScale(0);
+    sac.exportPolicyMlp(lc.out_dir + "/policy_mlp.yaml",
+                        {{"observation", task == "imitation" ? "cassie_irl_imitation_v1 (env/imitation.h)" : task},
+                         {"action_scale", scale.str()},
+                         {"trained_by", "train_sac " + config_path + " (commit " + gitCommit() + ")"}});
 
     YAML::Emitter y;
     y << YAML::BeginMap;

@@ -2,11 +2,12 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/fixed_target_controller.h"
+#include "cassie_irl/control/imitation_policy_controller.h"
 #include "cassie_irl/control/standing_controller.h"
 
 namespace cassie_irl::control {
 
-std::vector<std::string> controllerModes() { return {"stand", "hold", "policy"}; }
+std::vector<std::string> controllerModes() { return {"stand", "hold", "policy", "imitation"}; }
 
 std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
   // balances standing: IK posture, feed-forward and CoM/tilt feedback (standing_controller.h)
@@ -14,6 +15,13 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
   // holds the standing posture with fixed PD targets; only the gantry keeps the robot up
   if (spec.mode == "hold") {
     return std::make_unique<FixedTargetController>(standingPdTarget(spec.standing), "hold");
+  }
+  // a trained stage-1 imitation policy (cassie_irl_mlp_v1 exported by train_sac) on its reference
+  if (spec.mode == "imitation") {
+    ImitationPolicyConfig config;
+    config.policy_file = spec.policy_file;
+    config.trajectory = spec.trajectory;
+    return std::make_unique<ImitationPolicyController>(config);
   }
   if (spec.mode == "policy") {
     PolicyControllerConfig config;

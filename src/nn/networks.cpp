@@ -15,7 +15,7 @@ void validate(const MlpConfig& config) {
   }
 }
 
-MlpImpl::MlpImpl(int in, int out, const MlpConfig& config) : in_(in), out_(out) {
+MlpImpl::MlpImpl(int in, int out, const MlpConfig& config) : activation_(config.activation), in_(in), out_(out) {
   validate(config);
   int width = in;
   for (int h : config.hidden) {
@@ -30,6 +30,14 @@ MlpImpl::MlpImpl(int in, int out, const MlpConfig& config) : in_(in), out_(out) 
 }
 
 torch::Tensor MlpImpl::forward(torch::Tensor x) { return net_->forward(x); }
+
+std::vector<std::pair<torch::Tensor, torch::Tensor>> MlpImpl::linearLayers() const {
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> out;
+  for (const auto& m : net_->children()) {
+    if (auto lin = std::dynamic_pointer_cast<torch::nn::LinearImpl>(m)) out.emplace_back(lin->weight, lin->bias);
+  }
+  return out;
+}
 
 SquashedGaussianPolicyImpl::SquashedGaussianPolicyImpl(int obs_dim, int act_dim, const MlpConfig& config)
     : obs_dim_(obs_dim), act_dim_(act_dim) {
@@ -65,6 +73,13 @@ torch::Tensor SquashedGaussianPolicyImpl::logProb(torch::Tensor obs, torch::Tens
   const torch::Tensor a = torch::clamp(action, -1.0 + 1e-6, 1.0 - 1e-6);
   const torch::Tensor u = torch::atanh(a);
   return (gaussianLogProb(u, mean, log_std) - tanhLogDet(u)).sum(-1, true);
+}
+
+std::vector<std::pair<torch::Tensor, torch::Tensor>> SquashedGaussianPolicyImpl::meanLayers() const {
+  auto layers = trunk_->linearLayers();
+  auto& last = layers.back();
+  last = {last.first.slice(0, 0, act_dim_), last.second.slice(0, 0, act_dim_)};
+  return layers;
 }
 
 torch::Tensor SquashedGaussianPolicyImpl::deterministic(torch::Tensor obs) {

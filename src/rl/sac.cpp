@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -304,6 +305,41 @@ void Sac::load(const std::string& path) {
     gen.set_state(trng);
   }
   syncActor();
+}
+
+void Sac::exportPolicyMlp(const std::string& path,
+                          const std::vector<std::pair<std::string, std::string>>& metadata) const {
+  const Impl& s = *impl_;
+  const std::string act = s.policy->activation();
+  if (act != "relu" && act != "tanh") {
+    throw ConfigError("cannot export a policy with '" + act + "' hidden layers to cassie_irl_mlp_v1 (tanh | relu)");
+  }
+  const auto layers = s.policy->meanLayers();
+  std::ostringstream y;
+  y.precision(9);
+  y << "format: cassie_irl_mlp_v1\n";
+  for (const auto& [k, v] : metadata) y << k << ": " << v << "\n";
+  y << "layers:\n";
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    const torch::Tensor w = layers[l].first.detach().to(torch::kCPU).contiguous();
+    const torch::Tensor b = layers[l].second.detach().to(torch::kCPU).contiguous();
+    y << "  - activation: " << (l + 1 == layers.size() ? "tanh" : act) << "\n    bias: [";
+    for (long i = 0; i < b.size(0); ++i) y << (i ? ", " : "") << b[i].item<float>();
+    y << "]\n    weights:\n";
+    const float* wp = w.data_ptr<float>();
+    for (long r = 0; r < w.size(0); ++r) {
+      y << "      - [";
+      for (long c = 0; c < w.size(1); ++c) y << (c ? ", " : "") << wp[r * w.size(1) + c];
+      y << "]\n";
+    }
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << y.str();
+    if (!f) throw ConfigError("cannot write policy file '" + tmp + "'");
+  }
+  std::rename(tmp.c_str(), path.c_str());
 }
 
 void Sac::savePolicy(const std::string& path) const {

@@ -19,6 +19,7 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
   p.read("urdf", c.urdf);
   p.read("action_scale", c.action_scale);
   p.read("phase_period", c.phase_period);
+  p.read("trajectory", c.trajectory);
   p.require(c.phase_period > 0.0, "phase_period", "> 0");
   p.read("stale_timeout", c.stale_timeout);
   p.require(c.stale_timeout > 0.0, "stale_timeout", "> 0");
@@ -38,6 +39,7 @@ PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   spec.standing = sim::loadSimConfig(sim::resolvePath(config_.sim_config)).standing;
   spec.action_scale = config_.action_scale;
   spec.phase_period = config_.phase_period;
+  spec.trajectory = config_.trajectory;
   controller_ = control::makeController(spec);
   controller_->reset();
 

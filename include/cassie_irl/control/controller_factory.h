@@ -13,11 +13,12 @@
 namespace cassie_irl::control {
 
 struct ControllerSpec {
-  std::string mode = "stand";        // stand (balancing) | hold (fixed targets, gantry) | policy
+  std::string mode = "stand";        // stand (balancing) | hold (fixed targets, gantry) | policy | imitation
   std::string policy_file;           // mode policy: a network file (policy_network.h)
   sim::StandingPose standing;        // the standing posture (config/sim.yaml standing.motors)
   double action_scale = 0.1;         // mode policy
   double phase_period = 0.8;         // mode policy
+  std::string trajectory = "config/gait/walk.traj";  // mode imitation: the reference
 };
 
 std::vector<std::string> controllerModes();

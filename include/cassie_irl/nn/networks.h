@@ -24,9 +24,13 @@ class MlpImpl : public torch::nn::Module {
   torch::Tensor forward(torch::Tensor x);
   int inputSize() const { return in_; }
   int outputSize() const { return out_; }
+  // weights (out x in) and biases of the linear layers, in order
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> linearLayers() const;
+  const std::string& activation() const { return activation_; }
 
  private:
   torch::nn::Sequential net_;
+  std::string activation_;
   int in_, out_;
 };
 TORCH_MODULE(Mlp);
@@ -42,6 +46,10 @@ class SquashedGaussianPolicyImpl : public torch::nn::Module {
   // log-probability of given squashed actions in (-1, 1) (batch x 1)
   torch::Tensor logProb(torch::Tensor obs, torch::Tensor action);
   torch::Tensor deterministic(torch::Tensor obs);
+  // the layers computing the mean of u (the last layer's log-std rows dropped); tanh of their
+  // output is the deterministic action
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> meanLayers() const;
+  const std::string& activation() const { return trunk_->activation(); }
   int obsDim() const { return obs_dim_; }
   int actDim() const { return act_dim_; }
 

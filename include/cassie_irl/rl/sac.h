@@ -61,8 +61,14 @@ class Sac {
   // Throws ConfigError when the file cannot be written, read, or holds other network shapes.
   void save(const std::string& path) const;
   void load(const std::string& path);
-  // the policy alone (for deployment): a small file loadable by loadPolicy
+  // the policy alone (LibTorch archive)
   void savePolicy(const std::string& path) const;
+  // the deterministic policy, tanh(mean), as a cassie_irl_mlp_v1 YAML network the policy node
+  // evaluates with Eigen, no LibTorch needed (control/policy_network.h); `metadata` entries are
+  // written as top-level keys (e.g. observation, action_scale, provenance). Throws ConfigError
+  // for an activation that format lacks (elu) or an unwritable file.
+  void exportPolicyMlp(const std::string& path,
+                       const std::vector<std::pair<std::string, std::string>>& metadata = {}) const;
   int obsDim() const;
   int actDim() const;
 

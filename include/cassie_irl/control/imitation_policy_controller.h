@@ -1,0 +1,48 @@
+// A trained imitation policy (stage one) as a Controller: the observation of the imitation MDP
+// (env/imitation.h) from the robot state and the reference at the next phase, and
+// a = â(next phase) + action_scale · network(observation), the published gains.
+//
+// The network is a cassie_irl_mlp_v1 file (train_sac exports one: policy_mlp.yaml) whose
+// top-level `action_scale` must be present; its phase clock counts control periods from the
+// start of an episode (state.step), starting at `start_phase` of the reference.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "cassie_irl/control/controller.h"
+#include "cassie_irl/control/policy_network.h"
+#include "cassie_irl/gait/reference_trajectory.h"
+#include "cassie_irl/model/cassie_index.h"
+
+namespace cassie_irl::control {
+
+struct ImitationPolicyConfig {
+  std::string policy_file;                           // cassie_irl_mlp_v1 with action_scale
+  std::string trajectory = "config/gait/walk.traj";  // the reference it was trained on
+  std::string model_path = "urdf/cassie.xml";        // for the reference's qpos layout
+  int start_phase = 0;
+};
+
+class ImitationPolicyController : public Controller {
+ public:
+  // throws ConfigError naming the file and problem (sizes other than 69 -> 10, no action_scale,
+  // a reference of another model)
+  explicit ImitationPolicyController(const ImitationPolicyConfig& config);
+
+  void reset() override {}
+  sim::PdTarget act(const sim::SensorSnapshot& state) noexcept override;
+  std::string name() const override { return "imitation(" + network_->describe() + ")"; }
+  double actionScale() const { return action_scale_; }
+
+ private:
+  ImitationPolicyConfig config_;
+  std::unique_ptr<PolicyNetwork> network_;
+  gait::ReferenceTrajectory reference_;
+  model::CassieIndex index_;
+  double action_scale_ = 0.0;
+  Eigen::VectorXd obs_, out_;
+};
+
+}  // namespace cassie_irl::control

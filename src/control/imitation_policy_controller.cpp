@@ -1,0 +1,51 @@
+#include "cassie_irl/control/imitation_policy_controller.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/env/imitation.h"
+#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/sim/sim_config.h"
+
+namespace cassie_irl::control {
+
+ImitationPolicyController::ImitationPolicyController(const ImitationPolicyConfig& config) : config_(config) {
+  const std::string file = sim::resolvePath(config.policy_file);
+  network_ = loadPolicyNetwork(file);
+  if (network_->inputSize() != env::kObsDim || network_->outputSize() != env::kActDim) {
+    throw ConfigError("policy file '" + file + "' maps " + std::to_string(network_->inputSize()) + " -> " +
+                      std::to_string(network_->outputSize()) + "; an imitation policy maps the " +
+                      std::to_string(env::kObsDim) + "-d observation of env/imitation.h to " +
+                      std::to_string(env::kActDim) + " motor residuals");
+  }
+  const YAML::Node meta = YAML::LoadFile(file);
+  if (!meta["action_scale"]) {
+    throw ConfigError("policy file '" + file + "' has no action_scale; export it with train_sac (policy_mlp.yaml)");
+  }
+  action_scale_ = meta["action_scale"].as<double>();
+  reference_ = gait::ReferenceTrajectory::load(sim::resolvePath(config.trajectory));
+  const model::LoadedModel m = model::loadMjcf(sim::resolvePath(config.model_path));
+  if (m.model->nq != reference_.nq) {
+    throw ConfigError("reference trajectory '" + config.trajectory + "' was made for another model (nq " +
+                      std::to_string(reference_.nq) + ", model " + std::to_string(m.model->nq) + ")");
+  }
+  index_ = model::CassieIndex::resolve(m.model.get(), false);
+  obs_.resize(env::kObsDim);
+  out_.resize(env::kActDim);
+}
+
+sim::PdTarget ImitationPolicyController::act(const sim::SensorSnapshot& state) noexcept {
+  // the reference sample this command aims at: one period after the state's
+  const int n = reference_.size();
+  const int next = static_cast<int>((config_.start_phase + state.step + 1) % static_cast<std::uint64_t>(n));
+  const gait::ReferenceSample& ref = reference_.samples[next];
+  // flat ground assumed for the height term (the robot reports no terrain map)
+  env::buildObservation(state, ref, index_, 0.0, obs_.data());
+  network_->evaluate(obs_, out_);
+  if (!out_.allFinite()) return sim::PdTarget::damping();
+  sim::MotorArray q{};
+  for (std::size_t k = 0; k < model::kNumMotors; ++k) q[k] = ref.motor_target[k] + action_scale_ * out_(static_cast<Eigen::Index>(k));
+  return sim::PdTarget::withDefaultGains(q);
+}
+
+}  // namespace cassie_irl::control
