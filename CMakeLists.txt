@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs sensor_msgs geometry_msgs nav_msgs rosgraph_msgs visualization_msgs
-  tf2_ros message_generation nodelet pluginlib)
+  tf2_ros message_generation nodelet pluginlib rosbag)
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -26,7 +26,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES cassie_irl_core cassie_irl_ros
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs rosgraph_msgs
-    visualization_msgs tf2_ros message_runtime nodelet
+    visualization_msgs tf2_ros message_runtime nodelet rosbag
 )
 
 # ---------------------------------------------------------------- ROS-free core
@@ -50,6 +50,7 @@ add_library(cassie_irl_core
   src/env/imitation.cpp
   src/env/vec_env.cpp
   src/env/pendulum.cpp
+  src/rl/replay_buffer.cpp
   src/control/standing_controller.cpp
   src/control/imitation_policy_controller.cpp
 )
@@ -75,7 +76,6 @@ target_link_libraries(bench_sim cassie_irl_core)
 find_package(Torch REQUIRED)
 add_library(cassie_irl_learn
   src/nn/networks.cpp
-  src/rl/replay_buffer.cpp
   src/rl/sac.cpp
   src/rl/learner.cpp
 )
@@ -93,6 +93,7 @@ add_library(cassie_irl_ros
   src/ros/conversions.cpp
   src/ros/sim_bridge.cpp
   src/ros/policy_node.cpp
+  src/ros/demonstrations.cpp
 )
 target_include_directories(cassie_irl_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(cassie_irl_ros PUBLIC cassie_irl_core ${catkin_LIBRARIES})
@@ -105,6 +106,8 @@ add_executable(sim_bridge nodes/sim_bridge.cpp)
 target_link_libraries(sim_bridge cassie_irl_ros)
 add_executable(policy nodes/policy.cpp)
 target_link_libraries(policy cassie_irl_ros)
+add_executable(read_demonstrations nodes/read_demonstrations.cpp)
+target_link_libraries(read_demonstrations cassie_irl_ros)
 
 add_executable(bench_graph bench/bench_graph.cpp)
 target_link_libraries(bench_graph cassie_irl_ros)
@@ -154,6 +157,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${t} cassie_irl_ros ${GTEST_LIBRARIES})
     add_dependencies(test_${t} sim_bridge policy)
   endforeach()
+  catkin_add_gtest(test_demonstrations test/test_main.cpp test/test_demonstrations.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_demonstrations cassie_irl_ros)
   catkin_add_gtest(test_control test/test_main.cpp test/test_control.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_control cassie_irl_core)

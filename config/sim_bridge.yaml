@@ -22,6 +22,8 @@ episode:
   fall_height: 0.55            # m, pelvis height that ends an episode (off the gantry)
   auto_reset: true
   release_after: -1.0          # s into an episode to let go of the gantry (< 0: never)
+  reference_trajectory: ""     # non-empty (e.g. config/gait/walk.traj): episodes start on the reference, off the gantry
+  reference_phase: 0           # the reference sample an episode starts on (the policy's start_phase)
 max_control_steps: 0           # stop stepping after this many (0: until shutdown)
 publish_clock: true            # lockstep: /clock from simulated time
 publish_ecosystem: true        # joint_states, imu, odom, foot wrenches, tf, markers

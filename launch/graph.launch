@@ -6,7 +6,9 @@
   <arg name="mode" default="lockstep" doc="sim_bridge mode: lockstep | realtime"/>
   <arg name="terrain" default="flat" doc="flat | random | gradual | gravel | sine"/>
   <arg name="seed" default="0" doc="terrain seed"/>
-  <arg name="policy_mode" default="stand" doc="policy node mode: stand (balancing controller) | hold (fixed standing targets, gantry) | policy"/>
+  <arg name="policy_mode" default="stand" doc="policy node mode: stand (balancing controller) | hold (fixed standing targets, gantry) | policy | imitation"/>
+  <arg name="reference_trajectory" default="" doc="non-empty: episodes start on this reference trajectory (mode imitation), off the gantry"/>
+  <arg name="max_episode_steps" default="0" doc="control steps per episode (0: no time limit)"/>
   <arg name="policy_file" default="" doc="mode policy: a cassie_irl_mlp_v1 network file (package-relative or absolute)"/>
   <arg name="nodelet" default="false" doc="run sim_bridge and policy as nodelets in one manager"/>
   <arg name="max_control_steps" default="0" doc="stop stepping after this many control steps (0: never)"/>
@@ -24,6 +26,8 @@
       <param name="max_control_steps" value="$(arg max_control_steps)"/>
       <param name="lockstep/wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
       <param name="lockstep/realtime_factor" value="$(arg realtime_factor)"/>
+      <param name="episode/reference_trajectory" value="$(arg reference_trajectory)"/>
+      <param name="episode/max_steps" value="$(arg max_episode_steps)"/>
     </node>
     <node pkg="cassie_irl" type="policy" name="policy" output="screen" required="true">
       <rosparam command="load" file="$(arg policy_config)"/>
@@ -44,6 +48,8 @@
       <param name="max_control_steps" value="$(arg max_control_steps)"/>
       <param name="lockstep/wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
       <param name="lockstep/realtime_factor" value="$(arg realtime_factor)"/>
+      <param name="episode/reference_trajectory" value="$(arg reference_trajectory)"/>
+      <param name="episode/max_steps" value="$(arg max_episode_steps)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="policy" args="load cassie_irl/PolicyNodelet cassie_manager" output="screen" required="true">
       <rosparam command="load" file="$(arg policy_config)"/>

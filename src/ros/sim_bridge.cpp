@@ -84,6 +84,8 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.read("episode/fall_height", c.fall_height);
   p.read("episode/auto_reset", c.auto_reset);
   p.read("episode/release_after", c.release_after);
+  p.read("episode/reference_trajectory", c.reference_trajectory);
+  p.read("episode/reference_phase", c.reference_phase);
   int max_control = 0;
   p.read("max_control_steps", max_control);
   c.max_control_steps = static_cast<std::uint64_t>(std::max(0, max_control));
@@ -100,6 +102,16 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
 SimBridge::SimBridge(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), config_(loadSimBridgeConfig(pnh)) {
   sim_ = std::make_unique<sim::CassieSim>(config_.sim);
+  if (!config_.reference_trajectory.empty()) {
+    reference_ = std::make_unique<gait::ReferenceTrajectory>(
+        gait::ReferenceTrajectory::load(sim::resolvePath(config_.reference_trajectory)));
+    if (reference_->nq != sim_->model()->nq || config_.reference_phase < 0 ||
+        config_.reference_phase >= reference_->size()) {
+      throw ConfigError("~episode/reference_trajectory '" + config_.reference_trajectory +
+                        "' does not fit the model, or ~episode/reference_phase is outside [0, " +
+                        std::to_string(reference_->size()) + ")");
+    }
+  }
   state_pub_ = nh_.advertise<CassieState>("state", 10);
   if (config_.mode == "lockstep" && config_.publish_clock) {
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -270,6 +282,15 @@ void SimBridge::startEpisode(const sim::ResetOptions& options) {
   const bool first = !sim_started_;
   const auto terrain_before = std::make_pair(sim_->terrain(), terrain_seed_);
   sim_->reset(options);
+  if (reference_) {
+    // on the reference, as the imitation MDP starts its episodes
+    const gait::ReferenceSample& s = reference_->samples[config_.reference_phase];
+    sim::MotorArray q{};
+    std::copy(s.motor_target.begin(), s.motor_target.end(), q.begin());
+    sim_->resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
+                       std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()),
+                       sim::PdTarget::withDefaultGains(q));
+  }
   if (options.terrain_seed) terrain_seed_ = *options.terrain_seed;
   if (!first) {
     ++episode_;

@@ -23,6 +23,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/ros/conversions.h"
 #include <cassie_irl/ResetEpisode.h>
 #include <cassie_irl/SetGantry.h>
@@ -42,6 +43,9 @@ struct SimBridgeConfig {
   double fall_height = 0.55;      // m: pelvis below it ends the episode (not on the gantry)
   bool auto_reset = true;         // start a new episode after a done state
   double release_after = -1.0;    // s of episode time after which the gantry lets go (< 0: never)
+  std::string reference_trajectory;  // non-empty: episodes start on this reference (imitation
+                                     // policies and their demonstrations), off the gantry
+  int reference_phase = 0;           // the sample of the reference an episode starts on
   std::uint64_t max_control_steps = 0;  // lockstep: stop stepping after this many control
                                         // periods in all (0: run until shutdown)
   bool publish_clock = true;      // lockstep: /clock from simulated time
@@ -89,6 +93,7 @@ class SimBridge {
   ::ros::NodeHandle nh_, pnh_;
   SimBridgeConfig config_;
   std::unique_ptr<sim::CassieSim> sim_;
+  std::unique_ptr<gait::ReferenceTrajectory> reference_;
 
   ::ros::Publisher state_pub_, clock_pub_, stats_pub_, joint_pub_, imu_pub_, odom_pub_;
   ::ros::Publisher wrench_pub_[model::kNumLegs], com_pub_, terrain_pub_;

@@ -1,0 +1,125 @@
+// Demonstration bags -> transitions of the imitation MDP: the reader reproduces the MDP's own
+// observations and actions, and refuses bags it cannot trust.
+#include <gtest/gtest.h>
+#include <rosbag/bag.h>
+
+#include <cmath>
+#include <random>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/env/imitation.h"
+#include "cassie_irl/ros/conversions.h"
+#include "cassie_irl/ros/demonstrations.h"
+
+using namespace cassie_irl;
+
+namespace {
+
+struct Recorded {
+  std::vector<std::vector<double>> obs, actions;
+};
+
+// runs the imitation MDP from phase 0 with small random residuals and writes what the graph
+// would record: a state per step and the PD target answering it
+Recorded recordEpisode(const std::string& path, int steps, std::uint64_t episode, rosbag::Bag& bag,
+                       bool drop_one_state = false, bool short_target = false) {
+  env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
+  c.random_phase = false;
+  env::ImitationEnv e(c);
+  std::vector<double> obs(env::kObsDim);
+  e.reset(obs.data());
+  std::mt19937 rng(episode);
+  std::normal_distribution<double> g(0.0, 0.3);
+  Recorded rec;
+  for (int k = 0; k <= steps; ++k) {
+    graph::StateMeta meta;
+    meta.stamp = ::ros::Time(1.0 + 0.03 * k + 100.0 * episode);
+    meta.episode = episode;
+    meta.step = static_cast<std::uint64_t>(k);
+    CassieState state;
+    graph::createStateMsg(e.sim().sensors(), meta, state);
+    if (!(drop_one_state && k == 2)) bag.write("/cassie/state", meta.stamp, state);
+    if (k == steps) break;
+    std::vector<double> a(env::kActDim);
+    for (double& v : a) v = std::clamp(g(rng), -1.0, 1.0);
+    env::Action da{};
+    sim::MotorArray q{};
+    for (int m = 0; m < env::kActDim; ++m) {
+      da[m] = c.action_scale * a[m];
+      q[m] = e.nextReference().motor_target[m] + da[m];
+    }
+    PDTarget target;
+    std_msgs::Header h;
+    h.stamp = meta.stamp;
+    graph::createPdTargetMsg(sim::PdTarget::withDefaultGains(q), h, episode, meta.step, PDTarget::MODE_CONTROL, target);
+    if (short_target && k == 1) target.position.pop_back();
+    bag.write("/cassie/pd_target", meta.stamp, target);
+    rec.obs.push_back(obs);
+    rec.actions.push_back(a);
+    e.step(da, obs.data());
+  }
+  (void)path;
+  return rec;
+}
+
+}  // namespace
+
+TEST(Demonstrations, ReaderReproducesTheMdpTransitions) {
+  const std::string path = "/tmp/cassie_irl_test_demo.bag";
+  Recorded r0, r1;
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    r0 = recordEpisode(path, 8, 0, bag);
+    r1 = recordEpisode(path, 6, 1, bag);
+  }
+  graph::DemonstrationStats stats;
+  const rl::ReplayBuffer demo = graph::readDemonstrations(path, {}, &stats);
+  EXPECT_EQ(stats.episodes, 2);
+  EXPECT_EQ(stats.transitions, 14);
+  ASSERT_EQ(demo.size(), 14);
+  // transitions come in (episode, step) order
+  for (int k = 0; k < 8; ++k) {
+    for (int i = 0; i < env::kObsDim; ++i) EXPECT_NEAR(demo.obs(k)[i], r0.obs[k][i], 1e-5) << "step " << k << " obs " << i;
+    for (int m = 0; m < env::kActDim; ++m) EXPECT_NEAR(demo.action(k)[m], r0.actions[k][m], 1e-5);
+    if (k + 1 < 8) {
+      for (int i = 0; i < env::kObsDim; ++i) EXPECT_NEAR(demo.nextObs(k)[i], r0.obs[k + 1][i], 1e-5);
+    }
+  }
+  for (int m = 0; m < env::kActDim; ++m) EXPECT_NEAR(demo.action(8)[m], r1.actions[0][m], 1e-5);
+}
+
+TEST(Demonstrations, BadBagsAreRefusedWithTheReason) {
+  auto expectError = [](const std::string& path, const std::string& fragment) {
+    try {
+      graph::readDemonstrations(path, {});
+      FAIL() << "expected an error containing '" << fragment << "'";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expectError("/nonexistent/demo.bag", "cannot be read");
+  const std::string path = "/tmp/cassie_irl_test_bad_demo.bag";
+  {  // states only
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
+    env::ImitationEnv e(c);
+    std::vector<double> obs(env::kObsDim);
+    e.reset(obs.data());
+    graph::StateMeta meta;
+    meta.stamp = ::ros::Time(1.0);
+    CassieState state;
+    graph::createStateMsg(e.sim().sensors(), meta, state);
+    bag.write("/cassie/state", meta.stamp, state);
+  }
+  expectError(path, "no messages on /cassie/pd_target");
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    recordEpisode(path, 4, 0, bag, /*drop_one_state=*/true);
+  }
+  expectError(path, "answers no recorded state");
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    recordEpisode(path, 4, 0, bag, false, /*short_target=*/true);
+  }
+  expectError(path, "PD target of episode 0 step 1");
+}
