@@ -31,6 +31,7 @@ catkin_package(
 
 # ---------------------------------------------------------------- ROS-free core
 add_library(cassie_irl_core
+  src/common/yaml_config.cpp
   src/model/mujoco_model.cpp
   src/model/cassie_index.cpp
   src/model/loop_closure.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cassie_irl/model/loop_closure.h"
 #include "cassie_irl/model/mujoco_model.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -55,16 +56,10 @@ StandingController::StandingController(const StandingControllerConfig& config) :
   }
   for (int eq = 0; eq < m->neq; ++eq) {
     if (m->eq_type[eq] != mjEQ_CONNECT) continue;
-    const int b1 = m->eq_obj1id[eq], b2 = m->eq_obj2id[eq];
-    const mjtNum* ed = m->eq_data + eq * mjNEQDATA;
     mjtNum p1[3], p2[3];
-    mju_rotVecMat(p1, ed, d->xmat + 9 * b1);
-    mju_addTo3(p1, d->xpos + 3 * b1);
-    mju_rotVecMat(p2, ed + 3, d->xmat + 9 * b2);
-    mju_addTo3(p2, d->xpos + 3 * b2);
-    mj_jac(m, d.get(), j1.data(), nullptr, p1, b1);
-    mj_jac(m, d.get(), j2.data(), nullptr, p2, b2);
-    for (int a = 0; a < 3; ++a) cols.push_back((j1.row(a) - j2.row(a)).transpose());
+    model::connectAnchors(m, d.get(), eq, p1, p2);
+    model::connectJacobian(m, d.get(), eq, p1, p2, j1.data(), j2.data());
+    for (int a = 0; a < 3; ++a) cols.push_back(j1.row(a).transpose());
   }
   for (int j = 0; j < m->njnt; ++j) {
     if (m->jnt_stiffness[j] > 0) {

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/yaml_config.h"
 
 namespace cassie_irl::env {
 namespace {
@@ -62,23 +63,11 @@ void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample&
 }
 
 ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream* log) {
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("cannot read imitation env config '" + path + "': " + e.what());
-  }
+  const YAML::Node n = loadYamlFile(path, "imitation env config");
   ImitationEnvConfig c;
   std::string sim_path = "config/sim.yaml";
   auto read = [&](const YAML::Node& node, const std::string& key, auto& value) {
-    if (node && node[key]) {
-      try {
-        value = node[key].as<std::decay_t<decltype(value)>>();
-      } catch (const YAML::Exception&) {
-        throw ConfigError("config '" + path + "': key '" + key + "' has the wrong type");
-      }
-    }
-    if (log) *log << "  " << key << ": " << value << (node && node[key] ? "" : "  (default)") << "\n";
+    readKey(node, key, value, path, log, &node == &n ? "" : "reward.");
   };
   if (log) *log << "[imitation env config] " << path << "\n";
   read(n, "sim_config", sim_path);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/model/loop_closure.h"
 #include "cassie_irl/model/standing_pose.h"
 
 namespace cassie_irl::gait {
@@ -89,21 +90,15 @@ void CassieIk::evaluate(const IkTarget& target, const Eigen::VectorXd& qpos, Eig
     }
     for (int k = 0; k < 2; ++k) {
       const int eq = loops_[leg][k];
-      const int b1 = m->eq_obj1id[eq], b2 = m->eq_obj2id[eq];
-      const mjtNum* ed = m->eq_data + eq * mjNEQDATA;
       mjtNum p1[3], p2[3];
-      mju_rotVecMat(p1, ed, d->xmat + 9 * b1);
-      mju_addTo3(p1, d->xpos + 3 * b1);
-      mju_rotVecMat(p2, ed + 3, d->xmat + 9 * b2);
-      mju_addTo3(p2, d->xpos + 3 * b2);
+      model::connectAnchors(m, d, eq, p1, p2);
       const int lrow = row + 5 + 3 * k;
       if (r) {
         for (int a = 0; a < 3; ++a) (*r)(lrow + a) = p1[a] - p2[a];
       }
       if (J) {
-        mj_jac(m, d, jp.data(), nullptr, p1, b1);
-        mj_jac(m, d, jp2.data(), nullptr, p2, b2);
-        J->block(lrow, 0, 3, nv) = jp - jp2;
+        model::connectJacobian(m, d, eq, p1, p2, jp.data(), jp2.data());
+        J->block(lrow, 0, 3, nv) = jp;
       }
     }
   }

@@ -1,6 +1,6 @@
 #include "cassie_irl/gait/gait_generator.h"
 
-#include <yaml-cpp/yaml.h>
+#include "cassie_irl/common/yaml_config.h"
 
 #include <cmath>
 #include <ostream>
@@ -30,23 +30,9 @@ void GaitParams::validate() const {
 }
 
 GaitParams loadGaitParams(const std::string& path, std::ostream* log) {
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("cannot read gait parameters '" + path + "': " + e.what());
-  }
+  const YAML::Node n = loadYamlFile(path, "gait parameters");
   GaitParams p;
-  auto read = [&](const char* key, auto& value) {
-    if (n[key]) {
-      try {
-        value = n[key].as<std::decay_t<decltype(value)>>();
-      } catch (const YAML::Exception&) {
-        throw ConfigError("gait parameters '" + path + "': key '" + key + "' has the wrong type");
-      }
-    }
-    if (log) *log << "  " << key << ": " << value << (n[key] ? "" : "  (default)") << "\n";
-  };
+  auto read = [&](const char* key, auto& value) { readKey(n, key, value, path, log); };
   read("samples_per_cycle", p.samples_per_cycle);
   read("control_dt", p.control_dt);
   read("stride", p.stride);

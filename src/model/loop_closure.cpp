@@ -7,19 +7,23 @@
 #include "cassie_irl/model/mujoco_model.h"
 
 namespace cassie_irl::model {
-namespace {
-
-// world positions of the two anchor points of connect constraint i
-void anchors(const mjModel* m, const mjData* d, int i, mjtNum p1[3], mjtNum p2[3]) {
-  const int b1 = m->eq_obj1id[i], b2 = m->eq_obj2id[i];
-  const mjtNum* data = m->eq_data + i * mjNEQDATA;
+void connectAnchors(const mjModel* m, const mjData* d, int eq, mjtNum p1[3], mjtNum p2[3]) {
+  // MuJoCo 2.2 keeps a connect's anchor in body 1's frame (eq_data[0..2]) and the matching point
+  // in body 2's frame, computed by the compiler at qpos0 (eq_data[3..5])
+  const int b1 = m->eq_obj1id[eq], b2 = m->eq_obj2id[eq];
+  const mjtNum* data = m->eq_data + eq * mjNEQDATA;
   mju_rotVecMat(p1, data, d->xmat + 9 * b1);
   mju_addTo3(p1, d->xpos + 3 * b1);
   mju_rotVecMat(p2, data + 3, d->xmat + 9 * b2);
   mju_addTo3(p2, d->xpos + 3 * b2);
 }
 
-}  // namespace
+void connectJacobian(const mjModel* m, const mjData* d, int eq, const mjtNum p1[3], const mjtNum p2[3],
+                     mjtNum* jac, mjtNum* scratch) {
+  mj_jac(m, d, jac, nullptr, p1, m->eq_obj1id[eq]);
+  mj_jac(m, d, scratch, nullptr, p2, m->eq_obj2id[eq]);
+  for (int i = 0; i < 3 * m->nv; ++i) jac[i] -= scratch[i];
+}
 
 double connectViolation(const mjModel* m, mjData* d) {
   mj_kinematics(m, d);
@@ -27,7 +31,7 @@ double connectViolation(const mjModel* m, mjData* d) {
   for (int i = 0; i < m->neq; ++i) {
     if (m->eq_type[i] != mjEQ_CONNECT || !m->eq_active[i]) continue;
     mjtNum p1[3], p2[3];
-    anchors(m, d, i, p1, p2);
+    connectAnchors(m, d, i, p1, p2);
     worst = std::max(worst, mju_dist3(p1, p2));
   }
   return worst;
@@ -52,14 +56,11 @@ LoopClosureResult closeLoops(const mjModel* m, mjData* d, const std::vector<int>
     for (std::size_t k = 0; k < eqs.size(); ++k) {
       const int i = eqs[k];
       mjtNum p1[3], p2[3];
-      anchors(m, d, i, p1, p2);
-      mj_jac(m, d, jac1.data(), nullptr, p1, m->eq_obj1id[i]);
-      mj_jac(m, d, jac2.data(), nullptr, p2, m->eq_obj2id[i]);
+      connectAnchors(m, d, i, p1, p2);
+      connectJacobian(m, d, i, p1, p2, jac1.data(), jac2.data());
       for (int a = 0; a < 3; ++a) {
         r(3 * k + a) = p1[a] - p2[a];
-        for (int f = 0; f < nf; ++f) {
-          J(3 * k + a, f) = jac1[a * m->nv + free_dofs[f]] - jac2[a * m->nv + free_dofs[f]];
-        }
+        for (int f = 0; f < nf; ++f) J(3 * k + a, f) = jac1[a * m->nv + free_dofs[f]];
       }
       worst = std::max(worst, mju_dist3(p1, p2));
     }

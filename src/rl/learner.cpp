@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/yaml_config.h"
 
 namespace fs = std::filesystem;
 
@@ -35,24 +36,10 @@ void VecEnvSource::step(const std::vector<double>& actions) {
 }
 
 LearnerConfig loadLearnerConfig(const std::string& path, std::ostream* log) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("cannot read learner config '" + path + "': " + e.what());
-  }
+  const YAML::Node root = loadYamlFile(path, "learner config");
   const YAML::Node n = root["learner"] ? root["learner"] : root;
   LearnerConfig c;
-  auto read = [&](const char* key, auto& v) {
-    if (n[key]) {
-      try {
-        v = n[key].as<std::decay_t<decltype(v)>>();
-      } catch (const YAML::Exception&) {
-        throw ConfigError("learner config '" + path + "': key '" + key + "' has the wrong type");
-      }
-    }
-    if (log) *log << "  learner." << key << ": " << v << (n[key] ? "" : "  (default)") << "\n";
-  };
+  auto read = [&](const char* key, auto& v) { readKey(n, key, v, path, log, "learner."); };
   read("total_steps", c.total_steps);
   read("start_steps", c.start_steps);
   read("update_after", c.update_after);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/nn/networks.h"
 
 namespace cassie_irl::rl {
@@ -72,23 +73,10 @@ struct Sac::Impl {
 };
 
 SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("cannot read SAC config '" + path + "': " + e.what());
-  }
+  const YAML::Node root = loadYamlFile(path, "SAC config");
   const YAML::Node n = root["sac"] ? root["sac"] : root;
   SacConfig c;
-  auto read = [&](const char* key, auto& v) {
-    if (n[key]) {
-      try {
-        v = n[key].as<std::decay_t<decltype(v)>>();
-      } catch (const YAML::Exception&) {
-        throw ConfigError("SAC config '" + path + "': key '" + key + "' has the wrong type");
-      }
-    }
-  };
+  auto read = [&](const char* key, auto& v) { readKey(n, key, v, path, nullptr, "sac."); };
   read("gamma", c.gamma);
   read("tau", c.tau);
   read("lr_policy", c.lr_policy);
