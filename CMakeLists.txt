@@ -79,6 +79,7 @@ add_library(cassie_irl_learn
   src/nn/networks.cpp
   src/rl/sac.cpp
   src/rl/learner.cpp
+  src/rl/ipmd.cpp
 )
 target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
 
@@ -144,6 +145,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_learn
     test/test_main.cpp
     test/test_sac.cpp
+    test/test_ipmd.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_learn cassie_irl_learn)
 endif()

@@ -129,7 +129,7 @@ LearnerState loadState(const std::string& path) {
 }  // namespace
 
 TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
-                     const std::function<EvalResult(Sac&)>& eval) {
+                     const std::function<EvalResult(Sac&)>& eval, const UpdateHooks* hooks) {
   if (c.out_dir.empty()) throw ConfigError("learner.out_dir must name a folder for metrics and checkpoints");
   fs::create_directories(c.out_dir);
   const std::string ckpt = c.out_dir + "/checkpoint.pt", replay = c.out_dir + "/replay.bin",
@@ -196,7 +196,7 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
           SacMetrics m;
           {
             std::lock_guard<std::mutex> u(update_mutex);
-            m = sac.update(buffer, &buffer_mutex);
+            m = sac.update(buffer, &buffer_mutex, hooks);
           }
           if (diverged(m)) {
             learner_error = "non-finite loss";
@@ -267,7 +267,7 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
     if (!c.concurrent && buffer.size() >= c.update_after) {
       credit += n * c.updates_per_step;
       while (credit >= 1.0) {
-        metrics = sac.update(buffer);
+        metrics = sac.update(buffer, nullptr, hooks);
         credit -= 1.0;
         ++sitting_updates;
         failIfDiverged();

@@ -11,6 +11,7 @@
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/nn/networks.h"
+#include "cassie_irl/rl/sac_hooks.h"
 
 namespace cassie_irl::rl {
 namespace {
@@ -144,7 +145,13 @@ void Sac::act(const double* obs, int n, double* actions, bool deterministic) {
   for (long i = 0; i < static_cast<long>(n) * s.act_dim; ++i) actions[i] = q[i];
 }
 
-SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex) {
+torch::Tensor tdTarget(const torch::Tensor& reward, const torch::Tensor& next_value, const torch::Tensor& terminated,
+                       bool average_reward, double gamma, double rho) {
+  const torch::Tensor bootstrap = (1.0 - terminated) * next_value;
+  return average_reward ? reward - rho + bootstrap : reward + gamma * bootstrap;
+}
+
+SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex, const UpdateHooks* hooks) {
   Impl& s = *impl_;
   const SacConfig& c = s.config;
   std::unique_lock<std::mutex> gather;
@@ -166,13 +173,18 @@ SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex) {
   rew = rew.to(s.device), done = done.to(s.device);
   const torch::Tensor alpha = s.log_alpha.exp().detach().to(s.device);
 
-  // critics: soft Bellman target with the twin minimum
+  // critics: soft Bellman target with the twin minimum (discounted, or average reward)
   torch::Tensor target;
+  SacMetrics m;
   {
     torch::NoGradGuard no_grad;
+    if (hooks && hooks->reward) rew = hooks->reward(obs, act).detach();
+    const bool average = hooks && hooks->average_reward;
+    m.rho = average ? (hooks->rho ? hooks->rho(rew) : rew.mean().item<double>()) : 0.0;
+    m.reward_mean = rew.mean().item<double>();
     auto [next_a, next_logp] = s.policy->sample(next);
     auto [t1, t2] = s.target->forward(next, next_a);
-    target = rew + c.gamma * (1.0 - done) * (torch::min(t1, t2) - alpha * next_logp);
+    target = tdTarget(rew, torch::min(t1, t2) - alpha * next_logp, done, average, c.gamma, m.rho);
   }
   auto [q1, q2] = s.critic->forward(obs, act);
   const torch::Tensor q_loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
@@ -189,7 +201,6 @@ SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex) {
   s.policy_opt.step();
 
   // temperature: match the target entropy -dim(A)
-  SacMetrics m;
   if (c.auto_alpha) {
     const torch::Tensor alpha_loss =
         -(s.log_alpha.to(s.device) * (logp.detach() - static_cast<double>(s.act_dim))).mean();
@@ -198,6 +209,7 @@ SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex) {
     s.alpha_opt.step();
   }
   nn::polyakUpdate(*s.target, *s.critic, c.tau);
+  if (hooks && hooks->after_update) hooks->after_update(obs, act);
   ++s.updates;
   m.q_loss = q_loss.item<double>();
   m.policy_loss = policy_loss.item<double>();

@@ -96,6 +96,6 @@ struct TrainResult {
 // trains until config.total_steps transitions; `eval` is called every eval_every steps. Throws
 // SimulationError, keeping the last good checkpoint, when an update produces non-finite values.
 TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& config,
-                     const std::function<EvalResult(Sac&)>& eval);
+                     const std::function<EvalResult(Sac&)>& eval, const UpdateHooks* hooks = nullptr);
 
 }  // namespace cassie_irl::rl

@@ -36,7 +36,11 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log = nullptr);
 
 struct SacMetrics {
   double q_loss = 0.0, policy_loss = 0.0, alpha = 0.0, entropy = 0.0, q_mean = 0.0;
+  double reward_mean = 0.0;  // of the batch's rewards (learned ones under IPMD)
+  double rho = 0.0;          // the average-reward estimate used (average-reward criterion)
 };
+
+struct UpdateHooks;  // rl/sac_hooks.h (LibTorch)
 
 class Sac {
  public:
@@ -49,7 +53,8 @@ class Sac {
   void act(const double* obs, int n, double* actions, bool deterministic);
   // one gradient step of critics, policy and temperature on a batch drawn from the buffer; when
   // buffer_mutex is given it is held while the batch is gathered (an actor may be adding)
-  SacMetrics update(const ReplayBuffer& buffer, std::mutex* buffer_mutex = nullptr);
+  SacMetrics update(const ReplayBuffer& buffer, std::mutex* buffer_mutex = nullptr,
+                    const UpdateHooks* hooks = nullptr);
   // for an actor on another thread: act() then reads a copy of the policy, refreshed by
   // syncActor(), so acting never races with an update
   void enableActorCopy();

@@ -1,0 +1,65 @@
+// Inverse Policy Mirror Descent (Wu et al. 2023): learns a reward r_theta(s, a) from expert
+// transitions while a SAC-style agent learns under it, with the average-reward criterion.
+//
+// Per learner update (trainSac with Ipmd::hooks()):
+//   policy evaluation  Q(s, a) <- r_theta(s, a) - rho + min Q'(s', a') - alpha log pi(a'|s')
+//                      (no discount; rho = the batch mean of r_theta, or a running mean);
+//   policy step        the SAC actor step (the mirror-descent step with eta = 0, as the
+//                      authors' code does: with entropy regularisation the KL-to-previous-policy
+//                      term only rescales the step, and the SAC step is what is known to work);
+//   reward step        descend  mean r(agent) - mean r(expert) + lambda ||r||  (lambda = 0.05),
+//                      pushing expert state-actions up and the agent's down.
+// `average_reward: false` gives the discounted MaxEnt-IRL comparison (gamma of the SAC config).
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "cassie_irl/rl/replay_buffer.h"
+#include "cassie_irl/rl/sac.h"
+
+namespace cassie_irl::rl {
+
+struct IpmdConfig {
+  NetworkSizes reward_net;        // MLP on (s, a), or on s alone with state_only
+  bool state_only = false;
+  double lr_reward = 3e-4;
+  double reward_l2 = 0.05;        // lambda
+  bool average_reward = true;     // false: the discounted criterion
+  std::string rho = "batch_mean"; // batch_mean | running
+  double rho_momentum = 0.99;     // running: rho <- m rho + (1 - m) batch mean
+  int reward_every = 1;           // learner updates per reward step
+  int reward_batch = 512;         // expert and agent transitions per reward step
+  std::uint64_t seed = 0;
+};
+
+// reads the `ipmd:` keys of a YAML file; every key optional; throws ConfigError
+IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log = nullptr);
+
+struct UpdateHooks;
+
+class Ipmd {
+ public:
+  // `expert` holds the demonstrations (observations and actions in policy units); it must
+  // outlive this object. Throws InvalidArgument on an empty buffer or other dimensions.
+  Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffer& expert);
+  ~Ipmd();
+
+  // pass to trainSac together with the agent
+  const UpdateHooks& hooks() const;
+  // r_theta of n state-actions (row-major; actions in policy units)
+  void reward(const double* obs, const double* act, int n, double* out) const;
+  double lastRewardLoss() const;
+  double rho() const;
+  long rewardSteps() const;
+  void saveReward(const std::string& path) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cassie_irl::rl

@@ -1,0 +1,148 @@
+#include "cassie_irl/rl/ipmd.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/yaml_config.h"
+#include "cassie_irl/nn/networks.h"
+#include "cassie_irl/rl/sac_hooks.h"
+
+namespace cassie_irl::rl {
+
+IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
+  const YAML::Node root = loadYamlFile(path, "IPMD config");
+  const YAML::Node n = root["ipmd"] ? root["ipmd"] : root;
+  IpmdConfig c;
+  auto read = [&](const char* key, auto& v) { readKey(n, key, v, path, log, "ipmd."); };
+  read("state_only", c.state_only);
+  read("lr_reward", c.lr_reward);
+  read("reward_l2", c.reward_l2);
+  read("average_reward", c.average_reward);
+  read("rho", c.rho);
+  read("rho_momentum", c.rho_momentum);
+  read("reward_every", c.reward_every);
+  read("reward_batch", c.reward_batch);
+  read("seed", c.seed);
+  if (n["reward_hidden"]) c.reward_net.hidden = n["reward_hidden"].as<std::vector<int>>();
+  if (c.rho != "batch_mean" && c.rho != "running") {
+    throw ConfigError("IPMD config '" + path + "': rho must be batch_mean or running, got '" + c.rho + "'");
+  }
+  if (c.reward_every < 1 || c.reward_batch < 1 || c.lr_reward <= 0) {
+    throw ConfigError("IPMD config '" + path + "': reward_every, reward_batch >= 1 and lr_reward > 0 required");
+  }
+  return c;
+}
+
+struct Ipmd::Impl {
+  Impl(int obs_dim, int act_dim, const IpmdConfig& c, const ReplayBuffer& e)
+      : config(c),
+        obs_dim(obs_dim),
+        act_dim(act_dim),
+        expert(e),
+        net(c.state_only ? obs_dim : obs_dim + act_dim, 1, nn::MlpConfig{c.reward_net.hidden, c.reward_net.activation}),
+        opt(net->parameters(), torch::optim::AdamOptions(c.lr_reward)),
+        rng(c.seed) {}
+
+  torch::Tensor r(const torch::Tensor& obs, const torch::Tensor& act) {
+    return net->forward(config.state_only ? obs : torch::cat({obs, act}, -1));
+  }
+
+  // one reward step on the agent's batch and an expert batch
+  void step(const torch::Tensor& agent_obs, const torch::Tensor& agent_act) {
+    std::uniform_int_distribution<long> pick(0, expert.size() - 1);
+    const int b = config.reward_batch;
+    torch::Tensor eo = torch::empty({b, obs_dim}), ea = torch::empty({b, act_dim});
+    float* po = eo.data_ptr<float>();
+    float* pa = ea.data_ptr<float>();
+    for (int i = 0; i < b; ++i) {
+      const long k = pick(rng);
+      std::copy_n(expert.obs(k), obs_dim, po + static_cast<long>(i) * obs_dim);
+      std::copy_n(expert.action(k), act_dim, pa + static_cast<long>(i) * act_dim);
+    }
+    const long na = std::min<long>(agent_obs.size(0), b);
+    const torch::Tensor r_agent = r(agent_obs.slice(0, 0, na).cpu(), agent_act.slice(0, 0, na).cpu());
+    const torch::Tensor r_expert = r(eo, ea);
+    const torch::Tensor all = torch::cat({r_agent, r_expert}, 0);
+    const torch::Tensor loss = r_agent.mean() - r_expert.mean() + config.reward_l2 * all.pow(2).mean().sqrt();
+    opt.zero_grad();
+    loss.backward();
+    opt.step();
+    last_loss = loss.item<double>();
+    ++steps;
+  }
+
+  IpmdConfig config;
+  int obs_dim, act_dim;
+  const ReplayBuffer& expert;
+  nn::Mlp net;
+  torch::optim::Adam opt;
+  std::mt19937_64 rng;
+  UpdateHooks hooks;
+  double last_loss = 0.0, running_rho = 0.0;
+  bool rho_started = false;
+  long steps = 0, calls = 0;
+};
+
+Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffer& expert) {
+  if (expert.size() == 0) throw InvalidArgument("IPMD needs expert transitions; the demonstration buffer is empty");
+  if (expert.obsDim() != obs_dim || expert.actDim() != act_dim) {
+    throw InvalidArgument("demonstrations have observations of " + std::to_string(expert.obsDim()) + " and actions of " +
+                          std::to_string(expert.actDim()) + " values; the agent has " + std::to_string(obs_dim) +
+                          " and " + std::to_string(act_dim));
+  }
+  for (long i = 0; i < expert.size(); ++i) {
+    for (int k = 0; k < obs_dim; ++k) {
+      if (!std::isfinite(expert.obs(i)[k]) || !std::isfinite(expert.nextObs(i)[k])) {
+        throw InvalidArgument("demonstration " + std::to_string(i) + " holds a non-finite observation");
+      }
+    }
+    for (int k = 0; k < act_dim; ++k) {
+      if (!std::isfinite(expert.action(i)[k])) throw InvalidArgument("demonstration " + std::to_string(i) + " holds a non-finite action");
+    }
+  }
+  torch::manual_seed(config.seed + 7);
+  impl_ = std::make_unique<Impl>(obs_dim, act_dim, config, expert);
+  Impl* s = impl_.get();
+  s->hooks.average_reward = config.average_reward;
+  s->hooks.reward = [s](const torch::Tensor& obs, const torch::Tensor& act) {
+    torch::NoGradGuard no_grad;
+    return s->r(obs.cpu(), act.cpu()).to(obs.device());
+  };
+  s->hooks.rho = [s](const torch::Tensor& r) {
+    const double mean = r.mean().item<double>();
+    if (s->config.rho == "batch_mean") return mean;
+    s->running_rho = s->rho_started ? s->config.rho_momentum * s->running_rho + (1 - s->config.rho_momentum) * mean : mean;
+    s->rho_started = true;
+    return s->running_rho;
+  };
+  s->hooks.after_update = [s](const torch::Tensor& obs, const torch::Tensor& act) {
+    if (++s->calls % s->config.reward_every == 0) s->step(obs, act);
+  };
+}
+
+Ipmd::~Ipmd() = default;
+const UpdateHooks& Ipmd::hooks() const { return impl_->hooks; }
+double Ipmd::lastRewardLoss() const { return impl_->last_loss; }
+double Ipmd::rho() const { return impl_->running_rho; }
+long Ipmd::rewardSteps() const { return impl_->steps; }
+
+void Ipmd::reward(const double* obs, const double* act, int n, double* out) const {
+  torch::NoGradGuard no_grad;
+  torch::Tensor o = torch::empty({n, impl_->obs_dim}), a = torch::empty({n, impl_->act_dim});
+  for (long i = 0; i < static_cast<long>(n) * impl_->obs_dim; ++i) o.data_ptr<float>()[i] = static_cast<float>(obs[i]);
+  for (long i = 0; i < static_cast<long>(n) * impl_->act_dim; ++i) a.data_ptr<float>()[i] = static_cast<float>(act[i]);
+  const torch::Tensor r = impl_->r(o, a).contiguous();
+  for (int i = 0; i < n; ++i) out[i] = r.data_ptr<float>()[i];
+}
+
+void Ipmd::saveReward(const std::string& path) const {
+  torch::serialize::OutputArchive ar;
+  impl_->net->save(ar);
+  const std::string tmp = path + ".tmp";
+  ar.save_to(tmp);
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+}  // namespace cassie_irl::rl
