@@ -80,11 +80,15 @@ add_library(cassie_irl_learn
   src/rl/sac.cpp
   src/rl/learner.cpp
   src/rl/ipmd.cpp
+  src/rl/pendulum_irl.cpp
 )
 target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
 
 add_executable(train_sac src/apps/train_sac.cpp)
 target_link_libraries(train_sac cassie_irl_learn)
+
+add_executable(ipmd_pendulum src/apps/ipmd_pendulum.cpp)
+target_link_libraries(ipmd_pendulum cassie_irl_learn)
 
 add_executable(bench_sac bench/bench_sac.cpp)
 target_link_libraries(bench_sac cassie_irl_learn)

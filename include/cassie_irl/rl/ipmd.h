@@ -30,7 +30,7 @@ struct IpmdConfig {
   bool average_reward = true;     // false: the discounted criterion
   std::string rho = "batch_mean"; // batch_mean | running
   double rho_momentum = 0.99;     // running: rho <- m rho + (1 - m) batch mean
-  int reward_every = 1;           // learner updates per reward step
+  int reward_every = 10;          // learner updates per reward step (1 destabilised the pendulum agent late in training)
   int reward_batch = 512;         // expert and agent transitions per reward step
   std::uint64_t seed = 0;
 };
