@@ -26,6 +26,13 @@ torch::Tensor rows(const ReplayBuffer& b, const std::vector<long>& idx, int widt
   return t;
 }
 
+// the hidden widths of policy then critic: what a checkpoint must match to be loaded
+std::vector<int64_t> hiddenShape(const SacConfig& c) {
+  std::vector<int64_t> shape(c.policy.hidden.begin(), c.policy.hidden.end());
+  shape.insert(shape.end(), c.critic.hidden.begin(), c.critic.hidden.end());
+  return shape;
+}
+
 torch::Tensor bytesToTensor(const std::string& s) {
   torch::Tensor t = torch::empty({static_cast<long>(s.size())}, torch::kUInt8);
   std::copy(s.begin(), s.end(), t.data_ptr<std::uint8_t>());
@@ -236,8 +243,7 @@ void Sac::save(const std::string& path) const {
   ar.write("log_alpha", s.log_alpha.detach().clone());
   ar.write("updates", torch::tensor({static_cast<int64_t>(s.updates)}));
   ar.write("dims", torch::tensor({static_cast<int64_t>(s.obs_dim), static_cast<int64_t>(s.act_dim)}));
-  std::vector<int64_t> shape(s.config.policy.hidden.begin(), s.config.policy.hidden.end());
-  shape.insert(shape.end(), s.config.critic.hidden.begin(), s.config.critic.hidden.end());
+  const std::vector<int64_t> shape = hiddenShape(s.config);
   ar.write("hidden", torch::tensor(shape));
   std::ostringstream rng;
   rng << s.rng;
@@ -267,8 +273,7 @@ void Sac::load(const std::string& path) {
   torch::Tensor dims, hidden;
   ar.read("dims", dims);
   ar.read("hidden", hidden);
-  std::vector<int64_t> shape(s.config.policy.hidden.begin(), s.config.policy.hidden.end());
-  shape.insert(shape.end(), s.config.critic.hidden.begin(), s.config.critic.hidden.end());
+  const std::vector<int64_t> shape = hiddenShape(s.config);
   if (dims[0].item<int64_t>() != s.obs_dim || dims[1].item<int64_t>() != s.act_dim ||
       hidden.numel() != static_cast<int64_t>(shape.size()) ||
       !torch::equal(hidden, torch::tensor(shape))) {
