@@ -1,5 +1,6 @@
 // SAC cost on this machine, in one run: one update at batch 512 with the paper's sizes (ms), its
-// FLOPs over the measured sgemm throughput (efficiency), batch-1 policy inference (us), and
+// FLOPs over the measured sgemm throughput (efficiency), an IPMD update against it (ratio),
+// batch-1 policy inference (us), and
 // end-to-end training throughput on Cassie (samples/s, updates/s) with the share of time in
 // simulation vs learning.
 //
@@ -15,6 +16,7 @@
 #include <torch/torch.h>
 
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/rl/ipmd.h"
 #include "cassie_irl/rl/learner.h"
 
 using namespace cassie_irl;
@@ -86,6 +88,20 @@ int main(int argc, char** argv) {
     std::cout << "  SAC update: " << std::setprecision(2) << ms << " ms, " << std::setprecision(2)
               << flops / 1e9 << " GFLOP -> " << std::setprecision(1) << flops / (ms * 1e-3) / 1e9
               << " GFLOP/s = " << 100.0 * flops / (ms * 1e-3) / 1e9 / gflops << "% of sgemm\n";
+
+    // IPMD on the same batch: r_theta (256x256 on (s, a)) in the TD target and a reward step
+    for (int every : {1, 10}) {
+      rl::IpmdConfig ic;
+      ic.reward_batch = batch;
+      ic.reward_every = every;
+      rl::Ipmd ipmd(obs, act, ic, buffer);
+      for (int i = 0; i < 10; ++i) sac.update(buffer, nullptr, &ipmd.hooks());
+      const auto ti = Clock::now();
+      for (int i = 0; i < updates; ++i) sac.update(buffer, nullptr, &ipmd.hooks());
+      const double ipmd_ms = seconds(ti) / updates * 1e3;
+      std::cout << "  IPMD update (reward step every " << every << "): " << std::setprecision(2) << ipmd_ms
+                << " ms = " << ipmd_ms / ms << " x the SAC update\n";
+    }
 
     std::vector<double> a1(act);
     for (int i = 0; i < 100; ++i) sac.act(o.data(), 1, a1.data(), true);
