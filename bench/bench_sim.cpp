@@ -125,7 +125,6 @@ int main(int argc, char** argv) {
   std::cout << std::fixed << std::setprecision(0);
 
   sim::SimConfig cfg = sim::loadSimConfig(sim::resolvePath("config/sim.yaml"));
-  double flat_bare = 0.0;
   for (const char* terrain : sim::kTerrainNames) {
     cfg.terrain = terrain;
     cfg.start_on_gantry = false;
@@ -134,7 +133,6 @@ int main(int argc, char** argv) {
     PdLoop pd = makePd(s.model(), s.data(), motorJoints("_"));
     const double bare = bareRate(s.model(), stand, pd, seconds);
     const double full = cassieSimRate(s, seconds);
-    if (std::string(terrain) == "flat") flat_bare = bare;
     std::cout << "  cassie_irl " << std::setw(8) << terrain << ": bare mj_step+PD " << std::setw(7)
               << bare << "   CassieSim loop " << std::setw(7) << full << "   overhead "
               << std::setprecision(1) << 100.0 * (bare / full - 1.0) << "%\n"
@@ -168,7 +166,6 @@ int main(int argc, char** argv) {
               << " alternating rounds: " << std::setprecision(2) << median(ratios) << "  [min "
               << *std::min_element(ratios.begin(), ratios.end()) << ", max "
               << *std::max_element(ratios.begin(), ratios.end()) << "]\n";
-    (void)flat_bare;
   } else {
     std::cout << "  (pass --menagerie PATH/scene.xml for the reference model's figure)\n";
   }

@@ -21,7 +21,7 @@ struct Recorded {
 
 // runs the imitation MDP from phase 0 with small random residuals and writes what the graph
 // would record: a state per step and the PD target answering it
-Recorded recordEpisode(const std::string& path, int steps, std::uint64_t episode, rosbag::Bag& bag,
+Recorded recordEpisode(int steps, std::uint64_t episode, rosbag::Bag& bag,
                        bool drop_one_state = false, bool short_target = false) {
   env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
   c.random_phase = false;
@@ -58,7 +58,6 @@ Recorded recordEpisode(const std::string& path, int steps, std::uint64_t episode
     rec.actions.push_back(a);
     e.step(da, obs.data());
   }
-  (void)path;
   return rec;
 }
 
@@ -69,8 +68,8 @@ TEST(Demonstrations, ReaderReproducesTheMdpTransitions) {
   Recorded r0, r1;
   {
     rosbag::Bag bag(path, rosbag::bagmode::Write);
-    r0 = recordEpisode(path, 8, 0, bag);
-    r1 = recordEpisode(path, 6, 1, bag);
+    r0 = recordEpisode(8, 0, bag);
+    r1 = recordEpisode(6, 1, bag);
   }
   graph::DemonstrationStats stats;
   const rl::ReplayBuffer demo = graph::readDemonstrations(path, {}, &stats);
@@ -114,12 +113,12 @@ TEST(Demonstrations, BadBagsAreRefusedWithTheReason) {
   expectError(path, "no messages on /cassie/pd_target");
   {
     rosbag::Bag bag(path, rosbag::bagmode::Write);
-    recordEpisode(path, 4, 0, bag, /*drop_one_state=*/true);
+    recordEpisode(4, 0, bag, /*drop_one_state=*/true);
   }
   expectError(path, "answers no recorded state");
   {
     rosbag::Bag bag(path, rosbag::bagmode::Write);
-    recordEpisode(path, 4, 0, bag, false, /*short_target=*/true);
+    recordEpisode(4, 0, bag, false, /*short_target=*/true);
   }
   expectError(path, "PD target of episode 0 step 1");
 }

@@ -31,23 +31,28 @@ std::vector<std::unique_ptr<env::Env>> pendulums(int n, std::uint64_t seed) {
   return envs;
 }
 
+rl::LearnerConfig pendulumLearner(const std::string& dir, long eval_every, long checkpoint_every) {
+  rl::LearnerConfig lc;
+  lc.total_steps = 12000;
+  lc.start_steps = 1000;
+  lc.update_after = 500;
+  lc.eval_every = eval_every;
+  lc.eval_episodes = 5;
+  lc.checkpoint_every = checkpoint_every;
+  lc.out_dir = dir;
+  lc.resume = false;
+  lc.progress = false;
+  std::filesystem::remove_all(dir);
+  return lc;
+}
+
 }  // namespace
 
 TEST(Sac, LearnsPendulumSwingUp) {
   env::VecEnv vec(pendulums(1, 1), 1);
   rl::VecEnvSource source(vec);
   rl::Sac sac(3, 1, smallSac(1));
-  rl::LearnerConfig lc;
-  lc.total_steps = 12000;
-  lc.start_steps = 1000;
-  lc.update_after = 500;
-  lc.eval_every = 2000;
-  lc.eval_episodes = 5;
-  lc.checkpoint_every = 0;
-  lc.out_dir = "/tmp/cassie_irl_test_sac";
-  lc.resume = false;
-  lc.progress = false;
-  std::filesystem::remove_all(lc.out_dir);
+  const rl::LearnerConfig lc = pendulumLearner("/tmp/cassie_irl_test_sac", 2000, 0);
   env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
   // the random policy's score on the same evaluation episodes, for reference
   const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
@@ -81,19 +86,9 @@ TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
   env::VecEnv vec(pendulums(1, 2), 1);
   rl::VecEnvSource source(vec);
   rl::Sac sac(3, 1, smallSac(2));
-  rl::LearnerConfig lc;
-  lc.total_steps = 12000;
-  lc.start_steps = 1000;
-  lc.update_after = 500;
-  lc.eval_every = 4000;
-  lc.eval_episodes = 5;
-  lc.checkpoint_every = 6000;
-  lc.out_dir = "/tmp/cassie_irl_test_sac_concurrent";
-  lc.resume = false;
-  lc.progress = false;
+  rl::LearnerConfig lc = pendulumLearner("/tmp/cassie_irl_test_sac_concurrent", 4000, 6000);
   lc.concurrent = true;
   lc.max_lag = 50;
-  std::filesystem::remove_all(lc.out_dir);
   env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
   const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
     return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);

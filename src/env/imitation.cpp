@@ -118,11 +118,6 @@ const gait::ReferenceSample& ImitationEnv::nextReference() const {
   return reference_->samples[(phase_ + 1) % reference_->size()];
 }
 
-double ImitationEnv::referenceXOffset(int steps_ahead) const {
-  const int n = reference_->size();
-  return x0_ + ((phase_ + steps_ahead) / n + cycles_) * reference_->forward_progression;
-}
-
 void ImitationEnv::observe(double* obs) const {
   const sim::SensorSnapshot& s = sim_.sensors();
   buildObservation(s, nextReference(), sim_.index(),
@@ -134,7 +129,6 @@ void ImitationEnv::reset(double* obs) {
   phase_ = config_.random_phase ? std::uniform_int_distribution<int>(0, n - 1)(rng_) : 0;
   cycles_ = 0;
   steps_ = 0;
-  x0_ = 0.0;
   const gait::ReferenceSample& s = reference_->samples[phase_];
   sim::MotorArray q{};
   std::copy(s.motor_target.begin(), s.motor_target.end(), q.begin());
@@ -183,8 +177,7 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
 
   StepResult r;
   const sim::SensorSnapshot& s = sim_.sensors();
-  terms_ = imitationReward(s, ref, sim_.index(), x0_ + cycles_ * reference_->forward_progression,
-                           config_.reward);
+  terms_ = imitationReward(s, ref, sim_.index(), cycles_ * reference_->forward_progression, config_.reward);
   r.reward = terms_.total;
   const double ground = sim_.heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
   r.terminated = status != sim::StepStatus::kOk || s.pelvis_position[2] - ground < config_.min_height ||

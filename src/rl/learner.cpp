@@ -171,7 +171,6 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
   std::atomic<long> shared_steps{st.steps}, sitting_updates{0};
   std::atomic<bool> stop{false};
   std::string learner_error;
-  const long updates_at_start = sac.updates();
   auto allowedUpdates = [&](long steps) {
     return static_cast<long>(std::max(0L, steps - c.update_after) * c.updates_per_step);
   };
@@ -316,7 +315,6 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
   stop = true;
   if (learner.joinable()) learner.join();
   failIfDiverged();
-  (void)updates_at_start;
   checkpoint();
   if (c.progress) std::cerr << "\n";
   result.steps = st.steps;

@@ -103,9 +103,8 @@ class ImitationEnv : public Env {
   sim::CassieSim& sim() { return sim_; }
   const gait::ReferenceTrajectory& reference() const { return *reference_; }
   const ImitationEnvConfig& config() const { return config_; }
-  // the reference sample the next action aims at, with its x offset (for controllers)
+  // the reference sample the next action aims at
   const gait::ReferenceSample& nextReference() const;
-  double referenceXOffset(int steps_ahead) const;
 
  private:
   void observe(double* obs) const;
@@ -117,7 +116,6 @@ class ImitationEnv : public Env {
   int phase_ = 0;    // index of the current reference sample
   int cycles_ = 0;   // completed cycles since reset (x offset = cycles * progression)
   int steps_ = 0;
-  double x0_ = 0.0;  // episode start offset of the reference
   ImitationTerms terms_;
 };
 
