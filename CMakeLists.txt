@@ -35,6 +35,7 @@ add_library(cassie_irl_core
   src/model/mujoco_model.cpp
   src/model/cassie_index.cpp
   src/model/loop_closure.cpp
+  src/model/inverse_dynamics.cpp
   src/model/standing_pose.cpp
   src/model/urdf_model.cpp
   src/sim/motor_model.cpp
@@ -65,6 +66,9 @@ target_link_libraries(cassie_run cassie_irl_core)
 
 add_executable(make_gait src/apps/make_gait.cpp)
 target_link_libraries(make_gait cassie_irl_core)
+
+add_executable(eval_imitation src/apps/eval_imitation.cpp)
+target_link_libraries(eval_imitation cassie_irl_core)
 
 add_executable(bench_env bench/bench_env.cpp)
 target_link_libraries(bench_env cassie_irl_core)
@@ -125,7 +129,7 @@ install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY msg srv rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac
+install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac eval_imitation
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

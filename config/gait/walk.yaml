@@ -8,3 +8,4 @@ lateral_sway: 0.03        # m
 foot_spacing: 0.27        # m between the two foot points
 swing_fraction: 0.4       # each foot in the air for 40 % of the cycle
 foot_x_offset: 0.0
+pd_feedforward: true    # a-hat carries the inverse-dynamics torque through the PD (gait_generator.h)

@@ -44,7 +44,10 @@ int main(int argc, char** argv) {
               << "  IK: all converged " << std::boolalpha << rep.all_converged << ", within limits "
               << rep.within_limits << std::scientific << std::setprecision(1) << ", worst foot error "
               << rep.max_foot_error * 1e3 << " mm, sole/heading " << rep.max_foot_orientation_error
-              << " rad, loop gap " << rep.max_loop_violation * 1e3 << " mm\n";
+              << " rad, loop gap " << rep.max_loop_violation * 1e3 << " mm\n"
+              << "  PD feed-forward " << (params.pd_feedforward ? "on" : "off") << std::fixed
+              << std::setprecision(1) << ": largest inverse-dynamics torque " << rep.max_feedforward_torque
+              << " N m, largest unsupplied residual " << rep.max_dynamics_residual << "\n";
     return rep.all_converged && rep.within_limits ? 0 : 3;
   } catch (const std::exception& e) {
     std::cerr << "[make_gait] error: " << e.what() << "\n";

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cassie_irl/model/loop_closure.h"
+#include "cassie_irl/model/inverse_dynamics.h"
 #include "cassie_irl/model/mujoco_model.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -41,38 +41,9 @@ StandingController::StandingController(const StandingControllerConfig& config) :
   // torques that balance gravity (least squares, minimum norm)
   model::MjDataPtr d = model::makeData(m);
   std::copy(qpos_.data(), qpos_.data() + qpos_.size(), d->qpos);
-  mj_forward(m, d.get());
-  const int nv = m->nv;
-  std::vector<Eigen::VectorXd> cols;
-  for (std::size_t k = 0; k < model::kNumMotors; ++k) {
-    Eigen::VectorXd c = Eigen::VectorXd::Zero(nv);
-    c(ix.motor_dof[k]) = 1.0;
-    cols.push_back(c);
-  }
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> j1(3, nv), j2(3, nv);
-  for (int leg = 0; leg < 2; ++leg) {
-    mj_jacSite(m, d.get(), j1.data(), nullptr, ix.foot_site[leg]);
-    for (int a = 0; a < 3; ++a) cols.push_back(j1.row(a).transpose());
-  }
-  for (int eq = 0; eq < m->neq; ++eq) {
-    if (m->eq_type[eq] != mjEQ_CONNECT) continue;
-    mjtNum p1[3], p2[3];
-    model::connectAnchors(m, d.get(), eq, p1, p2);
-    model::connectJacobian(m, d.get(), eq, p1, p2, j1.data(), j2.data());
-    for (int a = 0; a < 3; ++a) cols.push_back(j1.row(a).transpose());
-  }
-  for (int j = 0; j < m->njnt; ++j) {
-    if (m->jnt_stiffness[j] > 0) {
-      Eigen::VectorXd c = Eigen::VectorXd::Zero(nv);
-      c(m->jnt_dofadr[j]) = 1.0;
-      cols.push_back(c);
-    }
-  }
-  Eigen::MatrixXd A(nv, static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t i = 0; i < cols.size(); ++i) A.col(static_cast<Eigen::Index>(i)) = cols[i];
-  const Eigen::Map<const Eigen::VectorXd> bias(d->qfrc_bias, nv);
-  const Eigen::VectorXd x = A.completeOrthogonalDecomposition().solve(bias);
-  for (std::size_t k = 0; k < model::kNumMotors; ++k) tau_ff_[k] = x(static_cast<Eigen::Index>(k));
+  const model::InverseDynamicsResult statics =
+      model::cassieInverseDynamics(m, d.get(), ix, Eigen::VectorXd::Zero(m->nv), {true, true});
+  tau_ff_ = statics.motor_torque;
 }
 
 StandingController::~StandingController() = default;

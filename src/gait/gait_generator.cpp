@@ -42,6 +42,7 @@ GaitParams loadGaitParams(const std::string& path, std::ostream* log) {
   read("foot_spacing", p.foot_spacing);
   read("swing_fraction", p.swing_fraction);
   read("foot_x_offset", p.foot_x_offset);
+  read("pd_feedforward", p.pd_feedforward);
   p.validate();
   return p;
 }

@@ -1,5 +1,6 @@
 #include "cassie_irl/gait/reference_trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -8,6 +9,8 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/gait/cassie_ik.h"
+#include "cassie_irl/model/inverse_dynamics.h"
+#include "cassie_irl/model/mujoco_model.h"
 
 namespace cassie_irl::gait {
 namespace {
@@ -22,6 +25,32 @@ IkTarget targetFor(const GaitSample& g, const CassieIk& ik) {
     t.feet[leg].heading = 0.0;
   }
   return t;
+}
+
+// a-hat = q-hat + (tau + kd q-hat-dot) / kp per motor, tau from the inverse dynamics of the
+// cycle (q-hat-dd by central differences of q-hat-dot, the cycle being periodic), the stance
+// feet of the contact schedule carrying the robot; tau within the motors' torque limits
+void addPdFeedforward(const CassieIk& ik, ReferenceTrajectory& traj, ReferenceReport* rep) {
+  const mjModel* m = ik.model();
+  const model::CassieIndex& ix = ik.index();
+  model::MjDataPtr d = model::makeData(m);
+  const int n = traj.size();
+  for (int i = 0; i < n; ++i) {
+    ReferenceSample& s = traj.samples[i];
+    const Eigen::VectorXd qacc =
+        (traj.samples[(i + 1) % n].qvel - traj.samples[(i + n - 1) % n].qvel) / (2 * traj.control_dt);
+    std::copy(s.qpos.data(), s.qpos.data() + s.qpos.size(), d->qpos);
+    std::copy(s.qvel.data(), s.qvel.data() + s.qvel.size(), d->qvel);
+    const model::InverseDynamicsResult id = model::cassieInverseDynamics(m, d.get(), ix, qacc, s.stance, true);
+    for (std::size_t k = 0; k < model::kNumMotors; ++k) {
+      const model::MotorSpec& spec = model::motorSpec(k);
+      const double limit = spec.outputTorqueLimit();
+      const double tau = std::clamp(id.motor_torque[k], -limit, limit);
+      rep->max_feedforward_torque = std::max(rep->max_feedforward_torque, std::abs(id.motor_torque[k]));
+      s.motor_target[k] += (tau + spec.kd * s.qvel(ix.motor_dof[k])) / spec.kp;
+    }
+    rep->max_dynamics_residual = std::max(rep->max_dynamics_residual, id.residual);
+  }
 }
 
 }  // namespace
@@ -61,6 +90,7 @@ ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik,
     s.stance = g.stance;
     traj.samples.push_back(std::move(s));
   }
+  if (params.pd_feedforward) addPdFeedforward(ik, traj, &rep);
   if (report) *report = rep;
   return traj;
 }
@@ -78,7 +108,8 @@ void ReferenceTrajectory::save(const std::string& path) const {
     << "# gait.lateral_sway: " << params.lateral_sway << "\n"
     << "# gait.foot_spacing: " << params.foot_spacing << "\n"
     << "# gait.swing_fraction: " << params.swing_fraction << "\n"
-    << "# gait.foot_x_offset: " << params.foot_x_offset << "\n";
+    << "# gait.foot_x_offset: " << params.foot_x_offset << "\n"
+    << "# gait.pd_feedforward: " << (params.pd_feedforward ? 1 : 0) << "\n";
   f << "phase,time";
   for (int i = 0; i < nq; ++i) f << ",qpos" << i;
   for (int i = 0; i < nv; ++i) f << ",qvel" << i;
@@ -134,6 +165,8 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     opt("gait.foot_spacing", t.params.foot_spacing);
     opt("gait.swing_fraction", t.params.swing_fraction);
     opt("gait.foot_x_offset", t.params.foot_x_offset);
+    t.params.pd_feedforward = false;  // files written before the option held a-hat = q-hat
+    opt("gait.pd_feedforward", t.params.pd_feedforward);
     t.params.control_dt = t.control_dt;
   } catch (const std::exception&) {
     fail(lineno, "the header lacks nq, nv, control_dt or forward_progression, or one is not a number");

@@ -20,6 +20,10 @@ struct GaitParams {
   double foot_spacing = 0.27;  // lateral distance between the two foot points (m)
   double swing_fraction = 0.4; // share of the cycle each foot is in the air (<= 0.5)
   double foot_x_offset = 0.0;  // foot points ahead of the pelvis origin at mid-stance (m)
+  // reference PD targets a-hat that make the PD loop deliver the motion's inverse-dynamics torque
+  // at the reference state: a-hat = q-hat + (tau + kd q-hat-dot) / kp. Off: a-hat = q-hat (the
+  // stance legs then fold under the robot's weight and the policy's residual must hold it up).
+  bool pd_feedforward = true;
 
   double period() const { return samples_per_cycle * control_dt; }
   double speed() const { return stride / period(); }

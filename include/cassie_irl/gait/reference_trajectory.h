@@ -56,6 +56,8 @@ struct ReferenceReport {
   double max_foot_error = 0.0;        // m
   double max_foot_orientation_error = 0.0;  // rad
   double max_loop_violation = 0.0;    // m
+  double max_feedforward_torque = 0.0;  // largest |tau| of the inverse dynamics (N m), before limits
+  double max_dynamics_residual = 0.0;   // what the stance feet, loops and motors cannot supply
   bool all_converged = true;
   bool within_limits = true;
 };

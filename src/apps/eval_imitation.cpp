@@ -1,0 +1,170 @@
+// Evaluates a deterministic imitation policy (a cassie_irl_mlp_v1 file with action_scale, as
+// train_sac exports it) on the stage-1 imitation MDP and checks it against the expert's bar:
+// every episode runs its full length without a fall, mean per-step r_I >= 0.75 x (c1+c2+c3),
+// forward CoM speed within 20 % of the reference gait's.
+//
+//   eval_imitation POLICY.yaml [--env config/imitation.yaml] [--episodes 10] [--seed 20000]
+//                  [--trace FILE.csv] [--out SUMMARY.yaml]
+//
+// Prints one line per episode (length, how it ended, return, mean r_I and its three terms,
+// forward speed) and the verdict; exit status 0 when the bar is met, 2 when it is not.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/control/policy_network.h"
+#include "cassie_irl/env/imitation.h"
+
+using namespace cassie_irl;
+
+namespace {
+
+struct Episode {
+  int length = 0;
+  std::string ended = "time limit";
+  double ret = 0.0, joint = 0.0, com = 0.0, orient = 0.0;
+  double speed = 0.0;  // forward CoM speed (m/s)
+};
+
+double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc < 2) {
+      std::cerr << "usage: eval_imitation POLICY.yaml [--env config/imitation.yaml] [--episodes 10] "
+                   "[--seed 20000] [--trace FILE.csv] [--out SUMMARY.yaml]\n";
+      return 1;
+    }
+    const std::string policy_path = argv[1];
+    std::string env_path = "config/imitation.yaml", trace_path, out_path;
+    int episodes = 10;
+    std::uint64_t seed = 20000;
+    for (int i = 2; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw ConfigError("option '" + a + "' needs a value");
+        return argv[++i];
+      };
+      if (a == "--env") env_path = value();
+      else if (a == "--episodes") episodes = std::stoi(value());
+      else if (a == "--seed") seed = std::stoull(value());
+      else if (a == "--trace") trace_path = value();
+      else if (a == "--out") out_path = value();
+      else throw ConfigError("unknown option '" + a + "'");
+    }
+    if (episodes < 1) throw ConfigError("--episodes must be >= 1");
+
+    const std::string file = sim::resolvePath(policy_path);
+    const auto net = control::loadPolicyNetwork(file);
+    const YAML::Node meta = YAML::LoadFile(file);
+    if (!meta["action_scale"]) throw ConfigError("policy file '" + file + "' has no action_scale; export it with train_sac");
+    if (net->inputSize() != env::kObsDim || net->outputSize() != env::kActDim) {
+      throw ConfigError("policy file '" + file + "' maps " + std::to_string(net->inputSize()) + " -> " +
+                        std::to_string(net->outputSize()) + "; the imitation MDP needs " +
+                        std::to_string(env::kObsDim) + " -> " + std::to_string(env::kActDim));
+    }
+    const double scale = meta["action_scale"].as<double>();
+    env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(env_path));
+    ec.seed = seed;
+    if (std::abs(scale - ec.action_scale) > 1e-12) {
+      std::cout << "[eval_imitation] note: the policy's action_scale " << scale << " differs from the env's "
+                << ec.action_scale << "; using the policy's\n";
+    }
+    env::ImitationEnv env(ec);
+    const double dt = ec.sim.control_steps * env.sim().physicsTimestep();
+    const double ref_speed = env.reference().forward_progression / env.reference().period();
+    const double r_max = ec.reward.maximum();
+
+    std::ofstream trace;
+    if (!trace_path.empty()) {
+      trace.open(trace_path);
+      if (!trace) throw ConfigError("cannot write trace file '" + trace_path + "'");
+      trace << "episode,step,phase,reward,joint,com,orient,pelvis_x,pelvis_y,pelvis_z,com_x,com_vx\n";
+    }
+
+    Eigen::VectorXd obs(env::kObsDim), out(env::kActDim);
+    env::Action a{};
+    std::vector<Episode> eps;
+    for (int e = 0; e < episodes; ++e) {
+      Episode ep;
+      env.reset(obs.data());
+      const double x0 = env.sim().sensors().com_position[0];
+      for (;;) {
+        net->evaluate(obs, out);
+        for (int k = 0; k < env::kActDim; ++k) a[k] = scale * out(k);
+        const env::StepResult r = env.step(a, obs.data());
+        const env::ImitationTerms& t = env.lastTerms();
+        const sim::SensorSnapshot& s = env.sim().sensors();
+        ++ep.length;
+        ep.ret += r.reward;
+        ep.joint += t.joint;
+        ep.com += t.com;
+        ep.orient += t.orient;
+        if (trace) {
+          trace << e << "," << ep.length << "," << env.phase() << "," << r.reward << "," << t.joint << "," << t.com
+                << "," << t.orient << "," << s.pelvis_position[0] << "," << s.pelvis_position[1] << ","
+                << s.pelvis_position[2] << "," << s.com_position[0] << "," << s.com_velocity[0] << "\n";
+        }
+        if (r.terminated) {
+          const double ground = env.sim().heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
+          if (s.pelvis_position[2] - ground < ec.min_height) ep.ended = "fell (pelvis low)";
+          else if (r.reward < ec.min_reward) ep.ended = "r_I below min_reward";
+          else ep.ended = "simulation unstable";
+          break;
+        }
+        if (r.truncated) break;
+      }
+      ep.speed = (env.sim().sensors().com_position[0] - x0) / (ep.length * dt);
+      eps.push_back(ep);
+      std::cout << std::fixed << std::setprecision(3) << "episode " << e << ": " << ep.length << " steps, "
+                << ep.ended << ", return " << ep.ret << ", mean r_I " << ep.ret / ep.length << " (joint "
+                << ep.joint / ep.length << ", com " << ep.com / ep.length << ", orient " << ep.orient / ep.length
+                << "), speed " << ep.speed << " m/s\n";
+    }
+
+    std::vector<double> rets, per_step, speeds, lengths;
+    int falls = 0;
+    for (const Episode& ep : eps) {
+      rets.push_back(ep.ret);
+      per_step.push_back(ep.ret / ep.length);
+      speeds.push_back(ep.speed);
+      lengths.push_back(ep.length);
+      if (ep.ended != "time limit") ++falls;
+    }
+    const double mean_r = mean(per_step), mean_speed = mean(speeds);
+    const bool ok_falls = falls == 0;
+    const bool ok_reward = mean_r >= 0.75 * r_max;
+    const bool ok_speed = std::abs(mean_speed - ref_speed) <= 0.2 * ref_speed;
+    std::cout << std::fixed << std::setprecision(3) << "[eval_imitation] " << episodes << " episodes of up to "
+              << ec.episode_steps << " steps: falls " << falls << (ok_falls ? " (ok)" : " (bar: 0)")
+              << "; mean per-step r_I " << mean_r << " of " << r_max << " (bar " << 0.75 * r_max
+              << (ok_reward ? ", ok)" : ", missed)") << "; mean episodic r_I " << mean(rets) << "; forward speed "
+              << mean_speed << " m/s vs reference " << ref_speed << " (bar +-20 %"
+              << (ok_speed ? ", ok)" : ", missed)") << "; mean length " << mean(lengths) << "\n";
+    const bool pass = ok_falls && ok_reward && ok_speed;
+    std::cout << "[eval_imitation] verdict: " << (pass ? "meets the expert bar" : "does NOT meet the expert bar") << "\n";
+    if (!out_path.empty()) {
+      YAML::Emitter y;
+      y << YAML::BeginMap << YAML::Key << "policy" << YAML::Value << policy_path << YAML::Key << "env"
+        << YAML::Value << env_path << YAML::Key << "episodes" << YAML::Value << episodes << YAML::Key << "seed"
+        << YAML::Value << seed << YAML::Key << "falls" << YAML::Value << falls << YAML::Key << "mean_length"
+        << YAML::Value << mean(lengths) << YAML::Key << "mean_episodic_return" << YAML::Value << mean(rets)
+        << YAML::Key << "mean_step_reward" << YAML::Value << mean_r << YAML::Key << "reward_bar" << YAML::Value
+        << 0.75 * r_max << YAML::Key << "forward_speed" << YAML::Value << mean_speed << YAML::Key
+        << "reference_speed" << YAML::Value << ref_speed << YAML::Key << "meets_bar" << YAML::Value << pass
+        << YAML::EndMap;
+      std::ofstream(out_path) << y.c_str() << "\n";
+    }
+    return pass ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::cerr << "[eval_imitation] error: " << e.what() << "\n";
+    return 1;
+  }
+}
