@@ -18,8 +18,8 @@ find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 
 # ---------------------------------------------------------------- messages and services
-add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg)
-add_service_files(FILES ResetEpisode.srv SetTerrain.srv SetGantry.srv)
+add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg NetworkWeights.msg RewardTerms.msg)
+add_service_files(FILES ResetEpisode.srv SetTerrain.srv SetGantry.srv EvaluateReward.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -32,6 +32,7 @@ catkin_package(
 # ---------------------------------------------------------------- ROS-free core
 add_library(cassie_irl_core
   src/common/yaml_config.cpp
+  src/common/provenance.cpp
   src/model/mujoco_model.cpp
   src/model/cassie_index.cpp
   src/model/loop_closure.cpp
@@ -53,6 +54,7 @@ add_library(cassie_irl_core
   src/env/vec_env.cpp
   src/env/pendulum.cpp
   src/rl/replay_buffer.cpp
+  src/rl/reward_model.cpp
   src/control/standing_controller.cpp
   src/control/imitation_policy_controller.cpp
 )
@@ -85,14 +87,19 @@ add_library(cassie_irl_learn
   src/rl/learner.cpp
   src/rl/ipmd.cpp
   src/rl/pendulum_irl.cpp
+  src/rl/imitation_irl.cpp
 )
 target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
+
 
 add_executable(train_sac src/apps/train_sac.cpp)
 target_link_libraries(train_sac cassie_irl_learn)
 
 add_executable(ipmd_pendulum src/apps/ipmd_pendulum.cpp)
 target_link_libraries(ipmd_pendulum cassie_irl_learn)
+
+add_executable(train_ipmd src/apps/train_ipmd.cpp)
+target_link_libraries(train_ipmd cassie_irl_learn)
 
 add_executable(bench_sac bench/bench_sac.cpp)
 target_link_libraries(bench_sac cassie_irl_learn)
@@ -104,6 +111,7 @@ add_library(cassie_irl_ros
   src/ros/sim_bridge.cpp
   src/ros/policy_node.cpp
   src/ros/demonstrations.cpp
+  src/ros/reward_node.cpp
 )
 target_include_directories(cassie_irl_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(cassie_irl_ros PUBLIC cassie_irl_core ${catkin_LIBRARIES})
@@ -116,20 +124,24 @@ add_executable(sim_bridge nodes/sim_bridge.cpp)
 target_link_libraries(sim_bridge cassie_irl_ros)
 add_executable(policy nodes/policy.cpp)
 target_link_libraries(policy cassie_irl_ros)
+add_executable(reward_net nodes/reward_net.cpp)
+target_link_libraries(reward_net cassie_irl_ros)
+add_executable(ipmd_trainer nodes/ipmd_trainer.cpp)
+target_link_libraries(ipmd_trainer cassie_irl_ros cassie_irl_learn)
 add_executable(read_demonstrations nodes/read_demonstrations.cpp)
 target_link_libraries(read_demonstrations cassie_irl_ros)
 
 add_executable(bench_graph bench/bench_graph.cpp)
 target_link_libraries(bench_graph cassie_irl_ros)
 
-install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy
+install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy reward_net ipmd_trainer read_demonstrations
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY msg srv rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac eval_imitation
+install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac train_ipmd eval_imitation
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -174,6 +186,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_control test/test_main.cpp test/test_control.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_control cassie_irl_core)
+  add_rostest_gtest(test_reward_net test/rostest/reward_net.test test/rostest/test_reward_net.cpp)
+  target_link_libraries(test_reward_net cassie_irl_ros ${GTEST_LIBRARIES})
+  add_dependencies(test_reward_net sim_bridge policy reward_net)
   add_rostest(test/rostest/bag.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}
     DEPENDENCIES sim_bridge policy)
   add_rostest(test/rostest/rviz_screenshot.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}

@@ -23,7 +23,7 @@ learner:
   replay_capacity: 1000000
   eval_every: 20000
   eval_episodes: 5
-  checkpoint_every: 20000
+  checkpoint_every: 50000
   log_every: 4000
   concurrent: true            # updates on their own thread while the environments step
   max_lag: 200                # updates the learner may fall behind the ratio before sampling waits

@@ -16,26 +16,13 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/env/pendulum.h"
 #include "cassie_irl/rl/learner.h"
 
 using namespace cassie_irl;
 
-namespace {
-
-std::string gitCommit() {
-  std::string out;
-  if (FILE* p = popen(("git -C '" + sim::packageRoot() + "' rev-parse --short HEAD 2>/dev/null").c_str(), "r")) {
-    char buf[64];
-    if (fgets(buf, sizeof(buf), p)) out = buf;
-    pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out.empty() ? "unknown" : out;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   // glibc returns big blocks to the OS between updates otherwise (measured 2x slower steps)
@@ -47,8 +34,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     const std::string config_path = argv[1];
-    std::string command;
-    for (int i = 0; i < argc; ++i) command += std::string(i ? " " : "") + argv[i];
+    const std::string command = commandLine(argc, argv);
     rl::LearnerConfig lc = rl::loadLearnerConfig(config_path, &std::cout);
     for (int i = 2; i < argc; ++i) {
       const std::string a = argv[i];
@@ -111,7 +97,9 @@ int main(int argc, char** argv) {
     y << YAML::Key << "seed" << YAML::Value << lc.seed;
     y << YAML::Key << "samples" << YAML::Value << r.steps;
     y << YAML::Key << "updates" << YAML::Value << r.updates;
+    y << YAML::Key << "wall_seconds_total" << YAML::Value << r.total_wall_seconds;
     y << YAML::Key << "wall_seconds_this_sitting" << YAML::Value << r.wall_seconds;
+    y << YAML::Key << "machine" << YAML::Value << machineDescription();
     y << YAML::Key << "resumed" << YAML::Value << r.resumed;
     y << YAML::Key << "final_eval_10_episodes" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
       << "mean_return" << YAML::Value << final_eval.mean_return << YAML::Key << "std_return" << YAML::Value

@@ -95,6 +95,8 @@ Eigen::VectorXd readVector(const YAML::Node& n, const std::string& file, const s
 
 }  // namespace
 
+std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std::string& path);
+
 std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw ConfigError("policy file '" + path +
@@ -107,6 +109,20 @@ std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw ConfigError("policy file '" + path + "' is not valid YAML: " + e.what());
   }
+  return networkFromYaml(root, path);
+}
+
+std::unique_ptr<PolicyNetwork> parsePolicyNetwork(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("policy file '" + source + "' is not valid YAML: " + e.what());
+  }
+  return networkFromYaml(root, source);
+}
+
+std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std::string& path) {
   const std::string format = root["format"] ? root["format"].as<std::string>() : "";
   if (format != "cassie_irl_mlp_v1") {
     throw ConfigError("policy file '" + path + "': format '" + format +

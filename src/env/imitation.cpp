@@ -62,6 +62,38 @@ void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample&
   out[k++] = std::cos(2 * M_PI * next.phase);
 }
 
+ImitationStreamView::ImitationStreamView(std::shared_ptr<const gait::ReferenceTrajectory> reference,
+                                         const model::CassieIndex& index, double action_scale, int start_phase,
+                                         const ImitationRewardConfig& reward)
+    : reference_(std::move(reference)), index_(index), action_scale_(action_scale), start_phase_(start_phase), reward_(reward) {
+  if (!reference_ || reference_->size() == 0) throw InvalidArgument("ImitationStreamView needs a reference trajectory");
+  if (!(action_scale > 0)) throw InvalidArgument("ImitationStreamView: action_scale must be > 0");
+  if (start_phase < 0 || start_phase >= reference_->size()) {
+    throw InvalidArgument("ImitationStreamView: start_phase " + std::to_string(start_phase) + " is outside the " +
+                          std::to_string(reference_->size()) + " samples of the reference");
+  }
+}
+
+const gait::ReferenceSample& ImitationStreamView::aim(std::uint64_t step) const {
+  return reference_->samples[(start_phase_ + step + 1) % static_cast<std::uint64_t>(reference_->size())];
+}
+
+void ImitationStreamView::observation(const sim::SensorSnapshot& state, std::uint64_t step, double* out) const {
+  buildObservation(state, aim(step), index_, 0.0, out);
+}
+
+void ImitationStreamView::action(const sim::MotorArray& target, std::uint64_t step, double* out) const {
+  const gait::ReferenceSample& a = aim(step);
+  for (std::size_t k = 0; k < kNumMotors; ++k) out[k] = (target[k] - a.motor_target[k]) / action_scale_;
+}
+
+ImitationTerms ImitationStreamView::reward(const sim::SensorSnapshot& next_state, std::uint64_t step) const {
+  const std::uint64_t n = static_cast<std::uint64_t>(reference_->size());
+  const std::uint64_t reached = start_phase_ + step + 1;  // the sample the command aimed at
+  return imitationReward(next_state, reference_->samples[reached % n], index_,
+                         static_cast<double>(reached / n) * reference_->forward_progression, reward_);
+}
+
 ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream* log) {
   const YAML::Node n = loadYamlFile(path, "imitation env config");
   ImitationEnvConfig c;

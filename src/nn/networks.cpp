@@ -1,6 +1,9 @@
 #include "cassie_irl/nn/networks.h"
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "cassie_irl/common/errors.h"
 
@@ -110,6 +113,49 @@ bool allFinite(const torch::nn::Module& module) {
     if (!torch::isfinite(p).all().item<bool>()) return false;
   }
   return true;
+}
+
+torch::Tensor parameterShape(const torch::nn::Module& module) {
+  std::vector<int64_t> sizes;
+  for (const torch::Tensor& p : module.parameters()) {
+    sizes.push_back(p.dim());
+    for (int64_t d : p.sizes()) sizes.push_back(d);
+  }
+  return torch::tensor(sizes);
+}
+
+void exportMlpYaml(const std::string& path, const std::vector<std::pair<torch::Tensor, torch::Tensor>>& layers,
+                   const std::string& hidden_activation, const std::string& output_activation,
+                   const std::vector<std::pair<std::string, std::string>>& metadata) {
+  if (hidden_activation != "relu" && hidden_activation != "tanh") {
+    throw ConfigError("cannot export '" + hidden_activation + "' hidden layers to cassie_irl_mlp_v1 (relu | tanh)");
+  }
+  std::ostringstream y;
+  y.precision(9);
+  y << "format: cassie_irl_mlp_v1\n";
+  for (const auto& [k, v] : metadata) y << k << ": " << v << "\n";
+  y << "layers:\n";
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    const torch::Tensor w = layers[l].first.detach().to(torch::kCPU).to(torch::kFloat).contiguous();
+    const torch::Tensor b = layers[l].second.detach().to(torch::kCPU).to(torch::kFloat).contiguous();
+    y << "  - activation: " << (l + 1 == layers.size() ? output_activation : hidden_activation) << "\n    bias: [";
+    const float* bp = b.data_ptr<float>();
+    for (long i = 0; i < b.size(0); ++i) y << (i ? ", " : "") << bp[i];
+    y << "]\n    weights:\n";
+    const float* wp = w.data_ptr<float>();
+    for (long r = 0; r < w.size(0); ++r) {
+      y << "      - [";
+      for (long c = 0; c < w.size(1); ++c) y << (c ? ", " : "") << wp[r * w.size(1) + c];
+      y << "]\n";
+    }
+  }
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << y.str();
+    if (!f) throw ConfigError("cannot write network file '" + tmp + "' (directory missing or disk full?)");
+  }
+  std::rename(tmp.c_str(), path.c_str());
 }
 
 }  // namespace cassie_irl::nn

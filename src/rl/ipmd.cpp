@@ -22,12 +22,17 @@ IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
   read("average_reward", c.average_reward);
   read("rho", c.rho);
   read("rho_momentum", c.rho_momentum);
+  read("mirror_eta", c.mirror_eta);
+  read("mirror_period", c.mirror_period);
   read("reward_every", c.reward_every);
   read("reward_batch", c.reward_batch);
   read("seed", c.seed);
   if (n["reward_hidden"]) c.reward_net.hidden = n["reward_hidden"].as<std::vector<int>>();
   if (c.rho != "batch_mean" && c.rho != "running") {
     throw ConfigError("IPMD config '" + path + "': rho must be batch_mean or running, got '" + c.rho + "'");
+  }
+  if (c.mirror_eta < 0 || c.mirror_period < 1) {
+    throw ConfigError("IPMD config '" + path + "': mirror_eta >= 0 and mirror_period >= 1 required");
   }
   if (c.reward_every < 1 || c.reward_batch < 1 || c.lr_reward <= 0) {
     throw ConfigError("IPMD config '" + path + "': reward_every, reward_batch >= 1 and lr_reward > 0 required");
@@ -66,10 +71,15 @@ struct Ipmd::Impl {
     const torch::Tensor r_expert = r(eo, ea);
     const torch::Tensor all = torch::cat({r_agent, r_expert}, 0);
     const torch::Tensor loss = r_agent.mean() - r_expert.mean() + config.reward_l2 * all.pow(2).mean().sqrt();
+    last_loss = loss.item<double>();
+    if (!std::isfinite(last_loss)) {  // keep the last good weights; the learner stops (hooks.healthy)
+      broken = true;
+      return;
+    }
     opt.zero_grad();
     loss.backward();
     opt.step();
-    last_loss = loss.item<double>();
+    if (!nn::allFinite(*net)) broken = true;
     ++steps;
   }
 
@@ -81,7 +91,7 @@ struct Ipmd::Impl {
   std::mt19937_64 rng;
   UpdateHooks hooks;
   double last_loss = 0.0, running_rho = 0.0;
-  bool rho_started = false;
+  bool rho_started = false, broken = false;
   long steps = 0, calls = 0;
 };
 
@@ -106,6 +116,8 @@ Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffe
   impl_ = std::make_unique<Impl>(obs_dim, act_dim, config, expert);
   Impl* s = impl_.get();
   s->hooks.average_reward = config.average_reward;
+  s->hooks.mirror_eta = config.mirror_eta;
+  s->hooks.mirror_period = config.mirror_period;
   s->hooks.reward = [s](const torch::Tensor& obs, const torch::Tensor& act) {
     torch::NoGradGuard no_grad;
     return s->r(obs.cpu(), act.cpu()).to(obs.device());
@@ -117,6 +129,7 @@ Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffe
     s->rho_started = true;
     return s->running_rho;
   };
+  s->hooks.healthy = [s] { return !s->broken; };
   s->hooks.after_update = [s](const torch::Tensor& obs, const torch::Tensor& act) {
     if (++s->calls % s->config.reward_every == 0) s->step(obs, act);
   };
@@ -138,11 +151,74 @@ void Ipmd::reward(const double* obs, const double* act, int n, double* out) cons
 }
 
 void Ipmd::saveReward(const std::string& path) const {
+  if (!healthy()) throw SimulationError("IPMD reward weights are not finite; not writing them to '" + path + "'");
   torch::serialize::OutputArchive ar;
   impl_->net->save(ar);
+  ar.write("dims", torch::tensor({static_cast<int64_t>(impl_->obs_dim), static_cast<int64_t>(impl_->act_dim),
+                                  static_cast<int64_t>(impl_->config.state_only)}));
+  ar.write("shape", nn::parameterShape(*impl_->net));
+  // what a resumed run needs to continue: the optimiser and the counters of the schedule
+  torch::serialize::OutputArchive opt;
+  impl_->opt.save(opt);
+  ar.write("opt", opt);
+  ar.write("counters", torch::tensor({static_cast<int64_t>(impl_->steps), static_cast<int64_t>(impl_->calls),
+                                      static_cast<int64_t>(impl_->rho_started)}));
+  ar.write("running_rho", torch::tensor({impl_->running_rho}, torch::kDouble));
   const std::string tmp = path + ".tmp";
   ar.save_to(tmp);
   std::rename(tmp.c_str(), path.c_str());
+}
+
+void Ipmd::loadReward(const std::string& path) {
+  torch::serialize::InputArchive ar;
+  try {
+    ar.load_from(path);
+  } catch (const std::exception& e) {
+    throw ConfigError("reward checkpoint '" + path + "' cannot be read (missing, truncated or not a reward file): " +
+                      e.what());
+  }
+  torch::Tensor dims;
+  if (!ar.try_read("dims", dims) || dims.numel() != 3 || dims[0].item<int64_t>() != impl_->obs_dim ||
+      dims[1].item<int64_t>() != impl_->act_dim || dims[2].item<int64_t>() != impl_->config.state_only) {
+    throw ConfigError("reward checkpoint '" + path + "' is for another input (observation/action sizes or state_only " +
+                      "differ from this IPMD's " + std::to_string(impl_->obs_dim) + "/" +
+                      std::to_string(impl_->act_dim) + ")");
+  }
+  torch::Tensor shape;
+  if (!ar.try_read("shape", shape) || !torch::equal(shape, nn::parameterShape(*impl_->net))) {
+    throw ConfigError("reward checkpoint '" + path + "' holds a network of another shape (ipmd.reward_hidden differs " +
+                      "from the one it was trained with?)");
+  }
+  nn::Mlp loaded(impl_->config.state_only ? impl_->obs_dim : impl_->obs_dim + impl_->act_dim, 1,
+                 nn::MlpConfig{impl_->config.reward_net.hidden, impl_->config.reward_net.activation});
+  try {
+    loaded->load(ar);
+  } catch (const std::exception& e) {
+    throw ConfigError("reward checkpoint '" + path + "' cannot be loaded: " + e.what());
+  }
+  nn::hardUpdate(*impl_->net, *loaded);
+  torch::serialize::InputArchive opt;
+  torch::Tensor counters, rho;
+  if (ar.try_read("opt", opt) && ar.try_read("counters", counters) && ar.try_read("running_rho", rho)) {
+    impl_->opt.load(opt);
+    impl_->steps = counters[0].item<int64_t>();
+    impl_->calls = counters[1].item<int64_t>();
+    impl_->rho_started = counters[2].item<int64_t>() != 0;
+    impl_->running_rho = rho[0].item<double>();
+  }
+}
+
+bool Ipmd::healthy() const { return !impl_->broken && nn::allFinite(*impl_->net); }
+
+void Ipmd::exportReward(const std::string& path, const std::vector<std::pair<std::string, std::string>>& metadata) const {
+  if (!healthy()) throw SimulationError("IPMD reward weights are not finite; not exporting them to '" + path + "'");
+  std::vector<std::pair<std::string, std::string>> meta = {
+      {"kind", "reward"},
+      {"input", impl_->config.state_only ? "state" : "state_action"},
+      {"obs_dim", std::to_string(impl_->obs_dim)},
+      {"act_dim", std::to_string(impl_->act_dim)}};
+  meta.insert(meta.end(), metadata.begin(), metadata.end());
+  nn::exportMlpYaml(path, impl_->net->linearLayers(), impl_->net->activation(), "linear", meta);
 }
 
 }  // namespace cassie_irl::rl

@@ -98,13 +98,15 @@ std::string duration(double s) {
 
 struct LearnerState {
   long steps = 0, episodes = 0;
+  double wall_seconds = 0.0;  // over every sitting of the run, up to the last checkpoint
   std::vector<EvalResult> evals;
 };
 
 void saveState(const std::string& path, const LearnerState& st) {
   YAML::Emitter y;
   y << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << st.steps << YAML::Key << "episodes"
-    << YAML::Value << st.episodes << YAML::Key << "evals" << YAML::Value << YAML::BeginSeq;
+    << YAML::Value << st.episodes << YAML::Key << "wall_seconds" << YAML::Value << st.wall_seconds << YAML::Key
+    << "evals" << YAML::Value << YAML::BeginSeq;
   for (const EvalResult& e : st.evals) {
     y << YAML::Flow << std::vector<double>{double(e.step), e.mean_return, e.std_return, e.mean_length};
   }
@@ -119,6 +121,7 @@ LearnerState loadState(const std::string& path) {
   LearnerState st;
   st.steps = n["steps"].as<long>();
   st.episodes = n["episodes"].as<long>();
+  if (n["wall_seconds"]) st.wall_seconds = n["wall_seconds"].as<double>();
   for (const auto& e : n["evals"]) {
     const auto v = e.as<std::vector<double>>();
     st.evals.push_back(EvalResult{static_cast<long>(v[0]), v[1], v[2], v[3]});
@@ -129,7 +132,8 @@ LearnerState loadState(const std::string& path) {
 }  // namespace
 
 TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
-                     const std::function<EvalResult(Sac&)>& eval, const UpdateHooks* hooks) {
+                     const std::function<EvalResult(Sac&)>& eval, const UpdateHooks* hooks,
+                     const std::function<void(long steps)>& on_checkpoint) {
   if (c.out_dir.empty()) throw ConfigError("learner.out_dir must name a folder for metrics and checkpoints");
   fs::create_directories(c.out_dir);
   const std::string ckpt = c.out_dir + "/checkpoint.pt", replay = c.out_dir + "/replay.bin",
@@ -163,6 +167,7 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
   const auto t_start = std::chrono::steady_clock::now();
   auto t_log = t_start;
   const long first_step = st.steps;
+  const double wall_before = st.wall_seconds;
   source.reset();
 
   // with concurrent updates: the buffer is shared under buffer_mutex, and a checkpoint takes
@@ -177,13 +182,21 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
   auto checkpoint = [&] {
     std::lock_guard<std::mutex> u(update_mutex);
     std::lock_guard<std::mutex> b(buffer_mutex);
+    // never replace a good checkpoint with non-finite weights (failIfDiverged then stops the run)
+    if (!sac.finite() || !hooksHealthy(hooks)) {
+      learner_error = "non-finite weights";
+      return;
+    }
     sac.save(ckpt);
     buffer.save(replay);
-    saveState(state_file, st);
+    LearnerState now = st;
+    now.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    saveState(state_file, now);
     sac.savePolicy(c.out_dir + "/policy.pt");
+    if (on_checkpoint) on_checkpoint(st.steps);
   };
   auto diverged = [&](const SacMetrics& m) {
-    return !std::isfinite(m.q_loss) || !std::isfinite(m.policy_loss);
+    return !std::isfinite(m.q_loss) || !std::isfinite(m.policy_loss) || !hooksHealthy(hooks);
   };
   std::thread learner;
   if (c.concurrent) {
@@ -221,13 +234,14 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
     if (!learner_error.empty() || (!c.concurrent && diverged(metrics))) {
       stop = true;
       if (learner.joinable()) learner.join();
-      throw SimulationError("SAC diverged at step " + std::to_string(st.steps) +
-                            " (non-finite loss); the last good checkpoint is kept at " + ckpt +
+      throw SimulationError("SAC diverged at step " + std::to_string(st.steps) + " (" +
+                            (learner_error.empty() ? std::string("non-finite loss") : learner_error) +
+                            "); the last good checkpoint is kept at " + ckpt +
                             ". Lower the learning rates or check the rewards.");
     }
   };
 
-  while (st.steps < c.total_steps) {
+  while (st.steps < c.total_steps && !(c.stop_requested && c.stop_requested())) {
     // concurrent: do not run ahead of the learner by more than max_lag updates
     while (c.concurrent && !stop &&
            allowedUpdates(st.steps) - allowedUpdates(first_step) - sitting_updates > c.max_lag) {
@@ -310,17 +324,22 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
       }
       steps_since_log = 0;
     }
-    if (c.checkpoint_every > 0 && st.steps % c.checkpoint_every < static_cast<long>(n)) checkpoint();
+    if (c.checkpoint_every > 0 && st.steps % c.checkpoint_every < static_cast<long>(n)) {
+      checkpoint();
+      failIfDiverged();
+    }
   }
   stop = true;
   if (learner.joinable()) learner.join();
   failIfDiverged();
   checkpoint();
+  failIfDiverged();
   if (c.progress) std::cerr << "\n";
   result.steps = st.steps;
   result.updates = sac.updates();
   result.evals = st.evals;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  result.total_wall_seconds = wall_before + result.wall_seconds;
   return result;
 }
 

@@ -65,4 +65,18 @@ void ReplayBuffer::load(const std::string& path) {
   if (!f) throw ConfigError("replay buffer file '" + path + "' is truncated");
 }
 
+ReplayBuffer ReplayBuffer::fromFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw ConfigError("transition file '" + path + "' does not exist or cannot be read (write one with read_demonstrations BAG --out FILE)");
+  long header[5];
+  f.read(reinterpret_cast<char*>(header), sizeof(header));
+  if (!f || header[0] <= 0 || header[1] <= 0 || header[2] <= 0 || header[3] < 0 || header[3] > header[0] ||
+      header[0] > (1L << 32)) {
+    throw ConfigError("transition file '" + path + "' is not a cassie_irl replay buffer (bad header)");
+  }
+  ReplayBuffer b(header[0], static_cast<int>(header[1]), static_cast<int>(header[2]));
+  b.load(path);
+  return b;
+}
+
 }  // namespace cassie_irl::rl

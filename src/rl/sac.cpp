@@ -77,6 +77,7 @@ struct Sac::Impl {
   std::mt19937_64 rng;
   long updates = 0;
   nn::SquashedGaussianPolicy actor{nullptr};  // the acting copy (enableActorCopy)
+  nn::SquashedGaussianPolicy previous{nullptr};  // pi_k of the mirror-descent term (UpdateHooks::mirror_eta)
   std::mutex actor_mutex;
 };
 
@@ -158,6 +159,14 @@ torch::Tensor tdTarget(const torch::Tensor& reward, const torch::Tensor& next_va
   return average_reward ? reward - rho + bootstrap : reward + gamma * bootstrap;
 }
 
+bool hooksHealthy(const UpdateHooks* hooks) { return !hooks || !hooks->healthy || hooks->healthy(); }
+
+torch::Tensor gaussianKl(const torch::Tensor& mean1, const torch::Tensor& log_std1, const torch::Tensor& mean2,
+                         const torch::Tensor& log_std2) {
+  const torch::Tensor var1 = torch::exp(2 * log_std1), var2 = torch::exp(2 * log_std2);
+  return (log_std2 - log_std1 + (var1 + (mean1 - mean2).pow(2)) / (2 * var2) - 0.5).sum(-1, true);
+}
+
 SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex, const UpdateHooks* hooks) {
   Impl& s = *impl_;
   const SacConfig& c = s.config;
@@ -199,10 +208,28 @@ SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex, con
   q_loss.backward();
   s.critic_opt.step();
 
-  // policy: maximise the soft value
+  // policy: maximise the soft value (plus, for mirror descent, a KL to the previous policy)
   auto [a, logp] = s.policy->sample(obs);
   auto [p1, p2] = s.critic->forward(obs, a);
-  const torch::Tensor policy_loss = (alpha * logp - torch::min(p1, p2)).mean();
+  torch::Tensor policy_loss = (alpha * logp - torch::min(p1, p2)).mean();
+  if (hooks && hooks->mirror_eta > 0) {
+    if (s.previous.is_empty() || s.updates % std::max(1, hooks->mirror_period) == 0) {
+      if (s.previous.is_empty()) {
+        s.previous = nn::SquashedGaussianPolicy(s.obs_dim, s.act_dim, mlp(c.policy));
+        s.previous->to(s.device);
+      }
+      nn::hardUpdate(*s.previous, *s.policy);
+    }
+    torch::Tensor prev_mean, prev_log_std;
+    {
+      torch::NoGradGuard no_grad;
+      std::tie(prev_mean, prev_log_std) = s.previous->forward(obs);
+    }
+    auto [mean, log_std] = s.policy->forward(obs);
+    const torch::Tensor kl = gaussianKl(mean, log_std, prev_mean, prev_log_std).mean();
+    m.mirror_kl = kl.item<double>();
+    policy_loss = policy_loss + hooks->mirror_eta * kl;
+  }
   s.policy_opt.zero_grad();
   policy_loss.backward();
   s.policy_opt.step();
@@ -314,37 +341,13 @@ void Sac::load(const std::string& path) {
 
 void Sac::exportPolicyMlp(const std::string& path,
                           const std::vector<std::pair<std::string, std::string>>& metadata) const {
+  nn::exportMlpYaml(path, impl_->policy->meanLayers(), impl_->policy->activation(), "tanh", metadata);
+}
+
+bool Sac::finite() const {
   const Impl& s = *impl_;
-  const std::string act = s.policy->activation();
-  if (act != "relu" && act != "tanh") {
-    throw ConfigError("cannot export a policy with '" + act + "' hidden layers to cassie_irl_mlp_v1 (tanh | relu)");
-  }
-  const auto layers = s.policy->meanLayers();
-  std::ostringstream y;
-  y.precision(9);
-  y << "format: cassie_irl_mlp_v1\n";
-  for (const auto& [k, v] : metadata) y << k << ": " << v << "\n";
-  y << "layers:\n";
-  for (std::size_t l = 0; l < layers.size(); ++l) {
-    const torch::Tensor w = layers[l].first.detach().to(torch::kCPU).contiguous();
-    const torch::Tensor b = layers[l].second.detach().to(torch::kCPU).contiguous();
-    y << "  - activation: " << (l + 1 == layers.size() ? "tanh" : act) << "\n    bias: [";
-    for (long i = 0; i < b.size(0); ++i) y << (i ? ", " : "") << b[i].item<float>();
-    y << "]\n    weights:\n";
-    const float* wp = w.data_ptr<float>();
-    for (long r = 0; r < w.size(0); ++r) {
-      y << "      - [";
-      for (long c = 0; c < w.size(1); ++c) y << (c ? ", " : "") << wp[r * w.size(1) + c];
-      y << "]\n";
-    }
-  }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << y.str();
-    if (!f) throw ConfigError("cannot write policy file '" + tmp + "'");
-  }
-  std::rename(tmp.c_str(), path.c_str());
+  return nn::allFinite(*s.policy) && nn::allFinite(*s.critic) && nn::allFinite(*s.target) &&
+         std::isfinite(s.log_alpha.item<double>());
 }
 
 void Sac::savePolicy(const std::string& path) const {

@@ -62,10 +62,10 @@ rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const Demonstra
   if (states.empty()) fail("no messages on " + c.state_topic + " (record the state topic, e.g. with launch/demonstrations.launch)");
   if (targets.empty()) fail("no messages on " + c.target_topic + " (record the PD-target topic too)");
 
-  const gait::ReferenceTrajectory ref = gait::ReferenceTrajectory::load(sim::resolvePath(c.trajectory));
   const model::LoadedModel lm = model::loadMjcf(sim::resolvePath(c.model_path));
-  const model::CassieIndex ix = model::CassieIndex::resolve(lm.model.get(), false);
-  const int n = ref.size();
+  const env::ImitationStreamView view_of(
+      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(c.trajectory))),
+      model::CassieIndex::resolve(lm.model.get(), false), c.action_scale, c.start_phase);
   rl::ReplayBuffer buffer(static_cast<long>(targets.size()), env::kObsDim, env::kActDim);
   std::vector<double> obs(env::kObsDim), next(env::kObsDim), action(env::kActDim);
   DemonstrationStats st;
@@ -81,10 +81,9 @@ rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const Demonstra
     if (s->second.done) continue;  // nothing is applied after an episode's last state
     const auto after = states.find({key.first, key.second + 1});
     if (after == states.end()) continue;  // the bag ends before the next state
-    const gait::ReferenceSample& aim = ref.samples[(c.start_phase + key.second + 1) % n];
-    env::buildObservation(s->second.snapshot, aim, ix, 0.0, obs.data());
-    env::buildObservation(after->second.snapshot, ref.samples[(c.start_phase + key.second + 2) % n], ix, 0.0, next.data());
-    for (int k = 0; k < env::kActDim; ++k) action[k] = (target.q[k] - aim.motor_target[k]) / c.action_scale;
+    view_of.observation(s->second.snapshot, key.second, obs.data());
+    view_of.observation(after->second.snapshot, key.second + 1, next.data());
+    view_of.action(target.q, key.second, action.data());
     const bool terminal = after->second.done && after->second.reason != CassieState::DONE_TIME_LIMIT;
     buffer.add(obs.data(), action.data(), 0.0, next.data(), terminal);
     ++st.transitions;

@@ -56,5 +56,7 @@ class MlpNetwork : public PolicyNetwork {
 // reads a network file; throws ConfigError naming the file and the problem (missing file, bad
 // YAML, unknown format or activation, sizes that do not chain)
 std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path);
+// the same from the file's text (e.g. weights received on a topic); `source` names it in errors
+std::unique_ptr<PolicyNetwork> parsePolicyNetwork(const std::string& text, const std::string& source);
 
 }  // namespace cassie_irl::control

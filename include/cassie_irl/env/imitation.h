@@ -63,6 +63,32 @@ ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::Referen
 void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample& next,
                       const model::CassieIndex& ix, double terrain_height, double* out);
 
+// The imitation MDP seen from a stream of states and PD targets (the ROS graph, a bag, a robot):
+// an episode starts on reference sample start_phase at step 0, so the command answering the
+// state of step k aims at sample (start_phase + k + 1) mod n, as ImitationEnv::step does.
+class ImitationStreamView {
+ public:
+  ImitationStreamView(std::shared_ptr<const gait::ReferenceTrajectory> reference, const model::CassieIndex& index,
+                      double action_scale, int start_phase = 0, const ImitationRewardConfig& reward = {});
+  // the reference sample the command answering the state of step k aims at
+  const gait::ReferenceSample& aim(std::uint64_t step) const;
+  // the observation (kObsDim values) of the state of step k; flat ground assumed for the height
+  void observation(const sim::SensorSnapshot& state, std::uint64_t step, double* out) const;
+  // the action in policy units, (target - a-hat) / action_scale, of the target answering step k
+  void action(const sim::MotorArray& target, std::uint64_t step, double* out) const;
+  // r_I of the state of step k + 1 (the result of the command answering step k)
+  ImitationTerms reward(const sim::SensorSnapshot& next_state, std::uint64_t step) const;
+  const gait::ReferenceTrajectory& reference() const { return *reference_; }
+  double actionScale() const { return action_scale_; }
+
+ private:
+  std::shared_ptr<const gait::ReferenceTrajectory> reference_;
+  model::CassieIndex index_;
+  double action_scale_;
+  int start_phase_;
+  ImitationRewardConfig reward_;
+};
+
 struct ImitationEnvConfig {
   sim::SimConfig sim;
   std::string trajectory = "config/gait/walk.traj";

@@ -76,5 +76,16 @@ void polyakUpdate(torch::nn::Module& target, const torch::nn::Module& source, do
 void hardUpdate(torch::nn::Module& target, const torch::nn::Module& source);
 // true when every parameter is finite
 bool allFinite(const torch::nn::Module& module);
+// the sizes of every parameter, in order, as one tensor (stored beside a checkpoint: LibTorch's
+// load replaces a parameter of another size silently)
+torch::Tensor parameterShape(const torch::nn::Module& module);
+
+// writes linear layers (weight, bias) as a cassie_irl_mlp_v1 YAML network (control/policy_network.h)
+// for Eigen evaluation without LibTorch: hidden layers use `hidden_activation` (relu | tanh), the
+// last `output_activation` (tanh | linear); `metadata` entries become top-level keys. Written
+// atomically; throws ConfigError for an activation the format lacks or an unwritable file.
+void exportMlpYaml(const std::string& path, const std::vector<std::pair<torch::Tensor, torch::Tensor>>& layers,
+                   const std::string& hidden_activation, const std::string& output_activation,
+                   const std::vector<std::pair<std::string, std::string>>& metadata);
 
 }  // namespace cassie_irl::nn

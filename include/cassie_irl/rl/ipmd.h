@@ -4,9 +4,11 @@
 // Per learner update (trainSac with Ipmd::hooks()):
 //   policy evaluation  Q(s, a) <- r_theta(s, a) - rho + min Q'(s', a') - alpha log pi(a'|s')
 //                      (no discount; rho = the batch mean of r_theta, or a running mean);
-//   policy step        the SAC actor step (the mirror-descent step with eta = 0, as the
-//                      authors' code does: with entropy regularisation the KL-to-previous-policy
-//                      term only rescales the step, and the SAC step is what is known to work);
+//   policy step        the entropy-regularised mirror-descent step: the SAC actor loss plus
+//                      eta KL(pi || pi_k), pi_k the policy of mirror_period updates ago.
+//                      Default eta = 0, the SAC-style step the authors' code uses: with the
+//                      entropy term the KL to the previous policy mainly shrinks the step, which
+//                      Adam's small learning rate already does, and eta = 0 is the tested setting;
 //   reward step        descend  mean r(agent) - mean r(expert) + lambda ||r||  (lambda = 0.05),
 //                      pushing expert state-actions up and the agent's down.
 // `average_reward: false` gives the discounted MaxEnt-IRL comparison (gamma of the SAC config).
@@ -16,6 +18,8 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cassie_irl/rl/replay_buffer.h"
 #include "cassie_irl/rl/sac.h"
@@ -30,6 +34,8 @@ struct IpmdConfig {
   bool average_reward = true;     // false: the discounted criterion
   std::string rho = "batch_mean"; // batch_mean | running
   double rho_momentum = 0.99;     // running: rho <- m rho + (1 - m) batch mean
+  double mirror_eta = 0.0;        // KL step size of the policy mirror-descent term (0: SAC step)
+  int mirror_period = 1000;       // updates between refreshes of pi_k
   int reward_every = 10;          // learner updates per reward step (1 destabilised the pendulum agent late in training)
   int reward_batch = 512;         // expert and agent transitions per reward step
   std::uint64_t seed = 0;
@@ -54,7 +60,15 @@ class Ipmd {
   double lastRewardLoss() const;
   double rho() const;
   long rewardSteps() const;
+  // the reward network as a LibTorch archive (with its input sizes); refuses non-finite weights
   void saveReward(const std::string& path) const;
+  // loads saveReward's file; throws ConfigError for an unreadable file or another input/shape
+  void loadReward(const std::string& path);
+  // the reward network as cassie_irl_mlp_v1 YAML (kind: reward, input: state_action | state, plus
+  // `metadata`), for the reward_net node and rl/reward_model.h (Eigen, no LibTorch)
+  void exportReward(const std::string& path, const std::vector<std::pair<std::string, std::string>>& metadata) const;
+  // false after a non-finite reward loss or weight (the last good weights are kept)
+  bool healthy() const;
 
   struct Impl;
 

@@ -72,6 +72,9 @@ struct LearnerConfig {
   bool concurrent = false;
   long max_lag = 200;
   std::uint64_t seed = 0;
+  // polled once per iteration (not from YAML): true ends the run early with a checkpoint, as
+  // the end of total_steps does (Ctrl-C in train_sac / train_ipmd / ipmd_trainer)
+  std::function<bool()> stop_requested;
 };
 
 // reads the `learner:` keys of a YAML file; every key optional; throws ConfigError
@@ -88,14 +91,18 @@ EvalResult evaluatePolicy(Sac& sac, env::Env& env, int episodes, bool determinis
 struct TrainResult {
   long steps = 0;
   long updates = 0;
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;        // this sitting
+  double total_wall_seconds = 0.0;  // every sitting of the run (resumes included)
   std::vector<EvalResult> evals;
   bool resumed = false;
 };
 
-// trains until config.total_steps transitions; `eval` is called every eval_every steps. Throws
-// SimulationError, keeping the last good checkpoint, when an update produces non-finite values.
+// trains until config.total_steps transitions; `eval` is called every eval_every steps and
+// `on_checkpoint` after each checkpoint is written (with the learner paused). Throws
+// SimulationError, keeping the last good checkpoint, when an update produces non-finite values
+// or the weights (or the hooks' own state) are not finite when a checkpoint is due.
 TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& config,
-                     const std::function<EvalResult(Sac&)>& eval, const UpdateHooks* hooks = nullptr);
+                     const std::function<EvalResult(Sac&)>& eval, const UpdateHooks* hooks = nullptr,
+                     const std::function<void(long steps)>& on_checkpoint = {});
 
 }  // namespace cassie_irl::rl

@@ -30,6 +30,9 @@ class ReplayBuffer {
   // ConfigError on a missing file or a buffer of other dimensions
   void save(const std::string& path) const;
   void load(const std::string& path);
+  // a buffer of the file's own capacity and dimensions (demonstrations saved by
+  // read_demonstrations --out); throws ConfigError on a missing, foreign or truncated file
+  static ReplayBuffer fromFile(const std::string& path);
 
  private:
   long capacity_;

@@ -38,9 +38,12 @@ struct SacMetrics {
   double q_loss = 0.0, policy_loss = 0.0, alpha = 0.0, entropy = 0.0, q_mean = 0.0;
   double reward_mean = 0.0;  // of the batch's rewards (learned ones under IPMD)
   double rho = 0.0;          // the average-reward estimate used (average-reward criterion)
+  double mirror_kl = 0.0;    // mean KL to the previous policy (mirror descent, eta > 0)
 };
 
 struct UpdateHooks;  // rl/sac_hooks.h (LibTorch)
+// false when hooks report their own state went bad (UpdateHooks::healthy); true for none
+bool hooksHealthy(const UpdateHooks* hooks);
 
 class Sac {
  public:
@@ -66,6 +69,8 @@ class Sac {
   // Throws ConfigError when the file cannot be written, read, or holds other network shapes.
   void save(const std::string& path) const;
   void load(const std::string& path);
+  // true when every weight of the policy, critics, targets and the temperature is finite
+  bool finite() const;
   // the policy alone (LibTorch archive)
   void savePolicy(const std::string& path) const;
   // the deterministic policy, tanh(mean), as a cassie_irl_mlp_v1 YAML network the policy node

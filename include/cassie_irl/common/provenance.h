@@ -1,0 +1,19 @@
+// What a trained artefact records about how it was made.
+#pragma once
+
+#include <string>
+
+namespace cassie_irl {
+
+// the short commit of the package's git checkout, with "+dirty" when tracked files differ;
+// "unknown" outside a checkout
+std::string gitCommit();
+// the command line as one string
+std::string commandLine(int argc, char** argv);
+
+}  // namespace cassie_irl
+
+namespace cassie_irl {
+// "N cores, M GiB, <cpu model>" of this machine (from /proc)
+std::string machineDescription();
+}  // namespace cassie_irl

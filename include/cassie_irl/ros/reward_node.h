@@ -1,0 +1,65 @@
+// reward_net: the learned reward on the live stream (or a bag replayed with --clock).
+//
+// For each control step k of an episode (state k, the PD target answering it, state k + 1) it
+// publishes one RewardTerms message on ~reward: r_theta(s_k, a_k) of the loaded reward network
+// (rl/reward_model.h, Eigen, no LibTorch) and, for monitoring, r_I of state k + 1 and its terms.
+// Weights: ~reward_file at start (optional), replaced whenever a NetworkWeights message of kind
+// `reward` arrives on ~weights_topic (ipmd_trainer publishes them, latched); a message that does
+// not parse or has other sizes is refused with a warning and the current weights are kept.
+// Service ~evaluate (EvaluateReward): r_theta of a batch.
+// Topics: state (CassieState), pd_target (PDTarget), ~reward (RewardTerms). Parameters:
+// config/reward_net.yaml.
+#pragma once
+
+#include <cassie_irl/EvaluateReward.h>
+#include <cassie_irl/NetworkWeights.h>
+#include <cassie_irl/RewardTerms.h>
+#include <ros/ros.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include "cassie_irl/env/imitation.h"
+#include "cassie_irl/rl/reward_model.h"
+#include "cassie_irl/ros/conversions.h"
+
+namespace cassie_irl::graph {
+
+struct RewardNodeConfig {
+  std::string reward_file;                           // cassie_irl_mlp_v1 reward (optional)
+  std::string weights_topic = "/ipmd/reward_weights";
+  std::string trajectory = "config/gait/walk.traj";  // the reference of the imitation MDP
+  std::string env_config = "config/imitation.yaml";  // r_I coefficients, action_scale
+  int start_phase = 0;                               // sim_bridge's reference_phase
+};
+
+RewardNodeConfig loadRewardNodeConfig(const ::ros::NodeHandle& pnh);
+
+class RewardNode {
+ public:
+  RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh);
+
+ private:
+  void onState(const CassieState::ConstPtr& msg);
+  void onTarget(const PDTarget::ConstPtr& msg);
+  void onWeights(const NetworkWeights::ConstPtr& msg);
+  bool onEvaluate(EvaluateReward::Request& req, EvaluateReward::Response& res);
+  void publishIfComplete(std::uint64_t episode, std::uint64_t step);
+
+  RewardNodeConfig config_;
+  std::unique_ptr<env::ImitationStreamView> view_;
+  std::optional<rl::RewardModel> model_;
+  std::optional<std::uint32_t> model_version_override_;  // the version of the last weights message
+  ::ros::Subscriber state_sub_, target_sub_, weights_sub_;
+  ::ros::Publisher reward_pub_;
+  ::ros::ServiceServer evaluate_srv_;
+  using Key = std::pair<std::uint64_t, std::uint64_t>;  // (episode, step)
+  std::map<Key, sim::SensorSnapshot> states_;
+  std::map<Key, std::pair<sim::MotorArray, ::ros::Time>> targets_;
+  std::map<Key, ::ros::Time> state_stamps_;
+  std::uint64_t rejected_ = 0;
+};
+
+}  // namespace cassie_irl::graph

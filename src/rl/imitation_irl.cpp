@@ -1,0 +1,116 @@
+#include "cassie_irl/rl/imitation_irl.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/provenance.h"
+#include "cassie_irl/common/yaml_config.h"
+#include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/vec_env.h"
+#include "cassie_irl/sim/sim_config.h"
+
+namespace cassie_irl::rl {
+
+namespace fs = std::filesystem;
+
+ImitationIrlConfig loadImitationIrlConfig(const std::string& path, std::ostream* log) {
+  const YAML::Node n = loadYamlFile(path, "stage-two (IPMD on Cassie) config");
+  ImitationIrlConfig c;
+  c.config_path = path;
+  readKey(n, "env_config", c.env_config, path, log, "");
+  readKey(n, "num_envs", c.num_envs, path, log, "");
+  readKey(n, "env_threads", c.env_threads, path, log, "");
+  if (c.num_envs < 1 || c.env_threads < 1) throw ConfigError("config '" + path + "': num_envs and env_threads must be >= 1");
+  c.sac = loadSacConfig(path, log);
+  c.ipmd = loadIpmdConfig(path, log);
+  c.learner = loadLearnerConfig(path, log);
+  return c;
+}
+
+ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBuffer& demos, const std::string& command,
+                                     const std::function<void(const IrlCheckpoint&)>& on_checkpoint) {
+  const LearnerConfig& lc = c.learner;
+  if (lc.out_dir.empty()) throw ConfigError("learner.out_dir must name a folder for the stage-two run");
+  fs::create_directories(lc.out_dir);
+  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(c.env_config), &std::cout);
+  auto reference = std::make_shared<const gait::ReferenceTrajectory>(
+      gait::ReferenceTrajectory::load(sim::resolvePath(ec.trajectory)));
+  std::vector<std::unique_ptr<env::Env>> envs;
+  for (int i = 0; i < c.num_envs; ++i) {
+    env::ImitationEnvConfig e = ec;
+    e.seed = lc.seed + i;
+    envs.push_back(std::make_unique<env::ImitationEnv>(e, reference));
+  }
+  env::ImitationEnvConfig e = ec;
+  e.seed = 10000 + lc.seed;
+  env::ImitationEnv eval_env(e, reference);
+  env::VecEnv vec(std::move(envs), c.env_threads);
+  VecEnvSource source(vec);
+  Sac sac(source.obsDim(), source.actDim(), c.sac);
+  Ipmd ipmd(source.obsDim(), source.actDim(), c.ipmd, demos);  // validates the demonstrations
+
+  const std::string reward_pt = lc.out_dir + "/reward.pt", reward_yaml = lc.out_dir + "/reward_mlp.yaml",
+                    policy_yaml = lc.out_dir + "/policy_mlp.yaml";
+  std::uint32_t version = 0;
+  if (lc.resume && fs::exists(reward_pt) && fs::exists(lc.out_dir + "/checkpoint.pt")) {
+    ipmd.loadReward(reward_pt);
+    if (fs::exists(reward_yaml)) {
+      const YAML::Node y = YAML::LoadFile(reward_yaml);
+      if (y["version"]) version = y["version"].as<std::uint32_t>();
+    }
+    std::cout << "[ipmd] resumed the reward from " << reward_pt << " (version " << version << ")\n";
+  }
+  std::ostringstream scale;
+  scale << ec.action_scale;
+  const std::string trained_by = "trainImitationIrl " + c.config_path + " (commit " + gitCommit() + ")";
+  auto writeWeights = [&](long steps) {
+    ++version;
+    const std::vector<std::pair<std::string, std::string>> common = {
+        {"version", std::to_string(version)}, {"trained_steps", std::to_string(steps)}, {"trained_by", trained_by}};
+    std::vector<std::pair<std::string, std::string>> policy_meta = {
+        {"observation", "cassie_irl_imitation_v1 (env/imitation.h)"}, {"action_scale", scale.str()}};
+    policy_meta.insert(policy_meta.end(), common.begin(), common.end());
+    ipmd.saveReward(reward_pt);
+    ipmd.exportReward(reward_yaml, common);
+    sac.exportPolicyMlp(policy_yaml, policy_meta);
+    if (on_checkpoint) on_checkpoint(IrlCheckpoint{steps, version, reward_yaml, policy_yaml});
+  };
+
+  ImitationIrlResult r;
+  r.demonstrations = demos.size();
+  std::cout << "[ipmd] " << demos.size() << " expert transitions; " << c.num_envs << " envs on " << c.env_threads
+            << " threads; " << (c.ipmd.average_reward ? "average-reward" : "discounted") << " criterion -> "
+            << lc.out_dir << "\n";
+  r.train = trainSac(source, sac, lc, [&](Sac& s) { return evaluatePolicy(s, eval_env, lc.eval_episodes); },
+                     &ipmd.hooks(), writeWeights);
+  r.final_eval = evaluatePolicy(sac, eval_env, 10);
+
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "stage" << YAML::Value << "two: IPMD on the imitation MDP from expert demonstrations";
+  y << YAML::Key << "config" << YAML::Value << c.config_path;
+  y << YAML::Key << "command" << YAML::Value << command;
+  y << YAML::Key << "commit" << YAML::Value << gitCommit();
+  y << YAML::Key << "seed" << YAML::Value << lc.seed;
+  y << YAML::Key << "demonstration_transitions" << YAML::Value << r.demonstrations;
+  y << YAML::Key << "samples" << YAML::Value << r.train.steps;
+  y << YAML::Key << "updates" << YAML::Value << r.train.updates;
+  y << YAML::Key << "reward_steps" << YAML::Value << ipmd.rewardSteps();
+  y << YAML::Key << "weights_version" << YAML::Value << version;
+  y << YAML::Key << "wall_seconds_total" << YAML::Value << r.train.total_wall_seconds;
+  y << YAML::Key << "machine" << YAML::Value << machineDescription();
+  y << YAML::Key << "final_eval_10_episodes_true_r_I" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "mean_return" << YAML::Value << r.final_eval.mean_return << YAML::Key << "std_return" << YAML::Value
+    << r.final_eval.std_return << YAML::Key << "mean_length" << YAML::Value << r.final_eval.mean_length
+    << YAML::EndMap;
+  y << YAML::EndMap;
+  std::ofstream(lc.out_dir + "/provenance.yaml") << y.c_str() << "\n";
+  return r;
+}
+
+}  // namespace cassie_irl::rl

@@ -1,0 +1,156 @@
+#include "cassie_irl/ros/reward_node.h"
+
+#include <cmath>
+#include <limits>
+
+#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/ros/params.h"
+#include "cassie_irl/sim/sim_config.h"
+
+namespace cassie_irl::graph {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kKeep = 64;  // (episode, step) entries kept while waiting for a partner
+
+template <typename Map>
+void prune(Map& m) {
+  while (m.size() > kKeep) m.erase(m.begin());
+}
+
+}  // namespace
+
+RewardNodeConfig loadRewardNodeConfig(const ::ros::NodeHandle& pnh) {
+  RewardNodeConfig c;
+  ParamReader p(pnh);
+  p.read("reward_file", c.reward_file);
+  p.read("weights_topic", c.weights_topic);
+  p.read("trajectory", c.trajectory);
+  p.read("env_config", c.env_config);
+  p.read("start_phase", c.start_phase);
+  ROS_INFO_STREAM("reward_net parameters:\n" << p.log());
+  return c;
+}
+
+RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh) : config_(loadRewardNodeConfig(pnh)) {
+  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(config_.env_config));
+  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
+  view_ = std::make_unique<env::ImitationStreamView>(
+      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(config_.trajectory))),
+      model::CassieIndex::resolve(lm.model.get(), false), ec.action_scale, config_.start_phase, ec.reward);
+  if (!config_.reward_file.empty()) {
+    model_ = rl::RewardModel::fromFile(sim::resolvePath(config_.reward_file), env::kObsDim, env::kActDim);
+    ROS_INFO_STREAM("reward_net: r_theta from " << model_->source() << " (version " << model_->version() << ")");
+  } else {
+    ROS_INFO_STREAM("reward_net: no ~reward_file; r_theta is NaN until weights arrive on " << config_.weights_topic);
+  }
+  reward_pub_ = pnh.advertise<RewardTerms>("reward", 100);
+  evaluate_srv_ = pnh.advertiseService("evaluate", &RewardNode::onEvaluate, this);
+  weights_sub_ = nh.subscribe(config_.weights_topic, 2, &RewardNode::onWeights, this);
+  target_sub_ = nh.subscribe("pd_target", 100, &RewardNode::onTarget, this, ::ros::TransportHints().tcpNoDelay());
+  state_sub_ = nh.subscribe("state", 100, &RewardNode::onState, this, ::ros::TransportHints().tcpNoDelay());
+}
+
+void RewardNode::onWeights(const NetworkWeights::ConstPtr& msg) {
+  if (msg->kind != "reward") return;
+  try {
+    rl::RewardModel m = rl::RewardModel::fromText(msg->yaml, "weights on " + config_.weights_topic + " version " +
+                                                                 std::to_string(msg->version),
+                                                  env::kObsDim, env::kActDim);
+    if (m.version() != msg->version) {
+      ROS_WARN_STREAM("reward_net: weights message says version " << msg->version << " but its file says "
+                                                                  << m.version() << "; using the message's");
+    }
+    model_ = std::move(m);
+    model_version_override_ = msg->version;
+    ROS_INFO_STREAM("reward_net: switched to reward weights version " << msg->version);
+  } catch (const std::exception& e) {
+    ROS_WARN_STREAM("reward_net: refused reward weights version " << msg->version << ": " << e.what()
+                                                                   << " (keeping the current weights)");
+  }
+}
+
+void RewardNode::onState(const CassieState::ConstPtr& msg) {
+  sim::SensorSnapshot s;
+  std::string error;
+  if (!readStateMsg(*msg, s, &error)) {
+    ROS_WARN_STREAM_THROTTLE(1.0, "reward_net: rejected state (" << error << "), " << ++rejected_ << " so far");
+    return;
+  }
+  const Key key{msg->episode, msg->step};
+  states_[key] = s;
+  state_stamps_[key] = msg->header.stamp;
+  prune(states_);
+  prune(state_stamps_);
+  if (msg->step > 0) publishIfComplete(msg->episode, msg->step - 1);
+}
+
+void RewardNode::onTarget(const PDTarget::ConstPtr& msg) {
+  if (msg->mode == PDTarget::MODE_DAMPING) return;  // the safety fallback is no policy action
+  sim::PdTarget t;
+  std::string error;
+  if (!readPdTargetMsg(*msg, t, &error)) {
+    ROS_WARN_STREAM_THROTTLE(1.0, "reward_net: rejected PD target (" << error << "), " << ++rejected_ << " so far");
+    return;
+  }
+  targets_[{msg->episode, msg->step}] = {t.q, msg->header.stamp};
+  prune(targets_);
+  publishIfComplete(msg->episode, msg->step);
+}
+
+void RewardNode::publishIfComplete(std::uint64_t episode, std::uint64_t step) {
+  const auto s = states_.find({episode, step});
+  const auto t = targets_.find({episode, step});
+  const auto next = states_.find({episode, step + 1});
+  if (s == states_.end() || t == targets_.end() || next == states_.end()) return;
+  double obs[env::kObsDim], act[env::kActDim];
+  view_->observation(s->second, step, obs);
+  view_->action(t->second.first, step, act);
+  const env::ImitationTerms terms = view_->reward(next->second, step);
+  RewardTerms out;
+  out.header.stamp = state_stamps_[{episode, step + 1}];
+  out.header.frame_id = kWorldFrame;
+  out.episode = episode;
+  out.step = step;
+  out.reward_version = model_ ? model_version_override_.value_or(model_->version()) : 0;
+  out.r_theta = model_ ? model_->evaluate(obs, act) : kNaN;
+  out.r_imitation = terms.total;
+  out.r_imitation_joint = terms.joint;
+  out.r_imitation_com = terms.com;
+  out.r_imitation_orient = terms.orient;
+  out.r_hand = kNaN;
+  out.r_regulariser = kNaN;
+  reward_pub_.publish(out);
+  // each step is published once
+  states_.erase(s);
+  targets_.erase(t);
+}
+
+bool RewardNode::onEvaluate(EvaluateReward::Request& req, EvaluateReward::Response& res) {
+  res.ok = false;
+  if (!model_) {
+    res.error = "no reward loaded: set ~reward_file or publish weights on " + config_.weights_topic;
+    return true;
+  }
+  const std::size_t n = req.count, od = model_->obsDim(), ad = model_->actDim();
+  if (req.observations.size() != n * od || req.actions.size() != n * ad) {
+    res.error = "count " + std::to_string(n) + " needs " + std::to_string(n * od) + " observation and " +
+                std::to_string(n * ad) + " action values (row-major, obs_dim " + std::to_string(od) + ", act_dim " +
+                std::to_string(ad) + "), got " + std::to_string(req.observations.size()) + " and " +
+                std::to_string(req.actions.size());
+    return true;
+  }
+  for (double v : req.observations) {
+    if (!std::isfinite(v)) return res.error = "an observation value is not finite", true;
+  }
+  for (double v : req.actions) {
+    if (!std::isfinite(v)) return res.error = "an action value is not finite", true;
+  }
+  res.rewards.resize(n);
+  for (std::size_t i = 0; i < n; ++i) res.rewards[i] = model_->evaluate(&req.observations[i * od], &req.actions[i * ad]);
+  res.reward_version = model_version_override_.value_or(model_->version());
+  res.ok = true;
+  return true;
+}
+
+}  // namespace cassie_irl::graph
