@@ -9,3 +9,4 @@ trajectory: config/gait/walk.traj   # mode imitation: the reference the policy w
 stale_timeout: 0.05            # s wall clock without a state -> damping command
 watchdog_rate: 200.0           # Hz: staleness check and damping re-send rate
 damping_kd_scale: 1.0          # damping command: kd = scale x published kd, kp = 0
+weights_topic: ""             # mode imitation: NetworkWeights (kind policy) to pick up, e.g. /ipmd/policy_weights; empty: off

@@ -4,6 +4,9 @@
 //   train_ipmd config/ipmd_cassie.yaml --demos FILE [--out DIR] [--steps N] [--no-resume]
 #include <malloc.h>
 
+#include <atomic>
+#include <csignal>
+
 #include <iostream>
 
 #include "cassie_irl/common/errors.h"
@@ -13,9 +16,14 @@
 
 using namespace cassie_irl;
 
+namespace {
+std::atomic<bool> interrupted{false};  // Ctrl-C: end the run with a checkpoint
+}  // namespace
+
 int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);  // as train_sac: big blocks stay mapped between updates
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+  std::signal(SIGINT, [](int) { interrupted = true; });
   try {
     if (argc < 2) {
       std::cerr << "usage: train_ipmd CONFIG.yaml --demos FILE [--out DIR] [--steps N] [--no-resume]\n";
@@ -35,6 +43,7 @@ int main(int argc, char** argv) {
       else if (a == "--no-resume") c.learner.resume = false;
       else throw ConfigError("unknown option '" + a + "'");
     }
+    c.learner.stop_requested = [] { return interrupted.load(); };
     if (demos.empty()) throw ConfigError("--demos FILE is required (write one with read_demonstrations BAG --out FILE)");
     const rl::ReplayBuffer buffer = rl::ReplayBuffer::fromFile(demos);
     const rl::ImitationIrlResult r = rl::trainImitationIrl(c, buffer, commandLine(argc, argv), [](const rl::IrlCheckpoint& k) {

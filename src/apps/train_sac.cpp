@@ -7,6 +7,9 @@
 // checkpoint.pt (+ replay.bin, learner_state.yaml) for resuming, policy.pt, and
 // provenance.yaml (config, command, commit, samples, seed, wall time, final evaluation).
 #include <malloc.h>
+
+#include <atomic>
+#include <csignal>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -23,11 +26,16 @@
 
 using namespace cassie_irl;
 
+namespace {
+std::atomic<bool> interrupted{false};  // Ctrl-C: end the run with a checkpoint
+}  // namespace
+
 
 int main(int argc, char** argv) {
   // glibc returns big blocks to the OS between updates otherwise (measured 2x slower steps)
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+  std::signal(SIGINT, [](int) { interrupted = true; });
   try {
     if (argc < 2) {
       std::cerr << "usage: train_sac CONFIG.yaml [--out DIR] [--steps N] [--no-resume]\n";
@@ -44,6 +52,7 @@ int main(int argc, char** argv) {
       else throw ConfigError("unknown option '" + a + "'");
     }
     if (lc.out_dir.empty()) lc.out_dir = sim::resolvePath("results/sac");
+    lc.stop_requested = [] { return interrupted.load(); };
     const rl::SacConfig sc = rl::loadSacConfig(config_path, &std::cout);
     const YAML::Node root = YAML::LoadFile(config_path);
     const std::string task = root["env"] ? root["env"].as<std::string>() : "imitation";

@@ -20,6 +20,7 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
   if (spec.mode == "imitation") {
     ImitationPolicyConfig config;
     config.policy_file = spec.policy_file;
+    config.policy_text = spec.policy_text;
     config.trajectory = spec.trajectory;
     return std::make_unique<ImitationPolicyController>(config);
   }

@@ -10,15 +10,16 @@
 namespace cassie_irl::control {
 
 ImitationPolicyController::ImitationPolicyController(const ImitationPolicyConfig& config) : config_(config) {
-  const std::string file = sim::resolvePath(config.policy_file);
-  network_ = loadPolicyNetwork(file);
+  const bool from_text = !config.policy_text.empty();
+  const std::string file = from_text ? "weights on a topic" : sim::resolvePath(config.policy_file);
+  network_ = from_text ? parsePolicyNetwork(config.policy_text, file) : loadPolicyNetwork(file);
   if (network_->inputSize() != env::kObsDim || network_->outputSize() != env::kActDim) {
     throw ConfigError("policy file '" + file + "' maps " + std::to_string(network_->inputSize()) + " -> " +
                       std::to_string(network_->outputSize()) + "; an imitation policy maps the " +
                       std::to_string(env::kObsDim) + "-d observation of env/imitation.h to " +
                       std::to_string(env::kActDim) + " motor residuals");
   }
-  const YAML::Node meta = YAML::LoadFile(file);
+  const YAML::Node meta = from_text ? YAML::Load(config.policy_text) : YAML::LoadFile(file);
   if (!meta["action_scale"]) {
     throw ConfigError("policy file '" + file + "' has no action_scale; export it with train_sac (policy_mlp.yaml)");
   }

@@ -26,6 +26,8 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
   p.read("watchdog_rate", c.watchdog_rate);
   p.require(c.watchdog_rate > 0.0, "watchdog_rate", "> 0");
   p.read("damping_kd_scale", c.damping_kd_scale);
+  p.read("weights_topic", c.weights_topic);
+  p.require(c.weights_topic.empty() || c.mode == "imitation", "weights_topic", "empty unless mode is imitation");
   p.require(c.damping_kd_scale >= 0.0, "damping_kd_scale", ">= 0");
   ROS_INFO_STREAM("policy parameters (" << pnh.getNamespace() << "):\n" << p.log());
   return c;
@@ -33,7 +35,7 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
 
 PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : config_(loadPolicyNodeConfig(pnh)) {
-  control::ControllerSpec spec;
+  control::ControllerSpec& spec = spec_;
   spec.mode = config_.mode;
   spec.policy_file = config_.policy_file.empty() ? "" : sim::resolvePath(config_.policy_file);
   spec.standing = sim::loadSimConfig(sim::resolvePath(config_.sim_config)).standing;
@@ -56,8 +58,32 @@ PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   target_pub_ = nh.advertise<PDTarget>("pd_target", 10);
   state_sub_ = nh.subscribe("state", 10, &PolicyNode::onState, this,
                             ::ros::TransportHints().tcpNoDelay());
+  if (!config_.weights_topic.empty()) {
+    weights_sub_ = nh.subscribe(config_.weights_topic, 2, &PolicyNode::onWeights, this);
+    ROS_INFO_STREAM("policy: picks up policy weights published on " << config_.weights_topic);
+  }
   watchdog_ = nh.createWallTimer(::ros::WallDuration(1.0 / config_.watchdog_rate),
                                  &PolicyNode::onWatchdog, this);
+}
+
+void PolicyNode::onWeights(const NetworkWeights::ConstPtr& msg) {
+  if (msg->kind != "policy") return;
+  control::ControllerSpec spec = spec_;
+  spec.policy_text = msg->yaml;
+  std::unique_ptr<control::Controller> next;
+  try {
+    next = control::makeController(spec);  // built outside the lock: the control loop never waits on parsing
+  } catch (const std::exception& e) {
+    ROS_WARN_STREAM("policy: refused policy weights version " << msg->version << ": " << e.what()
+                                                               << " (keeping " << controller_->name() << ")");
+    return;
+  }
+  next->reset();
+  std::lock_guard<std::mutex> lock(mutex_);
+  controller_ = std::move(next);
+  weights_version_ = msg->version;
+  ROS_INFO_STREAM("policy: switched to policy weights version " << msg->version << " (" << msg->trained_steps
+                                                                 << " trained samples)");
 }
 
 void PolicyNode::sendDamping(const std_msgs::Header& header, std::uint64_t episode,

@@ -7,12 +7,15 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
+#include "cassie_irl/control/imitation_policy_controller.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/model/urdf_model.h"
 #include "cassie_irl/model/mujoco_model.h"
 #include "cassie_irl/rl/reward_model.h"
 #include "cassie_irl/ros/conversions.h"
@@ -27,6 +30,7 @@ std::mutex mutex;
 std::map<Key, sim::SensorSnapshot> states;
 std::map<Key, sim::MotorArray> targets;
 std::vector<RewardTerms> rewards;
+std::vector<std::pair<Key, sim::MotorArray>> swap_targets;  // the imitation policy's, in arrival order
 std::string path_a, path_b;
 
 std::string readFile(const std::string& path) {
@@ -97,6 +101,36 @@ void onTarget(const PDTarget::ConstPtr& m) {
   if (!graph::readPdTargetMsg(*m, t, &e)) return;
   std::lock_guard<std::mutex> l(mutex);
   targets[{m->episode, m->step}] = t.q;
+}
+
+void onSwapTarget(const PDTarget::ConstPtr& m) {
+  if (m->mode == PDTarget::MODE_DAMPING) return;
+  sim::PdTarget t;
+  std::string e;
+  if (!graph::readPdTargetMsg(*m, t, &e)) return;
+  std::lock_guard<std::mutex> l(mutex);
+  swap_targets.push_back({{m->episode, m->step}, t.q});
+}
+
+// how many of the imitation policy's targets from index `from` on match `controller` (clamped to
+// the joint limits as the node does), and how many were compared
+std::pair<int, int> matchSwap(std::size_t from, control::ImitationPolicyController& controller) {
+  static const model::UrdfModel urdf(sim::resolvePath("urdf/cassie.urdf"));
+  std::lock_guard<std::mutex> l(mutex);
+  int match = 0, compared = 0;
+  for (std::size_t i = from; i < swap_targets.size(); ++i) {
+    const auto s = states.find(swap_targets[i].first);
+    if (s == states.end()) continue;
+    const sim::PdTarget want = controller.act(s->second);
+    bool same = true;
+    for (std::size_t m = 0; m < model::kNumMotors; ++m) {
+      const auto [lo, hi] = urdf.limits(std::string(model::kMotorNames[m]));
+      same = same && std::abs(std::clamp(want.q[m], lo, hi) - swap_targets[i].second[m]) < 1e-9;
+    }
+    match += same;
+    ++compared;
+  }
+  return {match, compared};
 }
 
 void onReward(const RewardTerms::ConstPtr& m) {
@@ -180,6 +214,49 @@ TEST(RewardNet, OneRewardPerStepMatchingTheCoreThenNewWeights) {
   EXPECT_NE(srv.response.error.find("count 3"), std::string::npos) << srv.response.error;
 }
 
+TEST(PolicyNode, PicksUpPublishedPolicyWeights) {
+  ros::NodeHandle nh;
+  ASSERT_TRUE(waitFor(60.0, [] { return swap_targets.size() >= 100; }));
+  control::ImitationPolicyConfig ca, cb;
+  ca.policy_file = "test/data/policy_small_a.yaml";
+  cb.policy_file = "test/data/policy_small_b.yaml";
+  control::ImitationPolicyController a(ca), b(cb);
+  const auto [match_a, compared_a] = matchSwap(0, a);
+  EXPECT_GE(compared_a, 80);
+  EXPECT_EQ(match_a, compared_a) << "the imitation policy should run the file's network";
+
+  ros::Publisher weights = nh.advertise<NetworkWeights>("/ipmd/policy_weights", 1, true);
+  NetworkWeights bad;  // a reward is no policy: refused, the running network is kept
+  bad.kind = "policy";
+  bad.version = 2;
+  bad.yaml = readFile(path_a);
+  weights.publish(bad);
+  ros::WallDuration(0.5).sleep();
+  std::size_t mark = 0;
+  {
+    std::lock_guard<std::mutex> l(mutex);
+    mark = swap_targets.size();
+  }
+  ASSERT_TRUE(waitFor(30.0, [&] { return swap_targets.size() >= mark + 50; }));
+  const auto [kept, compared_kept] = matchSwap(mark, a);
+  EXPECT_EQ(kept, compared_kept);
+
+  NetworkWeights w;
+  w.kind = "policy";
+  w.version = 3;
+  w.yaml = readFile(cb.policy_file);
+  weights.publish(w);
+  ros::WallDuration(0.5).sleep();  // the switch lands between two control steps
+  {
+    std::lock_guard<std::mutex> l(mutex);
+    mark = swap_targets.size();
+  }
+  ASSERT_TRUE(waitFor(30.0, [&] { return swap_targets.size() >= mark + 80; }));
+  const auto [match_b, compared_b] = matchSwap(mark, b);
+  EXPECT_GE(compared_b, 60);
+  EXPECT_EQ(match_b, compared_b) << "after version 3 the imitation policy should run the published network";
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_reward_net");
@@ -188,6 +265,7 @@ int main(int argc, char** argv) {
   pnh.getParam("reward_b", path_b);
   ros::Subscriber s1 = nh.subscribe("/cassie/state", 1000, onState);
   ros::Subscriber s2 = nh.subscribe("/cassie/pd_target", 1000, onTarget);
+  ros::Subscriber s4 = nh.subscribe("/swap/pd_target", 1000, onSwapTarget);
   ros::Subscriber s3 = nh.subscribe("/cassie/reward_net/reward", 1000, onReward);
   ros::AsyncSpinner spinner(3);
   spinner.start();

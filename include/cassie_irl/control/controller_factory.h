@@ -19,6 +19,7 @@ struct ControllerSpec {
   double action_scale = 0.1;         // mode policy
   double phase_period = 0.8;         // mode policy
   std::string trajectory = "config/gait/walk.traj";  // mode imitation: the reference
+  std::string policy_text;           // mode imitation: the network file's text, instead of policy_file
 };
 
 std::vector<std::string> controllerModes();

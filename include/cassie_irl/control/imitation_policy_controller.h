@@ -20,6 +20,7 @@ namespace cassie_irl::control {
 
 struct ImitationPolicyConfig {
   std::string policy_file;                           // cassie_irl_mlp_v1 with action_scale
+  std::string policy_text;  // the same file's text (weights received on a topic); used when non-empty
   std::string trajectory = "config/gait/walk.traj";  // the reference it was trained on
   std::string model_path = "urdf/cassie.xml";        // for the reference's qpos layout
   int start_phase = 0;

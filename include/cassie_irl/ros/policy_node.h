@@ -6,6 +6,9 @@
 //   - when no state arrives for ~stale_timeout (wall clock), the damping command is sent at
 //     ~watchdog_rate until states return.
 // Topics: state (CassieState, in), pd_target (PDTarget). Parameters: config/policy.yaml.
+// With ~weights_topic set (mode imitation), NetworkWeights of kind `policy` arriving there (a
+// trainer's, latched) replace the network between two control steps; weights that do not parse
+// or have other sizes are refused with a warning and the running network is kept.
 #pragma once
 
 #include <ros/ros.h>
@@ -14,7 +17,10 @@
 #include <memory>
 #include <mutex>
 
+#include <cassie_irl/NetworkWeights.h>
+
 #include "cassie_irl/control/controller.h"
+#include "cassie_irl/control/controller_factory.h"
 #include "cassie_irl/ros/conversions.h"
 
 namespace cassie_irl::graph {
@@ -30,6 +36,7 @@ struct PolicyNodeConfig {
   double stale_timeout = 0.05;         // s wall clock without a state -> damping
   double watchdog_rate = 200.0;        // Hz: how often staleness is checked / damping re-sent
   double damping_kd_scale = 1.0;
+  std::string weights_topic;           // mode imitation: NetworkWeights (kind policy) to pick up; empty: off
 };
 
 PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh);
@@ -41,12 +48,15 @@ class PolicyNode {
  private:
   void onState(const CassieState::ConstPtr& msg);
   void onWatchdog(const ::ros::WallTimerEvent&);
+  void onWeights(const NetworkWeights::ConstPtr& msg);
   void sendDamping(const std_msgs::Header& header, std::uint64_t episode, std::uint64_t step);
 
   PolicyNodeConfig config_;
   std::unique_ptr<control::Controller> controller_;
   sim::MotorArray lower_{}, upper_{};
-  ::ros::Subscriber state_sub_;
+  ::ros::Subscriber state_sub_, weights_sub_;
+  control::ControllerSpec spec_;
+  std::uint32_t weights_version_ = 0;
   ::ros::Publisher target_pub_;
   ::ros::WallTimer watchdog_;
 
