@@ -57,6 +57,8 @@ add_library(cassie_irl_core
   src/rl/reward_model.cpp
   src/control/standing_controller.cpp
   src/control/imitation_policy_controller.cpp
+  src/analysis/features.cpp
+  src/analysis/gait_events.cpp
 )
 target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -91,6 +93,15 @@ add_library(cassie_irl_learn
 )
 target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
 
+# reward analysis: value decomposition (VDN / QMIX) and Integrated Gradients (LibTorch)
+add_library(cassie_irl_analysis
+  src/analysis/value_decomposition.cpp
+  src/analysis/integrated_gradients.cpp
+)
+target_link_libraries(cassie_irl_analysis PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
+
+add_executable(bench_attribution bench/bench_attribution.cpp)
+target_link_libraries(bench_attribution cassie_irl_analysis)
 
 add_executable(train_sac src/apps/train_sac.cpp)
 target_link_libraries(train_sac cassie_irl_learn)
@@ -168,6 +179,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_ipmd.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_learn cassie_irl_learn)
+  catkin_add_gtest(test_analysis test/test_main.cpp test/test_analysis.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_analysis cassie_irl_analysis)
 endif()
 
 # ---------------------------------------------------------------- rostests (the ROS graph)
