@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Learning curve of a train_sac run: training and evaluation return against samples.
 
-    scripts/plot_learning_curve.py RUN_DIR [--out FILE.png] [--title TEXT]
+    scripts/plot_learning_curve.py RUN_DIR_OR_METRICS.csv [--out FILE.png] [--title TEXT] [--mark STEP]
 
-Reads RUN_DIR/metrics.csv (written by the learner loop) and writes RUN_DIR/learning_curve.png.
+Reads RUN_DIR/metrics.csv (written by the learner loop), or a metrics CSV given directly, and
+writes RUN_DIR/learning_curve.png (or --out). --mark draws a vertical line at a sample count
+(e.g. the checkpoint that was shipped).
 """
 import argparse
 import csv
@@ -21,8 +23,9 @@ def main():
     ap.add_argument("run_dir")
     ap.add_argument("--out")
     ap.add_argument("--title", default="")
+    ap.add_argument("--mark", type=float, action="append", default=[])
     a = ap.parse_args()
-    path = os.path.join(a.run_dir, "metrics.csv")
+    path = a.run_dir if a.run_dir.endswith(".csv") else os.path.join(a.run_dir, "metrics.csv")
     if not os.path.exists(path):
         sys.exit(f"plot_learning_curve: {path} does not exist (is {a.run_dir} a train_sac out_dir?)")
     steps, train, ev_steps, ev, ev_std, alpha, sps = [], [], [], [], [], [], []
@@ -44,6 +47,10 @@ def main():
     if ev:
         ax.errorbar(ev_steps, ev, yerr=ev_std, color="C0", marker="o", ms=3, lw=1.5, capsize=2,
                     label="evaluation (deterministic, mean ± std)")
+    for m in a.mark:
+        for axis in (ax, ax2):
+            axis.axvline(m, color="C3", ls="--", lw=1)
+        ax.text(m, ax.get_ylim()[1], f" shipped: {m:,.0f}", color="C3", va="top", ha="left", fontsize=8)
     ax.set_ylabel("episodic return")
     ax.set_title(a.title or os.path.basename(os.path.abspath(a.run_dir)))
     ax.legend(loc="best")
@@ -54,7 +61,7 @@ def main():
     ax2.set_yscale("log")
     ax2.grid(alpha=0.3)
     fig.tight_layout()
-    out = a.out or os.path.join(a.run_dir, "learning_curve.png")
+    out = a.out or os.path.join(os.path.dirname(path), "learning_curve.png")
     fig.savefig(out, dpi=110)
     print(f"wrote {out}: {len(steps)} rows, {len(ev)} evaluations, last eval "
           f"{ev[-1]:.1f}" if ev else f"wrote {out}: {len(steps)} rows, no evaluation yet")

@@ -43,15 +43,12 @@ Recorded recordEpisode(int steps, std::uint64_t episode, rosbag::Bag& bag,
     std::vector<double> a(env::kActDim);
     for (double& v : a) v = std::clamp(g(rng), -1.0, 1.0);
     env::Action da{};
-    sim::MotorArray q{};
-    for (int m = 0; m < env::kActDim; ++m) {
-      da[m] = c.action_scale * a[m];
-      q[m] = e.nextReference().motor_target[m] + da[m];
-    }
+    for (int m = 0; m < env::kActDim; ++m) da[m] = c.action_scale * a[m];
     PDTarget target;
     std_msgs::Header h;
     h.stamp = meta.stamp;
-    graph::createPdTargetMsg(sim::PdTarget::withDefaultGains(q), h, episode, meta.step, PDTarget::MODE_CONTROL, target);
+    graph::createPdTargetMsg(gait::referenceCommand(e.nextReference(), da.data()), h, episode, meta.step,
+                             PDTarget::MODE_CONTROL, target);
     if (short_target && k == 1) target.position.pop_back();
     bag.write("/cassie/pd_target", meta.stamp, target);
     rec.obs.push_back(obs);

@@ -18,11 +18,8 @@ ImitationEnvConfig config() { return loadImitationEnvConfig("config/imitation.ya
 // the sensor snapshot of the robot placed exactly on reference sample i
 sim::SensorSnapshot onReference(ImitationEnv& e, int i) {
   const gait::ReferenceSample& s = e.reference().samples[i];
-  sim::MotorArray q{};
-  std::copy(s.motor_target.begin(), s.motor_target.end(), q.begin());
   e.sim().resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
-                       std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()),
-                       sim::PdTarget::withDefaultGains(q));
+                       std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()), gait::referenceCommand(s));
   return e.sim().sensors();
 }
 

@@ -44,9 +44,9 @@ sim::PdTarget ImitationPolicyController::act(const sim::SensorSnapshot& state) n
   env::buildObservation(state, ref, index_, 0.0, obs_.data());
   network_->evaluate(obs_, out_);
   if (!out_.allFinite()) return sim::PdTarget::damping();
-  sim::MotorArray q{};
-  for (std::size_t k = 0; k < model::kNumMotors; ++k) q[k] = ref.motor_target[k] + action_scale_ * out_(static_cast<Eigen::Index>(k));
-  return sim::PdTarget::withDefaultGains(q);
+  double delta[model::kNumMotors];
+  for (std::size_t k = 0; k < model::kNumMotors; ++k) delta[k] = action_scale_ * out_(static_cast<Eigen::Index>(k));
+  return gait::referenceCommand(ref, delta);  // the policy node clamps to the joint limits
 }
 
 }  // namespace cassie_irl::control

@@ -138,6 +138,12 @@ ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
                       std::to_string(m->nq) + ", nv = " + std::to_string(m->nv) +
                       "; regenerate it with make_gait for this model");
   }
+  for (std::size_t k = 0; k < kNumMotors; ++k) {
+    const int joint = m->actuator_trnid[2 * sim_.index().motor_actuator[k]];
+    const bool limited = m->jnt_limited[joint];
+    lower_[k] = limited ? m->jnt_range[2 * joint] : -1e9;
+    upper_[k] = limited ? m->jnt_range[2 * joint + 1] : 1e9;
+  }
   const double dt = config.sim.control_steps * sim_.physicsTimestep();
   if (std::abs(dt - reference_->control_dt) > 1e-9) {
     throw ConfigError("reference trajectory is sampled every " + std::to_string(reference_->control_dt) +
@@ -162,11 +168,8 @@ void ImitationEnv::reset(double* obs) {
   cycles_ = 0;
   steps_ = 0;
   const gait::ReferenceSample& s = reference_->samples[phase_];
-  sim::MotorArray q{};
-  std::copy(s.motor_target.begin(), s.motor_target.end(), q.begin());
   sim_.resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
-                    std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()),
-                    sim::PdTarget::withDefaultGains(q));
+                    std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()), gait::referenceCommand(s));
   observe(obs);
 }
 
@@ -200,9 +203,8 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
     ++cycles_;
   }
   const gait::ReferenceSample& ref = reference_->samples[next];
-  sim::MotorArray q{};
-  for (std::size_t k = 0; k < kNumMotors; ++k) q[k] = ref.motor_target[k] + delta_a[k];
-  sim_.setTarget(sim::PdTarget::withDefaultGains(q));
+  // the policy node clamps its targets to the joint limits: so does training
+  sim_.setTarget(gait::referenceCommand(ref, delta_a.data(), &lower_, &upper_));
   const sim::StepStatus status = sim_.stepControl();
   phase_ = next;
   ++steps_;

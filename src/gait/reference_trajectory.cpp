@@ -15,7 +15,8 @@
 namespace cassie_irl::gait {
 namespace {
 
-constexpr const char* kMagic = "# cassie_irl reference trajectory v1";
+constexpr const char* kMagic = "# cassie_irl reference trajectory v2";
+constexpr const char* kMagicV1 = "# cassie_irl reference trajectory v1";  // no velocity / torque columns
 
 IkTarget targetFor(const GaitSample& g, const CassieIk& ik) {
   IkTarget t;
@@ -27,9 +28,10 @@ IkTarget targetFor(const GaitSample& g, const CassieIk& ik) {
   return t;
 }
 
-// a-hat = q-hat + (tau + kd q-hat-dot) / kp per motor, tau from the inverse dynamics of the
-// cycle (q-hat-dd by central differences of q-hat-dot, the cycle being periodic), the stance
-// feet of the contact schedule carrying the robot; tau within the motors' torque limits
+// the feed-forward torque per motor from the inverse dynamics of the cycle (q-hat-dd by central
+// differences of q-hat-dot, the cycle being periodic; the stance feet of the contact schedule
+// carry the robot, line feet with pitch and yaw moments), within the motors' torque limits; and
+// the velocity targets q-hat-dot
 void addPdFeedforward(const CassieIk& ik, ReferenceTrajectory& traj, ReferenceReport* rep) {
   const mjModel* m = ik.model();
   const model::CassieIndex& ix = ik.index();
@@ -43,17 +45,30 @@ void addPdFeedforward(const CassieIk& ik, ReferenceTrajectory& traj, ReferenceRe
     std::copy(s.qvel.data(), s.qvel.data() + s.qvel.size(), d->qvel);
     const model::InverseDynamicsResult id = model::cassieInverseDynamics(m, d.get(), ix, qacc, s.stance, true);
     for (std::size_t k = 0; k < model::kNumMotors; ++k) {
-      const model::MotorSpec& spec = model::motorSpec(k);
-      const double limit = spec.outputTorqueLimit();
+      const double limit = model::motorSpec(k).outputTorqueLimit();
       const double tau = std::clamp(id.motor_torque[k], -limit, limit);
       rep->max_feedforward_torque = std::max(rep->max_feedforward_torque, std::abs(id.motor_torque[k]));
-      s.motor_target[k] += (tau + spec.kd * s.qvel(ix.motor_dof[k])) / spec.kp;
+      s.motor_torque[k] = tau;
+      s.motor_velocity[k] = s.qvel(ix.motor_dof[k]);
     }
     rep->max_dynamics_residual = std::max(rep->max_dynamics_residual, id.residual);
   }
 }
 
 }  // namespace
+
+sim::PdTarget referenceCommand(const ReferenceSample& s, const double* delta_q, const sim::MotorArray* lower,
+                               const sim::MotorArray* upper) {
+  sim::MotorArray q{};
+  for (std::size_t k = 0; k < model::kNumMotors; ++k) {
+    q[k] = s.motor_target[k] + (delta_q ? delta_q[k] : 0.0);
+    if (lower && upper) q[k] = std::clamp(q[k], (*lower)[k], (*upper)[k]);
+  }
+  sim::PdTarget t = sim::PdTarget::withDefaultGains(q);
+  t.qd = s.motor_velocity;
+  t.tau_ff = s.motor_torque;
+  return t;
+}
 
 ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik,
                                    ReferenceReport* report) {
@@ -114,14 +129,20 @@ void ReferenceTrajectory::save(const std::string& path) const {
   for (int i = 0; i < nq; ++i) f << ",qpos" << i;
   for (int i = 0; i < nv; ++i) f << ",qvel" << i;
   for (auto name : model::kMotorNames) f << ",target_" << name;
-  f << ",com_x,com_y,com_z,stance_left,stance_right\n";
+  f << ",com_x,com_y,com_z,stance_left,stance_right";
+  for (auto name : model::kMotorNames) f << ",vel_" << name;
+  for (auto name : model::kMotorNames) f << ",tau_" << name;
+  f << "\n";
   for (const ReferenceSample& s : samples) {
     f << s.phase << "," << s.time;
     for (int i = 0; i < nq; ++i) f << "," << s.qpos(i);
     for (int i = 0; i < nv; ++i) f << "," << s.qvel(i);
     for (double v : s.motor_target) f << "," << v;
     f << "," << s.com.x() << "," << s.com.y() << "," << s.com.z() << "," << s.stance[0] << ","
-      << s.stance[1] << "\n";
+      << s.stance[1];
+    for (double v : s.motor_velocity) f << "," << v;
+    for (double v : s.motor_torque) f << "," << v;
+    f << "\n";
   }
   if (!f) throw ConfigError("writing reference trajectory '" + path + "' failed (disk full?)");
 }
@@ -138,9 +159,10 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
   };
   std::string line;
   int lineno = 1;
-  if (!std::getline(f, line) || line != kMagic) {
+  if (!std::getline(f, line) || (line != kMagic && line != kMagicV1)) {
     fail(1, "not a cassie_irl reference trajectory (expected the first line '" + std::string(kMagic) + "')");
   }
+  const bool v1 = line == kMagicV1;
   std::map<std::string, std::string> meta;
   while (std::getline(f, line)) {
     ++lineno;
@@ -172,7 +194,7 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     fail(lineno, "the header lacks nq, nv, control_dt or forward_progression, or one is not a number");
   }
   if (t.nq <= 0 || t.nv <= 0 || !(t.control_dt > 0)) fail(lineno, "nq, nv and control_dt must be positive");
-  const int columns = 2 + t.nq + t.nv + static_cast<int>(model::kNumMotors) + 3 + 2;
+  const int columns = 2 + t.nq + t.nv + static_cast<int>(model::kNumMotors) * (v1 ? 1 : 3) + 3 + 2;
   // `line` holds the column-name header
   while (std::getline(f, line)) {
     ++lineno;
@@ -188,7 +210,8 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     }
     if (static_cast<int>(v.size()) != columns) {
       fail(lineno, "has " + std::to_string(v.size()) + " columns, expected " + std::to_string(columns) +
-                       " (phase, time, qpos[nq], qvel[nv], 10 motor targets, com[3], 2 stance flags)");
+                       " (phase, time, qpos[nq], qvel[nv], 10 motor targets, com[3], 2 stance flags" +
+                       std::string(v1 ? ")" : ", 10 motor velocities, 10 motor torques)"));
     }
     ReferenceSample s;
     int c = 0;
@@ -202,6 +225,11 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     s.com = Eigen::Vector3d(v[c], v[c + 1], v[c + 2]);
     c += 3;
     s.stance = {v[c] != 0.0, v[c + 1] != 0.0};
+    c += 2;
+    if (!v1) {
+      for (double& m : s.motor_velocity) m = v[c++];
+      for (double& m : s.motor_torque) m = v[c++];
+    }
     t.samples.push_back(std::move(s));
   }
   if (t.size() < 4) fail(lineno, "holds " + std::to_string(t.size()) + " samples; a cycle needs at least 4");

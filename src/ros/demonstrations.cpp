@@ -19,12 +19,13 @@ struct RecordedState {
   sim::SensorSnapshot snapshot;
   bool done = false;
   std::uint8_t reason = CassieState::DONE_NONE;
+  double stamp = 0.0;
 };
 
 }  // namespace
 
-rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const DemonstrationReaderConfig& c,
-                                    DemonstrationStats* stats) {
+std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& c,
+                                            DemonstrationStats* stats) {
   auto fail = [&](const std::string& what) { throw ConfigError("demonstration bag '" + bag_path + "': " + what); };
   rosbag::Bag bag;
   try {
@@ -47,6 +48,7 @@ rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const Demonstra
       }
       r.done = msg->done;
       r.reason = msg->done_reason;
+      r.stamp = msg->header.stamp.toSec();
       states[{msg->episode, msg->step}] = r;
     } else {
       const auto msg = m.instantiate<PDTarget>();
@@ -62,12 +64,8 @@ rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const Demonstra
   if (states.empty()) fail("no messages on " + c.state_topic + " (record the state topic, e.g. with launch/demonstrations.launch)");
   if (targets.empty()) fail("no messages on " + c.target_topic + " (record the PD-target topic too)");
 
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath(c.model_path));
-  const env::ImitationStreamView view_of(
-      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(c.trajectory))),
-      model::CassieIndex::resolve(lm.model.get(), false), c.action_scale, c.start_phase);
-  rl::ReplayBuffer buffer(static_cast<long>(targets.size()), env::kObsDim, env::kActDim);
-  std::vector<double> obs(env::kObsDim), next(env::kObsDim), action(env::kActDim);
+  std::vector<RecordedStep> steps;
+  steps.reserve(targets.size());
   DemonstrationStats st;
   st.states = static_cast<long>(states.size());
   st.targets = static_cast<long>(targets.size());
@@ -81,16 +79,40 @@ rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const Demonstra
     if (s->second.done) continue;  // nothing is applied after an episode's last state
     const auto after = states.find({key.first, key.second + 1});
     if (after == states.end()) continue;  // the bag ends before the next state
-    view_of.observation(s->second.snapshot, key.second, obs.data());
-    view_of.observation(after->second.snapshot, key.second + 1, next.data());
-    view_of.action(target.q, key.second, action.data());
-    const bool terminal = after->second.done && after->second.reason != CassieState::DONE_TIME_LIMIT;
-    buffer.add(obs.data(), action.data(), 0.0, next.data(), terminal);
+    RecordedStep r;
+    r.episode = key.first;
+    r.step = key.second;
+    r.state = s->second.snapshot;
+    r.next_state = after->second.snapshot;
+    r.target = target;
+    r.stamp = s->second.stamp;
+    r.next_done = after->second.done;
+    r.next_done_reason = after->second.reason;
+    steps.push_back(r);
     ++st.transitions;
     if (key.first != last_episode) ++st.episodes, last_episode = key.first;
   }
-  if (st.transitions == 0) fail("holds no complete (state, target, next state) triple");
+  if (steps.empty()) fail("holds no complete (state, target, next state) triple");
   if (stats) *stats = st;
+  return steps;
+}
+
+rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const DemonstrationReaderConfig& c,
+                                    DemonstrationStats* stats) {
+  const std::vector<RecordedStep> steps = readRecordedSteps(bag_path, c, stats);
+  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath(c.model_path));
+  const env::ImitationStreamView view_of(
+      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(c.trajectory))),
+      model::CassieIndex::resolve(lm.model.get(), false), c.action_scale, c.start_phase);
+  rl::ReplayBuffer buffer(static_cast<long>(steps.size()), env::kObsDim, env::kActDim);
+  std::vector<double> obs(env::kObsDim), next(env::kObsDim), action(env::kActDim);
+  for (const RecordedStep& r : steps) {
+    view_of.observation(r.state, r.step, obs.data());
+    view_of.observation(r.next_state, r.step + 1, next.data());
+    view_of.action(r.target.q, r.step, action.data());
+    const bool terminal = r.next_done && r.next_done_reason != CassieState::DONE_TIME_LIMIT;
+    buffer.add(obs.data(), action.data(), 0.0, next.data(), terminal);
+  }
   return buffer;
 }
 

@@ -285,11 +285,9 @@ void SimBridge::startEpisode(const sim::ResetOptions& options) {
   if (reference_) {
     // on the reference, as the imitation MDP starts its episodes
     const gait::ReferenceSample& s = reference_->samples[config_.reference_phase];
-    sim::MotorArray q{};
-    std::copy(s.motor_target.begin(), s.motor_target.end(), q.begin());
     sim_->resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
                        std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()),
-                       sim::PdTarget::withDefaultGains(q));
+                       gait::referenceCommand(s));
   }
   if (options.terrain_seed) terrain_seed_ = *options.terrain_seed;
   if (!first) {

@@ -1,6 +1,7 @@
 // A trained imitation policy (stage one) as a Controller: the observation of the imitation MDP
 // (env/imitation.h) from the robot state and the reference at the next phase, and
-// a = â(next phase) + action_scale · network(observation), the published gains.
+// a = â(next phase) + action_scale · network(observation), with that sample's velocity targets and
+// feed-forward torque (gait::referenceCommand), the published gains.
 //
 // The network is a cassie_irl_mlp_v1 file (train_sac exports one: policy_mlp.yaml) whose
 // top-level `action_scale` must be present; its phase clock counts control periods from the

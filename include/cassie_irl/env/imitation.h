@@ -12,7 +12,9 @@
 //   [53, 67)  reference q-hat-dot at the next phase
 //   [67, 69)  sin, cos of 2 pi x the next phase
 // Action: delta-a in R^10 (rad), motor order of model::kMotorNames, added to the next phase's
-// reference motor targets; PD with the published gains.
+// reference motor targets (clamped to the joint limits, as the policy node does); the command
+// also carries that sample's velocity targets and feed-forward torque (gait::referenceCommand);
+// PD with the published gains.
 #pragma once
 
 #include <array>
@@ -143,6 +145,7 @@ class ImitationEnv : public Env {
   int cycles_ = 0;   // completed cycles since reset (x offset = cycles * progression)
   int steps_ = 0;
   ImitationTerms terms_;
+  sim::MotorArray lower_{}, upper_{};  // joint limits of the motor joints (the model's ranges)
 };
 
 }  // namespace cassie_irl::env

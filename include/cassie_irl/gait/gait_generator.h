@@ -20,9 +20,10 @@ struct GaitParams {
   double foot_spacing = 0.27;  // lateral distance between the two foot points (m)
   double swing_fraction = 0.4; // share of the cycle each foot is in the air (<= 0.5)
   double foot_x_offset = 0.0;  // foot points ahead of the pelvis origin at mid-stance (m)
-  // reference PD targets a-hat that make the PD loop deliver the motion's inverse-dynamics torque
-  // at the reference state: a-hat = q-hat + (tau + kd q-hat-dot) / kp. Off: a-hat = q-hat (the
-  // stance legs then fold under the robot's weight and the policy's residual must hold it up).
+  // the reference command carries the motion's inverse-dynamics torque as feed-forward and
+  // q-hat-dot as velocity targets, so the PD loop delivers that torque at the reference state.
+  // Off: position targets alone (the stance legs then fold under the robot's weight: a stance
+  // knee needs up to ~126 N m, 1.3 rad of PD error, beyond what a 0.25 rad residual can add).
   bool pd_feedforward = true;
 
   double period() const { return samples_per_cycle * control_dt; }

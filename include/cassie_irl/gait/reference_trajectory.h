@@ -5,7 +5,8 @@
 //   line 1      "# cassie_irl reference trajectory v1"
 //   "# key: value" lines: nq, nv, samples, control_dt, forward_progression, and the GaitParams
 //   one header line of comma-separated column names, then one row per sample:
-//   phase, time, qpos[nq], qvel[nv], motor_target[10], com[3], stance_left, stance_right
+//   phase, time, qpos[nq], qvel[nv], motor_target[10], com[3], stance_left, stance_right,
+//   motor_velocity[10], motor_torque[10]   (v2; a v1 file has neither: zeros)
 // qpos/qvel follow the MuJoCo model's layout (urdf/cassie.xml); motor targets follow
 // model::kMotorNames; the pelvis x of sample i is its position in the first cycle (add
 // forward_progression per completed cycle).
@@ -18,6 +19,7 @@
 
 #include "cassie_irl/gait/gait_generator.h"
 #include "cassie_irl/model/cassie_layout.h"
+#include "cassie_irl/sim/motor_model.h"
 
 namespace cassie_irl::gait {
 
@@ -28,7 +30,11 @@ struct ReferenceSample {
   double time = 0.0;
   Eigen::VectorXd qpos;  // nq
   Eigen::VectorXd qvel;  // nv
-  std::array<double, model::kNumMotors> motor_target{};  // the reference PD targets a-hat
+  std::array<double, model::kNumMotors> motor_target{};  // the reference PD targets a-hat (= q-hat)
+  // the rest of the reference command: velocity targets q-hat-dot and the feed-forward torque of
+  // the motion's inverse dynamics (GaitParams::pd_feedforward), joint side
+  std::array<double, model::kNumMotors> motor_velocity{};
+  std::array<double, model::kNumMotors> motor_torque{};
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   std::array<bool, 2> stance{};
 };
@@ -61,6 +67,13 @@ struct ReferenceReport {
   bool all_converged = true;
   bool within_limits = true;
 };
+
+// the PD command of a reference sample with a residual on its position targets:
+// q* = a-hat + delta_q (clamped to [lower, upper] when given), q-dot* = q-hat-dot, tau_ff = the
+// inverse-dynamics torque, the published gains. With delta_q = 0 and no clamp the PD delivers
+// exactly the reference torque at the reference state.
+sim::PdTarget referenceCommand(const ReferenceSample& s, const double* delta_q = nullptr,
+                               const sim::MotorArray* lower = nullptr, const sim::MotorArray* upper = nullptr);
 
 // runs the gait through the IK, warm-starting each sample from the previous one
 ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik,

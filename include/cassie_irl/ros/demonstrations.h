@@ -7,10 +7,13 @@
 // its episode by falling).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/rl/replay_buffer.h"
+#include "cassie_irl/sim/cassie_sim.h"
 
 namespace cassie_irl::graph {
 
@@ -28,6 +31,25 @@ struct DemonstrationStats {
   long episodes = 0;
   long states = 0, targets = 0;
 };
+
+// one control step of a recorded stream: state k, the PD target answering it, state k + 1
+struct RecordedStep {
+  std::uint64_t episode = 0, step = 0;  // k
+  sim::SensorSnapshot state, next_state;
+  sim::PdTarget target;
+  double stamp = 0.0;  // header stamp of state k (s)
+  bool next_done = false;  // state k + 1 ends the episode, and why (CassieState::DONE_*)
+  std::uint8_t next_done_reason = 0;
+};
+
+// every (state, answering target, next state) triple of each episode, in (episode, step) order.
+// A target answering an episode's last state (done) or one whose next state is not in the bag
+// (cut at the end) makes no step; damping (safety fallback) targets are skipped. Throws
+// ConfigError naming the bag and the problem: unreadable bag, no messages on a topic, a message
+// of another type on it, a target answering no recorded state, arrays of the wrong size, a
+// non-finite value, no complete triple. Only config.state_topic and config.target_topic are used.
+std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& config,
+                                            DemonstrationStats* stats = nullptr);
 
 // reads every (state, answering target, next state) triple of each episode into a buffer.
 // Throws ConfigError naming the bag and the problem: unreadable bag, no messages on a topic, a

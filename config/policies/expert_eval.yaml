@@ -1,0 +1,12 @@
+policy: config/policies/expert_mlp.yaml
+env: config/imitation.yaml
+episodes: 10
+seed: 20000
+falls: 0
+mean_length: 400
+mean_episodic_return: 285.72622819953085
+mean_step_reward: 0.7143155704988271
+reward_bar: 0.67500000000000004
+forward_speed: 0.73843927608709681
+reference_speed: 0.79012345679012352
+meets_bar: true
