@@ -6,6 +6,8 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/gait/cassie_ik.h"
+#include "cassie_irl/sim/sim_config.h"
 #include "cassie_irl/env/vec_env.h"
 
 using namespace cassie_irl;
@@ -130,6 +132,42 @@ TEST(ImitationEnv, PlayingTheReferenceTargetsIsTheBaselineToBeat) {
   std::cout << "[ baseline ] reference targets with delta-a = 0 survive " << e.steps()
             << " control steps (return " << total << ")\n";
   EXPECT_GT(e.steps(), 0);
+}
+
+TEST(ImitationEnv, InverseDynamicsFeedForwardHoldsTheRobotUpLonger) {
+  // delta-a = 0 from every third phase, with the shipped reference (feed-forward torque and
+  // velocity targets) and with the same gait as position targets alone
+  ImitationEnvConfig c = config();
+  c.random_phase = true;
+  c.min_reward = 0.0;  // only falls end an episode
+  const auto with = std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(c.trajectory));
+  gait::GaitParams p = with->params;
+  p.pd_feedforward = false;
+  const auto without = std::make_shared<const gait::ReferenceTrajectory>(
+      gait::buildReference(p, gait::CassieIk(sim::resolvePath("urdf/cassie.xml"))));
+  auto run = [&](std::shared_ptr<const gait::ReferenceTrajectory> ref, double* mean_reward) {
+    double steps = 0, reward = 0;
+    for (std::uint64_t seed = 0; seed < 9; ++seed) {
+      c.seed = seed;
+      ImitationEnv e(c, ref);
+      std::vector<double> obs(kObsDim);
+      e.reset(obs.data());
+      StepResult r;
+      do {
+        r = e.step(Action{}, obs.data());
+        reward += r.reward;
+      } while (!r.terminated && !r.truncated);
+      steps += e.steps();
+    }
+    *mean_reward = reward / steps;
+    return steps / 9;
+  };
+  double r_with, r_without;
+  const double s_with = run(with, &r_with), s_without = run(without, &r_without);
+  std::cout << "[ feed-forward ] delta-a = 0 survives " << s_with << " control steps on average (mean r_I " << r_with
+            << ") against " << s_without << " (" << r_without << ") with position targets alone\n";
+  EXPECT_GT(s_with, 1.2 * s_without);
+  EXPECT_GT(r_with, r_without + 0.05);
 }
 
 TEST(ImitationEnv, BadActionsAndFilesAreRefused) {

@@ -202,6 +202,21 @@ TEST(ReferenceTrajectory, SaveLoadRoundTripAndBadFiles) {
   EXPECT_NEAR((back.samples[5].qvel - traj.samples[5].qvel).norm(), 0.0, 1e-9);
   EXPECT_EQ(back.samples[5].stance, traj.samples[5].stance);
   EXPECT_NEAR(back.params.stride, traj.params.stride, 1e-12);
+  for (std::size_t k = 0; k < model::kNumMotors; ++k) {
+    EXPECT_NEAR(back.samples[5].motor_torque[k], traj.samples[5].motor_torque[k], 1e-9);
+    EXPECT_NEAR(back.samples[5].motor_velocity[k], traj.samples[5].motor_velocity[k], 1e-9);
+  }
+  EXPECT_TRUE(back.params.pd_feedforward);
+  // the command of a sample: the PD delivers the feed-forward torque at the reference state
+  const sim::PdTarget cmd = referenceCommand(traj.samples[5]);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < model::kNumMotors; ++k) {
+    EXPECT_EQ(cmd.q[k], traj.samples[5].motor_target[k]);
+    EXPECT_EQ(cmd.qd[k], traj.samples[5].motor_velocity[k]);
+    EXPECT_EQ(cmd.tau_ff[k], traj.samples[5].motor_torque[k]);
+    largest = std::max(largest, std::abs(cmd.tau_ff[k]));
+  }
+  EXPECT_GT(largest, 20.0);  // a stance leg carries the robot
 
   auto expectError = [&](const std::string& contents, const std::string& fragment) {
     std::ofstream(path) << contents;
