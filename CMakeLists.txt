@@ -123,6 +123,7 @@ add_library(cassie_irl_ros
   src/ros/policy_node.cpp
   src/ros/demonstrations.cpp
   src/ros/reward_node.cpp
+  src/ros/graph_source.cpp
 )
 target_include_directories(cassie_irl_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(cassie_irl_ros PUBLIC cassie_irl_core ${catkin_LIBRARIES})
@@ -137,6 +138,8 @@ add_executable(policy nodes/policy.cpp)
 target_link_libraries(policy cassie_irl_ros)
 add_executable(reward_net nodes/reward_net.cpp)
 target_link_libraries(reward_net cassie_irl_ros)
+add_executable(sac_trainer nodes/sac_trainer.cpp)
+target_link_libraries(sac_trainer cassie_irl_ros cassie_irl_learn)
 add_executable(ipmd_trainer nodes/ipmd_trainer.cpp)
 target_link_libraries(ipmd_trainer cassie_irl_ros cassie_irl_learn)
 add_executable(read_demonstrations nodes/read_demonstrations.cpp)
@@ -145,7 +148,7 @@ target_link_libraries(read_demonstrations cassie_irl_ros)
 add_executable(bench_graph bench/bench_graph.cpp)
 target_link_libraries(bench_graph cassie_irl_ros)
 
-install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy reward_net ipmd_trainer read_demonstrations
+install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy reward_net ipmd_trainer sac_trainer read_demonstrations
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -200,6 +203,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_control test/test_main.cpp test/test_control.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_control cassie_irl_core)
+  add_rostest_gtest(test_graph_source test/rostest/graph_source.test test/rostest/test_graph_source.cpp)
+  target_link_libraries(test_graph_source cassie_irl_ros ${GTEST_LIBRARIES})
+  add_dependencies(test_graph_source sim_bridge)
   add_rostest_gtest(test_reward_net test/rostest/reward_net.test test/rostest/test_reward_net.cpp)
   target_link_libraries(test_reward_net cassie_irl_ros ${GTEST_LIBRARIES})
   add_dependencies(test_reward_net sim_bridge policy reward_net)

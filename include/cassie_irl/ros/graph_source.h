@@ -1,0 +1,89 @@
+// The ROS graph as a sample source for the learner (rl/learner.h SampleSource): the imitation
+// MDP played through a lockstep sim_bridge. The learner's actions go out as PD targets answering
+// the bridge's states (gait::referenceCommand on the reference the bridge started the episode
+// on, clamped to the joint limits as ImitationEnv does); the next state gives the observation
+// and r_I (env::ImitationStreamView). Episodes end as in ImitationEnv: a fall (the bridge's
+// `done`, its fall_height set to the env's min_height), r_I below min_reward (the source asks
+// the bridge for a new episode through reset_episode), or the time limit (the bridge's
+// episode/max_steps set to episode_steps: truncation). With the bridge on the reference at
+// reference_phase = start_phase, noise off, and an ImitationEnv with random_phase false, the two
+// sources give the same transitions for the same actions (rostest graph_source.test).
+//
+// One bridge = one environment. step() blocks until the bridge answers (lockstep), so the
+// learner's pace is the graph's.
+#pragma once
+
+#include <cassie_irl/CassieState.h>
+#include <cassie_irl/PDTarget.h>
+#include <ros/ros.h>
+
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+
+#include "cassie_irl/env/imitation.h"
+#include "cassie_irl/rl/learner.h"
+
+namespace cassie_irl::graph {
+
+struct GraphSourceConfig {
+  std::string ns = "/cassie";                      // the bridge's namespace: state, pd_target, reset_episode
+  std::string env_config = "config/imitation.yaml";  // action_scale, min_reward, episode_steps, r_I
+  int start_phase = 0;                             // the bridge's episode/reference_phase
+  double state_timeout = 10.0;                     // s (wall) to wait for a state before failing
+};
+
+class GraphSource : public rl::SampleSource {
+ public:
+  // subscribes and advertises on nh; needs a spinner running (AsyncSpinner) for the callbacks.
+  // Throws ConfigError on a bad env config or trajectory.
+  GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config);
+
+  int numEnvs() const override { return 1; }
+  int obsDim() const override { return env::kObsDim; }
+  int actDim() const override { return env::kActDim; }
+  // waits for a state; starts a fresh episode unless the bridge is at step 0 of one. Throws
+  // SimulationError when no state arrives within state_timeout (is sim_bridge running?)
+  void reset() override;
+  void step(const std::vector<double>& actions) override;
+  const std::vector<double>& obs() const override { return obs_; }
+  const std::vector<double>& finalObs() const override { return final_obs_; }
+  const std::vector<double>& rewards() const override { return rewards_; }
+  const std::vector<char>& terminated() const override { return terminated_; }
+  const std::vector<char>& truncated() const override { return truncated_; }
+
+  const env::ImitationTerms& lastTerms() const { return terms_; }
+  std::uint64_t episode() const { return current_.episode; }
+
+ private:
+  struct Received {
+    sim::SensorSnapshot snapshot;
+    std::uint64_t episode = 0, step = 0;
+    bool done = false;
+    std::uint8_t reason = 0;
+    std_msgs::Header header;
+  };
+  void onState(const CassieState::ConstPtr& msg);
+  Received next();  // the next state received (blocks)
+  void answer(const Received& s, const sim::PdTarget& t);
+  // requests a new episode and returns its first state, answering any state met meanwhile
+  Received restart(const Received& last);
+
+  GraphSourceConfig config_;
+  env::ImitationEnvConfig env_;
+  std::unique_ptr<env::ImitationStreamView> view_;
+  sim::MotorArray lower_{}, upper_{};
+  ::ros::Publisher target_pub_;
+  ::ros::Subscriber state_sub_;
+  ::ros::ServiceClient reset_client_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<Received> queue_;
+  Received current_;
+  std::vector<double> obs_, final_obs_, rewards_;
+  std::vector<char> terminated_, truncated_;
+  env::ImitationTerms terms_;
+};
+
+}  // namespace cassie_irl::graph
