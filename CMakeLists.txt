@@ -74,6 +74,9 @@ target_link_libraries(make_gait cassie_irl_core)
 add_executable(eval_imitation src/apps/eval_imitation.cpp)
 target_link_libraries(eval_imitation cassie_irl_core)
 
+add_executable(rank_reward src/apps/rank_reward.cpp)
+target_link_libraries(rank_reward cassie_irl_core)
+
 add_executable(bench_env bench/bench_env.cpp)
 target_link_libraries(bench_env cassie_irl_core)
 
@@ -155,7 +158,7 @@ install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy reward_net 
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY msg srv rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac train_ipmd eval_imitation
+install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac train_ipmd eval_imitation rank_reward
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
