@@ -206,6 +206,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_control test/test_main.cpp test/test_control.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_control cassie_irl_core)
+  # (a test binary of its own rather than add_rostest_gtest, which cannot pass launch ARGS)
+  add_executable(test_demonstrations_launch EXCLUDE_FROM_ALL test/rostest/test_demonstrations_launch.cpp)
+  target_include_directories(test_demonstrations_launch PRIVATE ${GTEST_INCLUDE_DIRS})
+  target_link_libraries(test_demonstrations_launch cassie_irl_ros ${GTEST_LIBRARIES})
+  add_dependencies(tests test_demonstrations_launch)
+  add_rostest(test/rostest/demonstrations.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}
+    DEPENDENCIES test_demonstrations_launch sim_bridge policy)
   add_rostest_gtest(test_graph_source test/rostest/graph_source.test test/rostest/test_graph_source.cpp)
   target_link_libraries(test_graph_source cassie_irl_ros ${GTEST_LIBRARIES})
   add_dependencies(test_graph_source sim_bridge)

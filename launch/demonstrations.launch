@@ -5,8 +5,9 @@
      read_demonstrations tool turns the bag into (s, a, s') transitions.
        roslaunch $(rospack find cassie_irl)/launch/demonstrations.launch bag:=/tmp/demo.bag \
            policy_file:=config/policies/expert_mlp.yaml
-     The simulation stops after `episodes` full episodes (fewer control steps if the expert
-     falls); stop the launch with Ctrl-C once sim_bridge reports it has stopped stepping. -->
+     rosbag records exactly `episodes` x (episode_steps + 1) states and PD targets — the full
+     episodes when the expert does not fall — and closes the bag; stop the launch with Ctrl-C
+     then (sim_bridge holds still after as many control steps). -->
 <launch>
   <arg name="bag" doc="output bag file (absolute path)"/>
   <arg name="policy_file" doc="the expert: a cassie_irl_mlp_v1 file with action_scale (train_sac writes policy_mlp.yaml)"/>
@@ -27,6 +28,7 @@
       <arg name="wait_for_subscribers" value="2"/>
     </include>
   </group>
+  <arg name="messages" value="$(eval episodes * (episode_steps + 1))"/>
   <node pkg="rosbag" type="record" name="record_demonstrations" output="screen"
-        args="-O $(arg bag) /cassie/state /cassie/pd_target"/>
+        args="-O $(arg bag) -l $(arg messages) /cassie/state /cassie/pd_target"/>
 </launch>
