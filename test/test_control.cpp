@@ -9,6 +9,8 @@
 #include "cassie_irl/control/controller_factory.h"
 #include "cassie_irl/control/standing_controller.h"
 #include "cassie_irl/control/fixed_target_controller.h"
+#include "cassie_irl/control/policy_network.h"
+#include "cassie_irl/env/imitation.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
 using namespace cassie_irl;
@@ -126,4 +128,44 @@ TEST(PolicyController, RefusesANetworkOfTheWrongShape) {
   spec.mode = "policy";
   spec.policy_file = path;
   EXPECT_THROW(control::makeController(spec), ConfigError);
+}
+
+TEST(ShippedExpert, MeetsTheBarOnFlatGround) {
+  // the bar for config/policies/expert_mlp.yaml, as eval_imitation measures it: 10
+  // episodes of 400 control steps, no fall, mean per-step r_I >= 0.75 x 0.9, forward CoM speed
+  // within 20 % of the reference's. Guards the expert against changes to the model, the motor
+  // model, the reference or the MDP.
+  const auto net = cassie_irl::control::loadPolicyNetwork("config/policies/expert_mlp.yaml");
+  cassie_irl::env::ImitationEnvConfig ec = cassie_irl::env::loadImitationEnvConfig("config/imitation.yaml");
+  ec.seed = 20000;
+  cassie_irl::env::ImitationEnv env(ec);
+  const double dt = ec.sim.control_steps * env.sim().physicsTimestep();
+  const double ref_speed = env.reference().forward_progression / env.reference().period();
+  Eigen::VectorXd obs(cassie_irl::env::kObsDim), out(cassie_irl::env::kActDim);
+  double reward = 0.0, speed = 0.0;
+  long steps = 0;
+  int falls = 0;
+  for (int e = 0; e < 10; ++e) {
+    env.reset(obs.data());
+    const double x0 = env.sim().sensors().com_position[0];
+    int n = 0;
+    for (;;) {
+      net->evaluate(obs, out);
+      cassie_irl::env::Action a{};
+      for (int k = 0; k < cassie_irl::env::kActDim; ++k) a[k] = ec.action_scale * out(k);
+      const cassie_irl::env::StepResult r = env.step(a, obs.data());
+      reward += r.reward;
+      ++n;
+      if (r.terminated) ++falls;
+      if (r.terminated || r.truncated) break;
+    }
+    steps += n;
+    speed += (env.sim().sensors().com_position[0] - x0) / (n * dt) / 10;
+  }
+  std::cout << "[expert] falls " << falls << ", mean r_I " << reward / steps << ", speed " << speed << " m/s (reference "
+            << ref_speed << ")\n";
+  EXPECT_EQ(falls, 0);
+  EXPECT_EQ(steps, 4000);
+  EXPECT_GE(reward / steps, 0.75 * ec.reward.maximum());
+  EXPECT_LE(std::abs(speed - ref_speed), 0.2 * ref_speed);
 }
