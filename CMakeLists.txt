@@ -18,13 +18,14 @@ find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 
 # ---------------------------------------------------------------- messages and services
-add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg NetworkWeights.msg RewardTerms.msg)
+add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg NetworkWeights.msg RewardTerms.msg
+  FeatureAttribution.msg)
 add_service_files(FILES ResetEpisode.srv SetTerrain.srv SetGantry.srv EvaluateReward.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES cassie_irl_core cassie_irl_ros
+  LIBRARIES cassie_irl_core cassie_irl_ros cassie_irl_ros_analysis
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs rosgraph_msgs
     visualization_msgs tf2_ros message_runtime nodelet rosbag
 )
@@ -100,6 +101,8 @@ target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core ${TORCH_LIBRARIES}
 add_library(cassie_irl_analysis
   src/analysis/value_decomposition.cpp
   src/analysis/integrated_gradients.cpp
+  src/analysis/reward_analysis.cpp
+  src/analysis/torch_threads.cpp
 )
 target_link_libraries(cassie_irl_analysis PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
 
@@ -148,6 +151,20 @@ target_link_libraries(ipmd_trainer cassie_irl_ros cassie_irl_learn)
 add_executable(read_demonstrations nodes/read_demonstrations.cpp)
 target_link_libraries(read_demonstrations cassie_irl_ros)
 
+# reward analysis on the graph: the feature_attribution node and the offline analyse_reward
+# (bags); a library of its own so that LibTorch stays out of cassie_irl_ros and the other nodes
+add_library(cassie_irl_ros_analysis src/ros/attribution_node.cpp)
+target_link_libraries(cassie_irl_ros_analysis PUBLIC cassie_irl_ros cassie_irl_analysis)
+add_dependencies(cassie_irl_ros_analysis ${PROJECT_NAME}_generate_messages_cpp)
+add_executable(feature_attribution nodes/feature_attribution.cpp)
+target_link_libraries(feature_attribution cassie_irl_ros_analysis)
+add_executable(analyse_reward src/apps/analyse_reward.cpp)
+target_link_libraries(analyse_reward cassie_irl_ros_analysis)
+install(TARGETS cassie_irl_analysis cassie_irl_ros_analysis feature_attribution analyse_reward
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 add_executable(bench_graph bench/bench_graph.cpp)
 target_link_libraries(bench_graph cassie_irl_ros)
 
@@ -188,6 +205,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_analysis test/test_main.cpp test/test_analysis.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_analysis cassie_irl_analysis)
+  catkin_add_gtest(test_reward_analysis test/test_main.cpp test/test_reward_analysis.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_reward_analysis cassie_irl_analysis)
 endif()
 
 # ---------------------------------------------------------------- rostests (the ROS graph)
@@ -219,6 +239,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_reward_net test/rostest/reward_net.test test/rostest/test_reward_net.cpp)
   target_link_libraries(test_reward_net cassie_irl_ros ${GTEST_LIBRARIES})
   add_dependencies(test_reward_net sim_bridge policy reward_net)
+  add_rostest_gtest(test_feature_attribution test/rostest/feature_attribution.test
+    test/rostest/test_feature_attribution.cpp)
+  target_link_libraries(test_feature_attribution cassie_irl_ros_analysis ${GTEST_LIBRARIES})
+  add_dependencies(test_feature_attribution feature_attribution analyse_reward)
   add_rostest(test/rostest/bag.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}
     DEPENDENCIES sim_bridge policy)
   add_rostest(test/rostest/rviz_screenshot.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}

@@ -1,0 +1,233 @@
+#include "cassie_irl/ros/attribution_node.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/ros/params.h"
+#include "cassie_irl/sim/sim_config.h"
+
+namespace cassie_irl::graph {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kKeep = 64;  // (episode, step) entries kept while waiting for a partner
+
+template <typename Map>
+void prune(Map& m) {
+  while (m.size() > kKeep) m.erase(m.begin());
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  return "[" + s + "]";
+}
+
+std::uint8_t eventCode(analysis::GaitEventType t) {
+  return t == analysis::GaitEventType::kTouchdown ? FeatureAttribution::EVENT_TOUCHDOWN : FeatureAttribution::EVENT_LIFTOFF;
+}
+
+}  // namespace
+
+AttributionNodeConfig loadAttributionNodeConfig(const ::ros::NodeHandle& pnh) {
+  AttributionNodeConfig c;
+  ParamReader p(pnh);
+  p.read("vdn_file", c.vdn_file);
+  p.read("reward_file", c.reward_file);
+  p.read("ig_steps", c.ig_steps);
+  p.read("ig_method", c.ig_method);
+  p.read("baseline", c.baseline);
+  p.read("trajectory", c.trajectory);
+  p.read("env_config", c.env_config);
+  p.read("start_phase", c.start_phase);
+  p.read("torch_threads", c.torch_threads);
+  p.read("gait/touchdown_force", c.gait.touchdown_force);
+  p.read("gait/liftoff_force", c.gait.liftoff_force);
+  p.read("gait/min_samples", c.gait.min_samples);
+  // a list: ParamReader logs scalars only
+  if (pnh.hasParam("groups") && !pnh.getParam("groups", c.groups)) {
+    throw ConfigError("parameter " + pnh.resolveName("groups") +
+                      " must be a list of feature group names (or [] for the vdn file's groups)");
+  }
+  ROS_INFO_STREAM("feature_attribution parameters:\n" << p.log() << "  groups: " << join(c.groups)
+                                                      << (c.groups.empty() ? "  (the vdn file's)" : ""));
+  p.require(!c.vdn_file.empty(), "vdn_file",
+            "set to a value-decomposition model: fit one to the reward on a bag with "
+            "`analyse_reward BAG --reward REWARD.yaml --vdn-out vdn.pt`");
+  p.require(c.torch_threads >= 1, "torch_threads", ">= 1");
+  try {
+    analysis::parseIgMethod(c.ig_method);
+    analysis::parseBaselineType(c.baseline);
+    c.gait.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError("parameter " + pnh.resolveName("") + ": " + e.what());
+  }
+  return c;
+}
+
+AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
+    : config_(loadAttributionNodeConfig(pnh)), gait_(config_.gait) {
+  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(config_.env_config));
+  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
+  view_ = std::make_unique<env::ImitationStreamView>(
+      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(config_.trajectory))),
+      model::CassieIndex::resolve(lm.model.get(), false), ec.action_scale, config_.start_phase, ec.reward);
+
+  if (!config_.reward_file.empty()) {
+    try {
+      reward_ = rl::RewardModel::fromFile(sim::resolvePath(config_.reward_file), env::kObsDim, env::kActDim);
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string("~reward_file: ") + e.what() +
+                        " (the node needs a reward on the imitation MDP's 69-d observation and 10-d action)");
+    }
+  }
+
+  const std::string vdn_path = sim::resolvePath(config_.vdn_file);
+  try {
+    vdn_ = std::make_unique<analysis::ValueDecomposition>(analysis::ValueDecomposition::fromFile(vdn_path));
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("~vdn_file: ") + e.what() +
+                      " (fit one with `analyse_reward BAG --reward REWARD.yaml --vdn-out FILE`)");
+  }
+  // the model's layout must be that of the locomotion features of its group names
+  std::vector<std::string> names;
+  for (const analysis::FeatureGroup& g : vdn_->groups()) names.push_back(g.name);
+  if (!config_.groups.empty() && config_.groups != names) {
+    throw ConfigError("~groups is " + join(config_.groups) + " but the vdn file '" + vdn_path +
+                      "' was fitted on " + join(names) +
+                      "; set ~groups to [] (use the file's) or refit the model with analyse_reward --groups");
+  }
+  try {
+    features_ = std::make_unique<analysis::FeatureSet>(names);
+  } catch (const ConfigError& e) {
+    throw ConfigError("the vdn file '" + vdn_path + "' was fitted on groups " + join(names) +
+                      " that are not the locomotion features (" + e.what() +
+                      "); fit a model on a bag with analyse_reward");
+  }
+  for (std::size_t g = 0; g < names.size(); ++g) {
+    const analysis::FeatureGroup& mine = features_->groups()[g];
+    const analysis::FeatureGroup& theirs = vdn_->groups()[g];
+    if (mine.dim != theirs.dim || mine.offset != theirs.offset) {
+      throw ConfigError("the vdn file '" + vdn_path + "' has group '" + theirs.name + "' of " +
+                        std::to_string(theirs.dim) + " dimension(s) at offset " + std::to_string(theirs.offset) +
+                        ", but the feature set's has " + std::to_string(mine.dim) + " at offset " +
+                        std::to_string(mine.offset) + " (a model of another feature layout or version); refit it "
+                        "with analyse_reward");
+    }
+  }
+
+  analysis::setTorchThreads(config_.torch_threads);
+  ig_.steps = config_.ig_steps;
+  ig_.method = analysis::parseIgMethod(config_.ig_method);
+  ig_.baseline = analysis::baselineOf(*vdn_, analysis::parseBaselineType(config_.baseline));
+  ig_.validate();
+  x_.assign(features_->dim(), 0.0);
+  // one attribution now: a model that cannot run fails here, not in a callback (and the first
+  // step is not slowed by LibTorch's lazy set-up)
+  analysis::integratedGradients(*vdn_, ig_.baseline, ig_);
+
+  layout_.header.frame_id = kWorldFrame;
+  layout_.reward_source = reward_ ? reward_->source() : "";
+  layout_.reward_version = reward_ ? reward_->version() : 0;
+  layout_.vdn_source = vdn_path;
+  layout_.attribution_method = "integrated_gradients " + config_.ig_method + " " + std::to_string(ig_.steps) +
+                               " steps, " + config_.baseline + " baseline";
+  layout_.feature_names = features_->dimensionNames();
+  layout_.feature_units = features_->dimensionUnits();
+  for (const analysis::FeatureGroup& g : features_->groups()) {
+    layout_.group_names.push_back(g.name);
+    layout_.group_offset.push_back(static_cast<std::uint32_t>(g.offset));
+    layout_.group_dim.push_back(static_cast<std::uint32_t>(g.dim));
+  }
+  ROS_INFO_STREAM("feature_attribution: " << features_->dim() << " features in " << names.size() << " groups, "
+                                          << analysis::toString(vdn_->config().mixer) << " model " << vdn_path
+                                          << ", r_theta "
+                                          << (reward_ ? reward_->source() : std::string("not given (NaN)")) << ", "
+                                          << layout_.attribution_method);
+
+  pub_ = pnh.advertise<FeatureAttribution>("attribution", 100);
+  target_sub_ = nh.subscribe("pd_target", 100, &AttributionNode::onTarget, this, ::ros::TransportHints().tcpNoDelay());
+  state_sub_ = nh.subscribe("state", 100, &AttributionNode::onState, this, ::ros::TransportHints().tcpNoDelay());
+}
+
+void AttributionNode::onState(const CassieState::ConstPtr& msg) {
+  sim::SensorSnapshot s;
+  std::string error;
+  if (!readStateMsg(*msg, s, &error)) {
+    ROS_WARN_STREAM_THROTTLE(1.0, "feature_attribution: rejected state (" << error << "), " << ++rejected_ << " so far");
+    return;
+  }
+  const Key key{msg->episode, msg->step};
+  states_[key] = s;
+  state_stamps_[key] = msg->header.stamp;
+  prune(states_);
+  prune(state_stamps_);
+  if (msg->step > 0) publishIfComplete(msg->episode, msg->step - 1);
+}
+
+void AttributionNode::onTarget(const PDTarget::ConstPtr& msg) {
+  if (msg->mode == PDTarget::MODE_DAMPING) return;  // the safety fallback is no policy action
+  sim::PdTarget t;
+  std::string error;
+  if (!readPdTargetMsg(*msg, t, &error)) {
+    ROS_WARN_STREAM_THROTTLE(1.0, "feature_attribution: rejected PD target (" << error << "), " << ++rejected_ << " so far");
+    return;
+  }
+  targets_[{msg->episode, msg->step}] = t.q;
+  prune(targets_);
+  publishIfComplete(msg->episode, msg->step);
+}
+
+void AttributionNode::publishIfComplete(std::uint64_t episode, std::uint64_t step) {
+  const auto s = states_.find({episode, step});
+  const auto t = targets_.find({episode, step});
+  const auto next = states_.find({episode, step + 1});
+  if (s == states_.end() || t == targets_.end() || next == states_.end()) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const analysis::StepInputs in = analysis::stepInputs(*view_, s->second, t->second, step);
+    const analysis::LocomotionFeatures f = features_->computeAll(s->second, in.delta_a);
+    features_->flatten(f, x_.data());
+    const analysis::Attributions a = analysis::integratedGradients(*vdn_, x_, ig_);
+    const analysis::Decomposition d = vdn_->decompose(x_);
+    if (gait_episode_ != episode) {
+      gait_.reset();
+      gait_episode_ = episode;
+    }
+    const std::vector<analysis::GaitEvent> events = gait_.update(f.foot_force);
+
+    FeatureAttribution out = layout_;
+    out.header.stamp = state_stamps_[{episode, step + 1}];
+    out.episode = episode;
+    out.step = step;
+    out.r_theta = reward_ ? reward_->evaluate(in.observation.data(), in.action.data()) : kNaN;
+    out.vdn_output = a.output[0];
+    out.baseline_output = a.baseline_output[0];
+    out.delta = a.delta[0];
+    out.feature_values = x_;
+    out.attributions = a.features;
+    out.group_attributions = a.group;
+    out.group_utilities = d.utilities;
+    out.group_mixer_weights = d.mixer_weights;
+    out.left_contact = gait_.inContact()[0];
+    out.right_contact = gait_.inContact()[1];
+    out.left_event = out.right_event = FeatureAttribution::EVENT_NONE;
+    for (const analysis::GaitEvent& e : events) (e.leg == 0 ? out.left_event : out.right_event) = eventCode(e.type);
+    out.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    pub_.publish(out);
+    ++published_;
+  } catch (const std::exception& e) {
+    ROS_WARN_STREAM_THROTTLE(1.0, "feature_attribution: could not attribute episode " << episode << " step " << step << " ("
+                                                                                      << e.what() << "), " << ++failed_
+                                                                                      << " step(s) skipped so far");
+  }
+  // each step is attributed once
+  states_.erase(s);
+  targets_.erase(t);
+}
+
+}  // namespace cassie_irl::graph
