@@ -15,6 +15,7 @@
   <arg name="episode_steps" default="400" doc="control steps per episode (the time limit)"/>
   <arg name="trajectory" default="config/gait/walk.traj" doc="the reference the expert was trained on"/>
   <arg name="terrain" default="flat" doc="flat | random | gradual | gravel | sine"/>
+  <arg name="wait_for_subscribers" default="2" doc="state subscribers sim_bridge waits for (the policy and rosbag; more when others must see every message)"/>
 
   <group ns="cassie">
     <include file="$(find cassie_irl)/launch/graph.launch">
@@ -25,7 +26,7 @@
       <arg name="reference_trajectory" value="$(arg trajectory)"/>
       <arg name="max_episode_steps" value="$(arg episode_steps)"/>
       <arg name="max_control_steps" value="$(eval episodes * (episode_steps + 1))"/>
-      <arg name="wait_for_subscribers" value="2"/>
+      <arg name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
     </include>
   </group>
   <arg name="messages" value="$(eval episodes * (episode_steps + 1))"/>
