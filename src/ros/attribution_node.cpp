@@ -14,13 +14,6 @@ namespace cassie_irl::graph {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr std::size_t kKeep = 64;  // (episode, step) entries kept while waiting for a partner
-
-template <typename Map>
-void prune(Map& m) {
-  while (m.size() > kKeep) m.erase(m.begin());
-}
-
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -70,7 +63,9 @@ AttributionNodeConfig loadAttributionNodeConfig(const ::ros::NodeHandle& pnh) {
 }
 
 AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
-    : config_(loadAttributionNodeConfig(pnh)), gait_(config_.gait) {
+    : config_(loadAttributionNodeConfig(pnh)),
+      gait_(config_.gait),
+      pairer_("feature_attribution", [this](const StepPairer::Step& k) { onStep(k); }) {
   const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(config_.env_config));
   const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
   view_ = std::make_unique<env::ImitationStreamView>(
@@ -150,47 +145,16 @@ AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
                                           << layout_.attribution_method);
 
   pub_ = pnh.advertise<FeatureAttribution>("attribution", 100);
-  target_sub_ = nh.subscribe("pd_target", 100, &AttributionNode::onTarget, this, ::ros::TransportHints().tcpNoDelay());
-  state_sub_ = nh.subscribe("state", 100, &AttributionNode::onState, this, ::ros::TransportHints().tcpNoDelay());
+  target_sub_ = nh.subscribe("pd_target", 100, &StepPairer::onTarget, &pairer_, ::ros::TransportHints().tcpNoDelay());
+  state_sub_ = nh.subscribe("state", 100, &StepPairer::onState, &pairer_, ::ros::TransportHints().tcpNoDelay());
 }
 
-void AttributionNode::onState(const CassieState::ConstPtr& msg) {
-  sim::SensorSnapshot s;
-  std::string error;
-  if (!readStateMsg(*msg, s, &error)) {
-    ROS_WARN_STREAM_THROTTLE(1.0, "feature_attribution: rejected state (" << error << "), " << ++rejected_ << " so far");
-    return;
-  }
-  const Key key{msg->episode, msg->step};
-  states_[key] = s;
-  state_stamps_[key] = msg->header.stamp;
-  prune(states_);
-  prune(state_stamps_);
-  if (msg->step > 0) publishIfComplete(msg->episode, msg->step - 1);
-}
-
-void AttributionNode::onTarget(const PDTarget::ConstPtr& msg) {
-  if (msg->mode == PDTarget::MODE_DAMPING) return;  // the safety fallback is no policy action
-  sim::PdTarget t;
-  std::string error;
-  if (!readPdTargetMsg(*msg, t, &error)) {
-    ROS_WARN_STREAM_THROTTLE(1.0, "feature_attribution: rejected PD target (" << error << "), " << ++rejected_ << " so far");
-    return;
-  }
-  targets_[{msg->episode, msg->step}] = t.q;
-  prune(targets_);
-  publishIfComplete(msg->episode, msg->step);
-}
-
-void AttributionNode::publishIfComplete(std::uint64_t episode, std::uint64_t step) {
-  const auto s = states_.find({episode, step});
-  const auto t = targets_.find({episode, step});
-  const auto next = states_.find({episode, step + 1});
-  if (s == states_.end() || t == targets_.end() || next == states_.end()) return;
+void AttributionNode::onStep(const StepPairer::Step& k) {
+  const std::uint64_t episode = k.episode, step = k.step;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    const analysis::StepInputs in = analysis::stepInputs(*view_, s->second, t->second, step);
-    const analysis::LocomotionFeatures f = features_->computeAll(s->second, in.delta_a);
+    const analysis::StepInputs in = analysis::stepInputs(*view_, k.state, k.target, step);
+    const analysis::LocomotionFeatures f = features_->computeAll(k.state, in.delta_a);
     features_->flatten(f, x_.data());
     const analysis::Attributions a = analysis::integratedGradients(*vdn_, x_, ig_);
     const analysis::Decomposition d = vdn_->decompose(x_);
@@ -201,7 +165,7 @@ void AttributionNode::publishIfComplete(std::uint64_t episode, std::uint64_t ste
     const std::vector<analysis::GaitEvent> events = gait_.update(f.foot_force);
 
     FeatureAttribution out = layout_;
-    out.header.stamp = state_stamps_[{episode, step + 1}];
+    out.header.stamp = k.next_stamp;
     out.episode = episode;
     out.step = step;
     out.r_theta = reward_ ? reward_->evaluate(in.observation.data(), in.action.data()) : kNaN;
@@ -225,9 +189,6 @@ void AttributionNode::publishIfComplete(std::uint64_t episode, std::uint64_t ste
                                                                                       << e.what() << "), " << ++failed_
                                                                                       << " step(s) skipped so far");
   }
-  // each step is attributed once
-  states_.erase(s);
-  targets_.erase(t);
 }
 
 }  // namespace cassie_irl::graph

@@ -11,12 +11,6 @@ namespace cassie_irl::graph {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr std::size_t kKeep = 64;  // (episode, step) entries kept while waiting for a partner
-
-template <typename Map>
-void prune(Map& m) {
-  while (m.size() > kKeep) m.erase(m.begin());
-}
 
 }  // namespace
 
@@ -32,7 +26,8 @@ RewardNodeConfig loadRewardNodeConfig(const ::ros::NodeHandle& pnh) {
   return c;
 }
 
-RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh) : config_(loadRewardNodeConfig(pnh)) {
+RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
+    : config_(loadRewardNodeConfig(pnh)), pairer_("reward_net", [this](const StepPairer::Step& k) { onStep(k); }) {
   const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(config_.env_config));
   const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
   view_ = std::make_unique<env::ImitationStreamView>(
@@ -47,8 +42,8 @@ RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh) : config_(lo
   reward_pub_ = pnh.advertise<RewardTerms>("reward", 100);
   evaluate_srv_ = pnh.advertiseService("evaluate", &RewardNode::onEvaluate, this);
   weights_sub_ = nh.subscribe(config_.weights_topic, 2, &RewardNode::onWeights, this);
-  target_sub_ = nh.subscribe("pd_target", 100, &RewardNode::onTarget, this, ::ros::TransportHints().tcpNoDelay());
-  state_sub_ = nh.subscribe("state", 100, &RewardNode::onState, this, ::ros::TransportHints().tcpNoDelay());
+  target_sub_ = nh.subscribe("pd_target", 100, &StepPairer::onTarget, &pairer_, ::ros::TransportHints().tcpNoDelay());
+  state_sub_ = nh.subscribe("state", 100, &StepPairer::onState, &pairer_, ::ros::TransportHints().tcpNoDelay());
 }
 
 void RewardNode::onWeights(const NetworkWeights::ConstPtr& msg) {
@@ -70,48 +65,16 @@ void RewardNode::onWeights(const NetworkWeights::ConstPtr& msg) {
   }
 }
 
-void RewardNode::onState(const CassieState::ConstPtr& msg) {
-  sim::SensorSnapshot s;
-  std::string error;
-  if (!readStateMsg(*msg, s, &error)) {
-    ROS_WARN_STREAM_THROTTLE(1.0, "reward_net: rejected state (" << error << "), " << ++rejected_ << " so far");
-    return;
-  }
-  const Key key{msg->episode, msg->step};
-  states_[key] = s;
-  state_stamps_[key] = msg->header.stamp;
-  prune(states_);
-  prune(state_stamps_);
-  if (msg->step > 0) publishIfComplete(msg->episode, msg->step - 1);
-}
-
-void RewardNode::onTarget(const PDTarget::ConstPtr& msg) {
-  if (msg->mode == PDTarget::MODE_DAMPING) return;  // the safety fallback is no policy action
-  sim::PdTarget t;
-  std::string error;
-  if (!readPdTargetMsg(*msg, t, &error)) {
-    ROS_WARN_STREAM_THROTTLE(1.0, "reward_net: rejected PD target (" << error << "), " << ++rejected_ << " so far");
-    return;
-  }
-  targets_[{msg->episode, msg->step}] = {t.q, msg->header.stamp};
-  prune(targets_);
-  publishIfComplete(msg->episode, msg->step);
-}
-
-void RewardNode::publishIfComplete(std::uint64_t episode, std::uint64_t step) {
-  const auto s = states_.find({episode, step});
-  const auto t = targets_.find({episode, step});
-  const auto next = states_.find({episode, step + 1});
-  if (s == states_.end() || t == targets_.end() || next == states_.end()) return;
+void RewardNode::onStep(const StepPairer::Step& k) {
   double obs[env::kObsDim], act[env::kActDim];
-  view_->observation(s->second, step, obs);
-  view_->action(t->second.first, step, act);
-  const env::ImitationTerms terms = view_->reward(next->second, step);
+  view_->observation(k.state, k.step, obs);
+  view_->action(k.target, k.step, act);
+  const env::ImitationTerms terms = view_->reward(k.next, k.step);
   RewardTerms out;
-  out.header.stamp = state_stamps_[{episode, step + 1}];
+  out.header.stamp = k.next_stamp;
   out.header.frame_id = kWorldFrame;
-  out.episode = episode;
-  out.step = step;
+  out.episode = k.episode;
+  out.step = k.step;
   out.reward_version = model_ ? model_version_override_.value_or(model_->version()) : 0;
   out.r_theta = model_ ? model_->evaluate(obs, act) : kNaN;
   out.r_imitation = terms.total;
@@ -121,9 +84,6 @@ void RewardNode::publishIfComplete(std::uint64_t episode, std::uint64_t step) {
   out.r_hand = kNaN;
   out.r_regulariser = kNaN;
   reward_pub_.publish(out);
-  // each step is published once
-  states_.erase(s);
-  targets_.erase(t);
 }
 
 bool RewardNode::onEvaluate(EvaluateReward::Request& req, EvaluateReward::Response& res) {

@@ -33,6 +33,7 @@
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/reward_model.h"
 #include "cassie_irl/ros/conversions.h"
+#include "cassie_irl/ros/step_pairer.h"
 
 namespace cassie_irl::graph {
 
@@ -61,9 +62,7 @@ class AttributionNode {
   std::uint64_t published() const { return published_; }
 
  private:
-  void onState(const CassieState::ConstPtr& msg);
-  void onTarget(const PDTarget::ConstPtr& msg);
-  void publishIfComplete(std::uint64_t episode, std::uint64_t step);
+  void onStep(const StepPairer::Step& k);
 
   AttributionNodeConfig config_;
   std::unique_ptr<env::ImitationStreamView> view_;
@@ -76,12 +75,9 @@ class AttributionNode {
   FeatureAttribution layout_;                  // the constant fields, copied into each message
   ::ros::Subscriber state_sub_, target_sub_;
   ::ros::Publisher pub_;
-  using Key = std::pair<std::uint64_t, std::uint64_t>;  // (episode, step)
-  std::map<Key, sim::SensorSnapshot> states_;
-  std::map<Key, sim::MotorArray> targets_;
-  std::map<Key, ::ros::Time> state_stamps_;
+  StepPairer pairer_;
   std::vector<double> x_;
-  std::uint64_t rejected_ = 0, failed_ = 0, published_ = 0;
+  std::uint64_t failed_ = 0, published_ = 0;
 };
 
 }  // namespace cassie_irl::graph

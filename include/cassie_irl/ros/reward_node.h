@@ -24,6 +24,7 @@
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/reward_model.h"
 #include "cassie_irl/ros/conversions.h"
+#include "cassie_irl/ros/step_pairer.h"
 
 namespace cassie_irl::graph {
 
@@ -42,11 +43,9 @@ class RewardNode {
   RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh);
 
  private:
-  void onState(const CassieState::ConstPtr& msg);
-  void onTarget(const PDTarget::ConstPtr& msg);
+  void onStep(const StepPairer::Step& k);
   void onWeights(const NetworkWeights::ConstPtr& msg);
   bool onEvaluate(EvaluateReward::Request& req, EvaluateReward::Response& res);
-  void publishIfComplete(std::uint64_t episode, std::uint64_t step);
 
   RewardNodeConfig config_;
   std::unique_ptr<env::ImitationStreamView> view_;
@@ -55,11 +54,7 @@ class RewardNode {
   ::ros::Subscriber state_sub_, target_sub_, weights_sub_;
   ::ros::Publisher reward_pub_;
   ::ros::ServiceServer evaluate_srv_;
-  using Key = std::pair<std::uint64_t, std::uint64_t>;  // (episode, step)
-  std::map<Key, sim::SensorSnapshot> states_;
-  std::map<Key, std::pair<sim::MotorArray, ::ros::Time>> targets_;
-  std::map<Key, ::ros::Time> state_stamps_;
-  std::uint64_t rejected_ = 0;
+  StepPairer pairer_;
 };
 
 }  // namespace cassie_irl::graph
