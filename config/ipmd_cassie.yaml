@@ -21,6 +21,7 @@ ipmd:
   state_only: false
   lr_reward: 3.0e-5           # a tenth of the policy's: the pendulum study (README) shows 3e-4 stops the agent
   reward_l2: 0.05             # lambda
+  reward_penalty: square      # lambda mean(r^2): bounds r_theta near 1/lambda = 20; rms let it grow without bound here (rl/ipmd.h)
   average_reward: true
   rho: batch_mean             # batch_mean | running
   mirror_eta: 0.0             # 0: the SAC-style policy step (rl/ipmd.h)

@@ -67,6 +67,36 @@ TEST(Ipmd, RewardStepPushesExpertUpAndAgentDown) {
   EXPECT_EQ(sparse.rewardSteps(), 20);
 }
 
+TEST(Ipmd, SquaredPenaltyBoundsTheRewardScaleWhereTheRmsPenaltyDoesNot) {
+  // an expert and an agent that stay apart: the separation term pushes r_theta apart forever;
+  // lambda mean(r^2) stops it near +-1/lambda, lambda sqrt(mean r^2) does not (lambda < 2)
+  rl::ReplayBuffer expert(256, 3, 1);
+  for (int i = 0; i < 256; ++i) {
+    double o[3] = {1.0, 0.0, 0.0}, a = 0.5;
+    expert.add(o, &a, 0.0, o, false);
+  }
+  torch::Tensor ao = torch::zeros({64, 3}), aa = torch::full({64, 1}, -0.5f);
+  ao.select(1, 0).fill_(-1.0f);
+  auto scaleAfter = [&](const std::string& penalty) {
+    rl::IpmdConfig c;
+    c.reward_net.hidden = {32, 32};
+    c.reward_batch = 64;
+    c.reward_every = 1;
+    c.lr_reward = 1e-2;
+    c.reward_l2 = 0.5;
+    c.reward_penalty = penalty;
+    rl::Ipmd ipmd(3, 1, c, expert);
+    for (int i = 0; i < 1500; ++i) ipmd.hooks().after_update(ao, aa);
+    double e_obs[3] = {1, 0, 0}, e_act = 0.5, r;
+    ipmd.reward(e_obs, &e_act, 1, &r);
+    return r;
+  };
+  const double square = scaleAfter("square"), rms = scaleAfter("rms");
+  std::cout << "[penalty] expert r_theta after 1500 reward steps (lambda 0.5): square " << square << ", rms " << rms << "\n";
+  EXPECT_NEAR(square, 1.0 / 0.5, 0.5);
+  EXPECT_GT(rms, 3.0 * square);
+}
+
 TEST(Ipmd, MirrorDescentTermIsTheKlToThePreviousPolicy) {
   // closed form: zero for equal Gaussians; KL(N(0, 1) || N(1, 2^2)) = ln 2 + 2/8 - 1/2
   const torch::Tensor m = torch::tensor({{0.3f, -0.2f}}), l = torch::tensor({{-0.5f, 0.1f}});

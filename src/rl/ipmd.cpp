@@ -19,6 +19,7 @@ IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
   read("state_only", c.state_only);
   read("lr_reward", c.lr_reward);
   read("reward_l2", c.reward_l2);
+  read("reward_penalty", c.reward_penalty);
   read("average_reward", c.average_reward);
   read("rho", c.rho);
   read("rho_momentum", c.rho_momentum);
@@ -28,6 +29,9 @@ IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
   read("reward_batch", c.reward_batch);
   read("seed", c.seed);
   if (n["reward_hidden"]) c.reward_net.hidden = n["reward_hidden"].as<std::vector<int>>();
+  if (c.reward_penalty != "rms" && c.reward_penalty != "square") {
+    throw ConfigError("IPMD config '" + path + "': reward_penalty must be rms or square, got '" + c.reward_penalty + "'");
+  }
   if (c.rho != "batch_mean" && c.rho != "running") {
     throw ConfigError("IPMD config '" + path + "': rho must be batch_mean or running, got '" + c.rho + "'");
   }
@@ -70,7 +74,9 @@ struct Ipmd::Impl {
     const torch::Tensor r_agent = r(agent_obs.slice(0, 0, na).cpu(), agent_act.slice(0, 0, na).cpu());
     const torch::Tensor r_expert = r(eo, ea);
     const torch::Tensor all = torch::cat({r_agent, r_expert}, 0);
-    const torch::Tensor loss = r_agent.mean() - r_expert.mean() + config.reward_l2 * all.pow(2).mean().sqrt();
+    const torch::Tensor square = all.pow(2).mean();
+    const torch::Tensor penalty = config.reward_penalty == "square" ? square : square.sqrt();
+    const torch::Tensor loss = r_agent.mean() - r_expert.mean() + config.reward_l2 * penalty;
     last_loss = loss.item<double>();
     if (!std::isfinite(last_loss)) {  // keep the last good weights; the learner stops (hooks.healthy)
       broken = true;
