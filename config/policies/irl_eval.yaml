@@ -1,0 +1,12 @@
+policy: config/policies/irl_policy_mlp.yaml
+env: config/imitation.yaml
+episodes: 10
+seed: 20000
+falls: 0
+mean_length: 400
+mean_episodic_return: 282.47775497972543
+mean_step_reward: 0.70619438744931373
+reward_bar: 0.67500000000000004
+forward_speed: 0.75416949833745939
+reference_speed: 0.79012345679012352
+meets_bar: true
