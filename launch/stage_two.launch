@@ -11,6 +11,7 @@
   <arg name="config" default="config/ipmd_cassie.yaml" doc="stage-two config (env, sac, ipmd, learner)"/>
   <arg name="out_dir" default="" doc="overrides learner.out_dir (package-relative or absolute)"/>
   <arg name="steps" default="0" doc="overrides learner.total_steps when > 0"/>
+  <arg name="source" default="inprocess" doc="where the agent's samples come from: inprocess (the fast path) | graph (a lockstep sim_bridge in /ipmd_env, the MDP's episode rules)"/>
   <arg name="monitor" default="false" doc="also run the graph on the newest IRL policy and score it with reward_net"/>
   <arg name="initial_policy" default="config/policies/expert_mlp.yaml" doc="monitor: the policy the graph runs until the first IRL weights arrive"/>
 
@@ -19,7 +20,22 @@
     <param name="demonstrations" value="$(arg bag)"/>
     <param name="out_dir" value="$(arg out_dir)"/>
     <param name="steps" value="$(arg steps)"/>
+    <param name="source" value="$(arg source)"/>
+    <param name="bridge_ns" value="/ipmd_env"/>
   </node>
+  <group if="$(eval source == 'graph')" ns="ipmd_env">
+    <node pkg="cassie_irl" type="sim_bridge" name="sim_bridge" output="screen" required="true">
+      <rosparam command="load" file="$(find cassie_irl)/config/sim_bridge.yaml"/>
+      <param name="mode" value="lockstep"/>
+      <param name="lockstep/target_timeout" value="0.05"/>
+      <param name="episode/reference_trajectory" value="config/gait/walk.traj"/>
+      <param name="episode/reference_phase" value="0"/>
+      <param name="episode/max_steps" value="400"/>
+      <param name="episode/fall_height" value="0.4"/>
+      <param name="publish_clock" value="false"/>
+      <param name="publish_ecosystem" value="false"/>
+    </node>
+  </group>
 
   <group if="$(arg monitor)" ns="cassie">
     <include file="$(find cassie_irl)/launch/graph.launch">

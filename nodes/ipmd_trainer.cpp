@@ -8,7 +8,9 @@
 // Parameters: config (config/ipmd_cassie.yaml), demonstrations (bag, required), out_dir and
 // steps (override the config's learner.out_dir / total_steps when set), resume (true),
 // reward_topic (/ipmd/reward_weights), policy_topic (/ipmd/policy_weights), and the reader's
-// trajectory / start_phase (the reference the expert tracked; action_scale from the env config).
+// trajectory / start_phase (the reference the expert tracked; action_scale from the env config),
+// source: inprocess (default, the fast path) | graph (the agent acts through a lockstep
+// sim_bridge at bridge_ns, graph::GraphSource; launch it as launch/sac_trainer.launch does).
 #include <cassie_irl/NetworkWeights.h>
 #include <ros/ros.h>
 
@@ -22,6 +24,7 @@
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/ros/demonstrations.h"
+#include "cassie_irl/ros/graph_source.h"
 #include "cassie_irl/ros/params.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -50,6 +53,8 @@ int main(int argc, char** argv) {
     std::string reward_topic = "/ipmd/reward_weights", policy_topic = "/ipmd/policy_weights";
     int steps = 0;
     bool resume = true;
+    std::string source_kind = "inprocess";
+    graph::GraphSourceConfig gc;
     graph::DemonstrationReaderConfig reader;
     p.read("config", config);
     p.read("demonstrations", bag);
@@ -60,6 +65,9 @@ int main(int argc, char** argv) {
     p.read("policy_topic", policy_topic);
     p.read("trajectory", reader.trajectory);
     p.read("start_phase", reader.start_phase);
+    p.read("source", source_kind);
+    p.read("bridge_ns", gc.ns);
+    p.require(source_kind == "inprocess" || source_kind == "graph", "source", "inprocess or graph");
     ROS_INFO_STREAM("ipmd_trainer parameters:\n" << p.log());
     p.require(!bag.empty(), "demonstrations", "a bag of expert episodes (record one with launch/demonstrations.launch)");
 
@@ -93,7 +101,13 @@ int main(int argc, char** argv) {
       }
       ROS_INFO_STREAM("ipmd_trainer: published weights version " << k.version << " at " << k.steps << " samples");
     };
-    const rl::ImitationIrlResult r = rl::trainImitationIrl(c, demos, commandLine(argc, argv), publish);
+    std::unique_ptr<graph::GraphSource> graph_source;
+    if (source_kind == "graph") {
+      gc.env_config = c.env_config;
+      gc.start_phase = reader.start_phase;
+      graph_source = std::make_unique<graph::GraphSource>(nh, gc);
+    }
+    const rl::ImitationIrlResult r = rl::trainImitationIrl(c, demos, commandLine(argc, argv), publish, graph_source.get());
     ROS_INFO_STREAM("ipmd_trainer: done, " << r.train.steps << " samples; IRL agent on the true r_I: return "
                                            << r.final_eval.mean_return << ", length " << r.final_eval.mean_length);
     spinner.stop();

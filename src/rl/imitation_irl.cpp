@@ -33,7 +33,8 @@ ImitationIrlConfig loadImitationIrlConfig(const std::string& path, std::ostream*
 }
 
 ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBuffer& demos, const std::string& command,
-                                     const std::function<void(const IrlCheckpoint&)>& on_checkpoint) {
+                                     const std::function<void(const IrlCheckpoint&)>& on_checkpoint,
+                                     SampleSource* external_source) {
   const LearnerConfig& lc = c.learner;
   if (lc.out_dir.empty()) throw ConfigError("learner.out_dir must name a folder for the stage-two run");
   fs::create_directories(lc.out_dir);
@@ -50,7 +51,8 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
   e.seed = 10000 + lc.seed;
   env::ImitationEnv eval_env(e, reference);
   env::VecEnv vec(std::move(envs), c.env_threads);
-  VecEnvSource source(vec);
+  VecEnvSource in_process(vec);
+  SampleSource& source = external_source ? *external_source : in_process;
   Sac sac(source.obsDim(), source.actDim(), c.sac);
   Ipmd ipmd(source.obsDim(), source.actDim(), c.ipmd, demos);  // validates the demonstrations
 
@@ -83,8 +85,10 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
 
   ImitationIrlResult r;
   r.demonstrations = demos.size();
-  std::cout << "[ipmd] " << demos.size() << " expert transitions; " << c.num_envs << " envs on " << c.env_threads
-            << " threads; " << (c.ipmd.average_reward ? "average-reward" : "discounted") << " criterion -> "
+  std::cout << "[ipmd] " << demos.size() << " expert transitions; "
+            << (external_source ? std::string("an external sample source (the graph)")
+                                : std::to_string(c.num_envs) + " envs on " + std::to_string(c.env_threads) + " threads")
+            << "; " << (c.ipmd.average_reward ? "average-reward" : "discounted") << " criterion -> "
             << lc.out_dir << "\n";
   r.train = trainSac(source, sac, lc, [&](Sac& s) { return evaluatePolicy(s, eval_env, lc.eval_episodes); },
                      &ipmd.hooks(), writeWeights);

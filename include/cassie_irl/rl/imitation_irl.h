@@ -53,8 +53,11 @@ struct ImitationIrlResult {
 // of weights is written. `command` goes into provenance.yaml. Throws ConfigError / InvalidArgument
 // for unusable demonstrations (empty, other sizes, non-finite), SimulationError when training
 // diverges (the last good checkpoint and weights are kept).
+// `source`: where the agent's samples come from; nullptr = num_envs in-process environments (a
+// graph::GraphSource plays the same MDP through the ROS graph).
 ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& config, const ReplayBuffer& demonstrations,
                                      const std::string& command,
-                                     const std::function<void(const IrlCheckpoint&)>& on_checkpoint = {});
+                                     const std::function<void(const IrlCheckpoint&)>& on_checkpoint = {},
+                                     SampleSource* source = nullptr);
 
 }  // namespace cassie_irl::rl
