@@ -64,6 +64,9 @@ bool waitFor(double wait, const std::function<bool()>& pred) {
 // checks every reward message from index `from` against the core with `model`; returns how many
 int checkAgainstCore(std::size_t from, const rl::RewardModel& model, std::uint32_t version) {
   static const env::ImitationStreamView view = makeView();
+  // reward k goes out when reward_net has state k + 1; the test's own copy of that state comes on
+  // another connection and may still be on its way: let it land
+  ros::WallDuration(0.5).sleep();
   std::lock_guard<std::mutex> l(mutex);
   int checked = 0;
   for (std::size_t i = from; i < rewards.size(); ++i) {
