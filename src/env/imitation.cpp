@@ -138,12 +138,7 @@ ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
                       std::to_string(m->nq) + ", nv = " + std::to_string(m->nv) +
                       "; regenerate it with make_gait for this model");
   }
-  for (std::size_t k = 0; k < kNumMotors; ++k) {
-    const int joint = m->actuator_trnid[2 * sim_.index().motor_actuator[k]];
-    const bool limited = m->jnt_limited[joint];
-    lower_[k] = limited ? m->jnt_range[2 * joint] : -1e9;
-    upper_[k] = limited ? m->jnt_range[2 * joint + 1] : 1e9;
-  }
+  model::motorJointLimits(m, sim_.index(), lower_, upper_);
   const double dt = config.sim.control_steps * sim_.physicsTimestep();
   if (std::abs(dt - reference_->control_dt) > 1e-9) {
     throw ConfigError("reference trajectory is sampled every " + std::to_string(reference_->control_dt) +

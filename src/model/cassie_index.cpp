@@ -77,4 +77,14 @@ CassieIndex CassieIndex::resolve(const mjModel* m, bool require_scene) {
   return ix;
 }
 
+void motorJointLimits(const mjModel* m, const CassieIndex& ix, std::array<double, kNumMotors>& lower,
+                      std::array<double, kNumMotors>& upper) {
+  for (std::size_t k = 0; k < kNumMotors; ++k) {
+    const int joint = m->actuator_trnid[2 * ix.motor_actuator[k]];
+    const bool limited = m->jnt_limited[joint];
+    lower[k] = limited ? m->jnt_range[2 * joint] : -1e9;
+    upper[k] = limited ? m->jnt_range[2 * joint + 1] : 1e9;
+  }
+}
+
 }  // namespace cassie_irl::model

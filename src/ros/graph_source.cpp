@@ -14,12 +14,7 @@ GraphSource::GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config)
   const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
   const mjModel* m = lm.model.get();
   const model::CassieIndex ix = model::CassieIndex::resolve(m, false);
-  // the joint limits ImitationEnv clamps to (the model's ranges)
-  for (std::size_t k = 0; k < model::kNumMotors; ++k) {
-    const int joint = m->actuator_trnid[2 * ix.motor_actuator[k]];
-    lower_[k] = m->jnt_limited[joint] ? m->jnt_range[2 * joint] : -1e9;
-    upper_[k] = m->jnt_limited[joint] ? m->jnt_range[2 * joint + 1] : 1e9;
-  }
+  model::motorJointLimits(m, ix, lower_, upper_);  // the limits ImitationEnv clamps to
   view_ = std::make_unique<env::ImitationStreamView>(
       std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(env_.trajectory))),
       ix, env_.action_scale, config.start_phase, env_.reward);

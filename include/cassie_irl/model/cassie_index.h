@@ -35,4 +35,9 @@ struct CassieIndex {
   static CassieIndex resolve(const mjModel* m, bool require_scene);
 };
 
+// the model's joint ranges of the joints the 10 motors drive (+-1e9 for an unlimited joint): the
+// bounds PD targets are clamped to, in training as in the policy node
+void motorJointLimits(const mjModel* m, const CassieIndex& ix, std::array<double, kNumMotors>& lower,
+                      std::array<double, kNumMotors>& upper);
+
 }  // namespace cassie_irl::model
