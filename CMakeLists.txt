@@ -52,6 +52,7 @@ add_library(cassie_irl_core
   src/gait/cassie_ik.cpp
   src/gait/reference_trajectory.cpp
   src/env/imitation.cpp
+  src/env/rewards.cpp
   src/env/vec_env.cpp
   src/env/pendulum.cpp
   src/rl/replay_buffer.cpp
@@ -60,6 +61,7 @@ add_library(cassie_irl_core
   src/control/imitation_policy_controller.cpp
   src/analysis/features.cpp
   src/analysis/gait_events.cpp
+  src/analysis/locomotion_metrics.cpp
 )
 target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -74,6 +76,9 @@ target_link_libraries(make_gait cassie_irl_core)
 
 add_executable(eval_imitation src/apps/eval_imitation.cpp)
 target_link_libraries(eval_imitation cassie_irl_core)
+
+add_executable(eval_adaptation src/apps/eval_adaptation.cpp)
+target_link_libraries(eval_adaptation cassie_irl_core)
 
 add_executable(rank_reward src/apps/rank_reward.cpp)
 target_link_libraries(rank_reward cassie_irl_core)
@@ -176,7 +181,7 @@ install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy reward_net 
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY msg srv rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac train_ipmd eval_imitation rank_reward
+install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac train_ipmd eval_imitation eval_adaptation rank_reward
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -17,6 +17,8 @@ packages=(
   python3-tf2-msgs rosbash ros-robot-state-publisher rviz
   # simulation and maths
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev
+  # command-line options of the apps
+  libcli11-dev
   # networks: LibTorch 1.13 (CPU) on OpenBLAS
   libtorch-dev libopenblas0-openmp
   # headless rviz screenshots and report figures

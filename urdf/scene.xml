@@ -7,9 +7,11 @@
     <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
   </visual>
   <asset>
-    <!-- 201 x 201 samples over 20 m x 20 m (0.1 m cells); z_top is set per terrain at run time,
+    <!-- 601 x 121 samples over 60 m (x) x 12 m (y), 0.1 m cells, the robot spawning at the centre:
+         30 m of terrain ahead covers the longest adaptation episode (600 steps = 18 s) at 1.5 m/s
+         with margin, and 6 m to each side its lateral drift. z_top is set per terrain at run time,
          0.4 m here (the highest cap) so the compiled bounding volume covers every terrain -->
-    <hfield name="terrain" nrow="201" ncol="201" size="10 10 0.4 0.1"/>
+    <hfield name="terrain" nrow="121" ncol="601" size="30 6 0.4 0.1"/>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" width="300" height="300"/>
     <material name="grid" texture="grid" texrepeat="10 10" texuniform="true"/>
   </asset>

@@ -62,15 +62,9 @@ int main(int argc, char** argv) {
     if (episodes < 1) throw ConfigError("--episodes must be >= 1");
 
     const std::string file = sim::resolvePath(policy_path);
-    const auto net = control::loadPolicyNetwork(file);
-    const YAML::Node meta = YAML::LoadFile(file);
-    if (!meta["action_scale"]) throw ConfigError("policy file '" + file + "' has no action_scale; export it with train_sac");
-    if (net->inputSize() != env::kObsDim || net->outputSize() != env::kActDim) {
-      throw ConfigError("policy file '" + file + "' maps " + std::to_string(net->inputSize()) + " -> " +
-                        std::to_string(net->outputSize()) + "; the imitation MDP needs " +
-                        std::to_string(env::kObsDim) + " -> " + std::to_string(env::kActDim));
-    }
-    const double scale = meta["action_scale"].as<double>();
+    const control::ImitationPolicyFile policy = control::loadImitationPolicyFile(file, env::kObsDim, env::kActDim);
+    const auto& net = policy.network;
+    const double scale = policy.action_scale;
     env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(env_path));
     ec.seed = seed;
     if (std::abs(scale - ec.action_scale) > 1e-12) {
@@ -103,19 +97,19 @@ int main(int argc, char** argv) {
         const env::ImitationTerms& t = env.lastTerms();
         const sim::SensorSnapshot& s = env.sim().sensors();
         ++ep.length;
-        ep.ret += r.reward;
+        ep.ret += t.total;
         ep.joint += t.joint;
         ep.com += t.com;
         ep.orient += t.orient;
         if (trace) {
-          trace << e << "," << ep.length << "," << env.phase() << "," << r.reward << "," << t.joint << "," << t.com
+          trace << e << "," << ep.length << "," << env.phase() << "," << t.total << "," << t.joint << "," << t.com
                 << "," << t.orient << "," << s.pelvis_position[0] << "," << s.pelvis_position[1] << ","
                 << s.pelvis_position[2] << "," << s.com_position[0] << "," << s.com_velocity[0] << "\n";
         }
         if (r.terminated) {
           const double ground = env.sim().heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
           if (s.pelvis_position[2] - ground < ec.min_height) ep.ended = "fell (pelvis low)";
-          else if (r.reward < ec.min_reward) ep.ended = "r_I below min_reward";
+          else if (t.total < ec.min_reward) ep.ended = "r_I below min_reward";
           else ep.ended = "simulation unstable";
           break;
         }

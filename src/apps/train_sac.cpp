@@ -1,7 +1,10 @@
 // Trains a SAC agent on the pendulum or on the stage-1 Cassie imitation MDP, in process.
 //
 //   train_sac config/sac_imitation.yaml [--out DIR] [--steps N] [--no-resume]
+//             [--env-config FILE] [--seed N]
 //
+// --env-config replaces the config's env_config (the adaptation study's per-run env files);
+// --seed sets the learner's and SAC's seeds (environment i gets seed + i).
 // The config names the task (env: pendulum | imitation), the number of environments and
 // worker threads, and holds `sac:` and `learner:` sections. The out folder gets metrics.csv,
 // checkpoint.pt (+ replay.bin, learner_state.yaml) for resuming, policy.pt, and
@@ -38,22 +41,27 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { interrupted = true; });
   try {
     if (argc < 2) {
-      std::cerr << "usage: train_sac CONFIG.yaml [--out DIR] [--steps N] [--no-resume]\n";
+      std::cerr << "usage: train_sac CONFIG.yaml [--out DIR] [--steps N] [--no-resume] [--env-config FILE] "
+                   "[--seed N]\n";
       return 1;
     }
     const std::string config_path = argv[1];
     const std::string command = commandLine(argc, argv);
     rl::LearnerConfig lc = rl::loadLearnerConfig(config_path, &std::cout);
+    rl::SacConfig sc = rl::loadSacConfig(config_path, &std::cout);
+    std::string env_config_override;
     for (int i = 2; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--out" && i + 1 < argc) lc.out_dir = argv[++i];
       else if (a == "--steps" && i + 1 < argc) lc.total_steps = std::stol(argv[++i]);
       else if (a == "--no-resume") lc.resume = false;
-      else throw ConfigError("unknown option '" + a + "'");
+      else if (a == "--env-config" && i + 1 < argc) env_config_override = argv[++i];
+      else if (a == "--seed" && i + 1 < argc) lc.seed = sc.seed = std::stoull(argv[++i]);
+      else throw ConfigError("unknown option '" + a + "' (options: --out DIR, --steps N, --no-resume, "
+                             "--env-config FILE, --seed N)");
     }
     if (lc.out_dir.empty()) lc.out_dir = sim::resolvePath("results/sac");
     lc.stop_requested = [] { return interrupted.load(); };
-    const rl::SacConfig sc = rl::loadSacConfig(config_path, &std::cout);
     const YAML::Node root = YAML::LoadFile(config_path);
     const std::string task = root["env"] ? root["env"].as<std::string>() : "imitation";
     const int num_envs = root["num_envs"] ? root["num_envs"].as<int>() : 1;
@@ -61,11 +69,13 @@ int main(int argc, char** argv) {
 
     std::vector<std::unique_ptr<env::Env>> envs;
     std::unique_ptr<env::Env> eval_env;
+    std::string reward_description = task;
     if (task == "pendulum") {
       for (int i = 0; i < num_envs; ++i) envs.push_back(std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, lc.seed + i}));
       eval_env = std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 10000 + lc.seed});
     } else if (task == "imitation") {
-      const std::string env_cfg = root["env_config"] ? root["env_config"].as<std::string>() : "config/imitation.yaml";
+      std::string env_cfg = root["env_config"] ? root["env_config"].as<std::string>() : "config/imitation.yaml";
+      if (!env_config_override.empty()) env_cfg = env_config_override;
       env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(env_cfg), &std::cout);
       auto reference = std::make_shared<const gait::ReferenceTrajectory>(
           gait::ReferenceTrajectory::load(sim::resolvePath(ec.trajectory)));
@@ -76,7 +86,12 @@ int main(int argc, char** argv) {
       }
       env::ImitationEnvConfig c = ec;
       c.seed = 10000 + lc.seed;
-      eval_env = std::make_unique<env::ImitationEnv>(c, reference);
+      c.evaluation_maps = true;  // held-out maps: never one of the training stream's
+      c.first_eval_map = 1000000;  // and not eval_adaptation's first maps either
+      if (c.terrain == "mixed") c.terrain_mix = ec.terrain_mix;
+      auto e = std::make_unique<env::ImitationEnv>(c, reference);
+      reward_description = e->rewardSum().describe();
+      eval_env = std::move(e);
     } else {
       throw ConfigError("config '" + config_path + "': env must be pendulum or imitation, got '" + task + "'");
     }
@@ -101,6 +116,7 @@ int main(int argc, char** argv) {
     y << YAML::BeginMap;
     y << YAML::Key << "task" << YAML::Value << task;
     y << YAML::Key << "config" << YAML::Value << config_path;
+    y << YAML::Key << "reward" << YAML::Value << reward_description;
     y << YAML::Key << "command" << YAML::Value << command;
     y << YAML::Key << "commit" << YAML::Value << gitCommit();
     y << YAML::Key << "seed" << YAML::Value << lc.seed;

@@ -40,8 +40,8 @@ sim::PdTarget ImitationPolicyController::act(const sim::SensorSnapshot& state) n
   const int n = reference_.size();
   const int next = static_cast<int>((config_.start_phase + state.step + 1) % static_cast<std::uint64_t>(n));
   const gait::ReferenceSample& ref = reference_.samples[next];
-  // flat ground assumed for the height term (the robot reports no terrain map)
-  env::buildObservation(state, ref, index_, 0.0, obs_.data());
+  // the height term from leg kinematics and contact, as in training (no terrain map needed)
+  env::buildObservation(state, ref, index_, obs_.data());
   network_->evaluate(obs_, out_);
   if (!out_.allFinite()) return sim::PdTarget::damping();
   double delta[model::kNumMotors];

@@ -176,3 +176,23 @@ std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std
 }
 
 }  // namespace cassie_irl::control
+
+namespace cassie_irl::control {
+
+ImitationPolicyFile loadImitationPolicyFile(const std::string& path, int obs_dim, int act_dim) {
+  ImitationPolicyFile p;
+  p.network = loadPolicyNetwork(path);
+  const YAML::Node meta = YAML::LoadFile(path);
+  if (!meta["action_scale"]) {
+    throw ConfigError("policy file '" + path + "' has no action_scale; export it with train_sac (policy_mlp.yaml)");
+  }
+  p.action_scale = meta["action_scale"].as<double>();
+  if (p.network->inputSize() != obs_dim || p.network->outputSize() != act_dim) {
+    throw ConfigError("policy file '" + path + "' maps " + std::to_string(p.network->inputSize()) + " -> " +
+                      std::to_string(p.network->outputSize()) + "; the reference-tracking MDP needs " +
+                      std::to_string(obs_dim) + " -> " + std::to_string(act_dim));
+  }
+  return p;
+}
+
+}  // namespace cassie_irl::control

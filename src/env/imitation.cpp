@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -47,14 +48,35 @@ ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::Referen
   return t;
 }
 
+double kinematicPelvisHeight(const sim::SensorSnapshot& s) {
+  const double fl = s.foot_wrench[0][2], fr = s.foot_wrench[1][2];
+  int stance;
+  if (std::max(fl, fr) >= kStanceForce) stance = fl >= fr ? 0 : 1;
+  else stance = s.foot_position[0][2] <= s.foot_position[1][2] ? 0 : 1;
+  return s.pelvis_position[2] - s.foot_position[stance][2] + kFootPointHeight;
+}
+
+std::uint64_t trainingMapSeed(std::uint64_t env_seed, std::uint64_t episode) {
+  // splitmix64 of (env seed, episode), top bit cleared
+  std::uint64_t z = env_seed * 0x9e3779b97f4a7c15ull + episode + 0x632be59bd9b4e019ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return z & ~(1ull << 63);
+}
+
+std::uint64_t evaluationMapSeed(std::uint64_t episode) { return (1ull << 63) | (episode & ~(1ull << 63)); }
+
+bool isEvaluationMapSeed(std::uint64_t seed) { return (seed >> 63) != 0; }
+
 void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample& next,
-                      const model::CassieIndex& ix, double terrain_height, double* out) {
+                      const model::CassieIndex& ix, double* out) {
   int k = 0;
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.q[j];
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.qd[j];
   for (double v : s.pelvis_orientation) out[k++] = v;
   for (double v : s.pelvis_angular_velocity) out[k++] = v;
-  out[k++] = s.pelvis_position[2] - terrain_height;
+  out[k++] = kinematicPelvisHeight(s);
   for (double v : s.pelvis_linear_velocity) out[k++] = v;
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = next.qpos(ix.joint_qpos[j]);
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = next.qvel(ix.joint_dof[j]);
@@ -78,8 +100,12 @@ const gait::ReferenceSample& ImitationStreamView::aim(std::uint64_t step) const 
   return reference_->samples[(start_phase_ + step + 1) % static_cast<std::uint64_t>(reference_->size())];
 }
 
+int ImitationStreamView::aimIndex(std::uint64_t step) const {
+  return static_cast<int>((start_phase_ + step + 1) % static_cast<std::uint64_t>(reference_->size()));
+}
+
 void ImitationStreamView::observation(const sim::SensorSnapshot& state, std::uint64_t step, double* out) const {
-  buildObservation(state, aim(step), index_, 0.0, out);
+  buildObservation(state, aim(step), index_, out);
 }
 
 void ImitationStreamView::action(const sim::MotorArray& target, std::uint64_t step, double* out) const {
@@ -119,7 +145,29 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
   read(r, "orient_scale", c.reward.orient_scale);
   if (r && r["joint_weights"]) c.reward.joint_weights = r["joint_weights"].as<std::array<double, 5>>();
   if (c.episode_steps < 1) throw ConfigError("config '" + path + "': episode_steps must be >= 1");
+  c.reward_terms = loadRewardTermsConfig(n["reward_terms"], path, log);
+  read(n, "terrain", c.terrain);
+  std::string maps = "per_episode";
+  read(n, "terrain_maps", maps);
+  if (maps == "per_episode") c.terrain_maps = TerrainMaps::kPerEpisode;
+  else if (maps == "static") c.terrain_maps = TerrainMaps::kStatic;
+  else throw ConfigError("config '" + path + "': terrain_maps must be per_episode or static, got '" + maps + "'");
+  if (n["terrain_mix"]) {
+    try {
+      c.terrain_mix = n["terrain_mix"].as<std::vector<std::string>>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError("config '" + path + "': terrain_mix must be a list of terrain names");
+    }
+  }
   c.sim = sim::loadSimConfig(sim::resolvePath(sim_path), log);
+  if (!c.terrain.empty() && c.terrain != "mixed") {
+    sim::terrainFromName(c.terrain);  // throws, listing the valid names
+    c.sim.terrain = c.terrain;
+  }
+  if (c.terrain == "mixed") {
+    if (c.terrain_mix.empty()) throw ConfigError("config '" + path + "': terrain mixed needs a non-empty terrain_mix");
+    for (const std::string& t : c.terrain_mix) sim::terrainFromName(t);
+  }
   return c;
 }
 
@@ -130,7 +178,9 @@ ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
                            : std::make_shared<const gait::ReferenceTrajectory>(
                                  gait::ReferenceTrajectory::load(sim::resolvePath(config.trajectory)))),
       sim_(config.sim),
-      rng_(config.seed) {
+      rng_(config.seed),
+      reward_sum_(config.reward_terms, reference_, sim_.index(), kObsDim, kActDim),
+      obs_(kObsDim, 0.0) {
   const mjModel* m = sim_.model();
   if (reference_->nq != m->nq || reference_->nv != m->nv) {
     throw ConfigError("reference trajectory has nq = " + std::to_string(reference_->nq) + ", nv = " +
@@ -151,13 +201,30 @@ const gait::ReferenceSample& ImitationEnv::nextReference() const {
   return reference_->samples[(phase_ + 1) % reference_->size()];
 }
 
-void ImitationEnv::observe(double* obs) const {
-  const sim::SensorSnapshot& s = sim_.sensors();
-  buildObservation(s, nextReference(), sim_.index(),
-                   sim_.heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]), obs);
+void ImitationEnv::observe(double* obs) {
+  buildObservation(sim_.sensors(), nextReference(), sim_.index(), obs_.data());
+  std::copy(obs_.begin(), obs_.end(), obs);
+}
+
+void ImitationEnv::drawMap() {
+  const std::string terrain = config_.terrain.empty() ? config_.sim.terrain : config_.terrain;
+  std::string name = terrain;
+  if (terrain == "mixed") {
+    name = config_.terrain_mix[std::uniform_int_distribution<std::size_t>(0, config_.terrain_mix.size() - 1)(rng_)];
+  }
+  std::uint64_t seed = config_.sim.terrain_seed;
+  if (config_.evaluation_maps) seed = evaluationMapSeed(config_.first_eval_map + episodes_);
+  else if (config_.terrain_maps == TerrainMaps::kPerEpisode) seed = trainingMapSeed(config_.seed, episodes_);
+  if (name != map_terrain_ || seed != map_seed_ || episodes_ == 0) {
+    if (name != "flat" || map_terrain_ != "flat") sim_.setTerrain(name, seed);
+  }
+  map_terrain_ = name;
+  map_seed_ = seed;
 }
 
 void ImitationEnv::reset(double* obs) {
+  drawMap();
+  ++episodes_;
   const int n = reference_->size();
   phase_ = config_.random_phase ? std::uniform_int_distribution<int>(0, n - 1)(rng_) : 0;
   cycles_ = 0;
@@ -207,10 +274,13 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
   StepResult r;
   const sim::SensorSnapshot& s = sim_.sensors();
   terms_ = imitationReward(s, ref, sim_.index(), cycles_ * reference_->forward_progression, config_.reward);
-  r.reward = terms_.total;
+  double action[kActDim];
+  for (int k = 0; k < kActDim; ++k) action[k] = delta_a[k] / config_.action_scale;
+  rewards_ = reward_sum_.evaluate(obs_.data(), action, s, next, terms_.total);
+  r.reward = rewards_.total;
   const double ground = sim_.heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
   r.terminated = status != sim::StepStatus::kOk || s.pelvis_position[2] - ground < config_.min_height ||
-                 r.reward < config_.min_reward;
+                 terms_.total < config_.min_reward;
   r.truncated = !r.terminated && steps_ >= config_.episode_steps;
   observe(obs);
   return r;

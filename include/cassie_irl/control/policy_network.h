@@ -59,4 +59,14 @@ std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path);
 // the same from the file's text (e.g. weights received on a topic); `source` names it in errors
 std::unique_ptr<PolicyNetwork> parsePolicyNetwork(const std::string& text, const std::string& source);
 
+// a deployed policy of the reference-tracking MDP (train_sac's policy_mlp.yaml): the network and
+// its top-level action_scale (rad per unit of output)
+struct ImitationPolicyFile {
+  std::unique_ptr<PolicyNetwork> network;
+  double action_scale = 0.0;
+};
+// throws ConfigError naming the file: no action_scale, or a network of sizes other than
+// obs_dim -> act_dim
+ImitationPolicyFile loadImitationPolicyFile(const std::string& path, int obs_dim, int act_dim);
+
 }  // namespace cassie_irl::control

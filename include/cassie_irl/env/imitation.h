@@ -1,12 +1,17 @@
-// The stage-1 imitation MDP (Xie et al. 2018 style): Cassie tracks a reference gait with a
-// residual on the reference motor targets, a = a-hat + delta-a, held for one control period.
+// The reference-tracking MDP of stage one (imitation) and stage four (adaptation), Xie et al. 2018
+// style: Cassie acts with a residual on the reference motor targets, a = a-hat + delta-a, held for
+// one control period, with the reference and its clock in the observation. Stage one rewards r_I
+// on flat ground; stage four (config/adaptation/) keeps the observation and action and rewards a
+// weighted sum of r_h, r_theta and r_v (env/rewards.h) on rough terrain maps drawn per episode,
+// with episodes of 600 steps that end only on a fall (min_reward 0).
 //
 // Observation layout (kObsDim = 69, all from the robot state a Cassie reports, plus the clock):
 //   [ 0, 14)  q, the 14 state joints (rad), order of model::kJointNames
 //   [14, 28)  q-dot (rad/s)
 //   [28, 32)  pelvis orientation quaternion (w, x, y, z)
 //   [32, 35)  pelvis angular velocity, pelvis frame (rad/s)
-//   [35]      pelvis height above the terrain under it (m)
+//   [35]      pelvis height above the ground under the stance foot (m), from leg kinematics and
+//             contact (kinematicPelvisHeight): what a Cassie can compute, on any terrain
 //   [36, 39)  pelvis linear velocity, world frame (m/s)
 //   [39, 53)  reference q-hat at the next phase
 //   [53, 67)  reference q-hat-dot at the next phase
@@ -25,6 +30,7 @@
 #include <vector>
 
 #include "cassie_irl/env/env.h"
+#include "cassie_irl/env/rewards.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
@@ -61,9 +67,24 @@ ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::Referen
                                const model::CassieIndex& ix, double x_offset,
                                const ImitationRewardConfig& c);
 
-// writes the observation (kObsDim values) for a state and the reference at the next phase
+// the foot point (the foot site, the centre of the foot's capsule) is this high above the
+// ground when the foot rests on it (m): the capsule's radius
+constexpr double kFootPointHeight = 0.02;
+// vertical contact force (N) above which a foot counts as the stance foot
+constexpr double kStanceForce = 20.0;
+
+// The pelvis height above the ground under the stance foot, the observation's height term:
+// pelvis z - stance foot point z + kFootPointHeight. The stance foot is the one with the larger
+// vertical contact force; when neither carries kStanceForce (flight), the lower foot. Uses only
+// what a Cassie measures (the pelvis-to-foot vector from the joint encoders and the IMU's
+// orientation, contact from the foot forces), never the simulator's terrain: within 1 cm of the
+// true height on flat ground while a foot is down (test).
+double kinematicPelvisHeight(const sim::SensorSnapshot& s);
+
+// writes the observation (kObsDim values) for a state and the reference at the next phase; the
+// one observation function of training, the stream (graph, bags) and the policy node
 void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample& next,
-                      const model::CassieIndex& ix, double terrain_height, double* out);
+                      const model::CassieIndex& ix, double* out);
 
 // The imitation MDP seen from a stream of states and PD targets (the ROS graph, a bag, a robot):
 // an episode starts on reference sample start_phase at step 0, so the command answering the
@@ -74,12 +95,14 @@ class ImitationStreamView {
                       double action_scale, int start_phase = 0, const ImitationRewardConfig& reward = {});
   // the reference sample the command answering the state of step k aims at
   const gait::ReferenceSample& aim(std::uint64_t step) const;
-  // the observation (kObsDim values) of the state of step k; flat ground assumed for the height
+  // the observation (kObsDim values) of the state of step k
   void observation(const sim::SensorSnapshot& state, std::uint64_t step, double* out) const;
   // the action in policy units, (target - a-hat) / action_scale, of the target answering step k
   void action(const sim::MotorArray& target, std::uint64_t step, double* out) const;
   // r_I of the state of step k + 1 (the result of the command answering step k)
   ImitationTerms reward(const sim::SensorSnapshot& next_state, std::uint64_t step) const;
+  // index of the reference sample the command answering step k aims at
+  int aimIndex(std::uint64_t step) const;
   const gait::ReferenceTrajectory& reference() const { return *reference_; }
   double actionScale() const { return action_scale_; }
 
@@ -91,16 +114,36 @@ class ImitationStreamView {
   ImitationRewardConfig reward_;
 };
 
+// Terrain maps of an environment. The terrain is ImitationEnvConfig::terrain (default: the sim
+// config's); `mixed` draws one of terrain_mix per episode. Caps: the sim config's.
+enum class TerrainMaps {
+  kStatic,      // one map for the whole run: sim.terrain_seed (the authors' setting)
+  kPerEpisode,  // a fresh map every episode from the training stream (trainingMapSeed)
+};
+
+// Map seeds: training draws from [0, 2^63), evaluation from [2^63, 2^64), so that a map an
+// agent is evaluated on is never one it was trained on.
+std::uint64_t trainingMapSeed(std::uint64_t env_seed, std::uint64_t episode);
+std::uint64_t evaluationMapSeed(std::uint64_t episode);
+bool isEvaluationMapSeed(std::uint64_t seed);
+
 struct ImitationEnvConfig {
   sim::SimConfig sim;
   std::string trajectory = "config/gait/walk.traj";
   int episode_steps = 400;      // time limit in control steps
   double min_height = 0.4;      // terminate when the pelvis is lower (m above the terrain)
-  double min_reward = 0.3;      // terminate when a step's r_I is lower
+  double min_reward = 0.3;      // terminate when a step's r_I is lower (0: never, r_I >= 0)
   bool random_phase = true;     // reset at a random phase of the cycle
   double action_scale = 0.25;   // rad of residual per unit of policy output
   std::uint64_t seed = 0;
-  ImitationRewardConfig reward;
+  ImitationRewardConfig reward;  // r_I's coefficients
+  RewardTermsConfig reward_terms;  // the reward the learner sees (default: r_I alone)
+  std::string terrain;          // a terrain name or "mixed"; empty: sim.terrain
+  TerrainMaps terrain_maps = TerrainMaps::kPerEpisode;
+  std::vector<std::string> terrain_mix = {"random", "gradual", "gravel"};  // terrain: mixed
+  // maps from the evaluation stream: episode e of this env runs on evaluationMapSeed(first_eval_map + e)
+  bool evaluation_maps = false;
+  std::uint64_t first_eval_map = 0;
 };
 
 // reads the env keys (and the sim config file it names) from YAML; throws ConfigError
@@ -125,6 +168,13 @@ class ImitationEnv : public Env {
 
   // the three terms of the last step's r_I
   const ImitationTerms& lastTerms() const { return terms_; }
+  // every reward term of the last step and their configured sum (the step's reward)
+  const RewardBreakdown& lastRewards() const { return rewards_; }
+  const RewardSum& rewardSum() const { return reward_sum_; }
+  // the terrain and map seed of the current episode
+  const std::string& mapTerrain() const { return map_terrain_; }
+  std::uint64_t mapSeed() const { return map_seed_; }
+  std::uint64_t episodes() const { return episodes_; }
   int phase() const { return phase_; }
   int steps() const { return steps_; }
   const sim::CassieSim& sim() const { return sim_; }
@@ -135,7 +185,8 @@ class ImitationEnv : public Env {
   const gait::ReferenceSample& nextReference() const;
 
  private:
-  void observe(double* obs) const;
+  void observe(double* obs);
+  void drawMap();
 
   ImitationEnvConfig config_;
   std::shared_ptr<const gait::ReferenceTrajectory> reference_;
@@ -145,6 +196,11 @@ class ImitationEnv : public Env {
   int cycles_ = 0;   // completed cycles since reset (x offset = cycles * progression)
   int steps_ = 0;
   ImitationTerms terms_;
+  RewardSum reward_sum_;
+  RewardBreakdown rewards_;
+  std::vector<double> obs_;  // the observation the next action answers (r_theta's input)
+  std::string map_terrain_;
+  std::uint64_t map_seed_ = 0, episodes_ = 0;
   sim::MotorArray lower_{}, upper_{};  // joint limits of the motor joints (the model's ranges)
 };
 

@@ -1,0 +1,224 @@
+#!/usr/bin/python3
+"""Runs an adaptation study (stage four): one YAML lists runs of terrain x reward x seed at one
+sample budget; this runs the missing ones, resumes a killed one from its checkpoints, skips a
+finished one, and copies each finished run's small artefacts into the repository, so that a study
+accumulates across sittings and machines.
+
+  scripts/run_study.py studies/adaptation.yaml [--only PATTERN] [--list] [--max-runs N]
+                       [--samples N] [--bin DIR]
+
+Per run (name TERRAIN-REWARD-sSEED):
+  work/NAME/       train_sac's out folder: checkpoint.pt, replay.bin, ... (never committed)
+  artefacts/NAME/  env.yaml (the run's env config), policy_mlp.yaml, metrics.csv,
+                   provenance.yaml, evaluation.yaml (eval_adaptation on held-out maps of the
+                   run's terrain), eval_<terrain>.yaml (zero-shot on the study's extra
+                   terrains), trace.csv (the first evaluation episode), run.yaml (the run's
+                   content hash, commands and wall times)
+A run is finished when artefacts/NAME/run.yaml carries the hash of its inputs (env config, SAC
+config, budget, evaluation settings); a run whose inputs changed is run again from scratch.
+"""
+import argparse
+import fnmatch
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def die(msg):
+    sys.stderr.write("[run_study] error: " + msg + "\n")
+    sys.exit(1)
+
+
+def path_of(p):
+    return p if os.path.isabs(p) else os.path.join(ROOT, p)
+
+
+def load_yaml(path, what):
+    if not os.path.exists(path):
+        die("%s '%s' does not exist" % (what, path))
+    try:
+        with open(path) as f:
+            return yaml.safe_load(f) or {}
+    except yaml.YAMLError as e:
+        die("%s '%s' is not valid YAML: %s" % (what, path, e))
+
+
+def atomic_write(path, text):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def expand_runs(study):
+    rewards = study.get("rewards") or {}
+    runs = []
+    for i, entry in enumerate(study.get("runs") or []):
+        for key in ("terrain", "reward", "seeds"):
+            if key not in entry:
+                die("runs[%d] needs '%s' (e.g. {terrain: gravel, reward: hand, seeds: [1, 2, 3]})" % (i, key))
+        if entry["reward"] not in rewards:
+            die("runs[%d]: reward '%s' is not one of the study's rewards: %s"
+                % (i, entry["reward"], ", ".join(sorted(rewards))))
+        for seed in entry["seeds"]:
+            name = "%s-%s-s%d" % (entry["terrain"], entry["reward"], int(seed))
+            runs.append({"name": name, "terrain": entry["terrain"], "reward": entry["reward"],
+                         "reward_terms": rewards[entry["reward"]], "seed": int(seed),
+                         "samples": int(entry.get("samples", study["samples"]))})
+    names = [r["name"] for r in runs]
+    if len(set(names)) != len(names):
+        die("the study lists a run twice: " + ", ".join(sorted({n for n in names if names.count(n) > 1})))
+    return runs
+
+
+def run_env_config(study, run):
+    env = dict(load_yaml(path_of(study["env_config"]), "env config"))
+    env["terrain"] = run["terrain"]
+    env["reward_terms"] = run["reward_terms"]
+    return yaml.safe_dump(env, sort_keys=True)
+
+
+def run_hash(env_text, sac_text, run, evaluation):
+    h = hashlib.sha256()
+    for part in (env_text, sac_text, str(run["samples"]), str(run["seed"]), yaml.safe_dump(evaluation, sort_keys=True)):
+        h.update(part.encode())
+        h.update(b"\0")
+    return h.hexdigest()[:16]
+
+
+def sh(cmd, log_path):
+    print("[run_study]   $ " + " ".join(cmd), flush=True)
+    with open(log_path, "a") as log:
+        log.write("$ " + " ".join(cmd) + "\n")
+        log.flush()
+        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=ROOT)
+    if rc != 0:
+        die("command failed (exit %d); its output is in %s: %s" % (rc, log_path, " ".join(cmd)))
+
+
+def trained_samples(work):
+    prov = os.path.join(work, "provenance.yaml")
+    if not os.path.exists(prov):
+        return 0
+    try:
+        with open(prov) as f:
+            return int((yaml.safe_load(f) or {}).get("samples", 0))
+    except (yaml.YAMLError, ValueError):
+        return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("study")
+    ap.add_argument("--only", help="run only the runs whose name matches this glob (e.g. 'gravel-*')")
+    ap.add_argument("--list", action="store_true", help="list the runs and their state, run nothing")
+    ap.add_argument("--max-runs", type=int, default=0, help="stop after this many runs were trained (0: all)")
+    ap.add_argument("--samples", type=int, help="override the study's sample budget (tests, smoke runs)")
+    ap.add_argument("--bin", default=os.path.join(ROOT, "catkin_ws/devel/lib/cassie_irl"),
+                    help="folder of train_sac and eval_adaptation")
+    a = ap.parse_args()
+
+    study = load_yaml(path_of(a.study), "study file")
+    for key in ("artefacts", "work", "sac_config", "env_config", "samples", "rewards", "runs"):
+        if key not in study:
+            die("study file '%s' needs the key '%s'" % (a.study, key))
+    if a.samples:
+        study["samples"] = a.samples
+    evaluation = {"episodes": 10, "first_map": 0, "extra_terrains": []}
+    evaluation.update(study.get("evaluation") or {})
+    for tool in ("train_sac", "eval_adaptation"):
+        if not os.access(os.path.join(a.bin, tool), os.X_OK):
+            die("%s not found in %s; build first (scripts/build.sh) or pass --bin" % (tool, a.bin))
+    artefacts, work = path_of(study["artefacts"]), path_of(study["work"])
+    sac_path = path_of(study["sac_config"])
+    with open(sac_path) as f:
+        sac_text = f.read()
+
+    runs = expand_runs(study)
+    if a.only:
+        runs = [r for r in runs if fnmatch.fnmatch(r["name"], a.only)]
+    trained = 0
+    for i, run in enumerate(runs):
+        if a.samples:
+            run["samples"] = a.samples
+        env_text = run_env_config(study, run)
+        digest = run_hash(env_text, sac_text, run, evaluation)
+        art, wd = os.path.join(artefacts, run["name"]), os.path.join(work, run["name"])
+        done_file = os.path.join(art, "run.yaml")
+        state = "todo"
+        if os.path.exists(done_file):
+            with open(done_file) as f:
+                state = "done" if (yaml.safe_load(f) or {}).get("hash") == digest else "stale"
+        elif os.path.exists(os.path.join(wd, "checkpoint.pt")):
+            state = "partial"
+        if a.list:
+            print("%-40s %s" % (run["name"], state))
+            continue
+        if state == "done":
+            print("[run_study] %d/%d %s: finished, skipped" % (i + 1, len(runs), run["name"]), flush=True)
+            continue
+        if a.max_runs and trained >= a.max_runs:
+            print("[run_study] --max-runs %d reached" % a.max_runs)
+            break
+        if state == "stale" and os.path.isdir(wd):
+            print("[run_study] %s: inputs changed since it was run; training again from scratch" % run["name"])
+            shutil.rmtree(wd)
+        os.makedirs(wd, exist_ok=True)
+        env_path = os.path.join(wd, "env.yaml")
+        atomic_write(env_path, "# written by scripts/run_study.py for run %s\n%s" % (run["name"], env_text))
+        log = os.path.join(wd, "run.log")
+        print("[run_study] %d/%d %s: %s (%d samples)" % (i + 1, len(runs), run["name"],
+                                                      "resuming" if state == "partial" else "training",
+                                                      run["samples"]), flush=True)
+        t0 = time.time()
+        commands = []
+        if trained_samples(wd) < run["samples"]:
+            cmd = [os.path.join(a.bin, "train_sac"), sac_path, "--env-config", env_path, "--seed", str(run["seed"]),
+                   "--steps", str(run["samples"]), "--out", wd]
+            sh(cmd, log)
+            commands.append(" ".join(cmd[0:1] + [os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd[1:]]))
+        t_train = time.time() - t0
+        policy = os.path.join(wd, "policy_mlp.yaml")
+        # the run's own terrain, then the study's extra (zero-shot) terrains; a mixed-terrain run's
+        # own evaluation is on the first extra terrain
+        extra = [t for t in evaluation["extra_terrains"] if t != run["terrain"]]
+        own = run["terrain"] if run["terrain"] != "mixed" else (extra[0] if extra else None)
+        if own is None:
+            die("run %s trains on mixed terrain: list a terrain under evaluation.extra_terrains" % run["name"])
+        evals = [(own, "evaluation.yaml", "trace.csv")] + [(t, "eval_%s.yaml" % t, "trace_%s.csv" % t) for t in extra]
+        for terrain, out, trace in evals:
+            cmd = [os.path.join(a.bin, "eval_adaptation"), policy, "--env", env_path, "--terrain", terrain,
+                   "--episodes", str(evaluation["episodes"]), "--first-map", str(evaluation["first_map"]),
+                   "--out", os.path.join(wd, out), "--trace", os.path.join(wd, trace)]
+            sh(cmd, log)
+        os.makedirs(art, exist_ok=True)
+        for name in ["env.yaml", "policy_mlp.yaml", "metrics.csv", "provenance.yaml"] + [o for _, o, _ in evals] + \
+                [t for _, _, t in evals]:
+            src = os.path.join(wd, name)
+            if os.path.exists(src):
+                shutil.copy(src, os.path.join(art, name))
+        record = {"run": run["name"], "hash": digest, "terrain": run["terrain"], "reward": run["reward"],
+                  "reward_terms": run["reward_terms"], "seed": run["seed"], "samples": run["samples"],
+                  "evaluation": evaluation, "study": os.path.relpath(path_of(a.study), ROOT),
+                  "train_seconds_this_sitting": round(t_train, 1), "commands": commands,
+                  "finished": time.strftime("%Y-%m-%d %H:%M:%S")}
+        atomic_write(done_file, yaml.safe_dump(record, sort_keys=False))
+        trained += 1
+        with open(os.path.join(art, "evaluation.yaml")) as f:
+            s = (yaml.safe_load(f) or {}).get("summary", {})
+        print("[run_study] %s finished: falls %s, mean speed %.3f +- %.3f m/s -> %s" % (
+            run["name"], s.get("falls"), s.get("mean_speed", {}).get("mean", float("nan")),
+            s.get("mean_speed", {}).get("ci95", float("nan")), os.path.relpath(art, ROOT)), flush=True)
+
+
+if __name__ == "__main__":
+    main()
