@@ -53,6 +53,7 @@ add_library(cassie_irl_core
   src/gait/reference_trajectory.cpp
   src/env/imitation.cpp
   src/env/rewards.cpp
+  src/env/pelvis_height.cpp
   src/env/vec_env.cpp
   src/env/pendulum.cpp
   src/rl/replay_buffer.cpp
@@ -200,6 +201,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_gait.cpp
     test/test_env.cpp
     test/test_standing.cpp
+    test/test_adaptation.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_core cassie_irl_core)
   catkin_add_gtest(test_learn
@@ -242,6 +244,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_graph_source test/rostest/graph_source.test test/rostest/test_graph_source.cpp)
   target_link_libraries(test_graph_source cassie_irl_ros ${GTEST_LIBRARIES})
   add_dependencies(test_graph_source sim_bridge)
+  add_rostest_gtest(test_adaptation_graph test/rostest/adaptation.test test/rostest/test_adaptation_graph.cpp)
+  target_link_libraries(test_adaptation_graph cassie_irl_ros ${GTEST_LIBRARIES})
+  add_dependencies(test_adaptation_graph sim_bridge reward_net)
   add_rostest_gtest(test_reward_net test/rostest/reward_net.test test/rostest/test_reward_net.cpp)
   target_link_libraries(test_reward_net cassie_irl_ros ${GTEST_LIBRARIES})
   add_dependencies(test_reward_net sim_bridge policy reward_net)

@@ -4,7 +4,8 @@
 sim_config: config/sim.yaml    # package-relative
 mode: lockstep                 # lockstep (training, replayable) | realtime (hardware look-alike)
 terrain: flat                  # flat | random | gradual | gravel | sine
-terrain_seed: 0
+terrain_seed: 0                # map seed (>= 0), or with evaluation_map the index of a held-out map
+evaluation_map: false          # true: terrain_seed k is the adaptation stage's evaluation map k (eval_adaptation --first-map)
 control_steps: 60              # physics steps of 0.5 ms per control period (33.3 Hz states)
 start_on_gantry: true
 noise:
@@ -19,7 +20,7 @@ realtime:
   physics_rate: 2000.0         # Hz, wall clock: the PD loop of Cassie's motor drives
 episode:
   max_steps: 0                 # 0: no time limit
-  fall_height: 0.55            # m, pelvis height that ends an episode (off the gantry)
+  fall_height: 0.55            # m, pelvis height above the terrain under it that ends an episode (off the gantry)
   auto_reset: true
   release_after: -1.0          # s into an episode to let go of the gantry (< 0: never)
   reference_trajectory: ""     # non-empty (e.g. config/gait/walk.traj): episodes start on the reference, off the gantry

@@ -10,5 +10,7 @@ float64 r_imitation        # r_I of state k + 1 against the reference (env/imita
 float64 r_imitation_joint
 float64 r_imitation_com
 float64 r_imitation_orient
-float64 r_hand             # r_h of the adaptation stage; NaN until that stage defines it
-float64 r_regulariser      # r_v of the adaptation stage; NaN until that stage defines it
+float64 r_hand             # r_h of the adaptation stage (env/rewards.h), step k -> k + 1
+float64 r_regulariser      # r_v of the adaptation stage (env/rewards.h; form as reward_terms says)
+float64 r_total            # the weighted sum of the env config's reward_terms (the reward a learner
+                           # on this stream sees); NaN when it weighs r_theta and none is loaded

@@ -8,7 +8,7 @@ artefacts: studies/adaptation
 work: results/studies/adaptation
 sac_config: config/adaptation/sac_adaptation.yaml
 env_config: config/adaptation/base.yaml
-samples: 200000                 # every run of a comparison has the same budget
+samples: 300000                 # every run of a comparison has the same budget (~15-20 min on 2 cores)
 evaluation:
   episodes: 10                  # held-out maps (evaluation stream), the same for every run
   first_map: 0

@@ -82,7 +82,7 @@ TEST(ImitationEnv, ObservationLayout) {
   EXPECT_EQ(obs[14 + 3], s.qd[3]);
   EXPECT_EQ(obs[28], s.pelvis_orientation[0]);
   EXPECT_EQ(obs[32], s.pelvis_angular_velocity[0]);
-  EXPECT_NEAR(obs[35], s.pelvis_position[2], 1e-12);  // flat terrain
+  EXPECT_NEAR(obs[35], s.pelvis_position[2], 1e-3);  // flat terrain, feet on the ground: the kinematic height
   EXPECT_EQ(obs[36], s.pelvis_linear_velocity[0]);
   EXPECT_EQ(obs[39 + 3], next.qpos(e.sim().index().joint_qpos[3]));
   EXPECT_EQ(obs[53 + 6], next.qvel(e.sim().index().joint_dof[6]));

@@ -9,7 +9,8 @@
 
 namespace cassie_irl::control {
 
-ImitationPolicyController::ImitationPolicyController(const ImitationPolicyConfig& config) : config_(config) {
+ImitationPolicyController::ImitationPolicyController(const ImitationPolicyConfig& config)
+    : config_(config), height_(config.model_path) {
   const bool from_text = !config.policy_text.empty();
   const std::string file = from_text ? "weights on a topic" : sim::resolvePath(config.policy_file);
   network_ = from_text ? parsePolicyNetwork(config.policy_text, file) : loadPolicyNetwork(file);
@@ -41,7 +42,7 @@ sim::PdTarget ImitationPolicyController::act(const sim::SensorSnapshot& state) n
   const int next = static_cast<int>((config_.start_phase + state.step + 1) % static_cast<std::uint64_t>(n));
   const gait::ReferenceSample& ref = reference_.samples[next];
   // the height term from leg kinematics and contact, as in training (no terrain map needed)
-  env::buildObservation(state, ref, index_, obs_.data());
+  env::buildObservation(state, height_(state), ref, index_, obs_.data());
   network_->evaluate(obs_, out_);
   if (!out_.allFinite()) return sim::PdTarget::damping();
   double delta[model::kNumMotors];

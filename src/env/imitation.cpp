@@ -48,35 +48,14 @@ ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::Referen
   return t;
 }
 
-double kinematicPelvisHeight(const sim::SensorSnapshot& s) {
-  const double fl = s.foot_wrench[0][2], fr = s.foot_wrench[1][2];
-  int stance;
-  if (std::max(fl, fr) >= kStanceForce) stance = fl >= fr ? 0 : 1;
-  else stance = s.foot_position[0][2] <= s.foot_position[1][2] ? 0 : 1;
-  return s.pelvis_position[2] - s.foot_position[stance][2] + kFootPointHeight;
-}
-
-std::uint64_t trainingMapSeed(std::uint64_t env_seed, std::uint64_t episode) {
-  // splitmix64 of (env seed, episode), top bit cleared
-  std::uint64_t z = env_seed * 0x9e3779b97f4a7c15ull + episode + 0x632be59bd9b4e019ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  return z & ~(1ull << 63);
-}
-
-std::uint64_t evaluationMapSeed(std::uint64_t episode) { return (1ull << 63) | (episode & ~(1ull << 63)); }
-
-bool isEvaluationMapSeed(std::uint64_t seed) { return (seed >> 63) != 0; }
-
-void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample& next,
+void buildObservation(const sim::SensorSnapshot& s, double pelvis_height, const gait::ReferenceSample& next,
                       const model::CassieIndex& ix, double* out) {
   int k = 0;
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.q[j];
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.qd[j];
   for (double v : s.pelvis_orientation) out[k++] = v;
   for (double v : s.pelvis_angular_velocity) out[k++] = v;
-  out[k++] = kinematicPelvisHeight(s);
+  out[k++] = pelvis_height;
   for (double v : s.pelvis_linear_velocity) out[k++] = v;
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = next.qpos(ix.joint_qpos[j]);
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = next.qvel(ix.joint_dof[j]);
@@ -105,7 +84,7 @@ int ImitationStreamView::aimIndex(std::uint64_t step) const {
 }
 
 void ImitationStreamView::observation(const sim::SensorSnapshot& state, std::uint64_t step, double* out) const {
-  buildObservation(state, aim(step), index_, out);
+  buildObservation(state, height_(state), aim(step), index_, out);
 }
 
 void ImitationStreamView::action(const sim::MotorArray& target, std::uint64_t step, double* out) const {
@@ -179,6 +158,7 @@ ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
                                  gait::ReferenceTrajectory::load(sim::resolvePath(config.trajectory)))),
       sim_(config.sim),
       rng_(config.seed),
+      height_(config.sim.model_path),
       reward_sum_(config.reward_terms, reference_, sim_.index(), kObsDim, kActDim),
       obs_(kObsDim, 0.0) {
   const mjModel* m = sim_.model();
@@ -202,7 +182,7 @@ const gait::ReferenceSample& ImitationEnv::nextReference() const {
 }
 
 void ImitationEnv::observe(double* obs) {
-  buildObservation(sim_.sensors(), nextReference(), sim_.index(), obs_.data());
+  buildObservation(sim_.sensors(), height_(sim_.sensors()), nextReference(), sim_.index(), obs_.data());
   std::copy(obs_.begin(), obs_.end(), obs);
 }
 
@@ -213,8 +193,8 @@ void ImitationEnv::drawMap() {
     name = config_.terrain_mix[std::uniform_int_distribution<std::size_t>(0, config_.terrain_mix.size() - 1)(rng_)];
   }
   std::uint64_t seed = config_.sim.terrain_seed;
-  if (config_.evaluation_maps) seed = evaluationMapSeed(config_.first_eval_map + episodes_);
-  else if (config_.terrain_maps == TerrainMaps::kPerEpisode) seed = trainingMapSeed(config_.seed, episodes_);
+  if (config_.evaluation_maps) seed = sim::evaluationMapSeed(config_.first_eval_map + episodes_);
+  else if (config_.terrain_maps == TerrainMaps::kPerEpisode) seed = sim::trainingMapSeed(config_.seed, episodes_);
   if (name != map_terrain_ || seed != map_seed_ || episodes_ == 0) {
     if (name != "flat" || map_terrain_ != "flat") sim_.setTerrain(name, seed);
   }
@@ -266,7 +246,8 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
   }
   const gait::ReferenceSample& ref = reference_->samples[next];
   // the policy node clamps its targets to the joint limits: so does training
-  sim_.setTarget(gait::referenceCommand(ref, delta_a.data(), &lower_, &upper_));
+  const sim::PdTarget command = gait::referenceCommand(ref, delta_a.data(), &lower_, &upper_);
+  sim_.setTarget(command);
   const sim::StepStatus status = sim_.stepControl();
   phase_ = next;
   ++steps_;
@@ -274,8 +255,10 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
   StepResult r;
   const sim::SensorSnapshot& s = sim_.sensors();
   terms_ = imitationReward(s, ref, sim_.index(), cycles_ * reference_->forward_progression, config_.reward);
+  // the rewards see the action the robot received, (clamped target - a-hat) / action_scale, as
+  // the stream (graph, bags, hardware) does
   double action[kActDim];
-  for (int k = 0; k < kActDim; ++k) action[k] = delta_a[k] / config_.action_scale;
+  for (int k = 0; k < kActDim; ++k) action[k] = (command.q[k] - ref.motor_target[k]) / config_.action_scale;
   rewards_ = reward_sum_.evaluate(obs_.data(), action, s, next, terms_.total);
   r.reward = rewards_.total;
   const double ground = sim_.heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);

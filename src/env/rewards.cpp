@@ -141,10 +141,11 @@ RewardTermsConfig loadRewardTermsConfig(const YAML::Node& node, const std::strin
 }
 
 RewardSum::RewardSum(const RewardTermsConfig& config, std::shared_ptr<const gait::ReferenceTrajectory> reference,
-                     const model::CassieIndex& index, int obs_dim, int act_dim)
+                     const model::CassieIndex& index, int obs_dim, int act_dim, bool load_learned)
     : config_(config), reference_(std::move(reference)), index_(index), act_dim_(act_dim) {
   if (!reference_ || reference_->size() == 0) throw InvalidArgument("RewardSum needs a reference trajectory");
   ref_com_velocity_ = referenceComVelocities(*reference_);
+  if (!load_learned) return;
   if (!config_.learned_file.empty()) {
     learned_ = std::make_unique<rl::RewardModel>(
         rl::RewardModel::fromFile(sim::resolvePath(config_.learned_file), obs_dim, act_dim));
@@ -158,7 +159,7 @@ RewardSum::RewardSum(RewardSum&&) noexcept = default;
 RewardSum& RewardSum::operator=(RewardSum&&) noexcept = default;
 
 RewardBreakdown RewardSum::evaluate(const double* obs, const double* action, const sim::SensorSnapshot& next,
-                                    int reached, double imitation) const noexcept {
+                                    int reached, double imitation, const double* learned) const noexcept {
   RewardBreakdown b;
   const std::size_t k = static_cast<std::size_t>(reached) % reference_->samples.size();
   b.imitation = imitation;
@@ -166,7 +167,7 @@ RewardBreakdown RewardSum::evaluate(const double* obs, const double* action, con
   b.regulariser_terms =
       regulariserReward(next, reference_->samples[k], ref_com_velocity_[k], index_, config_.regulariser);
   b.regulariser = b.regulariser_terms.total;
-  b.learned = learned_ ? learned_->evaluate(obs, action) : std::nan("");
+  b.learned = learned ? *learned : learned_ ? learned_->evaluate(obs, action) : std::nan("");
   b.total = config_.w_imitation * b.imitation + config_.w_hand * b.hand + config_.w_regulariser * b.regulariser +
             (config_.w_learned != 0 ? config_.w_learned * b.learned : 0.0);
   return b;

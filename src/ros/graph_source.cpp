@@ -15,9 +15,10 @@ GraphSource::GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config)
   const mjModel* m = lm.model.get();
   const model::CassieIndex ix = model::CassieIndex::resolve(m, false);
   model::motorJointLimits(m, ix, lower_, upper_);  // the limits ImitationEnv clamps to
-  view_ = std::make_unique<env::ImitationStreamView>(
-      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(env_.trajectory))),
-      ix, env_.action_scale, config.start_phase, env_.reward);
+  const auto reference = std::make_shared<const gait::ReferenceTrajectory>(
+      gait::ReferenceTrajectory::load(sim::resolvePath(env_.trajectory)));
+  view_ = std::make_unique<env::ImitationStreamView>(reference, ix, env_.action_scale, config.start_phase, env_.reward);
+  sum_ = std::make_unique<env::RewardSum>(env_.reward_terms, reference, ix, env::kObsDim, env::kActDim);
   obs_.assign(env::kObsDim, 0.0);
   final_obs_.assign(env::kObsDim, 0.0);
   rewards_.assign(1, 0.0);
@@ -104,7 +105,10 @@ void GraphSource::step(const std::vector<double>& actions) {
     if (!std::isfinite(actions[k])) throw InvalidArgument("graph source: the action holds a non-finite value");
     delta[k] = env_.action_scale * actions[k];
   }
-  answer(current_, gait::referenceCommand(view_->aim(current_.step), delta, &lower_, &upper_));
+  const sim::PdTarget command = gait::referenceCommand(view_->aim(current_.step), delta, &lower_, &upper_);
+  answer(current_, command);
+  double applied[env::kActDim];  // the action the robot received (as ImitationEnv's rewards see it)
+  view_->action(command.q, current_.step, applied);
   Received n = next();
   while (n.episode == current_.episode && n.step != current_.step + 1) n = next();  // left over: skip
   if (n.episode != current_.episode) {
@@ -120,7 +124,8 @@ void GraphSource::step(const std::vector<double>& actions) {
     return;
   }
   terms_ = view_->reward(n.snapshot, current_.step);
-  rewards_[0] = terms_.total;
+  last_rewards_ = sum_->evaluate(obs_.data(), applied, n.snapshot, view_->aimIndex(current_.step), terms_.total);
+  rewards_[0] = last_rewards_.total;
   const bool fell = n.done && n.reason != CassieState::DONE_TIME_LIMIT;
   const bool low = terms_.total < env_.min_reward;
   terminated_[0] = fell || low;

@@ -30,9 +30,12 @@ RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : config_(loadRewardNodeConfig(pnh)), pairer_("reward_net", [this](const StepPairer::Step& k) { onStep(k); }) {
   const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(config_.env_config));
   const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-  view_ = std::make_unique<env::ImitationStreamView>(
-      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(config_.trajectory))),
-      model::CassieIndex::resolve(lm.model.get(), false), ec.action_scale, config_.start_phase, ec.reward);
+  const auto reference = std::make_shared<const gait::ReferenceTrajectory>(
+      gait::ReferenceTrajectory::load(sim::resolvePath(config_.trajectory)));
+  const model::CassieIndex ix = model::CassieIndex::resolve(lm.model.get(), false);
+  view_ = std::make_unique<env::ImitationStreamView>(reference, ix, ec.action_scale, config_.start_phase, ec.reward);
+  sum_ = std::make_unique<env::RewardSum>(ec.reward_terms, reference, ix, env::kObsDim, env::kActDim, false);
+  ROS_INFO_STREAM("reward_net: r_total = " << sum_->describe() << " (reward_terms of " << config_.env_config << ")");
   if (!config_.reward_file.empty()) {
     model_ = rl::RewardModel::fromFile(sim::resolvePath(config_.reward_file), env::kObsDim, env::kActDim);
     ROS_INFO_STREAM("reward_net: r_theta from " << model_->source() << " (version " << model_->version() << ")");
@@ -77,12 +80,15 @@ void RewardNode::onStep(const StepPairer::Step& k) {
   out.step = k.step;
   out.reward_version = model_ ? model_version_override_.value_or(model_->version()) : 0;
   out.r_theta = model_ ? model_->evaluate(obs, act) : kNaN;
+  const env::RewardBreakdown b =
+      sum_->evaluate(obs, act, k.next, view_->aimIndex(k.step), terms.total, &out.r_theta);
   out.r_imitation = terms.total;
   out.r_imitation_joint = terms.joint;
   out.r_imitation_com = terms.com;
   out.r_imitation_orient = terms.orient;
-  out.r_hand = kNaN;
-  out.r_regulariser = kNaN;
+  out.r_hand = b.hand;
+  out.r_regulariser = b.regulariser;
+  out.r_total = b.total;
   reward_pub_.publish(out);
 }
 

@@ -63,6 +63,11 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.read("terrain_seed", seed);
   p.require(seed >= 0, "terrain_seed", ">= 0");
   c.sim.terrain_seed = static_cast<std::uint64_t>(seed);
+  // held-out maps of the adaptation stage: terrain_seed is then the index of an evaluation map
+  // (sim::evaluationMapSeed, the maps eval_adaptation reports on)
+  bool evaluation_map = false;
+  p.read("evaluation_map", evaluation_map);
+  if (evaluation_map) c.sim.terrain_seed = sim::evaluationMapSeed(c.sim.terrain_seed);
   p.read("control_steps", c.sim.control_steps);
   p.require(c.sim.control_steps >= 1, "control_steps", ">= 1");
   p.read("noise/enabled", c.sim.noise.enabled);
@@ -383,7 +388,9 @@ void SimBridge::endOfStepChecks(sim::StepStatus status) {
     meta_.done = true;
     meta_.done_reason = CassieState::DONE_UNSTABLE;
     meta_.done_message = sim_->lastError();
-  } else if (!s.on_gantry && s.pelvis_position[2] < config_.fall_height) {
+  } else if (!s.on_gantry && s.pelvis_position[2] - sim_->heightfield().heightAt(s.pelvis_position[0],
+                                                                               s.pelvis_position[1]) <
+                                 config_.fall_height) {
     meta_.done = true;
     meta_.done_reason = CassieState::DONE_FELL;
     meta_.done_message = "pelvis below " + std::to_string(config_.fall_height) + " m";

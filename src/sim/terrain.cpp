@@ -83,6 +83,19 @@ void fillSine(Heightfield& f, const TerrainConfig& c, std::mt19937_64& rng) {
 
 }  // namespace
 
+std::uint64_t trainingMapSeed(std::uint64_t env_seed, std::uint64_t episode) {
+  // splitmix64 of (env seed, episode), top bit cleared
+  std::uint64_t z = env_seed * 0x9e3779b97f4a7c15ull + episode + 0x632be59bd9b4e019ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return z & ~(1ull << 63);
+}
+
+std::uint64_t evaluationMapSeed(std::uint64_t index) { return (1ull << 63) | (index & ~(1ull << 63)); }
+
+bool isEvaluationMapSeed(std::uint64_t seed) { return (seed >> 63) != 0; }
+
 TerrainType terrainFromName(const std::string& name) {
   for (std::size_t i = 0; i < kTerrainNames.size(); ++i) {
     if (name == kTerrainNames[i]) return static_cast<TerrainType>(i);

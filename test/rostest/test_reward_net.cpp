@@ -83,7 +83,11 @@ int checkAgainstCore(std::size_t from, const rl::RewardModel& model, std::uint32
     const env::ImitationTerms terms = view.reward(n->second, r.step);
     EXPECT_NEAR(r.r_imitation, terms.total, 1e-9) << "step " << r.step;
     EXPECT_NEAR(r.r_imitation_joint + r.r_imitation_com + r.r_imitation_orient, r.r_imitation, 1e-9);
-    EXPECT_TRUE(std::isnan(r.r_hand));  // the adaptation stage defines r_h and r_v
+    // r_h and r_v of the step, and the configured sum (config/imitation.yaml: r_I alone)
+    EXPECT_NEAR(r.r_hand, env::handReward(n->second, act, env::kActDim, env::HandRewardConfig{}), 1e-9);
+    EXPECT_GT(r.r_regulariser, 0.0);
+    EXPECT_LE(r.r_regulariser, 3.0);
+    EXPECT_NEAR(r.r_total, terms.total, 1e-9);
     ++checked;
   }
   return checked;

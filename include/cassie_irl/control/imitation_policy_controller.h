@@ -14,6 +14,7 @@
 
 #include "cassie_irl/control/controller.h"
 #include "cassie_irl/control/policy_network.h"
+#include "cassie_irl/env/pelvis_height.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/model/cassie_index.h"
 
@@ -43,6 +44,7 @@ class ImitationPolicyController : public Controller {
   std::unique_ptr<PolicyNetwork> network_;
   gait::ReferenceTrajectory reference_;
   model::CassieIndex index_;
+  env::PelvisHeight height_;
   double action_scale_ = 0.0;
   Eigen::VectorXd obs_, out_;
 };

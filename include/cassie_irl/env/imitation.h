@@ -11,7 +11,7 @@
 //   [28, 32)  pelvis orientation quaternion (w, x, y, z)
 //   [32, 35)  pelvis angular velocity, pelvis frame (rad/s)
 //   [35]      pelvis height above the ground under the stance foot (m), from leg kinematics and
-//             contact (kinematicPelvisHeight): what a Cassie can compute, on any terrain
+//             contact (env/pelvis_height.h): what a Cassie can compute, on any terrain
 //   [36, 39)  pelvis linear velocity, world frame (m/s)
 //   [39, 53)  reference q-hat at the next phase
 //   [53, 67)  reference q-hat-dot at the next phase
@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "cassie_irl/env/env.h"
+#include "cassie_irl/env/pelvis_height.h"
 #include "cassie_irl/env/rewards.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/cassie_sim.h"
@@ -67,23 +68,10 @@ ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::Referen
                                const model::CassieIndex& ix, double x_offset,
                                const ImitationRewardConfig& c);
 
-// the foot point (the foot site, the centre of the foot's capsule) is this high above the
-// ground when the foot rests on it (m): the capsule's radius
-constexpr double kFootPointHeight = 0.02;
-// vertical contact force (N) above which a foot counts as the stance foot
-constexpr double kStanceForce = 20.0;
-
-// The pelvis height above the ground under the stance foot, the observation's height term:
-// pelvis z - stance foot point z + kFootPointHeight. The stance foot is the one with the larger
-// vertical contact force; when neither carries kStanceForce (flight), the lower foot. Uses only
-// what a Cassie measures (the pelvis-to-foot vector from the joint encoders and the IMU's
-// orientation, contact from the foot forces), never the simulator's terrain: within 1 cm of the
-// true height on flat ground while a foot is down (test).
-double kinematicPelvisHeight(const sim::SensorSnapshot& s);
-
-// writes the observation (kObsDim values) for a state and the reference at the next phase; the
-// one observation function of training, the stream (graph, bags) and the policy node
-void buildObservation(const sim::SensorSnapshot& s, const gait::ReferenceSample& next,
+// writes the observation (kObsDim values) for a state, its pelvis height (PelvisHeight) and the
+// reference at the next phase; the one observation function of training, the stream (graph,
+// bags) and the policy node
+void buildObservation(const sim::SensorSnapshot& s, double pelvis_height, const gait::ReferenceSample& next,
                       const model::CassieIndex& ix, double* out);
 
 // The imitation MDP seen from a stream of states and PD targets (the ROS graph, a bag, a robot):
@@ -112,6 +100,7 @@ class ImitationStreamView {
   double action_scale_;
   int start_phase_;
   ImitationRewardConfig reward_;
+  PelvisHeight height_;
 };
 
 // Terrain maps of an environment. The terrain is ImitationEnvConfig::terrain (default: the sim
@@ -120,12 +109,6 @@ enum class TerrainMaps {
   kStatic,      // one map for the whole run: sim.terrain_seed (the authors' setting)
   kPerEpisode,  // a fresh map every episode from the training stream (trainingMapSeed)
 };
-
-// Map seeds: training draws from [0, 2^63), evaluation from [2^63, 2^64), so that a map an
-// agent is evaluated on is never one it was trained on.
-std::uint64_t trainingMapSeed(std::uint64_t env_seed, std::uint64_t episode);
-std::uint64_t evaluationMapSeed(std::uint64_t episode);
-bool isEvaluationMapSeed(std::uint64_t seed);
 
 struct ImitationEnvConfig {
   sim::SimConfig sim;
@@ -196,6 +179,7 @@ class ImitationEnv : public Env {
   int cycles_ = 0;   // completed cycles since reset (x offset = cycles * progression)
   int steps_ = 0;
   ImitationTerms terms_;
+  PelvisHeight height_;
   RewardSum reward_sum_;
   RewardBreakdown rewards_;
   std::vector<double> obs_;  // the observation the next action answers (r_theta's input)

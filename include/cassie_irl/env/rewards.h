@@ -104,18 +104,21 @@ struct RewardBreakdown {
 class RewardSum {
  public:
   // throws ConfigError when the learned reward's file is missing or is not a reward on
-  // (obs_dim, act_dim)
+  // (obs_dim, act_dim). load_learned false: r_theta is supplied to evaluate() (reward_net, whose
+  // r_theta follows published weights)
   RewardSum(const RewardTermsConfig& config, std::shared_ptr<const gait::ReferenceTrajectory> reference,
-            const model::CassieIndex& index, int obs_dim, int act_dim);
+            const model::CassieIndex& index, int obs_dim, int act_dim, bool load_learned = true);
   ~RewardSum();
   RewardSum(RewardSum&&) noexcept;
   RewardSum& operator=(RewardSum&&) noexcept;
 
-  // obs: the observation the action answered (obs_dim values); action: policy units; next: the
-  // state after the step; reached: index of the reference sample the step aimed at;
-  // imitation: r_I of that step (computed by the caller, who also needs it for termination)
+  // obs: the observation the action answered (obs_dim values); action: policy units, as the
+  // robot received it ((clamped target - a-hat) / action_scale); next: the state after the step;
+  // reached: index of the reference sample the step aimed at; imitation: r_I of that step
+  // (computed by the caller, who also needs it for termination); learned: r_theta when supplied
+  // (else the loaded model's; NaN without one, and then the total is NaN if its weight is not 0)
   RewardBreakdown evaluate(const double* obs, const double* action, const sim::SensorSnapshot& next,
-                           int reached, double imitation) const noexcept;
+                           int reached, double imitation, const double* learned = nullptr) const noexcept;
   const RewardTermsConfig& config() const { return config_; }
   bool hasLearned() const { return learned_ != nullptr; }
   // "1*hand + 0.025*learned(config/rewards/reward_mlp.yaml)"

@@ -1,8 +1,10 @@
 // The ROS graph as a sample source for the learner (rl/learner.h SampleSource): the imitation
 // MDP played through a lockstep sim_bridge. The learner's actions go out as PD targets answering
 // the bridge's states (gait::referenceCommand on the reference the bridge started the episode
-// on, clamped to the joint limits as ImitationEnv does); the next state gives the observation
-// and r_I (env::ImitationStreamView). Episodes end as in ImitationEnv: a fall (the bridge's
+// on, clamped to the joint limits as ImitationEnv does); the next state gives the observation,
+// r_I (env::ImitationStreamView) and the reward: the env config's weighted sum of reward terms
+// (env/rewards.h: r_I alone for stage one, r_h, r_theta, r_v for the adaptation stage; the
+// bridge then runs on the terrain and map of the in-process env's, a static map). Episodes end as in ImitationEnv: a fall (the bridge's
 // `done`, its fall_height set to the env's min_height), r_I below min_reward (the source asks
 // the bridge for a new episode through reset_episode), or the time limit (the bridge's
 // episode/max_steps set to episode_steps: truncation). With the bridge on the reference at
@@ -54,6 +56,8 @@ class GraphSource : public rl::SampleSource {
   const std::vector<char>& truncated() const override { return truncated_; }
 
   const env::ImitationTerms& lastTerms() const { return terms_; }
+  // every reward term of the last step and their weighted sum (the reward)
+  const env::RewardBreakdown& lastRewards() const { return last_rewards_; }
   std::uint64_t episode() const { return current_.episode; }
 
  private:
@@ -84,6 +88,8 @@ class GraphSource : public rl::SampleSource {
   std::vector<double> obs_, final_obs_, rewards_;
   std::vector<char> terminated_, truncated_;
   env::ImitationTerms terms_;
+  std::unique_ptr<env::RewardSum> sum_;
+  env::RewardBreakdown last_rewards_;
 };
 
 }  // namespace cassie_irl::graph

@@ -2,7 +2,10 @@
 //
 // For each control step k of an episode (state k, the PD target answering it, state k + 1) it
 // publishes one RewardTerms message on ~reward: r_theta(s_k, a_k) of the loaded reward network
-// (rl/reward_model.h, Eigen, no LibTorch) and, for monitoring, r_I of state k + 1 and its terms.
+// (rl/reward_model.h, Eigen, no LibTorch), r_I of state k + 1 and its terms, r_h and r_v of the
+// step (env/rewards.h), and r_total, the weighted sum of ~env_config's reward_terms (its r_theta
+// term: this node's r_theta, so that published weights take effect; NaN until one is loaded
+// when that term's weight is not 0).
 // Weights: ~reward_file at start (optional), replaced whenever a NetworkWeights message of kind
 // `reward` arrives on ~weights_topic (ipmd_trainer publishes them, latched); a message that does
 // not parse or has other sizes is refused with a warning and the current weights are kept.
@@ -49,6 +52,7 @@ class RewardNode {
 
   RewardNodeConfig config_;
   std::unique_ptr<env::ImitationStreamView> view_;
+  std::unique_ptr<env::RewardSum> sum_;
   std::optional<rl::RewardModel> model_;
   std::optional<std::uint32_t> model_version_override_;  // the version of the last weights message
   ::ros::Subscriber state_sub_, target_sub_, weights_sub_;

@@ -40,7 +40,8 @@ struct SimBridgeConfig {
   double realtime_factor = 0.0;   // lockstep: pace simulated time at this x wall time (0: flat out)
   double physics_rate = 2000.0;   // realtime: PD-loop ticks per second (wall clock)
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
-  double fall_height = 0.55;      // m: pelvis below it ends the episode (not on the gantry)
+  double fall_height = 0.55;      // m: pelvis this low above the terrain under it ends the episode
+                                  // (not on the gantry)
   bool auto_reset = true;         // start a new episode after a done state
   double release_after = -1.0;    // s of episode time after which the gantry lets go (< 0: never)
   std::string reference_trajectory;  // non-empty: episodes start on this reference (imitation

@@ -54,6 +54,13 @@ struct Heightfield {
   double heightAt(double x, double y) const;
 };
 
+// Map seeds: training draws from [0, 2^63), evaluation from [2^63, 2^64), so that a map an
+// agent is evaluated on is never one it was trained on (env::ImitationEnv, eval_adaptation,
+// sim_bridge's ~evaluation_map)
+std::uint64_t trainingMapSeed(std::uint64_t env_seed, std::uint64_t episode);
+std::uint64_t evaluationMapSeed(std::uint64_t index);
+bool isEvaluationMapSeed(std::uint64_t seed);
+
 // generates a terrain; flat gives all zeros. Deterministic for (type, size, config, seed).
 Heightfield generateTerrain(TerrainType type, int nrow, int ncol, double half_x, double half_y,
                            const TerrainConfig& config, std::uint64_t seed);
