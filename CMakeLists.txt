@@ -204,6 +204,13 @@ if(CATKIN_ENABLE_TESTING)
     test/test_adaptation.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_core cassie_irl_core)
+  # the adaptation study runner end to end (scripts/run_study.py driving train_sac and eval_adaptation)
+  catkin_add_gtest(test_study_runner test/test_main.cpp test/test_study_runner.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_study_runner yaml-cpp)
+  target_compile_definitions(test_study_runner PRIVATE
+    CASSIE_IRL_BIN_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
+  add_dependencies(test_study_runner train_sac eval_adaptation)
   catkin_add_gtest(test_learn
     test/test_main.cpp
     test/test_sac.cpp

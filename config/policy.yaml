@@ -6,6 +6,7 @@ urdf: urdf/cassie.urdf         # joint limits the targets are clamped to
 action_scale: 0.1              # rad per unit of network output (residual on the standing targets)
 phase_period: 0.8              # s, reference phase clock of the observation
 trajectory: config/gait/walk.traj   # mode imitation: the reference the policy was trained on
+start_phase: 0                 # mode imitation: the reference sample episodes start on (sim_bridge episode/reference_phase)
 stale_timeout: 0.05            # s wall clock without a state -> damping command
 watchdog_rate: 200.0           # Hz: staleness check and damping re-send rate
 damping_kd_scale: 1.0          # damping command: kd = scale x published kd, kp = 0

@@ -5,7 +5,10 @@
 <launch>
   <arg name="mode" default="lockstep" doc="sim_bridge mode: lockstep | realtime"/>
   <arg name="terrain" default="flat" doc="flat | random | gradual | gravel | sine"/>
-  <arg name="seed" default="0" doc="terrain seed"/>
+  <arg name="seed" default="0" doc="terrain seed (with evaluation_map: the index of a held-out map)"/>
+  <arg name="evaluation_map" default="false" doc="true: seed k is the adaptation stage's held-out map k (eval_adaptation --first-map)"/>
+  <arg name="fall_height" default="0.55" doc="m: pelvis this low above the terrain ends an episode"/>
+  <arg name="reference_phase" default="0" doc="the reference sample an episode starts on (sim_bridge and an imitation policy)"/>
   <arg name="policy_mode" default="stand" doc="policy node mode: stand (balancing controller) | hold (fixed standing targets, gantry) | policy | imitation"/>
   <arg name="reference_trajectory" default="" doc="non-empty: episodes start on this reference trajectory (mode imitation), off the gantry"/>
   <arg name="max_episode_steps" default="0" doc="control steps per episode (0: no time limit)"/>
@@ -23,16 +26,20 @@
       <param name="mode" value="$(arg mode)"/>
       <param name="terrain" value="$(arg terrain)"/>
       <param name="terrain_seed" value="$(arg seed)"/>
+      <param name="evaluation_map" value="$(arg evaluation_map)"/>
+      <param name="episode/fall_height" value="$(arg fall_height)"/>
       <param name="max_control_steps" value="$(arg max_control_steps)"/>
       <param name="lockstep/wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
       <param name="lockstep/realtime_factor" value="$(arg realtime_factor)"/>
       <param name="episode/reference_trajectory" value="$(arg reference_trajectory)"/>
       <param name="episode/max_steps" value="$(arg max_episode_steps)"/>
+      <param name="episode/reference_phase" value="$(arg reference_phase)"/>
     </node>
     <node pkg="cassie_irl" type="policy" name="policy" output="screen" required="true">
       <rosparam command="load" file="$(arg policy_config)"/>
       <param name="mode" value="$(arg policy_mode)"/>
       <param name="policy_file" value="$(arg policy_file)"/>
+      <param name="start_phase" value="$(arg reference_phase)"/>
     </node>
   </group>
 
@@ -45,16 +52,20 @@
       <param name="mode" value="$(arg mode)"/>
       <param name="terrain" value="$(arg terrain)"/>
       <param name="terrain_seed" value="$(arg seed)"/>
+      <param name="evaluation_map" value="$(arg evaluation_map)"/>
+      <param name="episode/fall_height" value="$(arg fall_height)"/>
       <param name="max_control_steps" value="$(arg max_control_steps)"/>
       <param name="lockstep/wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
       <param name="lockstep/realtime_factor" value="$(arg realtime_factor)"/>
       <param name="episode/reference_trajectory" value="$(arg reference_trajectory)"/>
       <param name="episode/max_steps" value="$(arg max_episode_steps)"/>
+      <param name="episode/reference_phase" value="$(arg reference_phase)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="policy" args="load cassie_irl/PolicyNodelet cassie_manager" output="screen" required="true">
       <rosparam command="load" file="$(arg policy_config)"/>
       <param name="mode" value="$(arg policy_mode)"/>
       <param name="policy_file" value="$(arg policy_file)"/>
+      <param name="start_phase" value="$(arg reference_phase)"/>
     </node>
   </group>
 </launch>

@@ -1,6 +1,8 @@
 #!/usr/bin/python3
-"""Figures and a table of an adaptation study (stage four): speed, travel, lateral motion, ground forces,
-zero-shot transfer and learning curves of the runs that scripts/run_study.py left in a study folder.
+"""Figures and a table of an adaptation study (stage four) from its run folders.
+
+Speed, travel, lateral motion, ground forces, zero-shot transfer and learning curves of the runs that
+scripts/run_study.py left in a study folder (studies/adaptation.yaml describes the study).
 
     scripts/plot_adaptation.py STUDY_DIR [--out DIR] [--zero-shot FILE.yaml ...]
 
@@ -51,6 +53,7 @@ import math
 import os
 import re
 import sys
+import textwrap
 
 import matplotlib
 matplotlib.use("Agg")
@@ -282,8 +285,10 @@ class Run:
 
 
 def find_runs(study):
-    if not os.path.isdir(study):
+    if not os.path.exists(study):
         die(f"study folder {study} does not exist (run scripts/run_study.py first?)")
+    if not os.path.isdir(study):
+        die(f"study folder {study} is not a folder")
     runs = []
     for entry in sorted(os.listdir(study)):
         path = os.path.join(study, entry)
@@ -310,8 +315,10 @@ def find_runs(study):
             continue
         runs.append(Run(path, terrain, reward, seed, info))
     if not runs:
+        hint = (" (it looks like one run's folder: pass the folder above it)"
+                if any(os.path.isfile(os.path.join(study, f)) for f in ARTEFACTS) else "")
         die(f"study folder {study} holds no run folders (TERRAIN-REWARD-sSEED with run.yaml, "
-            "evaluation.yaml, trace.csv or metrics.csv)")
+            f"evaluation.yaml, trace.csv or metrics.csv){hint}")
     return runs
 
 
@@ -399,6 +406,12 @@ def bars_with_seeds(ax, x, values, colour, width, label=None, **bar_kw):
     return mean, half, n
 
 
+def set_slots(ax, n, least=3):
+    """x limits for n bars at 0 .. n-1, centred, as wide as `least` bars so that few bars stay slim"""
+    half = max(n, least) / 2
+    ax.set_xlim((n - 1) / 2 - half, (n - 1) / 2 + half)
+
+
 def save(fig, out_dir, name):
     path = os.path.join(out_dir, name)
     fig.savefig(path, dpi=DPI)
@@ -406,10 +419,25 @@ def save(fig, out_dir, name):
     return path
 
 
+def suptitle(fig, text, fontsize=11, legend=None):
+    """a figure title wrapped to the figure's width, with an optional one-row legend under it; returns the
+    figure fraction left above the panels (the top of tight_layout's rect)"""
+    chars = int(fig.get_figwidth() * 72 / (0.55 * fontsize))
+    lines = textwrap.wrap(text, chars)
+    height = fig.get_figheight()
+    fig.suptitle("\n".join(lines), fontsize=fontsize, y=1 - 0.08 / height, va="top")
+    if not legend:
+        return 1.0
+    line = 1.2 * fontsize / 72      # inches per title line
+    fig.legend(handles=legend, fontsize=8, loc="upper center", ncol=len(legend), frameon=False,
+               bbox_to_anchor=(0.5, 1 - (0.1 + line * len(lines)) / height))
+    return 1 - 0.3 / height         # tight_layout keeps the suptitle clear itself: room for the legend
+
+
 def panel_grid(n, width=5.0, height=3.8, max_cols=3, **kw):
     cols = 2 if n == 4 and max_cols >= 2 else min(n, max_cols)
     rows = int(math.ceil(n / cols))
-    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, height * rows + 0.6), squeeze=False, **kw)
+    fig, axes = plt.subplots(rows, cols, figsize=(max(8.5, width * cols), height * rows + 0.6), squeeze=False, **kw)
     flat = list(axes.flat)
     for ax in flat[n:]:
         ax.set_visible(False)
@@ -441,8 +469,8 @@ def fig_speed_table(runs, zero_shots, style, out_dir):
     members = {t: [("run", w) for w in sort_rewards(r.reward for r in evaluated if r.terrain == t)]
                + [("zero", z) for z in zs if z.terrain == t] for t in terrains}
     slots = max(len(m) for m in members.values())
-    width = 0.8 / slots
-    fig, ax = plt.subplots(figsize=(min(15.0, max(7.0, 1.5 + len(terrains) * (0.5 + 0.3 * slots))), 5.2))
+    width = min(0.8 / slots, 0.3)
+    fig, ax = plt.subplots(figsize=(3.2 + min(13.0, max(5.0, 1.2 + len(terrains) * (0.5 + 0.3 * slots))), 5.2))
     handles, seen = {}, set()
     paper_drawn = False
     for i, t in enumerate(terrains):
@@ -462,7 +490,6 @@ def fig_speed_table(runs, zero_shots, style, out_dir):
                     ax.scatter(x, paper, marker="D", s=46, facecolors="none", edgecolors="k",
                                linewidths=1.3, zorder=4)
                     paper_drawn = True
-                    top = max(top, paper)
                 ax.text(x, top, f"n={n}\n", ha="center", va="bottom", fontsize=7, linespacing=0.9)
             else:
                 mean, half = item.mean("mean_speed"), item.ci("mean_speed")
@@ -488,7 +515,7 @@ def fig_speed_table(runs, zero_shots, style, out_dir):
     ax.axhline(0, color="k", lw=0.6)
     ax.grid(axis="y", alpha=0.3)
     ax.set_title("Mean sagittal CoM speed per terrain and reward (fallen steps count 0)")
-    ax.legend(handles=legend, fontsize=8, loc="upper left", framealpha=0.9)
+    ax.legend(handles=legend, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     caption = (f"bar: mean over seeds of each seed's mean over {episodes_phrase(r.evaluation for r in evaluated)}"
                " held-out maps; error bar: 95 % Student-t interval over seeds (none for one seed)")
     if zs:
@@ -533,7 +560,7 @@ def fig_travel(runs, style, out_dir):
         ax.set_xlim(0, t_end * 1.02)     # one time axis for all panels
         if ax.get_subplotspec().is_first_col():
             ax.set_ylabel("sagittal travel $x - x_0$ (m)")
-    fig.suptitle("Sagittal travel distance over the first held-out episode (lowest seed of each reward)"
+    suptitle(fig, "Sagittal travel distance over the first held-out episode (lowest seed of each reward)"
                  + ("; × = fall" if any_fell else ""), fontsize=11)
     fig.tight_layout()
     return save(fig, out_dir, "travel_distance.png")
@@ -584,6 +611,7 @@ def fig_lateral(runs, terrain, style, out_dir):
                                             style.colour(w), 0.7)
             bx.text(i, mean + (half if n > 1 else 0), f"n={n}\n", ha="center", va="bottom", fontsize=7,
                     linespacing=0.9)
+        set_slots(bx, len(rewards))
         bx.set_xticks(range(len(rewards)))
         bx.set_xticklabels(rewards, rotation=20, ha="right", fontsize=8)
         bx.set_ylim(0, bx.get_ylim()[1] * 1.1)
@@ -593,7 +621,7 @@ def fig_lateral(runs, terrain, style, out_dir):
         bx.set_title("lateral-velocity std")
     bx.set_ylabel("std of lateral CoM velocity (m/s)")
     bx.grid(axis="y", alpha=0.3)
-    fig.suptitle("Lateral motion (regulariser): bars = mean over seeds ± 95 % Student-t interval, dots = seeds",
+    suptitle(fig, "Lateral motion (regulariser): bars = mean over seeds ± 95 % Student-t interval, dots = seeds",
                  fontsize=11)
     fig.tight_layout()
     return save(fig, out_dir, "lateral.png")
@@ -644,14 +672,14 @@ def fig_grf(runs, terrain, style, out_dir):
         if ax.get_subplotspec().is_first_col():
             ax.set_ylabel("vertical ground force (N)")
     thr = f"{threshold:g} N" if finite(threshold) else "flight_force"
-    fig.legend(handles=[Line2D([0], [0], color=FOOT_COLOUR["left"], label="left foot"),
-                        Line2D([0], [0], color=FOOT_COLOUR["right"], label="right foot"),
-                        Line2D([0], [0], color="k", lw=0.6, ls=":", label=f"flight threshold ({thr})"),
-                        Patch(color="tab:red", alpha=0.25, label=f"both feet < {thr} (flight)")],
-               fontsize=8, loc="upper center", ncol=4, bbox_to_anchor=(0.5, 0.95), frameon=False)
-    fig.suptitle(f"Vertical ground reaction forces on {terrain}, first {GRF_STEPS * DT:.0f} s of the first held-out "
-                 "episode; flight fraction over all maps: mean over seeds ± 95 % t interval", fontsize=10)
-    fig.tight_layout(rect=(0, 0, 1, 0.93))
+    legend = [Line2D([0], [0], color=FOOT_COLOUR["left"], label="left foot"),
+              Line2D([0], [0], color=FOOT_COLOUR["right"], label="right foot"),
+              Line2D([0], [0], color="k", lw=0.6, ls=":", label=f"flight threshold ({thr})"),
+              Patch(color="tab:red", alpha=0.25, label=f"both feet < {thr} (flight)")]
+    top = suptitle(fig, f"Vertical ground reaction forces on {terrain}, first {GRF_STEPS * DT:.0f} s of the first "
+                   "held-out episode; flight fraction over all maps: mean over seeds ± 95 % t interval",
+                   fontsize=10, legend=legend)
+    fig.tight_layout(rect=(0, 0, 1, top))
     return save(fig, out_dir, "grf.png")
 
 
@@ -663,7 +691,7 @@ def fig_zero_shot(runs, extra, zero_shots, style, out_dir):
     groups = [(t, w) for t in sort_terrains(r.terrain for r in tested)
               for w in sort_rewards(r.reward for r in tested if r.terrain == t)]
     n_groups = len(groups) + len(zs)
-    fig, (ax, bx) = plt.subplots(2, 1, sharex=True, figsize=(min(16.0, max(7.0, 1.5 + 1.15 * n_groups)), 7.8))
+    fig, (ax, bx) = plt.subplots(2, 1, sharex=True, figsize=(min(16.0, max(8.5, 1.5 + 1.15 * n_groups)), 8.0))
     above = ax.get_xaxis_transform()    # x in data, y in axes fractions: the totals above the panel
     labels = []
     for i, (t, w) in enumerate(groups):
@@ -694,7 +722,7 @@ def fig_zero_shot(runs, extra, zero_shots, style, out_dir):
         labels.append(f"flat policy,\nzero-shot\n{z.policy_name()}")
     for a in (ax, bx):
         a.grid(axis="y", alpha=0.3)
-        a.set_xlim(-0.6, n_groups - 0.4)
+        set_slots(a, n_groups)
     bx.set_xticks(range(n_groups))
     bx.set_xticklabels(labels, fontsize=7.5)
     bx.set_xlabel("training terrain: reward")
@@ -709,12 +737,11 @@ def fig_zero_shot(runs, extra, zero_shots, style, out_dir):
     if groups:
         handles.append(Line2D([0], [0], marker="_", color="k", lw=0, markersize=16, mew=1.8,
                               label="mean speed on its own training terrain"))
-    bx.legend(handles=handles, fontsize=8, loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=2, frameon=False,
-              borderaxespad=0.2)
+    fig.legend(handles=handles, fontsize=8, loc="lower center", ncol=len(handles), frameon=False)
     n_ep = episodes_phrase([r.extra[extra] for r in tested] + zs)
-    fig.suptitle(f"Zero-shot on {extra} ({n_ep} held-out maps per seed): bars = mean over seeds "
+    suptitle(fig, f"Zero-shot on {extra} ({n_ep} held-out maps per seed): bars = mean over seeds "
                  "± 95 % Student-t interval, dots = seeds", fontsize=11)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.035, 1, 1))
     return save(fig, out_dir, f"zero_shot_{extra}.png")
 
 
@@ -763,12 +790,8 @@ def fig_learning_curves(runs, style, out_dir):
     if any_eval:
         styles.append(Line2D([0], [0], color="k", lw=0.8, ls="--", marker="o", ms=3,
                              label="evaluation return (held-out episodes), one seed"))
-    height = fig.get_figheight()        # the legend of the line styles sits under the title
-    fig.legend(handles=styles, fontsize=8, loc="upper center", ncol=len(styles), frameon=False,
-               bbox_to_anchor=(0.5, 1 - 0.3 / height))
-    top = 1 - 0.4 / height
-    fig.suptitle("Learning curves (training return: mean of the recent training episodes; returns of different "
-                 "rewards are not comparable)", fontsize=10)
+    top = suptitle(fig, "Learning curves (training return: mean of the recent training episodes; returns of "
+                   "different rewards are not comparable)", fontsize=10, legend=styles)
     fig.tight_layout(rect=(0, 0, 1, top))
     return save(fig, out_dir, "learning_curves.png")
 
@@ -791,11 +814,10 @@ def table(runs, zero_shots, extras, study):
         for w in sort_rewards(r.reward for r in runs if r.terrain == t):
             rs = cell(runs, t, w)
             ev = [r for r in rs if r.evaluation is not None]
-            seeds = ", ".join(str(r.seed) for r in ev)
-            pending = len(rs) - len(ev)
-            seeds_text = f"{len(ev)} ({seeds})" if ev else "0"
+            seeds_text = f"{len(ev)} ({', '.join(str(r.seed) for r in ev)})" if ev else "0"
+            pending = [str(r.seed) for r in rs if r.evaluation is None]
             if pending:
-                seeds_text += f" +{pending} without evaluation"
+                seeds_text += f"; not evaluated: {', '.join(pending)}"
             samples = sorted({r.samples() for r in rs if r.samples() is not None})
             row = [t, w, seeds_text, "/".join(f"{s:,}" for s in samples) or "—",
                    falls_text([r.evaluation for r in ev])]

@@ -95,10 +95,12 @@ int main(int argc, char** argv) {
     std::vector<analysis::LocomotionMetrics> metrics;
     std::vector<double> returns;
     std::vector<std::uint64_t> maps;
+    std::vector<int> phases;
     std::vector<std::array<double, 4>> term_means;
     for (int e = 0; e < episodes; ++e) {
       env.reset(obs.data());
       maps.push_back(env.mapSeed());
+      phases.push_back(env.phase());
       analysis::LocomotionTrace t;
       t.dt = dt;
       t.com_x0 = env.sim().sensors().com_position[0];
@@ -139,7 +141,8 @@ int main(int argc, char** argv) {
       metrics.push_back(m);
       returns.push_back(ret);
       term_means.push_back(terms);
-      std::cout << std::fixed << std::setprecision(3) << "episode " << e << " (map " << env.mapSeed() << "): "
+      std::cout << std::fixed << std::setprecision(3) << "episode " << e << " (map " << first_map + e << ", phase "
+                << phases.back() << "): "
                 << m.length << " steps" << (m.fell ? ", fell" : "") << ", speed " << m.mean_speed << " m/s (walking "
                 << m.mean_speed_walking << "), travel " << m.travel << " m, drift " << m.drift_final << " (max "
                 << m.drift_max << ") m, lateral v std " << m.lateral_velocity_std << " m/s, flight "
@@ -188,7 +191,8 @@ int main(int argc, char** argv) {
       y << YAML::Key << "per_episode" << YAML::Value << YAML::BeginSeq;
       for (std::size_t e = 0; e < metrics.size(); ++e) {
         const auto& m = metrics[e];
-        y << YAML::Flow << YAML::BeginMap << YAML::Key << "map" << YAML::Value << maps[e] << YAML::Key << "length"
+        y << YAML::Flow << YAML::BeginMap << YAML::Key << "map_index" << YAML::Value << first_map + e << YAML::Key
+          << "map" << YAML::Value << maps[e] << YAML::Key << "phase" << YAML::Value << phases[e] << YAML::Key << "length"
           << YAML::Value << m.length << YAML::Key << "fell" << YAML::Value << m.fell << YAML::Key << "mean_speed"
           << YAML::Value << m.mean_speed << YAML::Key << "mean_speed_walking" << YAML::Value << m.mean_speed_walking
           << YAML::Key << "travel" << YAML::Value << m.travel << YAML::Key << "drift_final" << YAML::Value

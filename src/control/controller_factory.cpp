@@ -22,6 +22,7 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
     config.policy_file = spec.policy_file;
     config.policy_text = spec.policy_text;
     config.trajectory = spec.trajectory;
+    config.start_phase = spec.start_phase;
     return std::make_unique<ImitationPolicyController>(config);
   }
   if (spec.mode == "policy") {

@@ -129,6 +129,41 @@ LearnerState loadState(const std::string& path) {
   return st;
 }
 
+// rewrites a metrics CSV with its header and the rows of step <= steps (atomically: a temporary
+// file renamed over it)
+void keepMetricsUpTo(const std::string& path, long steps) {
+  std::ifstream in(path);
+  std::string line, kept;
+  bool header = true;
+  long dropped = 0;
+  while (std::getline(in, line)) {
+    if (header) {
+      kept += line + "\n";
+      header = false;
+      continue;
+    }
+    long step = 0;
+    try {
+      step = std::stol(line.substr(0, line.find(',')));
+    } catch (const std::exception&) {
+      ++dropped;  // a torn last line of a killed run
+      continue;
+    }
+    if (step <= steps) kept += line + "\n";
+    else ++dropped;
+  }
+  in.close();
+  if (dropped == 0) return;
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp, std::ios::trunc);
+  out << kept;
+  out.close();
+  if (!out) throw ConfigError("cannot rewrite '" + path + "' (through " + tmp + "): disk full or not writable?");
+  fs::rename(tmp, path);
+  std::cerr << "[learner] " << path << ": dropped " << dropped << " rows logged after the checkpoint at step "
+            << steps << "\n";
+}
+
 }  // namespace
 
 TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
@@ -150,6 +185,8 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
     std::cerr << "[learner] resumed from " << ckpt << " at step " << st.steps << "\n";
   }
   const bool append = result.resumed && fs::exists(c.out_dir + "/metrics.csv");
+  // rows logged after the checkpoint resumed from are logged again by this sitting: drop them
+  if (append) keepMetricsUpTo(c.out_dir + "/metrics.csv", st.steps);
   std::ofstream csv(c.out_dir + "/metrics.csv", append ? std::ios::app : std::ios::trunc);
   if (!append) {
     csv << "step,episodes,train_return,eval_return,eval_std,eval_length,q_loss,policy_loss,alpha,entropy,q_mean,"

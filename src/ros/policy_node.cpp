@@ -20,6 +20,8 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
   p.read("action_scale", c.action_scale);
   p.read("phase_period", c.phase_period);
   p.read("trajectory", c.trajectory);
+  p.read("start_phase", c.start_phase);
+  p.require(c.start_phase >= 0, "start_phase", ">= 0");
   p.require(c.phase_period > 0.0, "phase_period", "> 0");
   p.read("stale_timeout", c.stale_timeout);
   p.require(c.stale_timeout > 0.0, "stale_timeout", "> 0");
@@ -42,6 +44,7 @@ PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   spec.action_scale = config_.action_scale;
   spec.phase_period = config_.phase_period;
   spec.trajectory = config_.trajectory;
+  spec.start_phase = config_.start_phase;
   controller_ = control::makeController(spec);
   controller_->reset();
 

@@ -20,6 +20,7 @@ struct ControllerSpec {
   double phase_period = 0.8;         // mode policy
   std::string trajectory = "config/gait/walk.traj";  // mode imitation: the reference
   std::string policy_text;           // mode imitation: the network file's text, instead of policy_file
+  int start_phase = 0;               // mode imitation: the reference sample episodes start on
 };
 
 std::vector<std::string> controllerModes();

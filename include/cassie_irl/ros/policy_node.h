@@ -33,6 +33,7 @@ struct PolicyNodeConfig {
   double action_scale = 0.1;
   double phase_period = 0.8;
   std::string trajectory = "config/gait/walk.traj";  // mode imitation: the reference
+  int start_phase = 0;  // mode imitation: the reference sample episodes start on (sim_bridge's reference_phase)
   double stale_timeout = 0.05;         // s wall clock without a state -> damping
   double watchdog_rate = 200.0;        // Hz: how often staleness is checked / damping re-sent
   double damping_kd_scale = 1.0;

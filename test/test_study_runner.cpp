@@ -1,0 +1,121 @@
+// The adaptation study runner (scripts/run_study.py) end to end on a tiny budget: a run killed
+// mid-training resumes from its checkpoint, a finished run is skipped, and a finished run's
+// artefacts (policy, metrics, provenance, evaluation on held-out maps, zero-shot evaluation,
+// trace) land in the artefact folder.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& cmd) { return std::system(cmd.c_str()); }
+
+}  // namespace
+
+TEST(StudyRunner, ResumesAKilledRunSkipsAFinishedOneAndWritesItsArtefacts) {
+  const fs::path root = fs::current_path();  // the package root (WORKING_DIRECTORY)
+  const fs::path t = fs::temp_directory_path() / ("cassie_irl_study_" + std::to_string(::getpid()));
+  fs::remove_all(t);
+  fs::create_directories(t);
+  std::ofstream(t / "sac.yaml") << "env: imitation\nenv_config: config/adaptation/base.yaml\nnum_envs: 2\n"
+                                   "env_threads: 1\nsac: {hidden: [32, 32], batch: 64, torch_threads: 1, seed: 1}\n"
+                                   "learner: {total_steps: 3000, start_steps: 400, update_after: 400, "
+                                   "updates_per_step: 0.25, eval_every: 1000000, eval_episodes: 1, "
+                                   "checkpoint_every: 800, log_every: 200, concurrent: false, seed: 1}\n";
+  std::ofstream(t / "study.yaml") << "artefacts: " << (t / "art").string() << "\nwork: " << (t / "work").string()
+                                  << "\nsac_config: " << (t / "sac.yaml").string()
+                                  << "\nenv_config: config/adaptation/base.yaml\nsamples: 3000\n"
+                                     "evaluation: {episodes: 2, first_map: 0, extra_terrains: [sine]}\n"
+                                     "rewards: {hand: {hand: {weight: 1.0}}}\n"
+                                     "runs: [{terrain: gravel, reward: hand, seeds: [1]}]\n";
+  const std::string runner = (root / "scripts/run_study.py").string() + " " + (t / "study.yaml").string() +
+                             " --bin " + CASSIE_IRL_BIN_DIR;
+  const fs::path work = t / "work/gravel-hand-s1", art = t / "art/gravel-hand-s1";
+
+  // start it in its own process group and kill the group (runner and train_sac) with SIGKILL
+  // once the first checkpoint is on disk
+  ASSERT_EQ(run("setsid " + runner + " > " + (t / "first.log").string() + " 2>&1 & echo $! > " +
+                (t / "pid").string()),
+            0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(work / "learner_state.yaml") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(fs::exists(work / "learner_state.yaml")) << slurp((t / "first.log").string());
+  const std::string pid = slurp((t / "pid").string());
+  ASSERT_EQ(run("kill -KILL -" + pid.substr(0, pid.find('\n'))), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_FALSE(fs::exists(art / "run.yaml")) << "the killed run must not count as finished";
+
+  // listed as partial, then resumed from the checkpoint and finished
+  ASSERT_EQ(run(runner + " --list > " + (t / "list.log").string() + " 2>&1"), 0);
+  EXPECT_NE(slurp((t / "list.log").string()).find("partial"), std::string::npos) << slurp((t / "list.log").string());
+  ASSERT_EQ(run(runner + " > " + (t / "second.log").string() + " 2>&1"), 0) << slurp((t / "second.log").string());
+  const std::string second = slurp((t / "second.log").string());
+  EXPECT_NE(second.find("resuming"), std::string::npos) << second;
+  const YAML::Node prov = YAML::LoadFile((art / "provenance.yaml").string());
+  EXPECT_TRUE(prov["resumed"].as<bool>());
+  EXPECT_EQ(prov["samples"].as<long>(), 3000);
+  EXPECT_NE(prov["reward"].as<std::string>().find("r_h"), std::string::npos);
+
+  // the artefacts: policy, metrics (every logged step once), evaluations on held-out maps, trace
+  for (const char* f : {"env.yaml", "policy_mlp.yaml", "metrics.csv", "provenance.yaml", "evaluation.yaml",
+                        "eval_sine.yaml", "trace.csv", "trace_sine.csv", "run.yaml"}) {
+    EXPECT_TRUE(fs::exists(art / f)) << f;
+  }
+  std::ifstream csv(art / "metrics.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::set<long> steps;
+  long rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    steps.insert(std::stol(line.substr(0, line.find(','))));
+  }
+  EXPECT_EQ(static_cast<long>(steps.size()), rows) << "a step logged twice after the resume";
+  EXPECT_EQ(rows, 3000 / 200);
+  const YAML::Node ev = YAML::LoadFile((art / "evaluation.yaml").string());
+  EXPECT_EQ(ev["terrain"].as<std::string>(), "gravel");
+  EXPECT_EQ(ev["episodes"].as<int>(), 2);
+  EXPECT_EQ(ev["per_episode"].size(), 2u);
+  for (const auto& e : ev["per_episode"]) EXPECT_GE(e["map"].as<std::uint64_t>(), 1ull << 63);  // held-out maps
+  EXPECT_TRUE(ev["summary"]["mean_speed"]["mean"].IsDefined());
+  EXPECT_EQ(YAML::LoadFile((art / "eval_sine.yaml").string())["terrain"].as<std::string>(), "sine");
+  const YAML::Node rec = YAML::LoadFile((art / "run.yaml").string());
+  EXPECT_EQ(rec["samples"].as<long>(), 3000);
+  EXPECT_EQ(rec["seed"].as<int>(), 1);
+
+  // a finished run is skipped
+  ASSERT_EQ(run(runner + " > " + (t / "third.log").string() + " 2>&1"), 0);
+  const std::string third = slurp((t / "third.log").string());
+  EXPECT_NE(third.find("finished, skipped"), std::string::npos) << third;
+  EXPECT_EQ(third.find("train_sac"), std::string::npos) << third;
+  // a study that names an unknown reward is refused by name
+  {
+    std::string text = slurp((t / "study.yaml").string());
+    text.replace(text.find("reward: hand"), 12, "reward: handy");
+    std::ofstream(t / "bad.yaml") << text;
+  }
+  const std::string bad = (root / "scripts/run_study.py").string() + " " + (t / "bad.yaml").string() + " --bin " +
+                          CASSIE_IRL_BIN_DIR + " > " + (t / "bad.log").string() + " 2>&1";
+  EXPECT_NE(run(bad), 0);
+  EXPECT_NE(slurp((t / "bad.log").string()).find("reward 'handy'"), std::string::npos) << slurp((t / "bad.log").string());
+  fs::remove_all(t);
+}
