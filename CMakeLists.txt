@@ -65,7 +65,11 @@ add_library(cassie_irl_core
   src/analysis/locomotion_metrics.cpp
 )
 target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
-target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# the repository root (catkin_ws/src/cassie_irl is a folder of links to it): relative package paths
+# resolve there, so results/ and new files land in the repository
+get_filename_component(CASSIE_IRL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" REALPATH)
+get_filename_component(CASSIE_IRL_ROOT "${CASSIE_IRL_ROOT}" DIRECTORY)
+target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CASSIE_IRL_ROOT}")
 target_link_libraries(cassie_irl_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads)
 
 # ---------------------------------------------------------------- programs
@@ -202,26 +206,30 @@ if(CATKIN_ENABLE_TESTING)
     test/test_env.cpp
     test/test_standing.cpp
     test/test_adaptation.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_core cassie_irl_core)
   # the adaptation study runner end to end (scripts/run_study.py driving train_sac and eval_adaptation)
   catkin_add_gtest(test_study_runner test/test_main.cpp test/test_study_runner.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_study_runner yaml-cpp)
   target_compile_definitions(test_study_runner PRIVATE
     CASSIE_IRL_BIN_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
   add_dependencies(test_study_runner train_sac eval_adaptation)
+  # scripts/torch_interop.py against LibTorch and MlpNetwork (skips without python3-torch)
+  catkin_add_gtest(test_torch_interop test/test_main.cpp test/test_torch_interop.cpp
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
+  target_link_libraries(test_torch_interop cassie_irl_learn)
   catkin_add_gtest(test_learn
     test/test_main.cpp
     test/test_sac.cpp
     test/test_ipmd.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_learn cassie_irl_learn)
   catkin_add_gtest(test_analysis test/test_main.cpp test/test_analysis.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_analysis cassie_irl_analysis)
   catkin_add_gtest(test_reward_analysis test/test_main.cpp test/test_reward_analysis.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_reward_analysis cassie_irl_analysis)
 endif()
 
@@ -236,10 +244,10 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(test_${t} sim_bridge policy)
   endforeach()
   catkin_add_gtest(test_demonstrations test/test_main.cpp test/test_demonstrations.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_demonstrations cassie_irl_ros)
   catkin_add_gtest(test_control test/test_main.cpp test/test_control.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_control cassie_irl_core)
   # (a test binary of its own rather than add_rostest_gtest, which cannot pass launch ARGS)
   add_executable(test_demonstrations_launch EXCLUDE_FROM_ALL test/rostest/test_demonstrations_launch.cpp)
@@ -265,5 +273,10 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES sim_bridge policy)
   add_rostest(test/rostest/rviz_screenshot.test ARGS artifacts:=${CASSIE_IRL_ARTIFACTS}
     DEPENDENCIES sim_bridge policy)
+  # watch a shipped policy walk (launch/walk.launch), both shipped policies
+  add_rostest(test/rostest/walk.test ARGS policy:=expert DEPENDENCIES sim_bridge policy)
+  add_rostest(test/rostest/walk.test ARGS policy:=irl DEPENDENCIES sim_bridge policy)
+  # the standard tools on every topic of the graph
+  add_rostest(test/rostest/topics.test DEPENDENCIES sim_bridge policy reward_net)
 endif()
 # ---------------------------------------------------------------- end rostests

@@ -1,37 +1,44 @@
 // Checks a demonstration bag, prints what it holds, and optionally saves its transitions for
 // train_ipmd:
 //   read_demonstrations BAG [--trajectory FILE.traj] [--action-scale S] [--start-phase K] [--out FILE]
+//
+// `read_demonstrations --help` lists every option with its default.
+// Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid bag or
+// file).
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/ros/demonstrations.h"
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: read_demonstrations BAG [--trajectory FILE.traj] [--action-scale S] [--start-phase K] "
-                 "[--out FILE]\n";
+  CLI::App app{"Checks a demonstration bag, prints what it holds, and optionally saves its transitions for "
+               "train_ipmd (train_ipmd --demos FILE).",
+               "read_demonstrations"};
+  app.footer("Exit status: 0 success, 1 usage or configuration error.");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  cassie_irl::graph::DemonstrationReaderConfig c;
+  std::string bag, out;
+  app.add_option("bag", bag, "a bag of the graph: cassie_irl/CassieState and cassie_irl/PDTarget")->required();
+  app.add_option("--trajectory", c.trajectory, "the reference the expert tracked")->capture_default_str();
+  app.add_option("--action-scale", c.action_scale, "rad per unit of policy output (the expert's)")
+      ->capture_default_str();
+  app.add_option("--start-phase", c.start_phase, "the reference sample episodes start on (sim_bridge reference_phase)")
+      ->capture_default_str();
+  app.add_option("--out", out, "file to save the transitions to, for train_ipmd --demos (default: none written)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "[read_demonstrations] error: " << e.what() << " (see read_demonstrations --help)\n";
     return 1;
   }
-  cassie_irl::graph::DemonstrationReaderConfig c;
-  std::string out;
   try {
-    for (int i = 2; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw cassie_irl::ConfigError("option '" + a + "' needs a value");
-        return argv[++i];
-      };
-      if (a == "--trajectory") c.trajectory = value();
-      else if (a == "--action-scale") c.action_scale = std::stod(value());
-      else if (a == "--start-phase") c.start_phase = std::stoi(value());
-      else if (a == "--out") out = value();
-      else throw cassie_irl::ConfigError("unknown option '" + a + "'");
-    }
     cassie_irl::graph::DemonstrationStats s;
-    const cassie_irl::rl::ReplayBuffer b = cassie_irl::graph::readDemonstrations(argv[1], c, &s);
+    const cassie_irl::rl::ReplayBuffer b = cassie_irl::graph::readDemonstrations(bag, c, &s);
     long terminal = 0;
     for (long i = 0; i < b.size(); ++i) terminal += b.terminated(i) > 0;
-    std::cout << argv[1] << ": " << s.transitions << " transitions over " << s.episodes << " episodes ("
+    std::cout << bag << ": " << s.transitions << " transitions over " << s.episodes << " episodes ("
               << s.states << " states, " << s.targets << " PD targets; " << terminal << " end in a fall)\n";
     if (!out.empty()) {
       b.save(out);
@@ -39,7 +46,7 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "read_demonstrations: " << e.what() << "\n";
+    std::cerr << "[read_demonstrations] error: " << e.what() << "\n";
     return 1;
   }
 }

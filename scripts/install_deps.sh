@@ -15,6 +15,10 @@ packages=(
   libnodeletlib-dev libnodeletlib-tools rosout python3-roslaunch python3-rostopic
   python3-rosbag python3-rostest python3-rosnode python3-rosservice python3-rosmsg
   python3-tf2-msgs rosbash ros-robot-state-publisher rviz
+  # the Python message packages of the standard messages the graph publishes: rostopic, rosbag's
+  # Python API and rqt read them (test/rostest/topics.test)
+  python3-sensor-msgs python3-nav-msgs python3-visualization-msgs python3-geometry-msgs
+  python3-std-msgs python3-rosgraph-msgs
   # simulation and maths
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev
   # command-line options of the apps
@@ -22,7 +26,9 @@ packages=(
   # networks: LibTorch 1.13 (CPU) on OpenBLAS
   libtorch-dev libopenblas0-openmp
   # headless rviz screenshots and report figures
-  xvfb xauth imagemagick python3-matplotlib python3-numpy python3-pil
+  xvfb xauth imagemagick python3-matplotlib python3-numpy python3-pil python3-yaml
+  # PyTorch interop (scripts/torch_interop.py and its test)
+  python3-torch
 )
 
 missing=()

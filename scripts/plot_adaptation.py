@@ -64,7 +64,7 @@ from matplotlib.ticker import EngFormatter  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 DEFAULT_OUT = os.path.join("docs", "figures", "adaptation")
 DPI = 120
 DT = 0.03                 # control period (s), the spacing of the trace rows

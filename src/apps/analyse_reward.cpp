@@ -6,7 +6,12 @@
 // scripts/plot_attribution.py DIR.
 //
 //   analyse_reward BAG --reward REWARD.yaml [--out DIR] [--vdn-out FILE] [--mixer qmix|vdn]
-//       [--epochs N] [options, see --help]
+//       [--epochs N] [--env-config FILE] [options, see --help]
+//
+// --env is an alias of --env-config. `analyse_reward --help` lists every option with its default.
+// Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file,
+// a bag without the needed messages).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -24,34 +29,6 @@ using namespace cassie_irl;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-const char* kUsage = R"(usage: analyse_reward BAG --reward REWARD.yaml [options]
-
-Fits a value decomposition of the learned reward over locomotion features on the bag's control
-steps and attributes it with Integrated Gradients.
-
-  BAG                      a bag of the graph: cassie_irl/CassieState and cassie_irl/PDTarget
-  --reward FILE            the reward r_theta (cassie_irl_mlp_v1, obs_dim 69, act_dim 10)
-  --out DIR                output folder (default results/analysis_<bag name>)
-  --vdn-out FILE           the fitted model (default DIR/vdn.pt); the feature_attribution node's vdn_file
-  --mixer qmix|vdn         monotonic QMIX mixer (default) or the plain sum (VDN)
-  --epochs N               passes over the training split (default 100)
-  --batch N                minibatch size (default 256)
-  --lr X                   Adam learning rate (default 3e-4)
-  --holdout F              random held-out fraction of the fitted steps (default 0.2)
-  --holdout-episodes F     fraction of the episodes (the last ones) left out of the fit (default 0.2; 0: none)
-  --groups a,b,...         feature groups (default: all 12; names in analysis/features.h)
-  --ig-steps N             Integrated Gradients points (default 50)
-  --ig-method M            gausslegendre (default) | riemann_left | riemann_right | riemann_middle | riemann_trapezoid
-  --baseline zero|mean     IG baseline (default zero)
-  --seed N                 model initialisation, split and minibatch order (default 0)
-  --threads N              LibTorch threads (default 1)
-  --state-topic T          (default /cassie/state)
-  --target-topic T         (default /cassie/pd_target)
-  --trajectory FILE        the reference of the imitation MDP (default config/gait/walk.traj)
-  --env-config FILE        action_scale and r_I (default config/imitation.yaml)
-  --start-phase N          the reference sample episodes start on (default 0)
-)";
 
 // a path as given when it exists (relative to the working directory), else package-relative
 std::string locate(const std::string& path) {
@@ -72,71 +49,86 @@ std::vector<std::string> splitList(const std::string& s) {
 
 int main(int argc, char** argv) {
   const auto t_start = Clock::now();
+  CLI::App app{"Offline reward analysis of a bag: every (state, PD target, next state) step of the bag, its "
+               "locomotion features and r_theta; a value-decomposition model (QMIX or VDN over feature groups) fitted "
+               "to r_theta (held-out R^2 and RMSE); Integrated Gradients on every step; rankings and gait events. "
+               "Writes DIR/attributions.csv, ranking.csv, gait_events.csv, summary.yaml and the model (for the "
+               "feature_attribution node); plot with scripts/plot_attribution.py DIR.",
+               "analyse_reward"};
+  app.footer("Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file, a bag "
+             "without the needed messages).");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  std::string bag, reward_path, out_dir, vdn_out, trajectory = "config/gait/walk.traj",
+                                                 env_config = "config/imitation.yaml", groups_list;
+  analysis::ValueDecompositionConfig mc;
+  analysis::RewardAnalysisConfig ac;
+  graph::DemonstrationReaderConfig rc;
+  int threads = 1, start_phase = 0;
+  std::uint64_t seed = mc.seed;
+  std::string mixer = analysis::toString(mc.mixer), ig_method = analysis::toString(ac.ig.method),
+              baseline = analysis::toString(ac.baseline);
+  app.add_option("bag", bag, "a bag of the graph: cassie_irl/CassieState and cassie_irl/PDTarget")->required();
+  app.add_option("--reward", reward_path, "the reward r_theta (cassie_irl_mlp_v1, obs_dim 69, act_dim 10)")->required();
+  app.add_option("--out", out_dir, "output folder (default: results/analysis_<bag name>)");
+  app.add_option("--vdn-out", vdn_out,
+                 "the fitted model; the feature_attribution node's vdn_file (default: DIR/vdn.pt)");
+  app.add_option("--mixer", mixer, "qmix (monotonic QMIX mixer) | vdn (the plain sum)")->capture_default_str();
+  app.add_option("--epochs", ac.fit.epochs, "passes over the training split")->capture_default_str();
+  app.add_option("--batch", ac.fit.batch, "minibatch size")->capture_default_str();
+  app.add_option("--lr", ac.fit.lr, "Adam learning rate")->capture_default_str();
+  app.add_option("--holdout", ac.fit.holdout, "random held-out fraction of the fitted steps")->capture_default_str();
+  app.add_option("--holdout-episodes", ac.holdout_episodes,
+                 "fraction of the episodes (the last ones) left out of the fit (0: none)")
+      ->capture_default_str();
+  app.add_option("--groups", groups_list,
+                 "comma-separated feature groups (default: all 12; names in analysis/features.h)");
+  app.add_option("--ig-steps", ac.ig.steps, "Integrated Gradients points")->capture_default_str();
+  app.add_option("--ig-method", ig_method,
+                 "gausslegendre | riemann_left | riemann_right | riemann_middle | riemann_trapezoid")
+      ->capture_default_str();
+  app.add_option("--baseline", baseline, "IG baseline: zero | mean")->capture_default_str();
+  CLI::Option* seed_opt =
+      app.add_option("--seed", seed, "model initialisation, split and minibatch order")->capture_default_str();
+  app.add_option("--threads", threads, "LibTorch threads")->capture_default_str();
+  app.add_option("--state-topic", rc.state_topic, "CassieState topic in the bag")->capture_default_str();
+  app.add_option("--target-topic", rc.target_topic, "PDTarget topic in the bag")->capture_default_str();
+  app.add_option("--trajectory", trajectory, "the reference of the imitation MDP")->capture_default_str();
+  app.add_option("--env,--env-config", env_config, "imitation env config: action_scale and r_I")->capture_default_str();
+  app.add_option("--start-phase", start_phase, "the reference sample episodes start on")->capture_default_str();
   try {
-    std::string bag, reward_path, out_dir, vdn_out, trajectory = "config/gait/walk.traj",
-                                                   env_config = "config/imitation.yaml";
-    std::vector<std::string> groups;
-    analysis::ValueDecompositionConfig mc;
-    analysis::RewardAnalysisConfig ac;
-    graph::DemonstrationReaderConfig rc;
-    int threads = 1, start_phase = 0;
-    std::string ig_method = "gausslegendre", baseline = "zero";
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw ConfigError("option " + a + " needs a value (see analyse_reward --help)");
-        return argv[++i];
-      };
-      auto number = [&](auto parse) {
-        const std::string v = value();
-        try {
-          std::size_t used = 0;
-          const auto x = parse(v, &used);
-          if (used == v.size()) return x;
-        } catch (const std::exception&) {
-        }
-        throw ConfigError("option " + a + " takes a number, got '" + v + "'");
-      };
-      auto integer = [&] { return number([](const std::string& v, std::size_t* u) { return std::stoll(v, u); }); };
-      auto real = [&] { return number([](const std::string& v, std::size_t* u) { return std::stod(v, u); }); };
-      if (a == "--help" || a == "-h") {
-        std::cout << kUsage;
-        return 0;
-      } else if (a == "--reward") reward_path = value();
-      else if (a == "--out") out_dir = value();
-      else if (a == "--vdn-out") vdn_out = value();
-      else if (a == "--mixer") mc.mixer = analysis::parseMixerType(value());
-      else if (a == "--epochs") ac.fit.epochs = static_cast<int>(integer());
-      else if (a == "--batch") ac.fit.batch = static_cast<int>(integer());
-      else if (a == "--lr") ac.fit.lr = real();
-      else if (a == "--holdout") ac.fit.holdout = real();
-      else if (a == "--holdout-episodes") ac.holdout_episodes = real();
-      else if (a == "--groups") groups = splitList(value());
-      else if (a == "--ig-steps") ac.ig.steps = static_cast<int>(integer());
-      else if (a == "--ig-method") ig_method = value();
-      else if (a == "--baseline") baseline = value();
-      else if (a == "--seed") mc.seed = ac.fit.seed = static_cast<std::uint64_t>(integer());
-      else if (a == "--threads") threads = static_cast<int>(integer());
-      else if (a == "--state-topic") rc.state_topic = value();
-      else if (a == "--target-topic") rc.target_topic = value();
-      else if (a == "--trajectory") trajectory = value();
-      else if (a == "--env-config") env_config = value();
-      else if (a == "--start-phase") start_phase = static_cast<int>(integer());
-      else if (!a.empty() && a[0] == '-') throw ConfigError("unknown option '" + a + "' (see analyse_reward --help)");
-      else if (bag.empty()) bag = a;
-      else throw ConfigError("more than one bag given ('" + bag + "', '" + a + "'); analyse one bag at a time");
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "[analyse_reward] error: " << e.what() << " (see analyse_reward --help)" << std::endl;
+    return 1;
+  }
+  try {
+    // the library's message (it names the choices) under the option's name
+    auto option = [](const std::string& name, auto parse) {
+      try {
+        return parse();
+      } catch (const ConfigError& e) {
+        throw ConfigError(name + ": " + e.what());
+      }
+    };
+    mc.mixer = option("--mixer", [&] { return analysis::parseMixerType(mixer); });
+    ac.ig.method = option("--ig-method", [&] { return analysis::parseIgMethod(ig_method); });
+    ac.baseline = option("--baseline", [&] { return analysis::parseBaselineType(baseline); });
+    if (seed_opt->count()) mc.seed = ac.fit.seed = seed;
+    const std::vector<std::string> groups = splitList(groups_list);
+    if (ac.fit.epochs < 0) throw ConfigError("--epochs must be >= 0");
+    if (ac.fit.batch < 1) throw ConfigError("--batch must be >= 1");
+    if (!(ac.fit.lr > 0.0)) throw ConfigError("--lr must be > 0");
+    if (!(ac.fit.holdout > 0.0 && ac.fit.holdout < 1.0)) throw ConfigError("--holdout must be in (0, 1)");
+    if (!(ac.holdout_episodes >= 0.0 && ac.holdout_episodes < 1.0)) {
+      throw ConfigError("--holdout-episodes must be in [0, 1) (a fraction of the episodes)");
     }
-    if (bag.empty() || reward_path.empty()) {
-      std::cerr << kUsage;
-      return 1;
-    }
-    ac.ig.method = analysis::parseIgMethod(ig_method);
-    ac.baseline = analysis::parseBaselineType(baseline);
+    if (ac.ig.steps < 1) throw ConfigError("--ig-steps must be >= 1");
+    if (threads < 1) throw ConfigError("--threads must be >= 1");
     ac.fit.torch_threads = threads;
     ac.log = &std::cout;
     ac.validate();
     mc.validate();
-    if (threads < 1) throw ConfigError("--threads must be >= 1");
     if (out_dir.empty()) out_dir = sim::resolvePath("results/analysis_" + std::filesystem::path(bag).stem().string());
     if (vdn_out.empty()) vdn_out = out_dir + "/vdn.pt";
     analysis::setTorchThreads(threads);
@@ -201,7 +193,7 @@ int main(int argc, char** argv) {
               << vdn_out << " in " << std::setprecision(3) << p.seconds_total << " s; plot with "
               << "scripts/plot_attribution.py " << out_dir << std::endl;
   } catch (const std::exception& e) {
-    std::cerr << "analyse_reward: " << e.what() << std::endl;
+    std::cerr << "[analyse_reward] error: " << e.what() << std::endl;
     return 1;
   }
   return 0;

@@ -1,9 +1,15 @@
 // The main job for now: Cassie held on the gantry under standing PD targets, then released on
 // the configured terrain. Prints a summary and writes a results folder (summary.yaml, trace.csv).
 //
-//   cassie_run [config/cassie_run.yaml] [--terrain NAME] [--seed N] [--out DIR]
+//   cassie_run [RUN_CONFIG.yaml] [--terrain NAME] [--seed N] [--controller stand|fixed] [--out DIR]
+//
+// RUN_CONFIG defaults to config/cassie_run.yaml (package-relative); --out defaults to the run
+// config's results_dir/run-<UTC time>. `cassie_run --help` lists every option with its default.
+// Exit status: 0 success (standing or fallen: see the summary), 1 usage or configuration error
+// (bad option, missing or invalid file), 2 the simulation went unstable.
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -77,25 +83,38 @@ std::string timestamp() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"The main job for now: Cassie held on the gantry under standing PD targets, then released on the "
+               "configured terrain. Prints a summary and writes a results folder (summary.yaml, trace.csv).",
+               "cassie_run"};
+  app.footer("Exit status: 0 success, 1 usage or configuration error, 2 the simulation went unstable.");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  std::string config_path = "config/cassie_run.yaml", terrain_name, out_name, controller_name;
+  std::uint64_t seed_value = 0;
+  CLI::Option* config_opt =
+      app.add_option("run_config", config_path, "run config (package-relative when defaulted)")->capture_default_str();
+  CLI::Option* terrain_opt = app.add_option("--terrain", terrain_name, "terrain (default: the sim config's)");
+  CLI::Option* seed_opt = app.add_option("--seed", seed_value, "terrain seed (default: the sim config's)");
+  CLI::Option* controller_opt =
+      app.add_option("--controller", controller_name,
+                     "after the release: stand (the balancing standing controller) or fixed (the standing PD "
+                     "targets) (default: the run config's, else stand)");
+  CLI::Option* out_opt =
+      app.add_option("--out", out_name, "results folder (default: the run config's results_dir/run-<UTC time>)");
   try {
-    std::string config_path = sim::resolvePath("config/cassie_run.yaml");
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "[cassie_run] error: " << e.what() << " (see cassie_run --help)\n";
+    return 1;
+  }
+  try {
+    if (!config_opt->count()) config_path = sim::resolvePath(config_path);
     std::optional<std::string> terrain, out_dir, controller;
     std::optional<std::uint64_t> seed;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw ConfigError("option " + a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--terrain") terrain = value();
-      else if (a == "--seed") seed = std::stoull(value());
-      else if (a == "--out") out_dir = value();
-      else if (a == "--controller") controller = value();
-      else if (a == "-h" || a == "--help") {
-        std::cout << "usage: cassie_run [run_config.yaml] [--terrain NAME] [--seed N] [--controller stand|fixed] [--out DIR]\n";
-        return 0;
-      } else config_path = a;
-    }
+    if (terrain_opt->count()) terrain = terrain_name;
+    if (seed_opt->count()) seed = seed_value;
+    if (controller_opt->count()) controller = controller_name;
+    if (out_opt->count()) out_dir = out_name;
     RunConfig run = loadRunConfig(config_path);
     if (controller) {
       if (*controller != "stand" && *controller != "fixed") throw ConfigError("--controller must be stand or fixed");

@@ -8,7 +8,8 @@
 //                   [--episodes 10] [--first-map 0] [--seed 30000] [--flight-force 10]
 //                   [--trace FILE.csv] [--trace-episodes 1] [--out EVAL.yaml]
 //
-// Exit status 0 on success, 1 on bad input (the message names the file or option and the fix).
+// Exit status 0 on success, 1 on a usage or configuration error (the message names the option or
+// file and the fix).
 #include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
@@ -53,7 +54,12 @@ int main(int argc, char** argv) {
   app.add_option("--trace", trace_path, "CSV of every step of the first --trace-episodes episodes");
   app.add_option("--trace-episodes", trace_episodes, "episodes written to the trace")->capture_default_str();
   app.add_option("--out", out_path, "YAML with the per-episode metrics and their summary");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help: 0; every usage error: 1 (the apps' convention)
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   try {
     const std::string file = sim::resolvePath(policy_path);
     const control::ImitationPolicyFile policy = control::loadImitationPolicyFile(file, env::kObsDim, env::kActDim);

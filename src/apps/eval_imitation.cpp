@@ -7,9 +7,12 @@
 //                  [--trace FILE.csv] [--out SUMMARY.yaml]
 //
 // Prints one line per episode (length, how it ended, return, mean r_I and its three terms,
-// forward speed) and the verdict; exit status 0 when the bar is met, 2 when it is not.
+// forward speed) and the verdict. `eval_imitation --help` lists every option with its default.
+// Exit status: 0 the bar is met, 1 usage or configuration error (bad option, missing or invalid
+// file), 2 the bar is missed.
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -36,29 +39,31 @@ double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : std::accumu
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"Evaluates a deterministic imitation policy (a cassie_irl_mlp_v1 file with action_scale, as train_sac "
+               "exports it) on the stage-1 imitation MDP and checks it against the expert's bar: every episode runs "
+               "its full length without a fall, mean per-step r_I >= 0.75 x (c1+c2+c3), forward CoM speed within "
+               "20 % of the reference gait's.",
+               "eval_imitation"};
+  app.footer("Exit status: 0 the bar is met, 1 usage or configuration error, 2 the bar is missed.");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  std::string policy_path, env_path = "config/imitation.yaml", trace_path, out_path;
+  int episodes = 10;
+  std::uint64_t seed = 20000;
+  app.add_option("policy", policy_path, "cassie_irl_mlp_v1 policy with action_scale (train_sac's policy_mlp.yaml)")
+      ->required();
+  app.add_option("--env", env_path, "imitation env config")->capture_default_str();
+  app.add_option("--episodes", episodes, "episodes to evaluate (>= 1)")->capture_default_str();
+  app.add_option("--seed", seed, "seed of the evaluation episodes")->capture_default_str();
+  app.add_option("--trace", trace_path, "CSV of every step of every episode (default: none written)");
+  app.add_option("--out", out_path, "YAML summary of the evaluation and the verdict (default: none written)");
   try {
-    if (argc < 2) {
-      std::cerr << "usage: eval_imitation POLICY.yaml [--env config/imitation.yaml] [--episodes 10] "
-                   "[--seed 20000] [--trace FILE.csv] [--out SUMMARY.yaml]\n";
-      return 1;
-    }
-    const std::string policy_path = argv[1];
-    std::string env_path = "config/imitation.yaml", trace_path, out_path;
-    int episodes = 10;
-    std::uint64_t seed = 20000;
-    for (int i = 2; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw ConfigError("option '" + a + "' needs a value");
-        return argv[++i];
-      };
-      if (a == "--env") env_path = value();
-      else if (a == "--episodes") episodes = std::stoi(value());
-      else if (a == "--seed") seed = std::stoull(value());
-      else if (a == "--trace") trace_path = value();
-      else if (a == "--out") out_path = value();
-      else throw ConfigError("unknown option '" + a + "'");
-    }
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "[eval_imitation] error: " << e.what() << " (see eval_imitation --help)\n";
+    return 1;
+  }
+  try {
     if (episodes < 1) throw ConfigError("--episodes must be >= 1");
 
     const std::string file = sim::resolvePath(policy_path);

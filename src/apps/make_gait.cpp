@@ -1,6 +1,13 @@
 // Generates a reference trajectory: gait parameters -> task-space targets -> full-body IK.
 //
-//   make_gait [config/gait/walk.yaml] [--out config/gait/walk.traj] [--model urdf/cassie.xml]
+//   make_gait [PARAMS.yaml] [--out FILE.traj] [--model MJCF]
+//
+// PARAMS defaults to config/gait/walk.yaml and --model to urdf/cassie.xml (package-relative when
+// defaulted); --out defaults to PARAMS with its extension replaced by .traj. `make_gait --help`
+// lists every option with its default.
+// Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file),
+// 2 the trajectory was written but the IK did not converge everywhere or left the joint limits.
+#include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
 
@@ -12,18 +19,28 @@
 using namespace cassie_irl;
 
 int main(int argc, char** argv) {
+  CLI::App app{"Generates a reference trajectory: gait parameters -> task-space targets -> full-body IK.", "make_gait"};
+  app.footer("Exit status: 0 success, 1 usage or configuration error, 2 the IK did not converge everywhere or left "
+             "the joint limits (the trajectory is still written).");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  std::string params_path = "config/gait/walk.yaml";
+  std::string out, model = "urdf/cassie.xml";
+  CLI::Option* params_opt =
+      app.add_option("params", params_path, "gait parameters (package-relative when defaulted)")->capture_default_str();
+  app.add_option("--out", out, "trajectory file to write (default: PARAMS with the extension .traj)");
+  CLI::Option* model_opt =
+      app.add_option("--model", model, "MJCF model for the IK (package-relative when defaulted)")
+          ->capture_default_str();
   try {
-    std::string params_path = sim::resolvePath("config/gait/walk.yaml");
-    std::string out, model = sim::resolvePath("urdf/cassie.xml");
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a == "--out" && i + 1 < argc) out = argv[++i];
-      else if (a == "--model" && i + 1 < argc) model = argv[++i];
-      else if (a == "-h" || a == "--help") {
-        std::cout << "usage: make_gait [params.yaml] [--out FILE.traj] [--model MJCF]\n";
-        return 0;
-      } else params_path = a;
-    }
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "[make_gait] error: " << e.what() << " (see make_gait --help)\n";
+    return 1;
+  }
+  try {
+    if (!params_opt->count()) params_path = sim::resolvePath(params_path);
+    if (!model_opt->count()) model = sim::resolvePath(model);
     if (out.empty()) out = params_path.substr(0, params_path.rfind('.')) + ".traj";
     std::cout << "[make_gait] gait parameters " << params_path << "\n";
     const gait::GaitParams params = gait::loadGaitParams(params_path, &std::cout);
@@ -48,7 +65,7 @@ int main(int argc, char** argv) {
               << "  PD feed-forward " << (params.pd_feedforward ? "on" : "off") << std::fixed
               << std::setprecision(1) << ": largest inverse-dynamics torque " << rep.max_feedforward_torque
               << " N m, largest unsupplied residual " << rep.max_dynamics_residual << "\n";
-    return rep.all_converged && rep.within_limits ? 0 : 3;
+    return rep.all_converged && rep.within_limits ? 0 : 2;
   } catch (const std::exception& e) {
     std::cerr << "[make_gait] error: " << e.what() << "\n";
     return 1;

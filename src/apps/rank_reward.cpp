@@ -6,9 +6,13 @@
 //
 //   rank_reward REWARD.yaml EXPERT_POLICY.yaml [--env config/imitation.yaml] [--episodes 10]
 //               [--seed 30000] [--out SUMMARY.yaml]
-// Exit status 0 when the expert's mean r_theta is above both others, 2 when not.
+//
+// `rank_reward --help` lists every option with its default.
+// Exit status: 0 the expert's mean r_theta is above both others, 1 usage or configuration error
+// (bad option, missing or invalid file), 2 it is not.
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -33,28 +37,33 @@ struct Score {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"Does a learned reward rank the expert above worse behaviour? Runs the imitation MDP with three kinds "
+               "of agent and reports the mean r_theta per transition (and the true r_I) of each: expert (the given "
+               "policy, deterministic), random (uniform actions in [-1, 1]), falling (delta-a = 0, the reference "
+               "played open loop; falls within ~35 steps).",
+               "rank_reward"};
+  app.footer("Exit status: 0 the expert's mean r_theta is above both others, 1 usage or configuration error, 2 it "
+             "is not.");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  std::string reward_path, policy_path, env_path = "config/imitation.yaml", out_path;
+  int episodes = 10;
+  std::uint64_t seed = 30000;
+  app.add_option("reward", reward_path, "the learned reward r_theta (cassie_irl_mlp_v1, obs_dim 69, act_dim 10)")
+      ->required();
+  app.add_option("expert_policy", policy_path, "the expert's policy (cassie_irl_mlp_v1, 69 -> 10)")->required();
+  app.add_option("--env", env_path, "imitation env config")->capture_default_str();
+  app.add_option("--episodes", episodes, "episodes per agent (>= 1)")->capture_default_str();
+  app.add_option("--seed", seed, "seed of the episodes (the same for every agent)")->capture_default_str();
+  app.add_option("--out", out_path, "YAML summary of the three agents' scores and the verdict (default: none written)");
   try {
-    if (argc < 3) {
-      std::cerr << "usage: rank_reward REWARD.yaml EXPERT_POLICY.yaml [--env config/imitation.yaml] [--episodes 10] "
-                   "[--seed 30000] [--out SUMMARY.yaml]\n";
-      return 1;
-    }
-    const std::string reward_path = argv[1], policy_path = argv[2];
-    std::string env_path = "config/imitation.yaml", out_path;
-    int episodes = 10;
-    std::uint64_t seed = 30000;
-    for (int i = 3; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw ConfigError("option '" + a + "' needs a value");
-        return argv[++i];
-      };
-      if (a == "--env") env_path = value();
-      else if (a == "--episodes") episodes = std::stoi(value());
-      else if (a == "--seed") seed = std::stoull(value());
-      else if (a == "--out") out_path = value();
-      else throw ConfigError("unknown option '" + a + "'");
-    }
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "[rank_reward] error: " << e.what() << " (see rank_reward --help)\n";
+    return 1;
+  }
+  try {
+    if (episodes < 1) throw ConfigError("--episodes must be >= 1");
     const rl::RewardModel reward = rl::RewardModel::fromFile(sim::resolvePath(reward_path), env::kObsDim, env::kActDim);
     const auto policy = control::loadPolicyNetwork(sim::resolvePath(policy_path));
     if (policy->inputSize() != env::kObsDim || policy->outputSize() != env::kActDim) {

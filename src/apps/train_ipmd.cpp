@@ -2,11 +2,16 @@
 // `read_demonstrations BAG --out FILE` (the ipmd_trainer node reads the bag itself).
 //
 //   train_ipmd config/ipmd_cassie.yaml --demos FILE [--out DIR] [--steps N] [--no-resume]
+//
+// `train_ipmd --help` lists every option with its default.
+// Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file).
+// Ctrl-C ends the run with a checkpoint (rerun the same command to resume) and exits 0.
 #include <malloc.h>
 
 #include <atomic>
 #include <csignal>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "cassie_irl/common/errors.h"
@@ -24,25 +29,35 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);  // as train_sac: big blocks stay mapped between updates
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
   std::signal(SIGINT, [](int) { interrupted = true; });
+  CLI::App app{"Stage two on Cassie without ROS: IPMD from demonstration transitions saved by `read_demonstrations "
+               "BAG --out FILE` (the ipmd_trainer node reads the bag itself).",
+               "train_ipmd"};
+  app.footer("Exit status: 0 success, 1 usage or configuration error. Ctrl-C ends the run with a checkpoint (rerun "
+             "the same command to resume) and exits 0.");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  std::string config_path, demos, out_dir;
+  long steps = 0;
+  bool no_resume = false;
+  app.add_option("config", config_path, "stage-two config (config/ipmd_cassie.yaml)")->required();
+  app.add_option("--demos", demos,
+                 "required: demonstration transitions (write them with read_demonstrations BAG --out FILE)");
+  CLI::Option* out_opt = app.add_option("--out", out_dir, "out folder (default: the config's learner out_dir)");
+  CLI::Option* steps_opt =
+      app.add_option("--steps", steps, "environment transitions in all, resumed ones included (default: the config's "
+                                       "learner total_steps)");
+  app.add_flag("--no-resume", no_resume, "start afresh even when the out folder holds a checkpoint");
   try {
-    if (argc < 2) {
-      std::cerr << "usage: train_ipmd CONFIG.yaml --demos FILE [--out DIR] [--steps N] [--no-resume]\n";
-      return 1;
-    }
-    rl::ImitationIrlConfig c = rl::loadImitationIrlConfig(argv[1], &std::cout);
-    std::string demos;
-    for (int i = 2; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw ConfigError("option '" + a + "' needs a value");
-        return argv[++i];
-      };
-      if (a == "--demos") demos = value();
-      else if (a == "--out") c.learner.out_dir = value();
-      else if (a == "--steps") c.learner.total_steps = std::stol(value());
-      else if (a == "--no-resume") c.learner.resume = false;
-      else throw ConfigError("unknown option '" + a + "'");
-    }
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "[train_ipmd] error: " << e.what() << " (see train_ipmd --help)\n";
+    return 1;
+  }
+  try {
+    rl::ImitationIrlConfig c = rl::loadImitationIrlConfig(config_path, &std::cout);
+    if (out_opt->count()) c.learner.out_dir = out_dir;
+    if (steps_opt->count()) c.learner.total_steps = steps;
+    if (no_resume) c.learner.resume = false;
     c.learner.stop_requested = [] { return interrupted.load(); };
     if (demos.empty()) throw ConfigError("--demos FILE is required (write one with read_demonstrations BAG --out FILE)");
     const rl::ReplayBuffer buffer = rl::ReplayBuffer::fromFile(demos);

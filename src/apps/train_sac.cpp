@@ -1,20 +1,23 @@
 // Trains a SAC agent on the pendulum or on the stage-1 Cassie imitation MDP, in process.
 //
-//   train_sac config/sac_imitation.yaml [--out DIR] [--steps N] [--no-resume]
-//             [--env-config FILE] [--seed N]
+//   train_sac CONFIG.yaml [--out DIR] [--steps N] [--no-resume] [--env-config FILE] [--seed N]
 //
-// --env-config replaces the config's env_config (the adaptation study's per-run env files);
-// --seed sets the learner's and SAC's seeds (environment i gets seed + i).
+// --env-config (alias --env) replaces the config's env_config (the adaptation study's per-run
+// env files); --seed sets the learner's and SAC's seeds (environment i gets seed + i).
 // The config names the task (env: pendulum | imitation), the number of environments and
 // worker threads, and holds `sac:` and `learner:` sections. The out folder gets metrics.csv,
 // checkpoint.pt (+ replay.bin, learner_state.yaml) for resuming, policy.pt, and
 // provenance.yaml (config, command, commit, samples, seed, wall time, final evaluation).
+// `train_sac --help` lists every option with its default.
+// Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file).
+// Ctrl-C ends the run with a checkpoint (rerun the same command to resume) and exits 0.
 #include <malloc.h>
 
 #include <atomic>
 #include <csignal>
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -39,27 +42,47 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
   std::signal(SIGINT, [](int) { interrupted = true; });
+  CLI::App app{"Trains a SAC agent on the pendulum or on the stage-1 Cassie imitation MDP, in process. The config "
+               "names the task (env: pendulum | imitation), the number of environments and worker threads, and holds "
+               "`sac:` and `learner:` sections. The out folder gets metrics.csv, checkpoint.pt (+ replay.bin, "
+               "learner_state.yaml) for resuming, policy.pt, policy_mlp.yaml and provenance.yaml (config, command, "
+               "commit, samples, seed, wall time, final evaluation).",
+               "train_sac"};
+  app.footer("Exit status: 0 success, 1 usage or configuration error. Ctrl-C ends the run with a checkpoint (rerun "
+             "the same command to resume) and exits 0.");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
+  std::string config_path, out_dir, env_config_override;
+  long steps = 0;
+  std::uint64_t seed = 0;
+  bool no_resume = false;
+  app.add_option("config", config_path, "training config (config/sac_imitation.yaml, config/sac_pendulum.yaml)")
+      ->required();
+  CLI::Option* out_opt = app.add_option("--out", out_dir, "out folder (default: the config's learner out_dir, else "
+                                                          "results/sac)");
+  CLI::Option* steps_opt =
+      app.add_option("--steps", steps, "environment transitions in all, resumed ones included (default: the config's "
+                                       "learner total_steps)");
+  app.add_flag("--no-resume", no_resume, "start afresh even when the out folder holds a checkpoint");
+  app.add_option("--env,--env-config", env_config_override,
+                 "imitation env config, replacing the config's env_config (default: the config's, else "
+                 "config/imitation.yaml)");
+  CLI::Option* seed_opt = app.add_option("--seed", seed, "the learner's and SAC's seed; environment i gets seed + i "
+                                                         "(default: the config's)");
   try {
-    if (argc < 2) {
-      std::cerr << "usage: train_sac CONFIG.yaml [--out DIR] [--steps N] [--no-resume] [--env-config FILE] "
-                   "[--seed N]\n";
-      return 1;
-    }
-    const std::string config_path = argv[1];
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "[train_sac] error: " << e.what() << " (see train_sac --help)\n";
+    return 1;
+  }
+  try {
     const std::string command = commandLine(argc, argv);
     rl::LearnerConfig lc = rl::loadLearnerConfig(config_path, &std::cout);
     rl::SacConfig sc = rl::loadSacConfig(config_path, &std::cout);
-    std::string env_config_override;
-    for (int i = 2; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a == "--out" && i + 1 < argc) lc.out_dir = argv[++i];
-      else if (a == "--steps" && i + 1 < argc) lc.total_steps = std::stol(argv[++i]);
-      else if (a == "--no-resume") lc.resume = false;
-      else if (a == "--env-config" && i + 1 < argc) env_config_override = argv[++i];
-      else if (a == "--seed" && i + 1 < argc) lc.seed = sc.seed = std::stoull(argv[++i]);
-      else throw ConfigError("unknown option '" + a + "' (options: --out DIR, --steps N, --no-resume, "
-                             "--env-config FILE, --seed N)");
-    }
+    if (out_opt->count()) lc.out_dir = out_dir;
+    if (steps_opt->count()) lc.total_steps = steps;
+    if (no_resume) lc.resume = false;
+    if (seed_opt->count()) lc.seed = sc.seed = seed;
     if (lc.out_dir.empty()) lc.out_dir = sim::resolvePath("results/sac");
     lc.stop_requested = [] { return interrupted.load(); };
     const YAML::Node root = YAML::LoadFile(config_path);
