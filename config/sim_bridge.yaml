@@ -18,6 +18,7 @@ lockstep:
                                # publisher (0: at once)
 realtime:
   physics_rate: 2000.0         # Hz, wall clock: the PD loop of Cassie's motor drives
+  command_timeout: 0.05        # s, wall clock, without a valid PD target -> damping until targets return
 episode:
   max_steps: 0                 # 0: no time limit
   fall_height: 0.55            # m, pelvis height above the terrain under it that ends an episode (off the gantry)

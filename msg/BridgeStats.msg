@@ -5,6 +5,8 @@ uint64 episode
 uint64 control_steps           # total since start
 uint64 missed_steps            # lockstep: PD target not in time (the last target was applied)
 uint64 stale_targets           # targets dropped because their step/episode did not match
+uint64 watchdog_trips          # realtime: times the command stream went stale (no valid target for
+                               # realtime/command_timeout) and the damping command took over
 uint64 physics_steps
 # over the last window (since the previous message)
 float64 window_s

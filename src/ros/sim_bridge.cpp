@@ -83,6 +83,8 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.require(c.realtime_factor >= 0.0, "lockstep/realtime_factor", ">= 0");
   p.read("realtime/physics_rate", c.physics_rate);
   p.require(c.physics_rate > 0.0 && c.physics_rate <= 20000.0, "realtime/physics_rate", "in (0, 20000]");
+  p.read("realtime/command_timeout", c.command_timeout);
+  p.require(c.command_timeout > 0.0, "realtime/command_timeout", "> 0");
   int max_steps = 0;
   p.read("episode/max_steps", max_steps);
   c.max_episode_steps = static_cast<std::uint64_t>(std::max(0, max_steps));
@@ -506,7 +508,11 @@ void SimBridge::realtimeLoop() {
   int tick_in_period = 0;
   std::vector<double> ticks;
   ticks.reserve(4096);
-  ROS_INFO_STREAM("sim_bridge (realtime): PD loop at " << config_.physics_rate << " Hz");
+  // watchdog: the last tick a valid target was applied (an episode start counts as one)
+  timespec last_valid = next;
+  bool damping = false;
+  ROS_INFO_STREAM("sim_bridge (realtime): PD loop at " << config_.physics_rate << " Hz, damping after "
+                                                      << config_.command_timeout << " s without a valid PD target");
   while (running_ && ::ros::ok()) {
     next = addNs(next, period_ns);
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
@@ -526,17 +532,33 @@ void SimBridge::realtimeLoop() {
     if (target) {
       sim::PdTarget t;
       std::string error;
-      if (readPdTargetMsg(*target, t, &error)) {
-        sim_->setTargetSafe(t);
+      if (readPdTargetMsg(*target, t, &error) && sim_->setTargetSafe(t)) {
+        last_valid = now;
+        if (damping) ROS_INFO_STREAM("sim_bridge: PD targets are back; damping ends");
+        damping = false;
       } else {
-        ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: malformed PD target (" << error << "); damping");
+        ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: malformed PD target ("
+                                          << (error.empty() ? std::string("a non-finite value") : error)
+                                          << "); damping");
         sim_->setTargetSafe(sim::PdTarget::damping());
       }
+    }
+    if (!damping && diffUs(now, last_valid) > config_.command_timeout * 1e6) {
+      // the command stream went stale (the policy died or stalled): never hold an old target
+      sim_->setTargetSafe(sim::PdTarget::damping());
+      damping = true;
+      {
+        std::lock_guard<std::mutex> s(stats_mutex_);
+        ++watchdog_trips_;
+      }
+      ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: no valid PD target for " << config_.command_timeout
+                                                                          << " s; damping until targets return");
     }
     drainRequests();
     if (restarted_) {
       restarted_ = false;
       tick_in_period = 0;
+      last_valid = now;  // a new episode starts on its own target
       publishState(::ros::Time(::ros::WallTime::now().toSec()));
       continue;
     }
@@ -585,6 +607,7 @@ void SimBridge::publishStats() {
     msg.control_steps = control_steps_;
     msg.missed_steps = missed_;
     msg.stale_targets = stale_;
+    msg.watchdog_trips = watchdog_trips_;
     msg.physics_steps = physics_steps_;
     window_controls_ = window_physics_ = 0;
     window_rtt_us_.clear();

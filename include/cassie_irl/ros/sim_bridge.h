@@ -39,6 +39,8 @@ struct SimBridgeConfig {
                                   // pd_target a publisher (0: start at once)
   double realtime_factor = 0.0;   // lockstep: pace simulated time at this x wall time (0: flat out)
   double physics_rate = 2000.0;   // realtime: PD-loop ticks per second (wall clock)
+  double command_timeout = 0.05;  // realtime: s (wall) without a valid PD target -> the damping
+                                  // command until targets return (the hardware contract's watchdog)
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
   double fall_height = 0.55;      // m: pelvis this low above the terrain under it ends the episode
                                   // (not on the gantry)
@@ -130,7 +132,7 @@ class SimBridge {
 
   // figures
   std::mutex stats_mutex_;
-  std::uint64_t control_steps_ = 0, missed_ = 0, stale_ = 0, physics_steps_ = 0;
+  std::uint64_t control_steps_ = 0, missed_ = 0, stale_ = 0, physics_steps_ = 0, watchdog_trips_ = 0;
   std::uint64_t window_controls_ = 0, window_physics_ = 0;
   std::vector<double> window_rtt_us_, window_tick_us_;
   double window_late_max_us_ = 0.0;
