@@ -5,9 +5,9 @@
 // `read_demonstrations --help` lists every option with its default.
 // Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid bag or
 // file).
-#include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/ros/demonstrations.h"
 
@@ -26,13 +26,7 @@ int main(int argc, char** argv) {
   app.add_option("--start-phase", c.start_phase, "the reference sample episodes start on (sim_bridge reference_phase)")
       ->capture_default_str();
   app.add_option("--out", out, "file to save the transitions to, for train_ipmd --demos (default: none written)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[read_demonstrations] error: " << e.what() << " (see read_demonstrations --help)\n";
-    return 1;
-  }
+  if (const auto status = cassie_irl::parseCommandLine(app, argc, argv, "read_demonstrations")) return *status;
   try {
     cassie_irl::graph::DemonstrationStats s;
     const cassie_irl::rl::ReplayBuffer b = cassie_irl::graph::readDemonstrations(bag, c, &s);

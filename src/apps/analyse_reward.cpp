@@ -11,7 +11,6 @@
 // --env is an alias of --env-config. `analyse_reward --help` lists every option with its default.
 // Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file,
 // a bag without the needed messages).
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -19,6 +18,7 @@
 #include <sstream>
 
 #include "cassie_irl/analysis/reward_analysis.h"
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/model/mujoco_model.h"
@@ -95,13 +95,7 @@ int main(int argc, char** argv) {
   app.add_option("--trajectory", trajectory, "the reference of the imitation MDP")->capture_default_str();
   app.add_option("--env,--env-config", env_config, "imitation env config: action_scale and r_I")->capture_default_str();
   app.add_option("--start-phase", start_phase, "the reference sample episodes start on")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[analyse_reward] error: " << e.what() << " (see analyse_reward --help)" << std::endl;
-    return 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "analyse_reward")) return *status;
   try {
     // the library's message (it names the choices) under the option's name
     auto option = [](const std::string& name, auto parse) {

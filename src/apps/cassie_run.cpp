@@ -9,7 +9,6 @@
 // (bad option, missing or invalid file), 2 the simulation went unstable.
 #include <yaml-cpp/yaml.h>
 
-#include <CLI/CLI.hpp>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -21,6 +20,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/standing_controller.h"
 #include "cassie_irl/sim/cassie_sim.h"
@@ -100,13 +100,7 @@ int main(int argc, char** argv) {
                      "targets) (default: the run config's, else stand)");
   CLI::Option* out_opt =
       app.add_option("--out", out_name, "results folder (default: the run config's results_dir/run-<UTC time>)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[cassie_run] error: " << e.what() << " (see cassie_run --help)\n";
-    return 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "cassie_run")) return *status;
   try {
     if (!config_opt->count()) config_path = sim::resolvePath(config_path);
     std::optional<std::string> terrain, out_dir, controller;

@@ -12,13 +12,13 @@
 // file and the fix).
 #include <yaml-cpp/yaml.h>
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 
 #include "cassie_irl/analysis/locomotion_metrics.h"
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/control/policy_network.h"
@@ -54,12 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--trace", trace_path, "CSV of every step of the first --trace-episodes episodes");
   app.add_option("--trace-episodes", trace_episodes, "episodes written to the trace")->capture_default_str();
   app.add_option("--out", out_path, "YAML with the per-episode metrics and their summary");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help: 0; every usage error: 1 (the apps' convention)
-    return app.exit(e) == 0 ? 0 : 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "eval_adaptation")) return *status;
   try {
     const std::string file = sim::resolvePath(policy_path);
     const control::ImitationPolicyFile policy = control::loadImitationPolicyFile(file, env::kObsDim, env::kActDim);

@@ -12,13 +12,13 @@
 // file), 2 the bar is missed.
 #include <yaml-cpp/yaml.h>
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <numeric>
 
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
@@ -56,13 +56,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the evaluation episodes")->capture_default_str();
   app.add_option("--trace", trace_path, "CSV of every step of every episode (default: none written)");
   app.add_option("--out", out_path, "YAML summary of the evaluation and the verdict (default: none written)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[eval_imitation] error: " << e.what() << " (see eval_imitation --help)\n";
-    return 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "eval_imitation")) return *status;
   try {
     if (episodes < 1) throw ConfigError("--episodes must be >= 1");
 

@@ -11,10 +11,10 @@
 // Exit status: 0 success, 1 usage or configuration error (bad option).
 #include <malloc.h>
 
-#include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
 
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/rl/pendulum_irl.h"
 
 using namespace cassie_irl;
@@ -45,13 +45,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the expert and of every setting")->capture_default_str();
   app.add_option("--setting", only,
                  "run only this row of the table, 0-" + std::to_string(settings.size() - 1) + " (default: all)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[ipmd_pendulum] error: " << e.what() << " (see ipmd_pendulum --help)\n";
-    return 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "ipmd_pendulum")) return *status;
   if (only >= static_cast<int>(settings.size())) {
     std::cerr << "[ipmd_pendulum] error: --setting must be 0-" << settings.size() - 1 << " (got " << only << ")\n";
     return 1;

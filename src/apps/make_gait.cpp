@@ -7,10 +7,10 @@
 // lists every option with its default.
 // Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file),
 // 2 the trajectory was written but the IK did not converge everywhere or left the joint limits.
-#include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
 
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/gait/cassie_ik.h"
 #include "cassie_irl/gait/reference_trajectory.h"
@@ -31,13 +31,7 @@ int main(int argc, char** argv) {
   CLI::Option* model_opt =
       app.add_option("--model", model, "MJCF model for the IK (package-relative when defaulted)")
           ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[make_gait] error: " << e.what() << " (see make_gait --help)\n";
-    return 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "make_gait")) return *status;
   try {
     if (!params_opt->count()) params_path = sim::resolvePath(params_path);
     if (!model_opt->count()) model = sim::resolvePath(model);

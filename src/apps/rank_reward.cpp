@@ -12,12 +12,12 @@
 // (bad option, missing or invalid file), 2 it is not.
 #include <yaml-cpp/yaml.h>
 
-#include <CLI/CLI.hpp>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <random>
 
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
@@ -55,13 +55,7 @@ int main(int argc, char** argv) {
   app.add_option("--episodes", episodes, "episodes per agent (>= 1)")->capture_default_str();
   app.add_option("--seed", seed, "seed of the episodes (the same for every agent)")->capture_default_str();
   app.add_option("--out", out_path, "YAML summary of the three agents' scores and the verdict (default: none written)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[rank_reward] error: " << e.what() << " (see rank_reward --help)\n";
-    return 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "rank_reward")) return *status;
   try {
     if (episodes < 1) throw ConfigError("--episodes must be >= 1");
     const rl::RewardModel reward = rl::RewardModel::fromFile(sim::resolvePath(reward_path), env::kObsDim, env::kActDim);

@@ -11,9 +11,9 @@
 #include <atomic>
 #include <csignal>
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/rl/imitation_irl.h"
@@ -46,13 +46,7 @@ int main(int argc, char** argv) {
       app.add_option("--steps", steps, "environment transitions in all, resumed ones included (default: the config's "
                                        "learner total_steps)");
   app.add_flag("--no-resume", no_resume, "start afresh even when the out folder holds a checkpoint");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[train_ipmd] error: " << e.what() << " (see train_ipmd --help)\n";
-    return 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "train_ipmd")) return *status;
   try {
     rl::ImitationIrlConfig c = rl::loadImitationIrlConfig(config_path, &std::cout);
     if (out_opt->count()) c.learner.out_dir = out_dir;

@@ -17,13 +17,13 @@
 #include <csignal>
 #include <yaml-cpp/yaml.h>
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
@@ -68,13 +68,7 @@ int main(int argc, char** argv) {
                  "config/imitation.yaml)");
   CLI::Option* seed_opt = app.add_option("--seed", seed, "the learner's and SAC's seed; environment i gets seed + i "
                                                          "(default: the config's)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "[train_sac] error: " << e.what() << " (see train_sac --help)\n";
-    return 1;
-  }
+  if (const auto status = parseCommandLine(app, argc, argv, "train_sac")) return *status;
   try {
     const std::string command = commandLine(argc, argv);
     rl::LearnerConfig lc = rl::loadLearnerConfig(config_path, &std::cout);
