@@ -1,0 +1,23 @@
+run: gravel-hand_learned_x05-s1
+hash: dc8b18eeb4480671
+terrain: gravel
+reward: hand_learned_x05
+reward_terms:
+  hand:
+    weight: 1.0
+  learned:
+    weight: 0.05
+    file: config/rewards/reward_mlp.yaml
+seed: 1
+samples: 300000
+evaluation:
+  episodes: 10
+  first_map: 0
+  extra_terrains:
+  - sine
+study: studies/adaptation.yaml
+train_seconds_this_sitting: 2211.8
+commands:
+- /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/gravel-hand_learned_x05-s1/env.yaml
+  --seed 1 --steps 300000 --out results/studies/adaptation/gravel-hand_learned_x05-s1
+finished: '2026-12-14 22:46:58'
