@@ -21,12 +21,17 @@ class Topics(unittest.TestCase):
             self.assertIn(t, published, "%s is not published (published: %s)" % (t, sorted(published)))
         failures = []
         for topic, kind in sorted(published.items()):
-            r = subprocess.run(["rostopic", "echo", "-n", "1", "--noarr", topic], capture_output=True, text=True,
-                               timeout=30)
-            ok = r.returncode == 0 and "---" in r.stdout
-            print("[topics] %-32s %-36s %s" % (topic, kind, "ok" if ok else "FAILED: " + r.stderr.strip()[-200:]))
+            if topic.startswith("/rosout"):
+                continue  # ROS's own log topics carry a message only when a node logs
+            try:
+                r = subprocess.run(["rostopic", "echo", "-n", "1", "--noarr", topic], capture_output=True, text=True,
+                                   timeout=30)
+                ok, why = r.returncode == 0 and "---" in r.stdout, r.stderr.strip()[-300:]
+            except subprocess.TimeoutExpired:
+                ok, why = False, "no message within 30 s"
+            print("[topics] %-32s %-36s %s" % (topic, kind, "ok" if ok else "FAILED: " + why))
             if not ok:
-                failures.append((topic, kind, r.stderr.strip()[-300:]))
+                failures.append((topic, kind, why))
         self.assertEqual(failures, [])
 
 
