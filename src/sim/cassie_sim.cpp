@@ -45,7 +45,8 @@ CassieSim::CassieSim(const SimConfig& config)
   if (config_.control_steps < 1) {
     throw ConfigError("control_steps must be >= 1, got " + std::to_string(config_.control_steps));
   }
-  model::LoadedModel loaded = model::loadMjcf(resolvePath(config_.model_path));
+  // model_path comes from a config file: package-relative
+  model::LoadedModel loaded = model::loadMjcf(resolvePackagePath(config_.model_path));
   model_ = std::move(loaded.model);
   index_ = model::CassieIndex::resolve(model_.get(), /*require_scene=*/true);
   data_ = model::makeData(model_.get());

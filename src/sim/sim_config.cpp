@@ -2,12 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <ostream>
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/yaml_config.h"
 
 #ifndef CASSIE_IRL_SOURCE_DIR
 #define CASSIE_IRL_SOURCE_DIR "."
@@ -72,10 +74,6 @@ class Reader {
   std::ostream* log_;
 };
 
-void require(bool ok, const std::string& file, const std::string& what) {
-  if (!ok) throw ConfigError("config '" + file + "': " + what);
-}
-
 }  // namespace
 
 std::string packageRoot() {
@@ -87,21 +85,53 @@ std::string packageRoot() {
 
 std::string resolvePath(const std::string& path) {
   if (path.empty() || path[0] == '/') return path;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+    return ec ? path : abs.lexically_normal().string();
+  }
+  return resolvePackagePath(path);
+}
+
+std::string resolvePackagePath(const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
   return packageRoot() + "/" + path;
+}
+
+std::string pathLookupRule() {
+  std::error_code ec;
+  const std::filesystem::path cwd = std::filesystem::current_path(ec);
+  return "a relative path on the command line is looked up in the current directory (" +
+         (ec ? std::string("unknown") : cwd.string()) + "), then in the package root (" + packageRoot() +
+         "); one inside a config file in the package root";
 }
 
 SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   YAML::Node root;
+  if (!std::filesystem::exists(path)) {
+    throw ConfigError("config file '" + path + "' does not exist; pass the path of a YAML file such as "
+                      "config/sim.yaml (" + pathLookupRule() + ")");
+  }
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw ConfigError("config file '" + path + "' does not exist or cannot be read; pass the "
+    throw ConfigError("config file '" + path + "' cannot be read (check its permissions); pass the "
                       "path of a YAML file such as config/sim.yaml");
   } catch (const YAML::Exception& e) {
     throw ConfigError("config file '" + path + "' is not valid YAML: " + e.what());
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  require(root.IsMap(), path, "the top level must be a mapping of keys to values");
+  // the keys of each section, checked before any is read: a misspelt key is refused, not
+  // silently left at its default
+  checkKeys(root, {"model_path", "control_steps", "motor", "terrain", "noise", "standing", "gantry"}, path);
+  checkKeys(root["motor"], {"delay_steps", "speed_limit"}, path, "motor.");
+  checkKeys(root["terrain"],
+            {"name", "seed", "random_cap", "gradual_cap", "gravel_cap", "sine_cap", "spawn_radius", "blend_width"},
+            path, "terrain.");
+  checkKeys(root["noise"], {"enabled", "seed", "joint_position", "joint_velocity", "gyro", "accelerometer"}, path,
+            "noise.");
+  checkKeys(root["standing"], {"motors", "ground_clearance"}, path, "standing.");
+  checkKeys(root["gantry"], {"start_held", "lift"}, path, "gantry.");
   SimConfig c;
   if (log) *log << "[sim config] " << path << "\n";
   Reader r(root, path, log);
@@ -128,10 +158,24 @@ SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   r.read("gantry.start_held", c.start_on_gantry);
   r.read("gantry.lift", c.gantry_lift);
 
-  require(c.control_steps >= 1, path, "control_steps must be >= 1");
-  require(c.motor.delay_steps >= 0, path, "motor.delay_steps must be >= 0");
-  require(c.terrain_config.spawn_radius >= 0 && c.terrain_config.blend_width > 0, path,
-          "terrain.spawn_radius must be >= 0 and terrain.blend_width > 0");
+  // ranges: NaN, inf and values the simulation cannot use are refused, naming the range
+  requireRange(c.control_steps, 1, 1000, path, "control_steps", "physics steps of 0.5 ms");
+  requireRange(c.motor.delay_steps, 0, 1000, path, "motor.delay_steps", "physics steps");
+  requireRange(c.terrain_config.random_cap, 0, 2, path, "terrain.random_cap", "m");
+  requireRange(c.terrain_config.gradual_cap, 0, 2, path, "terrain.gradual_cap", "m");
+  requireRange(c.terrain_config.gravel_cap, 0, 2, path, "terrain.gravel_cap", "m");
+  requireRange(c.terrain_config.sine_cap, 0, 2, path, "terrain.sine_cap", "m");
+  requireRange(c.terrain_config.spawn_radius, 0, 30, path, "terrain.spawn_radius", "m");
+  requireAbove(c.terrain_config.blend_width, 0, 30, path, "terrain.blend_width", "m");
+  requireRange(c.noise.joint_position, 0, 1, path, "noise.joint_position", "rad (a standard deviation)");
+  requireRange(c.noise.joint_velocity, 0, 10, path, "noise.joint_velocity", "rad/s (a standard deviation)");
+  requireRange(c.noise.gyro, 0, 10, path, "noise.gyro", "rad/s (a standard deviation)");
+  requireRange(c.noise.accelerometer, 0, 100, path, "noise.accelerometer", "m/s^2 (a standard deviation)");
+  for (std::size_t i = 0; i < c.standing.motors.size(); ++i) {
+    requireRange(c.standing.motors[i], -M_PI, M_PI, path, "standing.motors[" + std::to_string(i) + "]", "rad");
+  }
+  requireRange(c.standing.ground_clearance, 0, 0.5, path, "standing.ground_clearance", "m");
+  requireRange(c.gantry_lift, 0, 1, path, "gantry.lift", "m");
   terrainFromName(c.terrain);  // throws with the valid names
   return c;
 }

@@ -43,12 +43,23 @@ struct SimConfig {
 
 // reads a YAML file; every key is optional (defaults above). Writes each value to log, marking
 // the defaulted ones, when log is given. Throws ConfigError naming the file and key on a
-// missing file, bad YAML, or a value of the wrong type or range.
+// missing file, bad YAML, an unknown key (listing the valid ones), or a value of the wrong type
+// or out of its range (naming the range).
 SimConfig loadSimConfig(const std::string& path, std::ostream* log = nullptr);
 
 // the package root the core resolves relative paths against (the source tree at build time,
 // overridable with the environment variable CASSIE_IRL_ROOT)
 std::string packageRoot();
+// a path given by the user (a command-line argument): absolute paths as they are; a relative
+// path from the current directory when it exists there, else from the package root (also when it
+// exists in neither: the caller's "does not exist" error then names the package-root path, and
+// pathLookupRule() says where it was looked for)
 std::string resolvePath(const std::string& path);
+// a path written inside a config file (model_path, sim_config, trajectory, ...): relative paths
+// are package-relative, wherever the program runs
+std::string resolvePackagePath(const std::string& path);
+// "relative paths are looked up in the current directory (CWD), then in the package root (ROOT)",
+// for the errors of a file that does not exist
+std::string pathLookupRule();
 
 }  // namespace cassie_irl::sim
