@@ -86,8 +86,8 @@ TEST(MlpNetwork, BadFilesAreRefusedWithTheProblemNamed) {
   EXPECT_THROW(control::loadPolicyNetwork("/nonexistent/policy.yaml"), ConfigError);
   const std::string chain = writeFile("mlp_chain.yaml",
                                       "format: cassie_irl_mlp_v1\nlayers:\n"
-                                      "  - {weights: [[1, 0]], bias: [0]}\n"
-                                      "  - {weights: [[1, 0]], bias: [0]}\n");
+                                      "  - {weights: [[1, 0]], bias: [0], activation: linear}\n"
+                                      "  - {weights: [[1, 0]], bias: [0], activation: linear}\n");
   try {
     control::loadPolicyNetwork(chain);
     FAIL() << "no exception";
@@ -123,7 +123,7 @@ TEST(PolicyController, ExampleNetworkGivesASmallResidualOnTheStandingTarget) {
 TEST(PolicyController, RefusesANetworkOfTheWrongShape) {
   const std::string path = writeFile("mlp_shape.yaml",
                                      "format: cassie_irl_mlp_v1\nlayers:\n"
-                                     "  - {weights: [[1, 2]], bias: [0]}\n");
+                                     "  - {weights: [[1, 2]], bias: [0], activation: linear}\n");
   control::ControllerSpec spec;
   spec.mode = "policy";
   spec.policy_file = path;

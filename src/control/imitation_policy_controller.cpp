@@ -1,7 +1,5 @@
 #include "cassie_irl/control/imitation_policy_controller.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/model/mujoco_model.h"
@@ -20,11 +18,7 @@ ImitationPolicyController::ImitationPolicyController(const ImitationPolicyConfig
                       std::to_string(env::kObsDim) + "-d observation of env/imitation.h to " +
                       std::to_string(env::kActDim) + " motor residuals");
   }
-  const YAML::Node meta = from_text ? YAML::Load(config.policy_text) : YAML::LoadFile(file);
-  if (!meta["action_scale"]) {
-    throw ConfigError("policy file '" + file + "' has no action_scale; export it with train_sac (policy_mlp.yaml)");
-  }
-  action_scale_ = meta["action_scale"].as<double>();
+  action_scale_ = from_text ? parseActionScale(config.policy_text, file) : loadActionScale(file);
   reference_ = gait::ReferenceTrajectory::load(sim::resolvePath(config.trajectory));
   const model::LoadedModel m = model::loadMjcf(sim::resolvePath(config.model_path));
   if (m.model->nq != reference_.nq) {

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/yaml_config.h"
+#include "cassie_irl/sim/sim_config.h"
 
 namespace cassie_irl::control {
 
@@ -97,11 +99,29 @@ Eigen::VectorXd readVector(const YAML::Node& n, const std::string& file, const s
 
 std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std::string& path);
 
+namespace {
+
+// any yaml-cpp error left (a node of an unexpected kind) names the file too
+std::unique_ptr<PolicyNetwork> readNetwork(const YAML::Node& root, const std::string& path) {
+  try {
+    return networkFromYaml(root, path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("policy file '" + path + "': " + e.what() + " (see the format in control/policy_network.h)");
+  }
+}
+
+}  // namespace
+
+// the top-level keys the loaders read; every other top-level key is metadata (trained_by, ...)
+const std::vector<std::string> kReadTopKeys = {"format", "layers",  "input_mean", "input_std", "action_scale",
+                                               "kind",   "input",   "obs_dim",    "act_dim",   "version",
+                                               "observation"};
+
 std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw ConfigError("policy file '" + path +
                       "' does not exist; set the policy node's ~policy_file parameter to a "
-                      "cassie_irl_mlp_v1 YAML file (see config/policies/)");
+                      "cassie_irl_mlp_v1 YAML file (see config/policies/; " + sim::pathLookupRule() + ")");
   }
   YAML::Node root;
   try {
@@ -109,7 +129,7 @@ std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw ConfigError("policy file '" + path + "' is not valid YAML: " + e.what());
   }
-  return networkFromYaml(root, path);
+  return readNetwork(root, path);
 }
 
 std::unique_ptr<PolicyNetwork> parsePolicyNetwork(const std::string& text, const std::string& source) {
@@ -119,11 +139,63 @@ std::unique_ptr<PolicyNetwork> parsePolicyNetwork(const std::string& text, const
   } catch (const YAML::Exception& e) {
     throw ConfigError("policy file '" + source + "' is not valid YAML: " + e.what());
   }
-  return networkFromYaml(root, source);
+  return readNetwork(root, source);
 }
 
+namespace {
+
+MlpNetwork::Layer readLayer(const YAML::Node& ln, std::size_t i, const std::string& path) {
+  const std::string where = "layers[" + std::to_string(i) + "]";
+  auto fail = [&](const std::string& what) { throw ConfigError("policy file '" + path + "': " + where + what); };
+  if (!ln.IsMap()) fail(" must be a mapping with weights, bias and activation");
+  checkKeys(ln, {"weights", "bias", "activation"}, path, where + ".");
+  MlpNetwork::Layer layer;
+  const YAML::Node w = ln["weights"];
+  if (!w) fail(" has no weights (a list of rows, one per output)");
+  if (!w.IsSequence() || w.size() == 0) fail(".weights must be a list of rows");
+  const std::size_t rows = w.size();
+  const std::size_t cols = w[0].IsSequence() ? w[0].size() : 0;
+  layer.weights.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  for (std::size_t r = 0; r < rows; ++r) {
+    const Eigen::VectorXd row = readVector(w[r], path, where + ".weights[" + std::to_string(r) + "]");
+    if (static_cast<std::size_t>(row.size()) != cols) fail(".weights rows differ in length");
+    layer.weights.row(static_cast<Eigen::Index>(r)) = row.transpose();
+  }
+  if (!ln["bias"]) fail(" has no bias (a list of " + std::to_string(rows) + " entries, one per output)");
+  layer.bias = readVector(ln["bias"], path, where + ".bias");
+  // no default: a misspelt or forgotten activation must not make the layer linear unnoticed
+  if (!ln["activation"]) fail(" has no activation; give one of tanh | relu | linear");
+  std::string act;
+  try {
+    act = ln["activation"].as<std::string>();
+  } catch (const YAML::Exception&) {
+    fail(".activation must be one of tanh | relu | linear");
+  }
+  if (act == "tanh") {
+    layer.activation = MlpNetwork::Activation::kTanh;
+  } else if (act == "relu") {
+    layer.activation = MlpNetwork::Activation::kRelu;
+  } else if (act == "linear") {
+    layer.activation = MlpNetwork::Activation::kLinear;
+  } else {
+    fail(".activation '" + act + "' is unknown (tanh | relu | linear)");
+  }
+  return layer;
+}
+
+}  // namespace
+
 std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std::string& path) {
-  const std::string format = root["format"] ? root["format"].as<std::string>() : "";
+  if (!root.IsMap()) {
+    throw ConfigError("policy file '" + path + "': the top level must be a mapping (format, layers, ...)");
+  }
+  checkMisspeltKeys(root, kReadTopKeys, path);
+  std::string format;
+  try {
+    format = root["format"] ? root["format"].as<std::string>() : "";
+  } catch (const YAML::Exception&) {
+    format = "(not a string)";
+  }
   if (format != "cassie_irl_mlp_v1") {
     throw ConfigError("policy file '" + path + "': format '" + format +
                       "' is not supported (expected format: cassie_irl_mlp_v1)");
@@ -133,38 +205,7 @@ std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std
     throw ConfigError("policy file '" + path + "': 'layers' must be a non-empty list");
   }
   std::vector<MlpNetwork::Layer> layers;
-  for (std::size_t i = 0; i < layers_node.size(); ++i) {
-    const YAML::Node ln = layers_node[i];
-    const std::string where = "layers[" + std::to_string(i) + "]";
-    MlpNetwork::Layer layer;
-    const YAML::Node w = ln["weights"];
-    if (!w || !w.IsSequence() || w.size() == 0) {
-      throw ConfigError("policy file '" + path + "': " + where + ".weights must be a list of rows");
-    }
-    const std::size_t rows = w.size();
-    const std::size_t cols = w[0].size();
-    layer.weights.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-    for (std::size_t r = 0; r < rows; ++r) {
-      const Eigen::VectorXd row = readVector(w[r], path, where + ".weights[" + std::to_string(r) + "]");
-      if (static_cast<std::size_t>(row.size()) != cols) {
-        throw ConfigError("policy file '" + path + "': " + where + ".weights rows differ in length");
-      }
-      layer.weights.row(static_cast<Eigen::Index>(r)) = row.transpose();
-    }
-    layer.bias = readVector(ln["bias"], path, where + ".bias");
-    const std::string act = ln["activation"] ? ln["activation"].as<std::string>() : "linear";
-    if (act == "tanh") {
-      layer.activation = MlpNetwork::Activation::kTanh;
-    } else if (act == "relu") {
-      layer.activation = MlpNetwork::Activation::kRelu;
-    } else if (act == "linear") {
-      layer.activation = MlpNetwork::Activation::kLinear;
-    } else {
-      throw ConfigError("policy file '" + path + "': " + where + ".activation '" + act +
-                        "' is unknown (tanh | relu | linear)");
-    }
-    layers.push_back(std::move(layer));
-  }
+  for (std::size_t i = 0; i < layers_node.size(); ++i) layers.push_back(readLayer(layers_node[i], i, path));
   Eigen::VectorXd mean, stddev;
   if (root["input_mean"]) mean = readVector(root["input_mean"], path, "input_mean");
   if (root["input_std"]) stddev = readVector(root["input_std"], path, "input_std");
@@ -175,18 +216,41 @@ std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std
   }
 }
 
+namespace {
+
+double actionScaleOf(const std::string& text, const std::string& source, bool is_file) {
+  YAML::Node meta;
+  try {
+    meta = is_file ? YAML::LoadFile(text) : YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("policy file '" + source + "' is not valid YAML: " + e.what());
+  }
+  if (!meta.IsMap() || !meta["action_scale"]) {
+    throw ConfigError("policy file '" + source +
+                      "' has no action_scale (rad per unit of output); export it with train_sac (policy_mlp.yaml) "
+                      "or add action_scale: <the env config's action_scale>");
+  }
+  double scale = 0.0;
+  readKey(meta, "action_scale", scale, source);
+  requireAbove(scale, 0.0, kMaxActionScale, source, "action_scale", "rad per unit of policy output");
+  return scale;
+}
+
+}  // namespace
+
 }  // namespace cassie_irl::control
 
 namespace cassie_irl::control {
 
+double loadActionScale(const std::string& path) { return actionScaleOf(path, path, true); }
+double parseActionScale(const std::string& text, const std::string& source) {
+  return actionScaleOf(text, source, false);
+}
+
 ImitationPolicyFile loadImitationPolicyFile(const std::string& path, int obs_dim, int act_dim) {
   ImitationPolicyFile p;
   p.network = loadPolicyNetwork(path);
-  const YAML::Node meta = YAML::LoadFile(path);
-  if (!meta["action_scale"]) {
-    throw ConfigError("policy file '" + path + "' has no action_scale; export it with train_sac (policy_mlp.yaml)");
-  }
-  p.action_scale = meta["action_scale"].as<double>();
+  p.action_scale = loadActionScale(path);
   if (p.network->inputSize() != obs_dim || p.network->outputSize() != act_dim) {
     throw ConfigError("policy file '" + path + "' maps " + std::to_string(p.network->inputSize()) + " -> " +
                       std::to_string(p.network->outputSize()) + "; the reference-tracking MDP needs " +

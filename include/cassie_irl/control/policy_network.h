@@ -8,8 +8,10 @@
 //   layers:                      # applied in order: y = act(W x + b)
 //     - weights: [[...], ...]    # out x in, row-major (one list per output)
 //       bias: [...]              # out
-//       activation: tanh         # tanh | relu | linear
-// evaluated in double precision with Eigen.
+//       activation: tanh         # tanh | relu | linear (required)
+// evaluated in double precision with Eigen. A layer holds exactly these three keys; every other
+// top-level key is metadata (action_scale, trained_by, ...), except one that looks like a
+// misspelling of a key the loaders read (`input_means`, `actoin_scale`), which is refused.
 #pragma once
 
 #include <Eigen/Core>
@@ -54,7 +56,8 @@ class MlpNetwork : public PolicyNetwork {
 };
 
 // reads a network file; throws ConfigError naming the file and the problem (missing file, bad
-// YAML, unknown format or activation, sizes that do not chain)
+// YAML, unknown format, a layer's unknown key or missing or unknown activation, sizes that do
+// not chain)
 std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path);
 // the same from the file's text (e.g. weights received on a topic); `source` names it in errors
 std::unique_ptr<PolicyNetwork> parsePolicyNetwork(const std::string& text, const std::string& source);
@@ -68,5 +71,13 @@ struct ImitationPolicyFile {
 // throws ConfigError naming the file: no action_scale, or a network of sizes other than
 // obs_dim -> act_dim
 ImitationPolicyFile loadImitationPolicyFile(const std::string& path, int obs_dim, int act_dim);
+
+// the largest action_scale accepted (rad of residual per unit of policy output), in policy files
+// and env configs alike
+constexpr double kMaxActionScale = 2.0;
+// the top-level action_scale of a policy file (or of its text, e.g. weights on a topic);
+// throws ConfigError naming the file when it is missing, not a number, or outside (0, 2]
+double loadActionScale(const std::string& path);
+double parseActionScale(const std::string& text, const std::string& source);
 
 }  // namespace cassie_irl::control
