@@ -8,6 +8,7 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
+#include "cassie_irl/control/policy_network.h"
 
 namespace cassie_irl::env {
 namespace {
@@ -101,6 +102,12 @@ ImitationTerms ImitationStreamView::reward(const sim::SensorSnapshot& next_state
 
 ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream* log) {
   const YAML::Node n = loadYamlFile(path, "imitation env config");
+  // the keys this loader owns, checked before any is read (reward_terms' own keys: rewards.cpp)
+  checkKeys(n, {"sim_config", "trajectory", "episode_steps", "min_height", "min_reward", "random_phase",
+                "action_scale", "seed", "reward", "reward_terms", "terrain", "terrain_maps", "terrain_mix"},
+            path);
+  checkKeys(n["reward"], {"c_joint", "c_com", "c_orient", "joint_scale", "joint_weights", "com_scale", "orient_scale"},
+            path, "reward.");
   ImitationEnvConfig c;
   std::string sim_path = "config/sim.yaml";
   auto read = [&](const YAML::Node& node, const std::string& key, auto& value) {
@@ -122,8 +129,27 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
   read(r, "joint_scale", c.reward.joint_scale);
   read(r, "com_scale", c.reward.com_scale);
   read(r, "orient_scale", c.reward.orient_scale);
-  if (r && r["joint_weights"]) c.reward.joint_weights = r["joint_weights"].as<std::array<double, 5>>();
-  if (c.episode_steps < 1) throw ConfigError("config '" + path + "': episode_steps must be >= 1");
+  if (r && r["joint_weights"]) {
+    try {
+      c.reward.joint_weights = r["joint_weights"].as<std::array<double, 5>>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError("config '" + path + "': reward.joint_weights must be a list of 5 numbers (per leg: hip roll, "
+                        "hip yaw, hip pitch, knee, foot)");
+    }
+  }
+  requireRange(c.episode_steps, 1, 1e7, path, "episode_steps", "control steps");
+  requireRange(c.min_height, 0, 1.2, path, "min_height", "m");
+  requireRange(c.min_reward, 0, 10, path, "min_reward");
+  requireAbove(c.action_scale, 0, control::kMaxActionScale, path, "action_scale", "rad per unit of policy output");
+  requireRange(c.reward.c_joint, 0, 10, path, "reward.c_joint");
+  requireRange(c.reward.c_com, 0, 10, path, "reward.c_com");
+  requireRange(c.reward.c_orient, 0, 10, path, "reward.c_orient");
+  requireRange(c.reward.joint_scale, 0, 1e4, path, "reward.joint_scale");
+  requireRange(c.reward.com_scale, 0, 1e4, path, "reward.com_scale");
+  requireRange(c.reward.orient_scale, 0, 1e4, path, "reward.orient_scale");
+  for (std::size_t i = 0; i < c.reward.joint_weights.size(); ++i) {
+    requireRange(c.reward.joint_weights[i], 0, 10, path, "reward.joint_weights[" + std::to_string(i) + "]");
+  }
   c.reward_terms = loadRewardTermsConfig(n["reward_terms"], path, log);
   read(n, "terrain", c.terrain);
   std::string maps = "per_episode";
@@ -138,7 +164,8 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
       throw ConfigError("config '" + path + "': terrain_mix must be a list of terrain names");
     }
   }
-  c.sim = sim::loadSimConfig(sim::resolvePath(sim_path), log);
+  // sim_config is a reference inside the file: package-relative
+  c.sim = sim::loadSimConfig(sim::resolvePackagePath(sim_path), log);
   if (!c.terrain.empty() && c.terrain != "mixed") {
     sim::terrainFromName(c.terrain);  // throws, listing the valid names
     c.sim.terrain = c.terrain;
@@ -155,7 +182,7 @@ ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
     : config_(config),
       reference_(reference ? std::move(reference)
                            : std::make_shared<const gait::ReferenceTrajectory>(
-                                 gait::ReferenceTrajectory::load(sim::resolvePath(config.trajectory)))),
+                                 gait::ReferenceTrajectory::load(sim::resolvePackagePath(config.trajectory)))),
       sim_(config.sim),
       rng_(config.seed),
       height_(config.sim.model_path),

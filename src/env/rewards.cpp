@@ -25,19 +25,6 @@ double quatDistance(const std::array<double, 4>& q, const Eigen::Vector4d& r) {
   return std::sqrt(std::min(plus, minus));
 }
 
-void checkKeys(const YAML::Node& node, const std::vector<std::string>& allowed, const std::string& where,
-               const std::string& file) {
-  if (!node || !node.IsMap()) return;
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw ConfigError("config '" + file + "': unknown key '" + where + key + "'; valid keys are: " + list);
-    }
-  }
-}
-
 }  // namespace
 
 double handReward(const sim::SensorSnapshot& next, const double* action, int act_dim, const HandRewardConfig& c) {
@@ -99,7 +86,7 @@ RewardTermsConfig loadRewardTermsConfig(const YAML::Node& node, const std::strin
     return c;
   }
   if (!node.IsMap()) throw ConfigError("config '" + file + "': reward_terms must be a map of term -> {weight, ...}");
-  checkKeys(node, {"imitation", "hand", "learned", "regulariser"}, "reward_terms.", file);
+  checkKeys(node, {"imitation", "hand", "learned", "regulariser"}, file, "reward_terms.");
   c.w_imitation = 0.0;
   auto weight = [&](const char* term, double& w) {
     const YAML::Node t = node[term];
@@ -108,20 +95,23 @@ RewardTermsConfig loadRewardTermsConfig(const YAML::Node& node, const std::strin
       throw ConfigError("config '" + file + "': reward_terms." + term + " needs a weight, e.g. {weight: 1.0}");
     }
     readKey(t, "weight", w, file, log, std::string("reward_terms.") + term + ".");
-    if (!std::isfinite(w)) throw ConfigError("config '" + file + "': reward_terms." + term + ".weight is not finite");
+    requireRange(w, -1e6, 1e6, file, std::string("reward_terms.") + term + ".weight");
   };
   weight("imitation", c.w_imitation);
-  checkKeys(node["imitation"], {"weight"}, "reward_terms.imitation.", file);
+  checkKeys(node["imitation"], {"weight"}, file, "reward_terms.imitation.");
   weight("hand", c.w_hand);
   if (const YAML::Node h = node["hand"]) {
-    checkKeys(h, {"weight", "speed", "alive", "control"}, "reward_terms.hand.", file);
+    checkKeys(h, {"weight", "speed", "alive", "control"}, file, "reward_terms.hand.");
     readKey(h, "speed", c.hand.speed, file, log, "reward_terms.hand.");
     readKey(h, "alive", c.hand.alive, file, log, "reward_terms.hand.");
     readKey(h, "control", c.hand.control, file, log, "reward_terms.hand.");
+    requireRange(c.hand.speed, -1e6, 1e6, file, "reward_terms.hand.speed");
+    requireRange(c.hand.alive, -1e6, 1e6, file, "reward_terms.hand.alive");
+    requireRange(c.hand.control, -1e6, 1e6, file, "reward_terms.hand.control");
   }
   weight("learned", c.w_learned);
   if (const YAML::Node l = node["learned"]) {
-    checkKeys(l, {"weight", "file"}, "reward_terms.learned.", file);
+    checkKeys(l, {"weight", "file"}, file, "reward_terms.learned.");
     readKey(l, "file", c.learned_file, file, log, "reward_terms.learned.");
     if (c.learned_file.empty()) {
       throw ConfigError("config '" + file + "': reward_terms.learned needs a file (a cassie_irl_mlp_v1 reward, e.g. "
@@ -130,7 +120,7 @@ RewardTermsConfig loadRewardTermsConfig(const YAML::Node& node, const std::strin
   }
   weight("regulariser", c.w_regulariser);
   if (const YAML::Node v = node["regulariser"]) {
-    checkKeys(v, {"weight", "form"}, "reward_terms.regulariser.", file);
+    checkKeys(v, {"weight", "form"}, file, "reward_terms.regulariser.");
     std::string form = "paper";
     readKey(v, "form", form, file, log, "reward_terms.regulariser.");
     if (form == "paper") c.regulariser.form = RegulariserForm::kPaper;
@@ -148,7 +138,7 @@ RewardSum::RewardSum(const RewardTermsConfig& config, std::shared_ptr<const gait
   if (!load_learned) return;
   if (!config_.learned_file.empty()) {
     learned_ = std::make_unique<rl::RewardModel>(
-        rl::RewardModel::fromFile(sim::resolvePath(config_.learned_file), obs_dim, act_dim));
+        rl::RewardModel::fromFile(sim::resolvePackagePath(config_.learned_file), obs_dim, act_dim));
   } else if (config_.w_learned != 0) {
     throw ConfigError("reward_terms.learned has weight " + std::to_string(config_.w_learned) + " but no file");
   }

@@ -19,18 +19,22 @@ void GaitParams::validate() const {
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw ConfigError("gait parameter " + what);
   };
-  need(samples_per_cycle >= 4, "samples_per_cycle must be >= 4");
-  need(control_dt > 0, "control_dt must be > 0");
+  need(samples_per_cycle >= 4 && samples_per_cycle <= 10000, "samples_per_cycle must be within [4, 10000]");
+  need(control_dt > 0 && control_dt <= 1, "control_dt must be within (0, 1] s");
   need(stride >= 0 && stride <= 1.2, "stride must be within [0, 1.2] m");
   need(step_height >= 0 && step_height <= 0.3, "step_height must be within [0, 0.3] m");
   need(pelvis_height > 0.6 && pelvis_height < 1.1, "pelvis_height must be within (0.6, 1.1) m");
-  need(std::abs(lateral_sway) < 0.15, "lateral_sway must be below 0.15 m");
+  need(std::abs(lateral_sway) < 0.15, "lateral_sway must be within (-0.15, 0.15) m");
+  need(std::abs(foot_x_offset) <= 0.3, "foot_x_offset must be within [-0.3, 0.3] m");
   need(foot_spacing > 0.1 && foot_spacing < 0.5, "foot_spacing must be within (0.1, 0.5) m");
   need(swing_fraction > 0 && swing_fraction <= 0.5, "swing_fraction must be within (0, 0.5]");
 }
 
 GaitParams loadGaitParams(const std::string& path, std::ostream* log) {
   const YAML::Node n = loadYamlFile(path, "gait parameters");
+  checkKeys(n, {"samples_per_cycle", "control_dt", "stride", "step_height", "pelvis_height", "lateral_sway",
+                "foot_spacing", "swing_fraction", "foot_x_offset", "pd_feedforward"},
+            path);
   GaitParams p;
   auto read = [&](const char* key, auto& value) { readKey(n, key, value, path, log); };
   read("samples_per_cycle", p.samples_per_cycle);
@@ -43,7 +47,11 @@ GaitParams loadGaitParams(const std::string& path, std::ostream* log) {
   read("swing_fraction", p.swing_fraction);
   read("foot_x_offset", p.foot_x_offset);
   read("pd_feedforward", p.pd_feedforward);
-  p.validate();
+  try {
+    p.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError("config '" + path + "': " + e.what() + " (fix the value in the file)");
+  }
   return p;
 }
 

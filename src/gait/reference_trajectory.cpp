@@ -8,9 +8,11 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/gait/cassie_ik.h"
 #include "cassie_irl/model/inverse_dynamics.h"
 #include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/sim/sim_config.h"
 
 namespace cassie_irl::gait {
 namespace {
@@ -111,8 +113,8 @@ ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik,
 }
 
 void ReferenceTrajectory::save(const std::string& path) const {
-  std::ofstream f(path);
-  if (!f) throw ConfigError("cannot write reference trajectory '" + path + "'");
+  AtomicFileWriter out(path);  // the previous file stays until the whole trajectory is written
+  std::ostream& f = out.stream();
   f << kMagic << "\n";
   f << "# nq: " << nq << "\n# nv: " << nv << "\n# samples: " << size() << "\n";
   f << std::setprecision(12);
@@ -144,7 +146,7 @@ void ReferenceTrajectory::save(const std::string& path) const {
     for (double v : s.motor_torque) f << "," << v;
     f << "\n";
   }
-  if (!f) throw ConfigError("writing reference trajectory '" + path + "' failed (disk full?)");
+  out.commit();
 }
 
 ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
@@ -152,7 +154,7 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
   if (!f) {
     throw ConfigError("reference trajectory '" + path + "' does not exist or cannot be read; "
                       "make one with make_gait (see the README) or point the config at "
-                      "config/gait/walk.traj");
+                      "config/gait/walk.traj (" + sim::pathLookupRule() + ")");
   }
   auto fail = [&](int line, const std::string& what) {
     throw ConfigError("reference trajectory '" + path + "', line " + std::to_string(line) + ": " + what);
@@ -170,6 +172,7 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     const auto colon = line.find(": ");
     if (colon != std::string::npos) meta[line.substr(2, colon - 2)] = line.substr(colon + 2);
   }
+  const int header_lines = lineno;
   ReferenceTrajectory t;
   try {
     t.nq = std::stoi(meta.at("nq"));
@@ -231,6 +234,26 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
       for (double& m : s.motor_torque) m = v[c++];
     }
     t.samples.push_back(std::move(s));
+  }
+  // a file cut at a row boundary parses: only the header's count tells it is short
+  if (meta.count("samples")) {
+    std::size_t used = 0;
+    long declared = -1;
+    try {
+      declared = std::stol(meta["samples"], &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != meta["samples"].size() || declared < 0) {
+      fail(header_lines, "the header's samples: '" + meta["samples"] + "' is not a count");
+    }
+    if (declared != t.size()) {
+      fail(lineno, "holds " + std::to_string(t.size()) + " sample rows but its header says samples: " +
+                       std::to_string(declared) + " (the file was cut short or edited); regenerate it with make_gait "
+                       "or restore it (e.g. git checkout " + path + ")");
+    }
+  } else if (!v1) {
+    fail(header_lines, "the header lacks samples: (the row count); regenerate the file with make_gait");
   }
   if (t.size() < 4) fail(lineno, "holds " + std::to_string(t.size()) + " samples; a cycle needs at least 4");
   return t;
