@@ -206,6 +206,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_env.cpp
     test/test_standing.cpp
     test/test_adaptation.cpp
+    test/test_config_validation.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_core cassie_irl_core)
   # the adaptation study runner end to end (scripts/run_study.py driving train_sac and eval_adaptation)
@@ -223,6 +224,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_main.cpp
     test/test_sac.cpp
     test/test_ipmd.cpp
+    test/test_config_validation_learn.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_learn cassie_irl_learn)
   catkin_add_gtest(test_analysis test/test_main.cpp test/test_analysis.cpp

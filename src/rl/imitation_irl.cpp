@@ -20,12 +20,22 @@ namespace fs = std::filesystem;
 
 ImitationIrlConfig loadImitationIrlConfig(const std::string& path, std::ostream* log) {
   const YAML::Node n = loadYamlFile(path, "stage-two (IPMD on Cassie) config");
+  // the top level: this loader's keys and the sections loadSacConfig, loadIpmdConfig and
+  // loadLearnerConfig check
+  checkKeys(n, {"env_config", "num_envs", "env_threads", "sac", "ipmd", "learner"}, path);
   ImitationIrlConfig c;
   c.config_path = path;
   readKey(n, "env_config", c.env_config, path, log, "");
   readKey(n, "num_envs", c.num_envs, path, log, "");
   readKey(n, "env_threads", c.env_threads, path, log, "");
-  if (c.num_envs < 1 || c.env_threads < 1) throw ConfigError("config '" + path + "': num_envs and env_threads must be >= 1");
+  requireRange(c.num_envs, 1, 1024, path, "num_envs");
+  requireRange(c.env_threads, 1, 1024, path, "env_threads");
+  // each section is required: without one its loader would read the top level as its own
+  for (const char* section : {"sac", "ipmd", "learner"}) {
+    if (!n[section]) {
+      throw ConfigError("config '" + path + "': the section '" + section + ":' is missing (see config/ipmd_cassie.yaml)");
+    }
+  }
   c.sac = loadSacConfig(path, log);
   c.ipmd = loadIpmdConfig(path, log);
   c.learner = loadLearnerConfig(path, log);
@@ -38,9 +48,10 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
   const LearnerConfig& lc = c.learner;
   if (lc.out_dir.empty()) throw ConfigError("learner.out_dir must name a folder for the stage-two run");
   fs::create_directories(lc.out_dir);
-  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(c.env_config), &std::cout);
+  // references inside the config file: package-relative
+  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePackagePath(c.env_config), &std::cout);
   auto reference = std::make_shared<const gait::ReferenceTrajectory>(
-      gait::ReferenceTrajectory::load(sim::resolvePath(ec.trajectory)));
+      gait::ReferenceTrajectory::load(sim::resolvePackagePath(ec.trajectory)));
   std::vector<std::unique_ptr<env::Env>> envs;
   for (int i = 0; i < c.num_envs; ++i) {
     env::ImitationEnvConfig e = ec;
