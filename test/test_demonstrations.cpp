@@ -4,6 +4,9 @@
 #include <rosbag/bag.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "cassie_irl/common/errors.h"
@@ -22,7 +25,7 @@ struct Recorded {
 // runs the imitation MDP from phase 0 with small random residuals and writes what the graph
 // would record: a state per step and the PD target answering it
 Recorded recordEpisode(int steps, std::uint64_t episode, rosbag::Bag& bag,
-                       bool drop_one_state = false, bool short_target = false) {
+                       bool drop_one_state = false, bool short_target = false, bool huge_velocity = false) {
   env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
   c.random_phase = false;
   env::ImitationEnv e(c);
@@ -38,6 +41,7 @@ Recorded recordEpisode(int steps, std::uint64_t episode, rosbag::Bag& bag,
     meta.step = static_cast<std::uint64_t>(k);
     CassieState state;
     graph::createStateMsg(e.sim().sensors(), meta, state);
+    if (huge_velocity && k == 2) state.joint_velocity[3] = 1e39;  // finite, but no float holds it
     if (!(drop_one_state && k == 2)) bag.write("/cassie/state", meta.stamp, state);
     if (k == steps) break;
     std::vector<double> a(env::kActDim);
@@ -118,4 +122,84 @@ TEST(Demonstrations, BadBagsAreRefusedWithTheReason) {
     recordEpisode(4, 0, bag, false, /*short_target=*/true);
   }
   expectError(path, "PD target of episode 0 step 1");
+}
+
+TEST(Demonstrations, AValueTooLargeForAFloatIsRefusedNamingTheStep) {
+  const std::string path = "/tmp/cassie_irl_test_huge_demo.bag";
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    recordEpisode(4, 0, bag, false, false, /*huge_velocity=*/true);
+  }
+  try {
+    graph::readDemonstrations(path, {});
+    FAIL() << "a value of 1e39 was accepted (it becomes inf in the float transitions)";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find("episode 0 step 1"), std::string::npos) << m;  // the next observation of step 1
+    EXPECT_NE(m.find("too large for the float"), std::string::npos) << m;
+  }
+}
+
+TEST(Demonstrations, GarbledAndTruncatedBagsAreRefusedWithTheBagAndTheFix) {
+  const std::string good = "/tmp/cassie_irl_test_garble_src.bag";
+  {
+    rosbag::Bag bag(good, rosbag::bagmode::Write);
+    recordEpisode(6, 0, bag);
+  }
+  std::string bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_GT(bytes.size(), 4096u);
+  const std::string path = "/tmp/cassie_irl_test_garbled.bag";
+  // a few garbled bytes anywhere after the bag's header: either the damage is harmless, or the
+  // reader refuses the bag with a ConfigError naming it and `rosbag check` (never a bare
+  // std::bad_alloc or "Buffer Overrun")
+  std::mt19937 rng(7);
+  int refused = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::string garbled = bytes;
+    const std::size_t at = std::uniform_int_distribution<std::size_t>(4096, bytes.size() - 8)(rng);
+    for (std::size_t i = 0; i < 4; ++i) garbled[at + i] = static_cast<char>(0xff);
+    std::ofstream(path, std::ios::binary) << garbled;
+    try {
+      graph::readDemonstrations(path, {});
+    } catch (const ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path), std::string::npos) << m;
+      ++refused;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "garbled at byte " << at << ": " << e.what() << " (not a ConfigError naming the bag)";
+    }
+  }
+  EXPECT_GT(refused, 0);
+  // every garble of an array length deserialises into a huge allocation or an overrun: the
+  // message then names the damaged message and the fix
+  {
+    std::string garbled = bytes;
+    for (std::size_t at = 4096; at + 8 < garbled.size(); at += 97) garbled[at] = static_cast<char>(0x7f);
+    std::ofstream(path, std::ios::binary) << garbled;
+    try {
+      graph::readDemonstrations(path, {});
+      ADD_FAILURE() << "a bag garbled every 97 bytes was accepted";
+    } catch (const ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path), std::string::npos) << m;
+      EXPECT_TRUE(m.find("rosbag check") != std::string::npos || m.find("rosbag reindex") != std::string::npos ||
+                  m.find("episode") != std::string::npos)
+          << m;
+    }
+  }
+  // a bag whose recording was cut off (no index at its end)
+  std::ofstream(path, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  try {
+    graph::readDemonstrations(path, {});
+    FAIL() << "half a bag was accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find("rosbag reindex " + path), std::string::npos) << m;
+  }
 }

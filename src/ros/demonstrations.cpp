@@ -3,7 +3,12 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <limits>
 #include <map>
+#include <sstream>
 #include <utility>
 
 #include "cassie_irl/common/errors.h"
@@ -22,6 +27,51 @@ struct RecordedState {
   double stamp = 0.0;
 };
 
+using Key = std::pair<std::uint64_t, std::uint64_t>;  // (episode, step)
+using Fail = std::function<void(const std::string&)>;
+
+// one message of the bag into states or targets; fail() throws
+void readMessage(const rosbag::MessageInstance& m, const DemonstrationReaderConfig& c,
+                 std::map<Key, RecordedState>& states, std::map<Key, sim::PdTarget>& targets, const Fail& fail) {
+  std::string error;
+  if (m.getTopic() == c.state_topic) {
+    const auto msg = m.instantiate<CassieState>();
+    if (!msg) fail("topic " + c.state_topic + " does not carry cassie_irl/CassieState");
+    RecordedState r;
+    if (!readStateMsg(*msg, r.snapshot, &error)) {
+      fail("state of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
+    }
+    r.done = msg->done;
+    r.reason = msg->done_reason;
+    r.stamp = msg->header.stamp.toSec();
+    states[{msg->episode, msg->step}] = r;
+  } else {
+    const auto msg = m.instantiate<PDTarget>();
+    if (!msg) fail("topic " + c.target_topic + " does not carry cassie_irl/PDTarget");
+    sim::PdTarget t;
+    if (!readPdTargetMsg(*msg, t, &error)) {
+      fail("PD target of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
+    }
+    if (msg->mode == PDTarget::MODE_DAMPING) return;  // the safety fallback is no demonstration
+    targets[{msg->episode, msg->step}] = t;
+  }
+}
+
+// the transitions are stored as floats: a finite double beyond float's range would become inf
+void requireFloat(const std::vector<double>& v, const std::string& what, const RecordedStep& r, const Fail& fail) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!(std::abs(v[i]) <= kMax)) {
+      std::ostringstream value;
+      value << v[i];
+      fail("the " + what + " of episode " + std::to_string(r.episode) + " step " + std::to_string(r.step) + " holds " +
+           value.str() + " at index " + std::to_string(i) +
+           ", which is not finite or too large for the float transitions (|x| <= 3.4e38); the recording is "
+           "corrupt: record the episode again");
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& c,
@@ -30,36 +80,39 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
   rosbag::Bag bag;
   try {
     bag.open(bag_path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagUnindexedException& e) {
+    fail(std::string("has no index (") + e.what() + "): its recording was cut off; repair it with `rosbag reindex " +
+         bag_path + "` (which keeps the original as .orig.bag) and read it again");
   } catch (const rosbag::BagException& e) {
-    fail(std::string("cannot be read (") + e.what() + "); record one with launch/demonstrations.launch");
+    if (!std::filesystem::exists(bag_path)) {
+      fail(std::string("cannot be read (") + e.what() + "): there is no such file; record one with "
+           "launch/demonstrations.launch");
+    }
+    // a recording cut off (killed, disk full) leaves a bag without its index at the end
+    fail(std::string("cannot be read (") + e.what() + "); check it with `rosbag check " + bag_path +
+         "`; a bag whose recording was cut off is repaired with `rosbag reindex " + bag_path + "`");
   }
-  using Key = std::pair<std::uint64_t, std::uint64_t>;  // (episode, step)
   std::map<Key, RecordedState> states;
   std::map<Key, sim::PdTarget> targets;
-  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{c.state_topic, c.target_topic}));
-  for (const rosbag::MessageInstance& m : view) {
-    std::string error;
-    if (m.getTopic() == c.state_topic) {
-      const auto msg = m.instantiate<CassieState>();
-      if (!msg) fail("topic " + c.state_topic + " does not carry cassie_irl/CassieState");
-      RecordedState r;
-      if (!readStateMsg(*msg, r.snapshot, &error)) {
-        fail("state of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
-      }
-      r.done = msg->done;
-      r.reason = msg->done_reason;
-      r.stamp = msg->header.stamp.toSec();
-      states[{msg->episode, msg->step}] = r;
-    } else {
-      const auto msg = m.instantiate<PDTarget>();
-      if (!msg) fail("topic " + c.target_topic + " does not carry cassie_irl/PDTarget");
-      sim::PdTarget t;
-      if (!readPdTargetMsg(*msg, t, &error)) {
-        fail("PD target of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
-      }
-      if (msg->mode == PDTarget::MODE_DAMPING) continue;  // the safety fallback is no demonstration
-      targets[{msg->episode, msg->step}] = t;
+  // where the reading stands, for the message of a damaged bag
+  long index = -1;
+  std::string topic;
+  try {
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{c.state_topic, c.target_topic}));
+    for (const rosbag::MessageInstance& m : view) {
+      ++index;
+      topic = m.getTopic();
+      readMessage(m, c, states, targets, fail);
     }
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // garbled bytes surface as ros::serialization's "Buffer Overrun", a std::bad_alloc of a
+    // garbled array length, or a rosbag::BagFormatException
+    const std::string where =
+        index < 0 ? std::string("its index") : "message " + std::to_string(index) + (topic.empty() ? "" : " on " + topic);
+    fail("is damaged: " + where + " cannot be read (" + e.what() + "); check the file with `rosbag check " + bag_path +
+         "`, try `rosbag reindex " + bag_path + "` if its recording was cut off, else record it again");
   }
   if (states.empty()) fail("no messages on " + c.state_topic + " (record the state topic, e.g. with launch/demonstrations.launch)");
   if (targets.empty()) fail("no messages on " + c.target_topic + " (record the PD-target topic too)");
@@ -100,6 +153,7 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
 rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const DemonstrationReaderConfig& c,
                                     DemonstrationStats* stats) {
   const std::vector<RecordedStep> steps = readRecordedSteps(bag_path, c, stats);
+  const Fail fail = [&](const std::string& what) { throw ConfigError("demonstration bag '" + bag_path + "': " + what); };
   const model::LoadedModel lm = model::loadMjcf(sim::resolvePath(c.model_path));
   const env::ImitationStreamView view_of(
       std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(c.trajectory))),
@@ -110,6 +164,9 @@ rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const Demonstra
     view_of.observation(r.state, r.step, obs.data());
     view_of.observation(r.next_state, r.step + 1, next.data());
     view_of.action(r.target.q, r.step, action.data());
+    requireFloat(obs, "observation", r, fail);
+    requireFloat(next, "next observation", r, fail);
+    requireFloat(action, "action", r, fail);
     const bool terminal = r.next_done && r.next_done_reason != CassieState::DONE_TIME_LIMIT;
     buffer.add(obs.data(), action.data(), 0.0, next.data(), terminal);
   }

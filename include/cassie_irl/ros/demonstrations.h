@@ -45,15 +45,17 @@ struct RecordedStep {
 // every (state, answering target, next state) triple of each episode, in (episode, step) order.
 // A target answering an episode's last state (done) or one whose next state is not in the bag
 // (cut at the end) makes no step; damping (safety fallback) targets are skipped. Throws
-// ConfigError naming the bag and the problem: unreadable bag, no messages on a topic, a message
-// of another type on it, a target answering no recorded state, arrays of the wrong size, a
+// ConfigError naming the bag and the problem: unreadable bag (with `rosbag check` / `rosbag
+// reindex` to repair it), a damaged message (its index and topic), no messages on a topic, a
+// message of another type on it, a target answering no recorded state, arrays of the wrong size, a
 // non-finite value, no complete triple. Only config.state_topic and config.target_topic are used.
 std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& config,
                                             DemonstrationStats* stats = nullptr);
 
 // reads every (state, answering target, next state) triple of each episode into a buffer.
 // Throws ConfigError naming the bag and the problem: unreadable bag, no messages on a topic, a
-// target answering no recorded state, arrays of the wrong size, a non-finite value.
+// target answering no recorded state, arrays of the wrong size, a non-finite value, or a value
+// beyond float's range (the buffer stores floats), naming the episode and step.
 rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const DemonstrationReaderConfig& config,
                                     DemonstrationStats* stats = nullptr);
 
