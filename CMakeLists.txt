@@ -41,6 +41,7 @@ add_library(cassie_irl_core
   src/model/standing_pose.cpp
   src/model/urdf_model.cpp
   src/sim/motor_model.cpp
+  src/sim/pd_target_limits.cpp
   src/sim/terrain.cpp
   src/sim/sim_config.cpp
   src/sim/cassie_sim.cpp
@@ -199,6 +200,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_main.cpp
     test/test_model.cpp
     test/test_motor_model.cpp
+    test/test_pd_target_limits.cpp
     test/test_terrain.cpp
     test/test_cassie_sim.cpp
     test/test_config.cpp
