@@ -285,5 +285,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/walk.test ARGS policy:=irl DEPENDENCIES sim_bridge policy)
   # the standard tools on every topic of the graph
   add_rostest(test/rostest/topics.test DEPENDENCIES sim_bridge policy reward_net)
+  # sim_bridge's target intake (issue 20, items 7 and 12): one test binary, two launch files
+  add_executable(test_target_intake test/rostest/test_target_intake.cpp)
+  target_include_directories(test_target_intake PRIVATE ${GTEST_INCLUDE_DIRS})
+  target_link_libraries(test_target_intake cassie_irl_ros ${GTEST_LIBRARIES})
+  add_rostest(test/rostest/target_intake_lockstep.test DEPENDENCIES test_target_intake sim_bridge)
+  add_rostest(test/rostest/target_intake_realtime.test DEPENDENCIES test_target_intake sim_bridge)
 endif()
 # ---------------------------------------------------------------- end rostests

@@ -19,6 +19,21 @@ lockstep:
 realtime:
   physics_rate: 2000.0         # Hz, wall clock: the PD loop of Cassie's motor drives
   command_timeout: 0.05        # s, wall clock, without a valid PD target -> damping until targets return
+# target intake (both modes): a PD target is applied only when it comes from accept_targets_from and
+# every value lies within these bounds; any other is dropped, counted in ~stats (foreign_targets,
+# rejected_targets) and never applied: the last valid target stays (realtime: the command watchdog
+# damps when no valid one came for command_timeout)
+accept_targets_from: ""        # node name whose targets are applied (relative: in the topics' namespace,
+                               # e.g. policy -> /cassie/policy); empty: anyone (warned at start).
+                               # launch/graph.launch sets it to its policy node (nodelets: the manager)
+target_limits:
+  position_margin: 0.1         # rad beyond each motor joint's range (from the MuJoCo model); with kp = 0
+                               # the range is widened to 0 (the damping command's placeholder)
+  max_velocity: 20.0           # rad/s, |velocity target| (joint-side no-load speeds: 8.5-12.1 rad/s)
+  max_kp: 1000.0               # N m/rad (published gains <= 100)
+  max_kd: 100.0                # N m s/rad (published gains <= 10)
+  max_torque_scale: 1.5        # |feed-forward| <= this x the motor's output torque limit
+                               # (112.5/112.5/195.2/195.2/45 N m)
 episode:
   max_steps: 0                 # 0: no time limit
   fall_height: 0.55            # m, pelvis height above the terrain under it that ends an episode (off the gantry)

@@ -7,6 +7,9 @@ uint64 missed_steps            # lockstep: PD target not in time (the last targe
 uint64 stale_targets           # targets dropped because their step/episode did not match
 uint64 watchdog_trips          # realtime: times the command stream went stale (no valid target for
                                # realtime/command_timeout) and the damping command took over
+uint64 rejected_targets        # targets refused by the intake check (wrong size, non-finite, out of
+                               # range, unknown mode): never applied, the last valid target stays
+uint64 foreign_targets         # targets dropped because their publisher is not ~accept_targets_from
 uint64 physics_steps
 # over the last window (since the previous message)
 float64 window_s

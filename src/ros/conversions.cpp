@@ -1,6 +1,7 @@
 #include "cassie_irl/ros/conversions.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace cassie_irl::graph {
 namespace {
@@ -178,7 +179,56 @@ bool readPdTargetMsg(const PDTarget& msg, sim::PdTarget& t, std::string* error) 
       return fail(error, "negative gain for motor " + std::string(model::kMotorNames[m]));
     }
   }
+  if (msg.mode != PDTarget::MODE_CONTROL && msg.mode != PDTarget::MODE_DAMPING) {
+    return fail(error, "mode is " + std::to_string(msg.mode) + "; expected 0 (MODE_CONTROL) or 1 (MODE_DAMPING)");
+  }
   t = out;
+  return true;
+}
+
+bool readResetEpisodeRequest(const ResetEpisode::Request& req, double half_x, double half_y,
+                             sim::ResetOptions& options, std::string* error) {
+  const auto range = [](const char* field, double value, double lo, double hi, const char* unit) {
+    std::ostringstream s;
+    s << field << " = " << value << " " << unit << " is outside [" << lo << ", " << hi << "]";
+    return s.str();
+  };
+  sim::ResetOptions out;
+  if (!req.terrain.empty()) {
+    try {
+      sim::terrainFromName(req.terrain);
+    } catch (const std::exception& e) {
+      return fail(error, std::string("terrain: ") + e.what());
+    }
+    out.terrain = req.terrain;
+  }
+  if (req.seed >= 0) out.terrain_seed = static_cast<std::uint64_t>(req.seed);
+  if (!(std::isfinite(req.x) && std::abs(req.x) <= half_x)) {
+    return fail(error, range("x", req.x, -half_x, half_x, "m") + " (the terrain map's half length)");
+  }
+  if (!(std::isfinite(req.y) && std::abs(req.y) <= half_y)) {
+    return fail(error, range("y", req.y, -half_y, half_y, "m") + " (the terrain map's half width)");
+  }
+  if (!(std::isfinite(req.yaw) && std::abs(req.yaw) <= 2.0 * M_PI)) {
+    return fail(error, range("yaw", req.yaw, -2.0 * M_PI, 2.0 * M_PI, "rad"));
+  }
+  out.x = req.x;
+  out.y = req.y;
+  out.yaw = req.yaw;
+  switch (req.gantry) {
+    case ResetEpisode::Request::GANTRY_DEFAULT:
+      break;
+    case ResetEpisode::Request::GANTRY_HOLD:
+      out.on_gantry = true;
+      break;
+    case ResetEpisode::Request::GANTRY_FREE:
+      out.on_gantry = false;
+      break;
+    default:
+      return fail(error, "gantry = " + std::to_string(req.gantry) +
+                             " is not one of 0 (default), 1 (hold), 2 (free)");
+  }
+  options = out;
   return true;
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
@@ -85,6 +86,24 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.require(c.physics_rate > 0.0 && c.physics_rate <= 20000.0, "realtime/physics_rate", "in (0, 20000]");
   p.read("realtime/command_timeout", c.command_timeout);
   p.require(c.command_timeout > 0.0, "realtime/command_timeout", "> 0");
+  // the target intake: whose targets, and the bounds of their values
+  p.read("accept_targets_from", c.accept_targets_from);
+  std::string name_error;
+  p.require(c.accept_targets_from.empty() || ::ros::names::validate(c.accept_targets_from, name_error),
+            "accept_targets_from", "a node name (policy, /cassie/policy; relative to the topics' namespace) or empty");
+  sim::PdTargetLimits& l = c.target_limits;
+  p.read("target_limits/position_margin", l.position_margin);
+  p.require(std::isfinite(l.position_margin) && l.position_margin >= 0.0, "target_limits/position_margin",
+            "finite and >= 0 (rad beyond each motor joint's range)");
+  p.read("target_limits/max_velocity", l.max_velocity);
+  p.require(std::isfinite(l.max_velocity) && l.max_velocity > 0.0, "target_limits/max_velocity", "finite and > 0 (rad/s)");
+  p.read("target_limits/max_kp", l.max_kp);
+  p.require(std::isfinite(l.max_kp) && l.max_kp > 0.0, "target_limits/max_kp", "finite and > 0 (N m/rad)");
+  p.read("target_limits/max_kd", l.max_kd);
+  p.require(std::isfinite(l.max_kd) && l.max_kd > 0.0, "target_limits/max_kd", "finite and > 0 (N m s/rad)");
+  p.read("target_limits/max_torque_scale", c.max_torque_scale);
+  p.require(std::isfinite(c.max_torque_scale) && c.max_torque_scale > 0.0, "target_limits/max_torque_scale",
+            "finite and > 0 (a multiple of each motor's output torque limit)");
   int max_steps = 0;
   p.read("episode/max_steps", max_steps);
   c.max_episode_steps = static_cast<std::uint64_t>(std::max(0, max_steps));
@@ -109,6 +128,26 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
 SimBridge::SimBridge(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), config_(loadSimBridgeConfig(pnh)) {
   sim_ = std::make_unique<sim::CassieSim>(config_.sim);
+  // the joint ranges from the model, the scalar bounds from the parameters
+  {
+    sim::PdTargetLimits l = sim::PdTargetLimits::fromModel(sim_->model(), sim_->index(), config_.max_torque_scale);
+    l.position_margin = config_.target_limits.position_margin;
+    l.max_velocity = config_.target_limits.max_velocity;
+    l.max_kp = config_.target_limits.max_kp;
+    l.max_kd = config_.target_limits.max_kd;
+    l.validate();
+    config_.target_limits = l;
+  }
+  latest_target_ = sim_->target();
+  map_half_x_ = sim_->heightfield().half_x;
+  map_half_y_ = sim_->heightfield().half_y;
+  if (config_.accept_targets_from.empty()) {
+    ROS_WARN_STREAM("sim_bridge: ~accept_targets_from is empty: PD targets from any node move the robot; "
+                    "set it to the policy node's name (launch/graph.launch does)");
+  } else {
+    config_.accept_targets_from = ::ros::names::resolve(nh_.getNamespace(), config_.accept_targets_from, false);
+    ROS_INFO_STREAM("sim_bridge: PD targets are accepted from " << config_.accept_targets_from << " only");
+  }
   if (!config_.reference_trajectory.empty()) {
     reference_ = std::make_unique<gait::ReferenceTrajectory>(
         gait::ReferenceTrajectory::load(sim::resolvePath(config_.reference_trajectory)));
@@ -134,7 +173,7 @@ SimBridge::SimBridge(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     terrain_pub_ = nh_.advertise<visualization_msgs::Marker>("terrain_marker", 1, true);
     tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   }
-  target_sub_ = nh_.subscribe("pd_target", 10, &SimBridge::onTarget, this,
+  target_sub_ = nh_.subscribe("pd_target", 100, &SimBridge::onTarget, this,
                               ::ros::TransportHints().tcpNoDelay());
   reset_srv_ = nh_.advertiseService("reset_episode", &SimBridge::onReset, this);
   terrain_srv_ = nh_.advertiseService("set_terrain", &SimBridge::onSetTerrain, this);
@@ -171,16 +210,40 @@ void SimBridge::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-void SimBridge::onTarget(const PDTarget::ConstPtr& msg) {
+void SimBridge::onTarget(const ::ros::MessageEvent<PDTarget const>& event) {
   const ::ros::WallTime now = ::ros::WallTime::now();
+  const std::string& publisher = event.getPublisherName();
+  if (!config_.accept_targets_from.empty() && publisher != config_.accept_targets_from) {
+    {
+      std::lock_guard<std::mutex> s(stats_mutex_);
+      ++foreign_;
+    }
+    ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: dropped a PD target from " << publisher << ": only "
+                                      << config_.accept_targets_from
+                                      << "'s are applied (~accept_targets_from); stop that node or change the parameter");
+    return;
+  }
+  const PDTarget& msg = *event.getConstMessage();
+  sim::PdTarget t;
+  std::string error;
+  if (!readPdTargetMsg(msg, t, &error) || !sim::checkPdTarget(t, config_.target_limits, &error)) {
+    {
+      std::lock_guard<std::mutex> s(stats_mutex_);
+      ++rejected_;
+    }
+    ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: refused a PD target from " << publisher << " (episode " << msg.episode
+                                      << ", step " << msg.step << "): " << error
+                                      << "; the last valid target stays (~target_limits)");
+    return;
+  }
   std::lock_guard<std::mutex> lock(target_mutex_);
   if (config_.mode == "realtime") {
-    latest_target_ = msg;
+    latest_target_ = t;
     target_fresh_ = true;
     return;
   }
-  if (!target_fresh_ && msg->episode == expect_episode_ && msg->step == expect_step_) {
-    latest_target_ = msg;
+  if (!target_fresh_ && msg.episode == expect_episode_ && msg.step == expect_step_) {
+    latest_target_ = t;
     target_fresh_ = true;
     {
       std::lock_guard<std::mutex> s(stats_mutex_);
@@ -228,21 +291,15 @@ void SimBridge::drainRequests() {
 
 bool SimBridge::onReset(ResetEpisode::Request& req, ResetEpisode::Response& res) {
   sim::ResetOptions options;
-  if (!req.terrain.empty()) options.terrain = req.terrain;
-  if (req.seed >= 0) options.terrain_seed = static_cast<std::uint64_t>(req.seed);
-  options.x = req.x;
-  options.y = req.y;
-  options.yaw = req.yaw;
-  if (req.gantry == ResetEpisode::Request::GANTRY_HOLD) options.on_gantry = true;
-  if (req.gantry == ResetEpisode::Request::GANTRY_FREE) options.on_gantry = false;
-  if (!std::isfinite(req.x) || !std::isfinite(req.y) || !std::isfinite(req.yaw)) {
+  std::string error;
+  if (!readResetEpisodeRequest(req, map_half_x_, map_half_y_, options, &error)) {
     res.success = false;
-    res.message = "x, y and yaw must be finite";
+    res.message = "reset_episode refused: " + error;
+    ROS_WARN_STREAM("sim_bridge: " << res.message);
     return true;
   }
   const bool ran = runOnSimThread([&] {
     try {
-      if (options.terrain) sim::terrainFromName(*options.terrain);
       startEpisode(options);
       res.success = true;
       res.message = "episode " + std::to_string(episode_) + " on " + sim::terrainName(sim_->terrain());
@@ -424,7 +481,8 @@ void SimBridge::lockstepLoop() {
   publishState(::ros::Time(sim_clock_));
   while (running_ && ::ros::ok()) {
     // the answer to the state just published, or the last target on timeout
-    PDTarget::ConstPtr answer;
+    // (checked by onTarget: a refused answer never arrives here, the step then misses)
+    std::optional<sim::PdTarget> answer;
     {
       std::unique_lock<std::mutex> lock(target_mutex_);
       target_cv_.wait_for(lock, std::chrono::duration<double>(config_.target_timeout),
@@ -433,14 +491,7 @@ void SimBridge::lockstepLoop() {
     }
     if (!running_) break;
     if (answer) {
-      sim::PdTarget t;
-      std::string error;
-      if (readPdTargetMsg(*answer, t, &error)) {
-        sim_->setTargetSafe(t);
-      } else {
-        ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: malformed PD target (" << error << "); damping");
-        sim_->setTargetSafe(sim::PdTarget::damping());
-      }
+      sim_->setTargetSafe(*answer);
     } else {
       std::lock_guard<std::mutex> s(stats_mutex_);
       ++missed_;
@@ -520,8 +571,9 @@ void SimBridge::realtimeLoop() {
     const double late_us = diffUs(now, next);
     const double tick_us = diffUs(now, last);
     last = now;
-    // the newest target, as a driver would
-    PDTarget::ConstPtr target;
+    // the newest accepted target, as a driver would (onTarget checked it: refused ones never
+    // replace it, so they neither move the robot nor force damping)
+    std::optional<sim::PdTarget> target;
     {
       std::lock_guard<std::mutex> lock(target_mutex_);
       if (target_fresh_) {
@@ -529,19 +581,10 @@ void SimBridge::realtimeLoop() {
         target_fresh_ = false;
       }
     }
-    if (target) {
-      sim::PdTarget t;
-      std::string error;
-      if (readPdTargetMsg(*target, t, &error) && sim_->setTargetSafe(t)) {
-        last_valid = now;
-        if (damping) ROS_INFO_STREAM("sim_bridge: PD targets are back; damping ends");
-        damping = false;
-      } else {
-        ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: malformed PD target ("
-                                          << (error.empty() ? std::string("a non-finite value") : error)
-                                          << "); damping");
-        sim_->setTargetSafe(sim::PdTarget::damping());
-      }
+    if (target && sim_->setTargetSafe(*target)) {
+      last_valid = now;
+      if (damping) ROS_INFO_STREAM("sim_bridge: PD targets are back; damping ends");
+      damping = false;
     }
     if (!damping && diffUs(now, last_valid) > config_.command_timeout * 1e6) {
       // the command stream went stale (the policy died or stalled): never hold an old target
@@ -608,6 +651,8 @@ void SimBridge::publishStats() {
     msg.missed_steps = missed_;
     msg.stale_targets = stale_;
     msg.watchdog_trips = watchdog_trips_;
+    msg.rejected_targets = rejected_;
+    msg.foreign_targets = foreign_;
     msg.physics_steps = physics_steps_;
     window_controls_ = window_physics_ = 0;
     window_rtt_us_.clear();

@@ -12,6 +12,7 @@
 #include <cassie_irl/BridgeStats.h>
 #include <cassie_irl/CassieState.h>
 #include <cassie_irl/PDTarget.h>
+#include <cassie_irl/ResetEpisode.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -51,8 +52,18 @@ bool readStateMsg(const CassieState& msg, sim::SensorSnapshot& s, std::string* e
 void createPdTargetMsg(const sim::PdTarget& t, const std_msgs::Header& answers,
                        std::uint64_t episode, std::uint64_t step, std::uint8_t mode,
                        PDTarget& msg);
-// false (with *error naming the field and motor) on a wrong size, non-finite value or negative gain
+// false (with *error naming the field and motor) on a wrong size, non-finite value, negative gain
+// or a mode other than MODE_CONTROL / MODE_DAMPING; the bounds of the values are
+// sim::checkPdTarget's (sim/pd_target_limits.h)
 bool readPdTargetMsg(const PDTarget& msg, sim::PdTarget& t, std::string* error);
+
+// ---- ResetEpisode request -> ResetOptions
+// false (with *error naming the field, the value and the valid range) on an unknown terrain, a
+// placement off the terrain map (|x| <= half_x, |y| <= half_y, m: the heightfield's half extents,
+// flat ground included), a yaw that is not finite or beyond +-2 pi, or a gantry value other than
+// GANTRY_DEFAULT / GANTRY_HOLD / GANTRY_FREE
+bool readResetEpisodeRequest(const ResetEpisode::Request& req, double half_x, double half_y,
+                             sim::ResetOptions& options, std::string* error);
 
 // ---- standard messages for the ecosystem (from a state message, so a bag or a hardware
 // driver's stream gives the same)

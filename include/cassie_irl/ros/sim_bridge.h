@@ -9,6 +9,18 @@
 // joint_states, imu, odom, left_foot_wrench, right_foot_wrench, com_marker, terrain_marker
 // (latched), /tf, /clock (lockstep), ~stats (BridgeStats, 1 Hz). Services: reset_episode,
 // set_terrain, set_gantry. Parameters: config/sim_bridge.yaml.
+//
+// Target intake (both modes, in the subscriber callback, so nothing unchecked reaches a loop):
+//   1. the publisher (the message's caller id) must be ~accept_targets_from (a node name,
+//      relative names resolved in the topics' namespace; empty: anyone, warned at start);
+//      others' targets are dropped and counted (BridgeStats foreign_targets)
+//   2. sizes, finiteness and mode (readPdTargetMsg), then every value within
+//      ~target_limits (sim::checkPdTarget: the model's joint ranges + margin, velocity, gain and
+//      feed-forward bounds); a refused target is counted (rejected_targets) and never applied:
+//      the last valid target stays, and in realtime mode the command watchdog damps only when no
+//      valid target came for command_timeout, however many invalid ones arrive
+// reset_episode refuses (success false, the field, value and valid range in the message) an
+// unknown terrain, a placement off the terrain map, a yaw beyond +-2 pi and an unknown gantry value.
 #pragma once
 
 #include <ros/ros.h>
@@ -25,6 +37,7 @@
 
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/ros/conversions.h"
+#include "cassie_irl/sim/pd_target_limits.h"
 #include <cassie_irl/ResetEpisode.h>
 #include <cassie_irl/SetGantry.h>
 #include <cassie_irl/SetTerrain.h>
@@ -41,6 +54,11 @@ struct SimBridgeConfig {
   double physics_rate = 2000.0;   // realtime: PD-loop ticks per second (wall clock)
   double command_timeout = 0.05;  // realtime: s (wall) without a valid PD target -> the damping
                                   // command until targets return (the hardware contract's watchdog)
+  std::string accept_targets_from;  // resolved node name whose PD targets are applied (empty: any)
+  // target_limits/*: the scalar bounds of sim::PdTargetLimits (the joint ranges come from the
+  // model) and the feed-forward bound as a multiple of each motor's output torque limit
+  sim::PdTargetLimits target_limits;
+  double max_torque_scale = 1.5;
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
   double fall_height = 0.55;      // m: pelvis this low above the terrain under it ends the episode
                                   // (not on the gantry)
@@ -78,7 +96,7 @@ class SimBridge {
 
   void lockstepLoop();
   void realtimeLoop();
-  void onTarget(const PDTarget::ConstPtr& msg);
+  void onTarget(const ::ros::MessageEvent<PDTarget const>& event);
   bool onReset(ResetEpisode::Request& req, ResetEpisode::Response& res);
   bool onSetTerrain(SetTerrain::Request& req, SetTerrain::Response& res);
   bool onSetGantry(SetGantry::Request& req, SetGantry::Response& res);
@@ -119,11 +137,13 @@ class SimBridge {
   double sim_clock_ = 0.0;  // s of simulated time since start, monotonic across episodes
   bool released_ = false;
 
-  // the newest target from the subscriber
+  // the newest accepted target from the subscriber (checked, in core form)
   std::mutex target_mutex_;
   std::condition_variable target_cv_;
-  PDTarget::ConstPtr latest_target_;
+  sim::PdTarget latest_target_;
   bool target_fresh_ = false;
+  // the terrain map's half extents (m), which reset_episode placements must lie within
+  double map_half_x_ = 0.0, map_half_y_ = 0.0;
   std::uint64_t expect_episode_ = 0, expect_step_ = 0;
   ::ros::WallTime state_sent_;
 
@@ -133,6 +153,7 @@ class SimBridge {
   // figures
   std::mutex stats_mutex_;
   std::uint64_t control_steps_ = 0, missed_ = 0, stale_ = 0, physics_steps_ = 0, watchdog_trips_ = 0;
+  std::uint64_t rejected_ = 0, foreign_ = 0;
   std::uint64_t window_controls_ = 0, window_physics_ = 0;
   std::vector<double> window_rtt_us_, window_tick_us_;
   double window_late_max_us_ = 0.0;
