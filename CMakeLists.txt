@@ -16,6 +16,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # CRC-32 of checkpoint files (common/files.h)
 
 # ---------------------------------------------------------------- messages and services
 add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg NetworkWeights.msg RewardTerms.msg
@@ -34,6 +35,8 @@ catkin_package(
 add_library(cassie_irl_core
   src/common/yaml_config.cpp
   src/common/provenance.cpp
+  src/common/files.cpp
+  src/common/checkpoint_store.cpp
   src/model/mujoco_model.cpp
   src/model/cassie_index.cpp
   src/model/loop_closure.cpp
@@ -71,7 +74,8 @@ target_include_directories(cassie_irl_core PUBLIC include ${urdfdom_INCLUDE_DIRS
 get_filename_component(CASSIE_IRL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" REALPATH)
 get_filename_component(CASSIE_IRL_ROOT "${CASSIE_IRL_ROOT}" DIRECTORY)
 target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CASSIE_IRL_ROOT}")
-target_link_libraries(cassie_irl_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads)
+target_link_libraries(cassie_irl_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads
+  PRIVATE ZLIB::ZLIB)
 
 # ---------------------------------------------------------------- programs
 add_executable(cassie_run src/apps/cassie_run.cpp)
@@ -227,6 +231,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_sac.cpp
     test/test_ipmd.cpp
     test/test_config_validation_learn.cpp
+    test/test_checkpoints.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_learn cassie_irl_learn)
   catkin_add_gtest(test_analysis test/test_main.cpp test/test_analysis.cpp
