@@ -32,8 +32,9 @@ target_limits:
   max_velocity: 20.0           # rad/s, |velocity target| (joint-side no-load speeds: 8.5-12.1 rad/s)
   max_kp: 1000.0               # N m/rad (published gains <= 100)
   max_kd: 100.0                # N m s/rad (published gains <= 10)
-  max_torque_scale: 1.5        # |feed-forward| <= this x the motor's output torque limit
-                               # (112.5/112.5/195.2/195.2/45 N m)
+  max_torque_scale: 3.0        # |feed-forward| <= this x the motor's output torque limit
+                               # (112.5/112.5/195.2/195.2/45 N m; the drive clamps to 1x, a saturating
+                               # controller is not refused: the standing controller asked 1.7x)
 episode:
   max_steps: 0                 # 0: no time limit
   fall_height: 0.55            # m, pelvis height above the terrain under it that ends an episode (off the gantry)

@@ -40,8 +40,8 @@ TEST_F(PdTargetLimitsTest, RangesComeFromTheModelAndTorquesFromTheLayout) {
   // left knee: the MJCF range -2.862 .. -0.6458 rad; the foot's output limit 50 x 0.9 = 45 N m
   EXPECT_NEAR(l.position_lower[3], -2.86233997, 1e-6);
   EXPECT_NEAR(l.position_upper[3], -0.645771823, 1e-6);
-  EXPECT_NEAR(l.max_torque[4], 1.5 * 45.0, 1e-9);
-  EXPECT_NEAR(l.max_torque[2], 1.5 * 16.0 * 12.2, 1e-9);
+  EXPECT_NEAR(l.max_torque[4], 3.0 * 45.0, 1e-9);
+  EXPECT_NEAR(l.max_torque[2], 3.0 * 16.0 * 12.2, 1e-9);
   EXPECT_NO_THROW(l.validate());
 }
 
@@ -86,9 +86,12 @@ TEST_F(PdTargetLimitsTest, RejectsEveryFieldOutOfRangeNamingFieldMotorValueAndRa
   t.kd[9] = 101.0;
   EXPECT_NE(rejected(t).find("kd[9] (right_foot) = 101"), std::string::npos);
   t = ok;
-  t.tau_ff[4] = 68.0;  // the foot: 1.5 x 45 = 67.5
+  t.tau_ff[4] = 136.0;  // the foot: 3 x 45 = 135
   e = rejected(t);
-  EXPECT_NE(e.find("torque[4] (left_foot) = 68 N m is outside [-67.5, 67.5]"), std::string::npos) << e;
+  EXPECT_NE(e.find("torque[4] (left_foot) = 136 N m is outside [-135, 135]"), std::string::npos) << e;
+  t.tau_ff[0] = 187.9;  // what the standing controller asked of a hip roll (1.7 x 112.5): accepted
+  t.tau_ff[4] = 0.0;
+  EXPECT_TRUE(sim::checkPdTarget(t, limits(), &e)) << e;
   t.tau_ff[4] = -1e30;
   EXPECT_NE(rejected(t).find("torque[4] (left_foot)"), std::string::npos);
 }

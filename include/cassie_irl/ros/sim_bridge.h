@@ -58,7 +58,7 @@ struct SimBridgeConfig {
   // target_limits/*: the scalar bounds of sim::PdTargetLimits (the joint ranges come from the
   // model) and the feed-forward bound as a multiple of each motor's output torque limit
   sim::PdTargetLimits target_limits;
-  double max_torque_scale = 1.5;
+  double max_torque_scale = 3.0;
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
   double fall_height = 0.55;      // m: pelvis this low above the terrain under it ends the episode
                                   // (not on the gantry)

@@ -9,8 +9,10 @@
 //                                                                        speeds: 8.5-12.1 rad/s)
 //   kp        0 <= kp <= max_kp                                          1000 N m/rad (published <= 100)
 //   kd        0 <= kd <= max_kd                                          100 N m s/rad (published <= 10)
-//   torque    |tau| <= max_torque[m]: max_torque_scale x the motor's     1.5 x 112.5/112.5/195.2/
-//             joint-side output limit (cassie_layout.h)                  195.2/45 N m
+//   torque    |tau| <= max_torque[m]: max_torque_scale x the motor's     3 x 112.5/112.5/195.2/
+//             joint-side output limit (cassie_layout.h); the drive       195.2/45 N m
+//             clamps to 1x anyway, a saturating controller (the standing
+//             controller asked 1.7x) is not refused, a broken sender is
 //
 // and every value finite. All joint side, motors in the order of model::kMotorNames.
 #pragma once
@@ -37,7 +39,7 @@ struct PdTargetLimits {
   // output torque limit; the scalar bounds keep their defaults. Throws InvalidArgument when
   // max_torque_scale is not finite and > 0.
   static PdTargetLimits fromModel(const mjModel* m, const model::CassieIndex& ix,
-                                  double max_torque_scale = 1.5);
+                                  double max_torque_scale = 3.0);
   // throws InvalidArgument naming the first bound that is not finite, negative, or a range whose
   // lower end lies above its upper end
   void validate() const;
