@@ -296,5 +296,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_target_intake cassie_irl_ros ${GTEST_LIBRARIES})
   add_rostest(test/rostest/target_intake_lockstep.test DEPENDENCIES test_target_intake sim_bridge)
   add_rostest(test/rostest/target_intake_realtime.test DEPENDENCIES test_target_intake sim_bridge)
+  # graph.launch survives a killed node (issue 20, item 8)
+  add_rostest(test/rostest/respawn.test DEPENDENCIES sim_bridge policy)
 endif()
 # ---------------------------------------------------------------- end rostests

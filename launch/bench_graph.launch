@@ -17,6 +17,8 @@
       <arg name="mode" value="$(arg mode)"/>
       <arg name="nodelet" value="$(eval transport == 'nodelet')"/>
       <arg name="wait_for_subscribers" value="2"/>
+      <!-- required, not respawned: a restarted node would spoil the measurement -->
+      <arg name="respawn" value="false"/>
       <arg name="max_control_steps" value="$(eval warmup + steps + 5 if mode == 'lockstep' else 0)"/>
       <arg name="policy_mode" value="$(arg policy_mode)"/>
     </include>

@@ -22,6 +22,9 @@
       <arg name="mode" value="lockstep"/>
       <arg name="terrain" value="$(arg terrain)"/>
       <arg name="policy_mode" value="imitation"/>
+      <!-- required, not respawned: a restarted sim_bridge (episode 0 again) or policy would leave
+           a bag of broken episodes; a death ends the recording instead -->
+      <arg name="respawn" value="false"/>
       <arg name="policy_file" value="$(arg policy_file)"/>
       <arg name="reference_trajectory" value="$(arg trajectory)"/>
       <arg name="max_episode_steps" value="$(arg episode_steps)"/>

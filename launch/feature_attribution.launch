@@ -20,7 +20,8 @@
       <arg name="reference_trajectory" value="$(arg reference_trajectory)"/>
       <arg name="wait_for_subscribers" value="2"/>
     </include>
-    <node pkg="cassie_irl" type="feature_attribution" name="feature_attribution" output="screen" required="true">
+    <!-- respawned when it dies: an analysis monitor, the graph or the replay goes on without it -->
+    <node pkg="cassie_irl" type="feature_attribution" name="feature_attribution" output="screen" respawn="true" respawn_delay="1.0">
       <rosparam command="load" file="$(find cassie_irl)/config/feature_attribution.yaml"/>
       <param name="vdn_file" value="$(arg vdn_file)"/>
       <param name="reward_file" value="$(arg reward_file)"/>

@@ -9,6 +9,7 @@
 
   <param name="use_sim_time" value="true"/>
   <param name="cassie/robot_description" textfile="$(find cassie_irl)/urdf/cassie.urdf"/>
+  <!-- required: the end of the bag ends the replay -->
   <node pkg="rosbag" type="play" name="play" args="--clock -r $(arg rate) $(arg bag)" output="screen" required="true"/>
   <group if="$(arg rviz)">
     <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/cassie.rviz"/>

@@ -15,7 +15,8 @@
       <arg name="policy_file" value="$(arg policy_file)"/>
       <arg name="wait_for_subscribers" value="2"/>
     </include>
-    <node pkg="cassie_irl" type="reward_net" name="reward_net" output="screen" required="true">
+    <!-- respawned when it dies: a monitor, nothing ends with it (its weights come back latched) -->
+    <node pkg="cassie_irl" type="reward_net" name="reward_net" output="screen" respawn="true" respawn_delay="1.0">
       <rosparam command="load" file="$(find cassie_irl)/config/reward_net.yaml"/>
       <param name="reward_file" value="$(arg reward_file)"/>
     </node>

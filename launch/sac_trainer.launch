@@ -13,6 +13,9 @@
   <arg name="episode_steps" default="400" doc="the MDP's time limit (config/imitation.yaml episode_steps)"/>
   <arg name="min_height" default="0.4" doc="the MDP's fall height (config/imitation.yaml min_height)"/>
   <group ns="cassie">
+    <!-- required, as the trainer: the graph source keeps the episode and step it acts on, which a
+         restarted bridge (episode 0 again) would break; ending the launch stops the trainer with
+         its checkpoint (SIGINT), and the run resumes from out_dir -->
     <node pkg="cassie_irl" type="sim_bridge" name="sim_bridge" output="screen" required="true">
       <rosparam command="load" file="$(find cassie_irl)/config/sim_bridge.yaml"/>
       <param name="mode" value="lockstep"/>
@@ -22,8 +25,10 @@
       <param name="episode/max_steps" value="$(arg episode_steps)"/>
       <param name="episode/fall_height" value="$(arg min_height)"/>
       <param name="publish_ecosystem" value="false"/>
+      <param name="accept_targets_from" value="/sac_trainer"/>
     </node>
   </group>
+  <!-- required: its exit (done, or an error) ends the training pipeline -->
   <node pkg="cassie_irl" type="sac_trainer" name="sac_trainer" output="screen" required="true">
     <param name="config" value="$(arg config)"/>
     <param name="out_dir" value="$(arg out_dir)"/>

@@ -13,6 +13,7 @@
   <arg name="nodelet" default="false" doc="run sim_bridge and policy as nodelets in one manager"/>
   <arg name="realtime_factor" default="1.0" doc="lockstep: simulated time per wall time (0: as fast as possible)"/>
   <arg name="rviz" default="false" doc="open rviz with rviz/cassie.rviz"/>
+  <arg name="respawn" default="true" doc="true: a sim_bridge or policy that dies is restarted (graph.launch); false: required, a death ends the launch"/>
 
   <param name="use_sim_time" value="$(eval mode == 'lockstep')"/>
   <group ns="cassie">
@@ -25,8 +26,9 @@
       <arg name="policy_file" value="$(arg policy_file)"/>
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="realtime_factor" value="$(arg realtime_factor)"/>
+      <arg name="respawn" value="$(arg respawn)"/>
     </include>
-    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true"/>
   </group>
 
   <group if="$(arg rviz)">

@@ -15,6 +15,7 @@
   <arg name="monitor" default="false" doc="also run the graph on the newest IRL policy and score it with reward_net"/>
   <arg name="initial_policy" default="config/policies/expert_mlp.yaml" doc="monitor: the policy the graph runs until the first IRL weights arrive"/>
 
+  <!-- required: its exit (done, or an error) ends the pipeline, monitor included -->
   <node pkg="cassie_irl" type="ipmd_trainer" name="ipmd_trainer" output="screen" required="true">
     <param name="config" value="$(arg config)"/>
     <param name="demonstrations" value="$(arg bag)"/>
@@ -24,6 +25,8 @@
     <param name="bridge_ns" value="/ipmd_env"/>
   </node>
   <group if="$(eval source == 'graph')" ns="ipmd_env">
+    <!-- required, as the trainer whose samples it serves: a restarted bridge (episode 0 again)
+         would break the graph source's bookkeeping; the trainer then stops with a checkpoint -->
     <node pkg="cassie_irl" type="sim_bridge" name="sim_bridge" output="screen" required="true">
       <rosparam command="load" file="$(find cassie_irl)/config/sim_bridge.yaml"/>
       <param name="mode" value="lockstep"/>
@@ -34,6 +37,7 @@
       <param name="episode/fall_height" value="0.4"/>
       <param name="publish_clock" value="false"/>
       <param name="publish_ecosystem" value="false"/>
+      <param name="accept_targets_from" value="/ipmd_trainer"/>
     </node>
   </group>
 
@@ -47,7 +51,7 @@
       <arg name="wait_for_subscribers" value="2"/>
     </include>
     <param name="policy/weights_topic" value="/ipmd/policy_weights"/>
-    <node pkg="cassie_irl" type="reward_net" name="reward_net" output="screen">
+    <node pkg="cassie_irl" type="reward_net" name="reward_net" output="screen" respawn="true" respawn_delay="1.0">
       <rosparam command="load" file="$(find cassie_irl)/config/reward_net.yaml"/>
     </node>
   </group>

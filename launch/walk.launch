@@ -40,19 +40,20 @@
       <arg name="wait_for_subscribers" value="$(eval 1 + (1 if reward else 0) + (1 if bag else 0))"/>
       <arg name="realtime_factor" value="$(arg realtime_factor)"/>
     </include>
-    <node if="$(arg reward)" pkg="cassie_irl" type="reward_net" name="reward_net" output="screen" required="true">
+    <!-- respawned when it dies (as graph.launch's nodes): a reward monitor must not end the walk -->
+    <node if="$(arg reward)" pkg="cassie_irl" type="reward_net" name="reward_net" output="screen" respawn="true" respawn_delay="1.0">
       <rosparam command="load" file="$(find cassie_irl)/config/reward_net.yaml"/>
       <param name="reward_file" value="$(arg reward_file)"/>
       <param name="env_config" value="$(arg env_config)"/>
       <param name="start_phase" value="$(arg phase)"/>
     </node>
-    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true"/>
   </group>
   <group if="$(arg rviz)">
     <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/walk.rviz"/>
   </group>
   <group if="$(eval bag != '')">
     <node pkg="rosbag" type="record" name="record_walk" output="screen"
-          args="-O $(arg bag) /cassie/state /cassie/pd_target $(eval '/cassie/reward_net/reward' if reward else '')"/>
+          args="$(eval '-O ' + bag + ' /cassie/state /cassie/pd_target' + (' /cassie/reward_net/reward' if reward else ''))"/>
   </group>
 </launch>
