@@ -222,6 +222,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_study_runner PRIVATE
     CASSIE_IRL_BIN_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
   add_dependencies(test_study_runner train_sac eval_adaptation)
+  # scripts/fault_injection.sh: train_sac under SIGKILL, SIGTERM, a full disk and ulimit -f
+  catkin_add_gtest(test_fault_injection test/test_main.cpp test/test_fault_injection.cpp
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT} TIMEOUT 900)
+  target_compile_definitions(test_fault_injection PRIVATE
+    CASSIE_IRL_BIN_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
+  add_dependencies(test_fault_injection train_sac eval_imitation)
   # scripts/torch_interop.py against LibTorch and MlpNetwork (skips without python3-torch)
   catkin_add_gtest(test_torch_interop test/test_main.cpp test/test_torch_interop.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})

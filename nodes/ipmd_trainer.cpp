@@ -6,7 +6,8 @@
 // train_sac (out_dir); Ctrl-C ends the run with a checkpoint.
 //
 // Parameters: config (config/ipmd_cassie.yaml), demonstrations (bag, required), out_dir and
-// steps (override the config's learner.out_dir / total_steps when set), resume (true),
+// steps (override the config's learner.out_dir / total_steps when set), resume (true; a folder
+// holding a run is resumed, never overwritten), restart (false; true removes the run first),
 // reward_topic (/ipmd/reward_weights), policy_topic (/ipmd/policy_weights), and the reader's
 // trajectory / start_phase (the reference the expert tracked; action_scale from the env config),
 // source: inprocess (default, the fast path) | graph (the agent acts through a lockstep
@@ -20,6 +21,7 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/imitation_irl.h"
@@ -46,13 +48,15 @@ std::string readFile(const std::string& path) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "ipmd_trainer", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, [](int) { interrupted = true; });
+  std::signal(SIGTERM, [](int) { interrupted = true; });  // roslaunch's escalation: still a checkpoint
+  reportFileSizeLimitAsError();
   ros::NodeHandle nh, pnh("~");
   try {
     graph::ParamReader p(pnh);
     std::string config = "config/ipmd_cassie.yaml", bag, out_dir;
     std::string reward_topic = "/ipmd/reward_weights", policy_topic = "/ipmd/policy_weights";
     int steps = 0;
-    bool resume = true;
+    bool resume = true, restart = false;
     std::string source_kind = "inprocess";
     graph::GraphSourceConfig gc;
     graph::DemonstrationReaderConfig reader;
@@ -61,6 +65,7 @@ int main(int argc, char** argv) {
     p.read("out_dir", out_dir);
     p.read("steps", steps);
     p.read("resume", resume);
+    p.read("restart", restart);
     p.read("reward_topic", reward_topic);
     p.read("policy_topic", policy_topic);
     p.read("trajectory", reader.trajectory);
@@ -75,6 +80,7 @@ int main(int argc, char** argv) {
     if (!out_dir.empty()) c.learner.out_dir = out_dir;
     if (steps > 0) c.learner.total_steps = steps;
     c.learner.resume = resume;
+    c.learner.restart = restart;
     c.learner.out_dir = sim::resolvePath(c.learner.out_dir);
     c.learner.stop_requested = [] { return interrupted.load() || !ros::ok(); };
     reader.action_scale = env::loadImitationEnvConfig(sim::resolvePath(c.env_config)).action_scale;

@@ -6,7 +6,8 @@
 // NetworkWeights (kind policy) on ~policy_topic, which a policy node with ~weights_topic runs.
 //
 // Parameters: config (config/sac_imitation.yaml), out_dir / steps (override the learner's),
-// resume (true), bridge_ns (/cassie), start_phase (the bridge's episode/reference_phase),
+// resume (true; a folder holding a run is resumed, never overwritten), restart (false; true
+// removes the run first), bridge_ns (/cassie), start_phase (the bridge's episode/reference_phase),
 // policy_topic (/sac/policy_weights). The bridge needs episode/reference_trajectory set to the
 // env config's trajectory, episode/max_steps to its episode_steps and episode/fall_height to its
 // min_height (launch/sac_trainer.launch sets them).
@@ -21,6 +22,7 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/ros/graph_source.h"
@@ -38,17 +40,20 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
   ros::init(argc, argv, "sac_trainer", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, [](int) { interrupted = true; });
+  std::signal(SIGTERM, [](int) { interrupted = true; });  // roslaunch's escalation: still a checkpoint
+  reportFileSizeLimitAsError();
   ros::NodeHandle nh, pnh("~");
   try {
     graph::ParamReader p(pnh);
     std::string config = "config/sac_imitation.yaml", out_dir, policy_topic = "/sac/policy_weights";
     int steps = 0;
-    bool resume = true;
+    bool resume = true, restart = false;
     graph::GraphSourceConfig gc;
     p.read("config", config);
     p.read("out_dir", out_dir);
     p.read("steps", steps);
     p.read("resume", resume);
+    p.read("restart", restart);
     p.read("bridge_ns", gc.ns);
     p.read("start_phase", gc.start_phase);
     p.read("policy_topic", policy_topic);
@@ -63,6 +68,7 @@ int main(int argc, char** argv) {
     lc.out_dir = sim::resolvePath(lc.out_dir);
     if (steps > 0) lc.total_steps = steps;
     lc.resume = resume;
+    lc.restart = restart;
     lc.stop_requested = [] { return interrupted.load() || !ros::ok(); };
 
     ros::AsyncSpinner spinner(2);

@@ -8,7 +8,7 @@ accumulates across sittings and machines.
                        [--samples N] [--bin DIR]
 
 Per run (name TERRAIN-REWARD-sSEED):
-  work/NAME/       train_sac's out folder: checkpoint.pt, replay.bin, ... (never committed)
+  work/NAME/       train_sac's out folder: checkpoints/<step>/, metrics.csv, ... (never committed)
   artefacts/NAME/  env.yaml (the run's env config), policy_mlp.yaml, metrics.csv,
                    provenance.yaml, evaluation.yaml (eval_adaptation on held-out maps of the
                    run's terrain), eval_<terrain>.yaml (zero-shot on the study's extra
@@ -105,6 +105,14 @@ def sh(cmd, log_path):
         die("command failed (exit %d); its output is in %s: %s" % (rc, log_path, " ".join(cmd)))
 
 
+def has_checkpoint(work):
+    """train_sac's checkpoint generations (checkpoints/<step>/MANIFEST.yaml), or an older layout's checkpoint.pt"""
+    gens = os.path.join(work, "checkpoints")
+    if os.path.isdir(gens) and any(os.path.exists(os.path.join(gens, g, "MANIFEST.yaml")) for g in os.listdir(gens)):
+        return True
+    return os.path.exists(os.path.join(work, "checkpoint.pt"))
+
+
 def trained_samples(work):
     prov = os.path.join(work, "provenance.yaml")
     if not os.path.exists(prov):
@@ -158,7 +166,7 @@ def main():
         if os.path.exists(done_file):
             with open(done_file) as f:
                 state = "done" if (yaml.safe_load(f) or {}).get("hash") == digest else "stale"
-        elif os.path.exists(os.path.join(wd, "checkpoint.pt")):
+        elif has_checkpoint(wd):
             state = "partial"
         if a.list:
             print("%-40s %s" % (run["name"], state))
@@ -184,6 +192,10 @@ def main():
         if trained_samples(wd) < run["samples"]:
             cmd = [os.path.join(a.bin, "train_sac"), sac_path, "--env-config", env_path, "--seed", str(run["seed"]),
                    "--steps", str(run["samples"]), "--out", wd]
+            if state != "partial":
+                # nothing to resume (a run killed before its first checkpoint): train_sac refuses to
+                # overwrite its metrics unless asked
+                cmd.append("--restart")
             sh(cmd, log)
             commands.append(" ".join(cmd[0:1] + [os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd[1:]]))
         t_train = time.time() - t0

@@ -107,7 +107,7 @@ TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
   ASSERT_GE(r.evals.size(), 2u);
   EXPECT_GT(r.evals.back().mean_return, -700.0);
   EXPECT_GT(r.evals.back().mean_return, r.evals.front().mean_return);
-  EXPECT_TRUE(std::filesystem::exists(lc.out_dir + "/checkpoint.pt"));
+  EXPECT_TRUE(std::filesystem::exists(lc.out_dir + "/checkpoints/000000012000/checkpoint.pt"));
 }
 
 TEST(Sac, CheckpointRoundTripContinuesExactly) {

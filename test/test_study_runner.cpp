@@ -55,10 +55,11 @@ TEST(StudyRunner, ResumesAKilledRunSkipsAFinishedOneAndWritesItsArtefacts) {
                 (t / "pid").string()),
             0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(work / "learner_state.yaml") && std::chrono::steady_clock::now() < deadline) {
+  const fs::path first_checkpoint = work / "checkpoints/000000000800/MANIFEST.yaml";
+  while (!fs::exists(first_checkpoint) && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  ASSERT_TRUE(fs::exists(work / "learner_state.yaml")) << slurp((t / "first.log").string());
+  ASSERT_TRUE(fs::exists(first_checkpoint)) << slurp((t / "first.log").string());
   const std::string pid = slurp((t / "pid").string());
   ASSERT_EQ(run("kill -KILL -" + pid.substr(0, pid.find('\n'))), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));

@@ -9,11 +9,13 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <ostream>
 #include <set>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 
 namespace cassie_irl::analysis {
 namespace {
@@ -50,11 +52,11 @@ void emitRanking(YAML::Emitter& y, const std::vector<RankedFeature>& ranking, st
   y << YAML::EndSeq;
 }
 
-std::ofstream openForWriting(const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw ConfigError("cannot write '" + path + "' (is the folder writable and the disk not full?)");
-  f << std::setprecision(10);
-  return f;
+// a table written whole or not at all (AtomicFileWriter: commit() checks and renames it into place)
+std::unique_ptr<AtomicFileWriter> openForWriting(const std::string& path) {
+  auto w = std::make_unique<AtomicFileWriter>(path);
+  w->stream() << std::setprecision(10);
+  return w;
 }
 
 }  // namespace
@@ -262,7 +264,8 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
   const int d = a.dim, ng = static_cast<int>(groups.size());
 
   {
-    std::ofstream f = openForWriting(dir + "/attributions.csv");
+    const auto out = openForWriting(dir + "/attributions.csv");
+    std::ostream& f = out->stream();
     f << "episode,step,time,held_out,r_theta,r_imitation,vdn,baseline_vdn,delta";
     for (const std::string& s : names) f << ",value." << s;
     for (const std::string& s : names) f << ",attr." << s;
@@ -277,10 +280,11 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
       for (int g = 0; g < ng; ++g) f << "," << at.groupValue(i, g);
       f << "\n";
     }
-    if (!f) throw ConfigError("writing '" + dir + "/attributions.csv' failed (disk full?)");
+    out->commit();
   }
   {
-    std::ofstream f = openForWriting(dir + "/ranking.csv");
+    const auto out = openForWriting(dir + "/ranking.csv");
+    std::ostream& f = out->stream();
     f << "level,rank,name,unit,mean_abs,mean\n";
     for (std::size_t i = 0; i < a.group_ranking.size(); ++i) {
       const RankedFeature& r = a.group_ranking[i];
@@ -290,16 +294,19 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
       const RankedFeature& r = a.dimension_ranking[i];
       f << "dimension," << i + 1 << "," << r.name << "," << units[r.index] << "," << r.mean_abs << "," << r.mean << "\n";
     }
+    out->commit();
   }
   std::map<std::string, int> event_counts;
   {
-    std::ofstream f = openForWriting(dir + "/gait_events.csv");
+    const auto out = openForWriting(dir + "/gait_events.csv");
+    std::ostream& f = out->stream();
     f << "sample,episode,step,time,leg,event\n";
     for (const AnalysisGaitEvent& e : a.gait_events) {
       const std::string leg = e.leg == 0 ? "left" : "right";
       f << e.sample << "," << e.episode << "," << e.step << "," << e.time << "," << leg << "," << toString(e.type) << "\n";
       ++event_counts[leg + "_" + toString(e.type)];
     }
+    out->commit();
   }
 
   const ValueDecompositionConfig& mc = model.config();
@@ -395,8 +402,8 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
     << YAML::Value << a.seconds_fit << YAML::Key << "attribution" << YAML::Value << a.seconds_ig << YAML::Key
     << "total" << YAML::Value << p.seconds_total << YAML::EndMap;
   y << YAML::EndMap;
-  std::ofstream f = openForWriting(dir + "/summary.yaml");
-  f << "# reward analysis (analyse_reward; include/cassie_irl/analysis/reward_analysis.h)\n" << y.c_str() << "\n";
+  writeFileAtomic(dir + "/summary.yaml", "# reward analysis (analyse_reward; include/cassie_irl/analysis/reward_analysis.h)\n" +
+                                            std::string(y.c_str()) + "\n");
 }
 
 }  // namespace cassie_irl::analysis

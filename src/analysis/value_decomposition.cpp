@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "value_decomposition_impl.h"
 
 namespace cassie_irl::analysis {
@@ -491,17 +492,9 @@ void ValueDecomposition::save(const std::string& path) const {
   torch::serialize::OutputArchive net;
   s.net->save(net);
   ar.write("net", net);
-  const std::string tmp = path + ".tmp";
-  try {
-    ar.save_to(tmp);
-  } catch (const std::exception& e) {
-    throw ConfigError("cannot write value-decomposition model '" + tmp + "' (is the folder there and writable?): " +
-                      e.what());
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw ConfigError("cannot move the value-decomposition model into place at '" + path + "'");
-  }
+  std::ostringstream bytes;  // in memory first: a full disk then fails in writeFileAtomic, with the path
+  ar.save_to(bytes);
+  writeFileAtomic(path, bytes.str());
 }
 
 namespace {

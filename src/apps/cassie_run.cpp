@@ -21,6 +21,8 @@
 #include <iostream>
 
 #include "cassie_irl/common/cli.h"
+#include "cassie_irl/common/files.h"
+#include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/standing_controller.h"
 #include "cassie_irl/sim/cassie_sim.h"
@@ -48,28 +50,44 @@ struct RunConfig {
 
 RunConfig loadRunConfig(const std::string& path) {
   RunConfig c;
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("cannot read run config '" + path + "': " + e.what());
-  }
-  if (n["controller"]) c.controller = n["controller"].as<std::string>();
+  const YAML::Node n = loadYamlFile(path, "run config");
+  checkKeys(n, {"controller", "pushes", "sim_config", "gantry_seconds", "released_seconds", "fall_height",
+                "results_dir"},
+            path);
+  readKey(n, "controller", c.controller, path);
   if (c.controller != "stand" && c.controller != "fixed") {
     throw ConfigError("run config '" + path + "': controller must be 'stand' or 'fixed', got '" + c.controller + "'");
   }
-  for (const auto& p : n["pushes"]) {
+  if (n["pushes"] && !n["pushes"].IsSequence()) {
+    throw ConfigError("run config '" + path + "': pushes must be a list of {time, duration, force: [x, y, z]}");
+  }
+  for (std::size_t i = 0; n["pushes"] && i < n["pushes"].size(); ++i) {
+    const YAML::Node p = n["pushes"][i];
+    const std::string where = "pushes[" + std::to_string(i) + "].";
+    checkKeys(p, {"time", "duration", "force"}, path, where);
+    if (!p["time"] || !p["force"]) throw ConfigError("run config '" + path + "': " + where + "time and force are required");
     Push push;
-    push.time = p["time"].as<double>();
-    if (p["duration"]) push.duration = p["duration"].as<double>();
-    push.force = p["force"].as<std::array<double, 3>>();
+    readKey(p, "time", push.time, path, nullptr, where);
+    readKey(p, "duration", push.duration, path, nullptr, where);
+    std::vector<double> force;
+    readKey(p, "force", force, path, nullptr, where);
+    if (force.size() != 3) throw ConfigError("run config '" + path + "': " + where + "force must be [x, y, z] (N)");
+    requireRange(push.time, 0.0, 1e6, path, where + "time", "s");
+    requireAbove(push.duration, 0.0, 60.0, path, where + "duration", "s");
+    for (int k = 0; k < 3; ++k) {
+      requireRange(force[k], -1e4, 1e4, path, where + "force[" + std::to_string(k) + "]", "N");
+      push.force[k] = force[k];
+    }
     c.pushes.push_back(push);
   }
-  if (n["sim_config"]) c.sim_config = n["sim_config"].as<std::string>();
-  if (n["gantry_seconds"]) c.gantry_seconds = n["gantry_seconds"].as<double>();
-  if (n["released_seconds"]) c.released_seconds = n["released_seconds"].as<double>();
-  if (n["fall_height"]) c.fall_height = n["fall_height"].as<double>();
-  if (n["results_dir"]) c.results_dir = n["results_dir"].as<std::string>();
+  readKey(n, "sim_config", c.sim_config, path);
+  readKey(n, "gantry_seconds", c.gantry_seconds, path);
+  readKey(n, "released_seconds", c.released_seconds, path);
+  readKey(n, "fall_height", c.fall_height, path);
+  readKey(n, "results_dir", c.results_dir, path);
+  requireRange(c.gantry_seconds, 0.0, 3600.0, path, "gantry_seconds", "s");
+  requireRange(c.released_seconds, 0.0, 36000.0, path, "released_seconds", "s");
+  requireRange(c.fall_height, 0.0, 2.0, path, "fall_height", "m");
   return c;
 }
 
@@ -122,8 +140,11 @@ int main(int argc, char** argv) {
     sim::CassieSim sim(sc);
     const fs::path dir = out_dir ? fs::path(*out_dir)
                                  : fs::path(sim::resolvePath(run.results_dir)) / ("run-" + timestamp());
-    fs::create_directories(dir);
-    std::ofstream trace(dir / "trace.csv");
+    std::error_code dir_error;
+    fs::create_directories(dir, dir_error);
+    if (dir_error) throw IoError("cannot create the results folder '" + dir.string() + "': " + dir_error.message());
+    AtomicFileWriter trace_file((dir / "trace.csv").string());
+    std::ostream& trace = trace_file.stream();
     trace << "time,on_gantry,pelvis_x,pelvis_y,pelvis_z,com_x,com_y,com_z,left_fz,right_fz,"
              "max_motor_error\n";
 
@@ -203,7 +224,8 @@ int main(int argc, char** argv) {
     y << YAML::Key << "wall_seconds" << YAML::Value << wall;
     y << YAML::Key << "realtime_factor" << YAML::Value << physics_steps * sim.physicsTimestep() / wall;
     y << YAML::EndMap;
-    std::ofstream(dir / "summary.yaml") << y.c_str() << "\n";
+    trace_file.commit();
+    writeFileAtomic((dir / "summary.yaml").string(), std::string(y.c_str()) + "\n");
 
     std::cout << "\n== cassie_run: " << sim::terrainName(sim.terrain()) << " terrain (seed "
               << sc.terrain_seed << ") ==\n"

@@ -16,9 +16,11 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "cassie_irl/analysis/locomotion_metrics.h"
 #include "cassie_irl/common/cli.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/control/policy_network.h"
@@ -79,10 +81,11 @@ int main(int argc, char** argv) {
     env::ImitationEnv env(ec);
     const double dt = ec.sim.control_steps * env.sim().physicsTimestep();
 
-    std::ofstream trace;
-    if (!trace_path.empty()) {
-      trace.open(trace_path);
-      if (!trace) throw ConfigError("cannot write trace file '" + trace_path + "' (does its folder exist?)");
+    std::optional<AtomicFileWriter> trace_file;  // in place when every episode is written
+    if (!trace_path.empty()) trace_file.emplace(trace_path);
+    std::ofstream null_stream;
+    std::ostream& trace = trace_file ? static_cast<std::ostream&>(trace_file->stream()) : null_stream;
+    if (trace_file) {
       trace << "episode,step,time,com_x,com_y,com_z,com_vx,com_vy,force_left,force_right,reward,r_imitation,"
                "r_hand,r_theta,r_regulariser\n";
       trace << std::setprecision(6);
@@ -125,7 +128,7 @@ int main(int argc, char** argv) {
         terms[1] += b.hand;
         terms[2] += b.learned;
         terms[3] += b.regulariser;
-        if (trace && e < trace_episodes) {
+        if (trace_file && e < trace_episodes) {
           trace << e << "," << env.steps() << "," << s.time << "," << s.com_position[0] << "," << s.com_position[1]
                 << "," << s.com_position[2] << "," << s.com_velocity[0] << "," << s.com_velocity[1] << ","
                 << s.foot_wrench[0][2] << "," << s.foot_wrench[1][2] << "," << r.reward << "," << b.imitation << ","
@@ -149,10 +152,7 @@ int main(int argc, char** argv) {
                 << m.drift_max << ") m, lateral v std " << m.lateral_velocity_std << " m/s, flight "
                 << m.flight_fraction << ", return " << ret << "\n";
     }
-    if (trace) {
-      trace.close();
-      if (!trace) throw ConfigError("writing trace file '" + trace_path + "' failed (disk full?)");
-    }
+    if (trace_file) trace_file->commit();
 
     auto column = [&](auto get) {
       std::vector<double> v;
@@ -205,10 +205,7 @@ int main(int argc, char** argv) {
           << "r_regulariser" << YAML::Value << term_means[e][3] << YAML::EndMap;
       }
       y << YAML::EndSeq << YAML::EndMap;
-      std::ofstream f(out_path);
-      f << y.c_str() << "\n";
-      f.close();
-      if (!f) throw ConfigError("cannot write '" + out_path + "' (does its folder exist? is it writable?)");
+      writeFileAtomic(out_path, std::string(y.c_str()) + "\n");
     }
     return 0;
   } catch (const std::exception& e) {

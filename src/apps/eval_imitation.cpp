@@ -16,9 +16,11 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <numeric>
 
 #include "cassie_irl/common/cli.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
@@ -75,10 +77,11 @@ int main(int argc, char** argv) {
     const double ref_speed = env.reference().forward_progression / env.reference().period();
     const double r_max = ec.reward.maximum();
 
-    std::ofstream trace;
-    if (!trace_path.empty()) {
-      trace.open(trace_path);
-      if (!trace) throw ConfigError("cannot write trace file '" + trace_path + "'");
+    std::optional<AtomicFileWriter> trace_file;  // in place when every episode is written
+    if (!trace_path.empty()) trace_file.emplace(trace_path);
+    std::ofstream null_stream;
+    std::ostream& trace = trace_file ? static_cast<std::ostream&>(trace_file->stream()) : null_stream;
+    if (trace_file) {
       trace << "episode,step,phase,reward,joint,com,orient,pelvis_x,pelvis_y,pelvis_z,com_x,com_vx\n";
     }
 
@@ -100,7 +103,7 @@ int main(int argc, char** argv) {
         ep.joint += t.joint;
         ep.com += t.com;
         ep.orient += t.orient;
-        if (trace) {
+        if (trace_file) {
           trace << e << "," << ep.length << "," << env.phase() << "," << t.total << "," << t.joint << "," << t.com
                 << "," << t.orient << "," << s.pelvis_position[0] << "," << s.pelvis_position[1] << ","
                 << s.pelvis_position[2] << "," << s.com_position[0] << "," << s.com_velocity[0] << "\n";
@@ -142,6 +145,7 @@ int main(int argc, char** argv) {
               << mean_speed << " m/s vs reference " << ref_speed << " (bar +-20 %"
               << (ok_speed ? ", ok)" : ", missed)") << "; mean length " << mean(lengths) << "\n";
     const bool pass = ok_falls && ok_reward && ok_speed;
+    if (trace_file) trace_file->commit();
     std::cout << "[eval_imitation] verdict: " << (pass ? "meets the expert bar" : "does NOT meet the expert bar") << "\n";
     if (!out_path.empty()) {
       YAML::Emitter y;
@@ -153,7 +157,7 @@ int main(int argc, char** argv) {
         << 0.75 * r_max << YAML::Key << "forward_speed" << YAML::Value << mean_speed << YAML::Key
         << "reference_speed" << YAML::Value << ref_speed << YAML::Key << "meets_bar" << YAML::Value << pass
         << YAML::EndMap;
-      std::ofstream(out_path) << y.c_str() << "\n";
+      writeFileAtomic(out_path, std::string(y.c_str()) + "\n");
     }
     return pass ? 0 : 2;
   } catch (const std::exception& e) {

@@ -18,6 +18,7 @@
 #include <random>
 
 #include "cassie_irl/common/cli.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
@@ -123,7 +124,7 @@ int main(int argc, char** argv) {
           << "mean_length" << YAML::Value << sc.length << YAML::EndMap;
       }
       y << YAML::Key << "expert_ranked_first" << YAML::Value << ranks << YAML::EndMap;
-      std::ofstream(out_path) << y.c_str() << "\n";
+      writeFileAtomic(out_path, std::string(y.c_str()) + "\n");
     }
     return ranks ? 0 : 2;
   } catch (const std::exception& e) {

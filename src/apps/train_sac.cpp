@@ -1,16 +1,18 @@
 // Trains a SAC agent on the pendulum or on the stage-1 Cassie imitation MDP, in process.
 //
-//   train_sac CONFIG.yaml [--out DIR] [--steps N] [--no-resume] [--env-config FILE] [--seed N]
+//   train_sac CONFIG.yaml [--out DIR] [--steps N] [--restart] [--env-config FILE] [--seed N]
 //
 // --env-config (alias --env) replaces the config's env_config (the adaptation study's per-run
 // env files); --seed sets the learner's and SAC's seeds (environment i gets seed + i).
 // The config names the task (env: pendulum | imitation), the number of environments and
 // worker threads, and holds `sac:` and `learner:` sections. The out folder gets metrics.csv,
-// checkpoint.pt (+ replay.bin, learner_state.yaml) for resuming, policy.pt, and
+// checkpoints/<step>/ for resuming (the newest two generations), policy.pt, policy_mlp.yaml and
 // provenance.yaml (config, command, commit, samples, seed, wall time, final evaluation).
+// A folder that holds a run is resumed, never overwritten: --restart starts it over.
 // `train_sac --help` lists every option with its default.
 // Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file).
-// Ctrl-C ends the run with a checkpoint (rerun the same command to resume) and exits 0.
+// Ctrl-C or SIGTERM ends the run with a checkpoint (rerun the same command to resume) and exits 0.
+// A full disk or a file-size limit stops it with the path and exit status 1, the checkpoints kept.
 #include <malloc.h>
 
 #include <atomic>
@@ -25,7 +27,9 @@
 
 #include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/provenance.h"
+#include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/env/pendulum.h"
 #include "cassie_irl/rl/learner.h"
@@ -42,19 +46,21 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
   std::signal(SIGINT, [](int) { interrupted = true; });
+  std::signal(SIGTERM, [](int) { interrupted = true; });
+  reportFileSizeLimitAsError();
   CLI::App app{"Trains a SAC agent on the pendulum or on the stage-1 Cassie imitation MDP, in process. The config "
                "names the task (env: pendulum | imitation), the number of environments and worker threads, and holds "
-               "`sac:` and `learner:` sections. The out folder gets metrics.csv, checkpoint.pt (+ replay.bin, "
-               "learner_state.yaml) for resuming, policy.pt, policy_mlp.yaml and provenance.yaml (config, command, "
-               "commit, samples, seed, wall time, final evaluation).",
+               "`sac:` and `learner:` sections. The out folder gets metrics.csv, checkpoints/<step>/ for resuming (the "
+               "newest two generations), policy.pt, policy_mlp.yaml and provenance.yaml (config, command, commit, "
+               "samples, seed, wall time, final evaluation). A folder holding a run is resumed, never overwritten.",
                "train_sac"};
-  app.footer("Exit status: 0 success, 1 usage or configuration error. Ctrl-C ends the run with a checkpoint (rerun "
-             "the same command to resume) and exits 0.");
+  app.footer("Exit status: 0 success, 1 usage, configuration or write error (a full disk: the checkpoints are kept). "
+             "Ctrl-C or SIGTERM ends the run with a checkpoint (rerun the same command to resume) and exits 0.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   std::string config_path, out_dir, env_config_override;
   long steps = 0;
   std::uint64_t seed = 0;
-  bool no_resume = false;
+  bool restart = false;
   app.add_option("config", config_path, "training config (config/sac_imitation.yaml, config/sac_pendulum.yaml)")
       ->required();
   CLI::Option* out_opt = app.add_option("--out", out_dir, "out folder (default: the config's learner out_dir, else "
@@ -62,7 +68,9 @@ int main(int argc, char** argv) {
   CLI::Option* steps_opt =
       app.add_option("--steps", steps, "environment transitions in all, resumed ones included (default: the config's "
                                        "learner total_steps)");
-  app.add_flag("--no-resume", no_resume, "start afresh even when the out folder holds a checkpoint");
+  app.add_flag("--restart,--no-resume", restart,
+               "start afresh: remove the out folder's run (metrics, checkpoints) first; without it a run there is "
+               "resumed");
   app.add_option("--env,--env-config", env_config_override,
                  "imitation env config, replacing the config's env_config (default: the config's, else "
                  "config/imitation.yaml)");
@@ -75,14 +83,20 @@ int main(int argc, char** argv) {
     rl::SacConfig sc = rl::loadSacConfig(config_path, &std::cout);
     if (out_opt->count()) lc.out_dir = out_dir;
     if (steps_opt->count()) lc.total_steps = steps;
-    if (no_resume) lc.resume = false;
+    if (restart) lc.restart = true;
     if (seed_opt->count()) lc.seed = sc.seed = seed;
     if (lc.out_dir.empty()) lc.out_dir = sim::resolvePath("results/sac");
     lc.stop_requested = [] { return interrupted.load(); };
-    const YAML::Node root = YAML::LoadFile(config_path);
-    const std::string task = root["env"] ? root["env"].as<std::string>() : "imitation";
-    const int num_envs = root["num_envs"] ? root["num_envs"].as<int>() : 1;
-    const int threads = root["env_threads"] ? root["env_threads"].as<int>() : 1;
+    const YAML::Node root = loadYamlFile(config_path, "training config");
+    // the top level is this app's: a misspelt key is refused, not left at its default
+    checkKeys(root, {"env", "num_envs", "env_threads", "env_config", "sac", "learner"}, config_path);
+    std::string task = "imitation";
+    int num_envs = 1, threads = 1;
+    readKey(root, "env", task, config_path);
+    readKey(root, "num_envs", num_envs, config_path);
+    readKey(root, "env_threads", threads, config_path);
+    requireRange(num_envs, 1, 4096, config_path, "num_envs");
+    requireRange(threads, 1, 256, config_path, "env_threads");
 
     std::vector<std::unique_ptr<env::Env>> envs;
     std::unique_ptr<env::Env> eval_env;
@@ -91,7 +105,8 @@ int main(int argc, char** argv) {
       for (int i = 0; i < num_envs; ++i) envs.push_back(std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, lc.seed + i}));
       eval_env = std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 10000 + lc.seed});
     } else if (task == "imitation") {
-      std::string env_cfg = root["env_config"] ? root["env_config"].as<std::string>() : "config/imitation.yaml";
+      std::string env_cfg = "config/imitation.yaml";
+      readKey(root, "env_config", env_cfg, config_path);
       if (!env_config_override.empty()) env_cfg = env_config_override;
       env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(env_cfg), &std::cout);
       auto reference = std::make_shared<const gait::ReferenceTrajectory>(
@@ -105,7 +120,6 @@ int main(int argc, char** argv) {
       c.seed = 10000 + lc.seed;
       c.evaluation_maps = true;  // held-out maps: never one of the training stream's
       c.first_eval_map = 1000000;  // and not eval_adaptation's first maps either
-      if (c.terrain == "mixed") c.terrain_mix = ec.terrain_mix;
       auto e = std::make_unique<env::ImitationEnv>(c, reference);
       reward_description = e->rewardSum().describe();
       eval_env = std::move(e);
@@ -147,7 +161,7 @@ int main(int argc, char** argv) {
       << "mean_return" << YAML::Value << final_eval.mean_return << YAML::Key << "std_return" << YAML::Value
       << final_eval.std_return << YAML::Key << "mean_length" << YAML::Value << final_eval.mean_length << YAML::EndMap;
     y << YAML::EndMap;
-    std::ofstream(lc.out_dir + "/provenance.yaml") << y.c_str() << "\n";
+    writeFileAtomic(lc.out_dir + "/provenance.yaml", std::string(y.c_str()) + "\n");
     std::cout << "[train_sac] done: " << r.steps << " samples, " << r.updates << " updates, " << r.wall_seconds
               << " s; final eval (10 episodes) return " << final_eval.mean_return << " +- " << final_eval.std_return
               << ", length " << final_eval.mean_length << "\n";

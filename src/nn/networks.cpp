@@ -1,5 +1,9 @@
 #include "cassie_irl/nn/networks.h"
 
+#include <sstream>
+
+#include "cassie_irl/common/files.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -149,13 +153,17 @@ void exportMlpYaml(const std::string& path, const std::vector<std::pair<torch::T
       y << "]\n";
     }
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << y.str();
-    if (!f) throw ConfigError("cannot write network file '" + tmp + "' (directory missing or disk full?)");
+  writeFileAtomic(path, y.str());
+}
+
+void saveArchive(torch::serialize::OutputArchive& archive, const std::string& path) {
+  std::ostringstream bytes;
+  try {
+    archive.save_to(bytes);
+  } catch (const std::exception& e) {
+    throw IoError("cannot serialise '" + path + "': " + e.what());
   }
-  std::rename(tmp.c_str(), path.c_str());
+  writeFileAtomic(path, bytes.str());
 }
 
 }  // namespace cassie_irl::nn

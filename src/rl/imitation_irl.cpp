@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/env/imitation.h"
@@ -67,17 +68,25 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
   Sac sac(source.obsDim(), source.actDim(), c.sac);
   Ipmd ipmd(source.obsDim(), source.actDim(), c.ipmd, demos);  // validates the demonstrations
 
-  const std::string reward_pt = lc.out_dir + "/reward.pt", reward_yaml = lc.out_dir + "/reward_mlp.yaml",
-                    policy_yaml = lc.out_dir + "/policy_mlp.yaml";
+  const std::string reward_yaml = lc.out_dir + "/reward_mlp.yaml", policy_yaml = lc.out_dir + "/policy_mlp.yaml";
   std::uint32_t version = 0;
-  if (lc.resume && fs::exists(reward_pt) && fs::exists(lc.out_dir + "/checkpoint.pt")) {
-    ipmd.loadReward(reward_pt);
-    if (fs::exists(reward_yaml)) {
+  if (lc.resume && !lc.restart && fs::exists(reward_yaml)) {
+    // the published weights' version keeps rising over the sittings of a run
+    try {
       const YAML::Node y = YAML::LoadFile(reward_yaml);
       if (y["version"]) version = y["version"].as<std::uint32_t>();
+    } catch (const YAML::Exception& e) {
+      std::cerr << "[ipmd] warning: cannot read the version of " << reward_yaml << " (" << e.what()
+                << "); versions start again from 1\n";
     }
-    std::cout << "[ipmd] resumed the reward from " << reward_pt << " (version " << version << ")\n";
   }
+  // the reward network and its optimiser are part of every checkpoint generation
+  LearnerConfig learner = lc;
+  learner.save_extra = [&](const std::string& dir) { ipmd.saveReward(dir + "/reward.pt"); };
+  learner.load_extra = [&](const std::string& dir) {
+    ipmd.loadReward(dir + "/reward.pt");
+    std::cout << "[ipmd] resumed the reward from " << dir << "/reward.pt\n";
+  };
   std::ostringstream scale;
   scale << ec.action_scale;
   const std::string trained_by = "trainImitationIrl " + c.config_path + " (commit " + gitCommit() + ")";
@@ -88,7 +97,6 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
     std::vector<std::pair<std::string, std::string>> policy_meta = {
         {"observation", "cassie_irl_imitation_v1 (env/imitation.h)"}, {"action_scale", scale.str()}};
     policy_meta.insert(policy_meta.end(), common.begin(), common.end());
-    ipmd.saveReward(reward_pt);
     ipmd.exportReward(reward_yaml, common);
     sac.exportPolicyMlp(policy_yaml, policy_meta);
     if (on_checkpoint) on_checkpoint(IrlCheckpoint{steps, version, reward_yaml, policy_yaml});
@@ -101,7 +109,7 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
                                 : std::to_string(c.num_envs) + " envs on " + std::to_string(c.env_threads) + " threads")
             << "; " << (c.ipmd.average_reward ? "average-reward" : "discounted") << " criterion -> "
             << lc.out_dir << "\n";
-  r.train = trainSac(source, sac, lc, [&](Sac& s) { return evaluatePolicy(s, eval_env, lc.eval_episodes); },
+  r.train = trainSac(source, sac, learner, [&](Sac& s) { return evaluatePolicy(s, eval_env, lc.eval_episodes); },
                      &ipmd.hooks(), writeWeights);
   r.final_eval = evaluatePolicy(sac, eval_env, 10);
 
@@ -124,7 +132,7 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
     << r.final_eval.std_return << YAML::Key << "mean_length" << YAML::Value << r.final_eval.mean_length
     << YAML::EndMap;
   y << YAML::EndMap;
-  std::ofstream(lc.out_dir + "/provenance.yaml") << y.c_str() << "\n";
+  writeFileAtomic(lc.out_dir + "/provenance.yaml", std::string(y.c_str()) + "\n");
   return r;
 }
 

@@ -183,9 +183,7 @@ void Ipmd::saveReward(const std::string& path) const {
   ar.write("counters", torch::tensor({static_cast<int64_t>(impl_->steps), static_cast<int64_t>(impl_->calls),
                                       static_cast<int64_t>(impl_->rho_started)}));
   ar.write("running_rho", torch::tensor({impl_->running_rho}, torch::kDouble));
-  const std::string tmp = path + ".tmp";
-  ar.save_to(tmp);
-  std::rename(tmp.c_str(), path.c_str());
+  nn::saveArchive(ar, path);
 }
 
 void Ipmd::loadReward(const std::string& path) {

@@ -16,7 +16,9 @@
 #include <random>
 #include <sstream>
 
+#include "cassie_irl/common/checkpoint_store.h"
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/yaml_config.h"
 
 namespace fs = std::filesystem;
@@ -125,22 +127,63 @@ void saveState(const std::string& path, const LearnerState& st) {
     y << YAML::Flow << std::vector<double>{double(e.step), e.mean_return, e.std_return, e.mean_length};
   }
   y << YAML::EndSeq << YAML::EndMap;
-  const std::string tmp = path + ".tmp";
-  std::ofstream(tmp) << y.c_str() << "\n";
-  fs::rename(tmp, path);
+  writeFileAtomic(path, std::string(y.c_str()) + "\n");
 }
 
+// the learner's counters, every field checked (a hand-edited or foreign file is refused by name)
 LearnerState loadState(const std::string& path) {
-  const YAML::Node n = YAML::LoadFile(path);
+  const YAML::Node n = loadYamlFile(path, "learner state");
+  auto bad = [&](const std::string& what) { return ConfigError("learner state '" + path + "': " + what); };
+  auto count = [&](const char* key) {
+    long v = 0;
+    try {
+      v = n[key].as<long>();
+    } catch (const YAML::Exception&) {
+      throw bad(std::string("'") + key + "' is missing or not an integer");
+    }
+    if (v < 0 || v > (1L << 40)) throw bad(std::string("'") + key + "' = " + std::to_string(v) + " is out of range");
+    return v;
+  };
   LearnerState st;
-  st.steps = n["steps"].as<long>();
-  st.episodes = n["episodes"].as<long>();
-  if (n["wall_seconds"]) st.wall_seconds = n["wall_seconds"].as<double>();
-  for (const auto& e : n["evals"]) {
-    const auto v = e.as<std::vector<double>>();
+  st.steps = count("steps");
+  st.episodes = count("episodes");
+  if (n["wall_seconds"]) {
+    try {
+      st.wall_seconds = n["wall_seconds"].as<double>();
+    } catch (const YAML::Exception&) {
+      throw bad("'wall_seconds' is not a number");
+    }
+    if (!std::isfinite(st.wall_seconds) || st.wall_seconds < 0) throw bad("'wall_seconds' must be finite and >= 0");
+  }
+  if (n["evals"] && !n["evals"].IsSequence()) throw bad("'evals' must be a list of [step, mean, std, length] rows");
+  for (std::size_t i = 0; n["evals"] && i < n["evals"].size(); ++i) {
+    std::vector<double> v;
+    try {
+      v = n["evals"][i].as<std::vector<double>>();
+    } catch (const YAML::Exception&) {
+      v.clear();
+    }
+    if (v.size() != 4 || !std::isfinite(v[0]) || v[0] < 0 || v[0] > double(st.steps)) {
+      throw bad("evals[" + std::to_string(i) + "] must be [step <= steps, mean, std, length]");
+    }
     st.evals.push_back(EvalResult{static_cast<long>(v[0]), v[1], v[2], v[3]});
   }
   return st;
+}
+
+// what a learner run leaves in its folder (the files that make it a run that must not be overwritten)
+std::vector<std::string> runFilesIn(const std::string& dir) {
+  std::vector<std::string> found;
+  for (const char* f : {"metrics.csv", "checkpoints", "checkpoint.pt", "replay.bin", "learner_state.yaml"}) {
+    if (fs::exists(fs::path(dir) / f)) found.push_back(f);
+  }
+  return found;
+}
+
+std::string joined(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
 }
 
 // rewrites a metrics CSV with its header and the rows of step <= steps (atomically: a temporary
@@ -168,12 +211,7 @@ void keepMetricsUpTo(const std::string& path, long steps) {
   }
   in.close();
   if (dropped == 0) return;
-  const std::string tmp = path + ".tmp";
-  std::ofstream out(tmp, std::ios::trunc);
-  out << kept;
-  out.close();
-  if (!out) throw ConfigError("cannot rewrite '" + path + "' (through " + tmp + "): disk full or not writable?");
-  fs::rename(tmp, path);
+  writeFileAtomic(path, kept);
   std::cerr << "[learner] " << path << ": dropped " << dropped << " rows logged after the checkpoint at step "
             << steps << "\n";
 }
@@ -185,26 +223,77 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
                      const std::function<void(long steps)>& on_checkpoint) {
   if (c.out_dir.empty()) throw ConfigError("learner.out_dir must name a folder for metrics and checkpoints");
   fs::create_directories(c.out_dir);
-  const std::string ckpt = c.out_dir + "/checkpoint.pt", replay = c.out_dir + "/replay.bin",
-                    state_file = c.out_dir + "/learner_state.yaml";
   const int n = source.numEnvs(), od = source.obsDim(), ad = source.actDim();
   ReplayBuffer buffer(c.replay_capacity, od, ad);
   LearnerState st;
   TrainResult result;
-  if (c.resume && fs::exists(ckpt) && fs::exists(state_file)) {
-    sac.load(ckpt);
-    if (fs::exists(replay)) buffer.load(replay);
-    st = loadState(state_file);
-    result.resumed = true;
-    std::cerr << "[learner] resumed from " << ckpt << " at step " << st.steps << "\n";
+  CheckpointStore store(c.out_dir);
+  const std::string metrics_path = c.out_dir + "/metrics.csv";
+  // the three files of one checkpoint, read from a generation's folder (or, for a run written by
+  // an older version, from the run folder itself); throws ConfigError naming the file and the field
+  auto loadCheckpoint = [&](const std::string& dir) {
+    LearnerState s = loadState(dir + "/learner_state.yaml");
+    sac.load(dir + "/checkpoint.pt");
+    if (!sac.finite()) throw ConfigError("checkpoint '" + dir + "/checkpoint.pt' holds non-finite weights");
+    buffer.load(dir + "/replay.bin");
+    const long expected = std::min(s.steps, c.replay_capacity);
+    if (buffer.size() != expected) {
+      throw ConfigError("replay buffer '" + dir + "/replay.bin' holds " + std::to_string(buffer.size()) +
+                        " transitions where the learner state's " + std::to_string(s.steps) + " steps need " +
+                        std::to_string(expected));
+    }
+    if (c.load_extra) c.load_extra(dir);
+    st = s;
+  };
+  const std::vector<std::string> found = runFilesIn(c.out_dir);
+  if (!found.empty() && c.restart) {
+    for (const std::string& f : found) fs::remove_all(fs::path(c.out_dir) / f);
+    fs::remove(fs::path(c.out_dir) / "policy.pt");
+    std::cerr << "[learner] --restart: removed the previous run's " << joined(found, ", ") << " in " << c.out_dir
+              << "\n";
+  } else if (!found.empty()) {
+    const std::string holds = "'" + c.out_dir + "' holds a run (" + joined(found, ", ") + ")";
+    if (!c.resume) {
+      throw ConfigError(holds + " and resuming is off: pass --restart to start it over (its files are removed), "
+                        "or choose another out folder");
+    }
+    std::vector<std::string> reasons;
+    const auto gen = store.loadNewest(
+        [&](const CheckpointStore::Generation& g) {
+          loadCheckpoint(g.dir);
+          return std::string();
+        },
+        &std::cerr, &reasons);
+    if (gen) {
+      std::cerr << "[learner] resumed from " << gen->dir << " at step " << st.steps << "\n";
+      result.resumed = true;
+    } else if (store.generations().empty() && fs::exists(c.out_dir + "/checkpoint.pt") &&
+               fs::exists(c.out_dir + "/learner_state.yaml") && fs::exists(c.out_dir + "/replay.bin")) {
+      loadCheckpoint(c.out_dir);  // the layout before checkpoint generations
+      std::cerr << "[learner] resumed from " << c.out_dir << "/checkpoint.pt (an older layout; checkpoints are "
+                << "written to " << store.dir() << " from now on) at step " << st.steps << "\n";
+      result.resumed = true;
+    } else {
+      std::string missing;
+      if (store.generations().empty()) missing = "; it has no checkpoint (a run killed before its first one?)";
+      for (const std::string& r : reasons) missing += "; " + r;
+      throw ConfigError(holds + " but nothing to resume from" + missing +
+                        ". Pass --restart to start it over (its files are removed), or choose another out folder");
+    }
   }
-  const bool append = result.resumed && fs::exists(c.out_dir + "/metrics.csv");
+  if (result.resumed && st.steps >= c.total_steps) {
+    std::cerr << "[learner] the run in " << c.out_dir << " has already reached " << st.steps << " of "
+              << c.total_steps << " steps; raise the step count to continue it\n";
+  }
+  const bool append = result.resumed && fs::exists(metrics_path);
   // rows logged after the checkpoint resumed from are logged again by this sitting: drop them
-  if (append) keepMetricsUpTo(c.out_dir + "/metrics.csv", st.steps);
-  std::ofstream csv(c.out_dir + "/metrics.csv", append ? std::ios::app : std::ios::trunc);
+  if (append) keepMetricsUpTo(metrics_path, st.steps);
+  std::ofstream csv(metrics_path, append ? std::ios::app : std::ios::trunc);
+  if (!csv) throw IoError("cannot write '" + metrics_path + "': the folder is not writable");
   if (!append) {
     csv << "step,episodes,train_return,eval_return,eval_std,eval_length,q_loss,policy_loss,alpha,entropy,q_mean,"
-           "samples_per_s,updates_per_s\n";
+           "samples_per_s,updates_per_s\n" << std::flush;
+    checkStream(csv, metrics_path);
   }
 
   std::mt19937_64 rng(c.seed + static_cast<std::uint64_t>(st.steps));
@@ -226,23 +315,42 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
   std::mutex buffer_mutex, update_mutex, metrics_mutex;
   std::atomic<long> shared_steps{st.steps}, sitting_updates{0};
   std::atomic<bool> stop{false};
+  // set by the updater thread and by checkpoints: read under its mutex only
+  std::mutex error_mutex;
   std::string learner_error;
+  auto setError = [&](const std::string& e) {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    if (learner_error.empty()) learner_error = e;
+  };
+  auto error = [&] {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    return learner_error;
+  };
   auto allowedUpdates = [&](long steps) {
     return static_cast<long>(std::max(0L, steps - c.update_after) * c.updates_per_step);
   };
+  bool legacy_files = result.resumed && fs::exists(c.out_dir + "/checkpoint.pt");
   auto checkpoint = [&] {
     std::lock_guard<std::mutex> u(update_mutex);
     std::lock_guard<std::mutex> b(buffer_mutex);
     // never replace a good checkpoint with non-finite weights (failIfDiverged then stops the run)
     if (!sac.finite() || !hooksHealthy(hooks)) {
-      learner_error = "non-finite weights";
+      setError("non-finite weights");
       return;
     }
-    sac.save(ckpt);
-    buffer.save(replay);
     LearnerState now = st;
     now.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    saveState(state_file, now);
+    // one generation: a failure here throws IoError and leaves the previous generations as they were
+    store.write(st.steps, [&](const std::string& dir) {
+      sac.save(dir + "/checkpoint.pt");
+      buffer.save(dir + "/replay.bin");
+      saveState(dir + "/learner_state.yaml", now);
+      if (c.save_extra) c.save_extra(dir);
+    });
+    if (legacy_files) {  // the older layout's files, now superseded
+      for (const char* f : {"checkpoint.pt", "replay.bin", "learner_state.yaml"}) fs::remove(c.out_dir + "/" + f);
+      legacy_files = false;
+    }
     sac.savePolicy(c.out_dir + "/policy.pt");
     if (on_checkpoint) on_checkpoint(st.steps);
   };
@@ -250,6 +358,15 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
     return !std::isfinite(m.q_loss) || !std::isfinite(m.policy_loss) || !hooksHealthy(hooks);
   };
   std::thread learner;
+  // an exception on the way out (a failed write, a divergence) stops and joins the updater first
+  struct JoinOnExit {
+    std::atomic<bool>& stop;
+    std::thread& t;
+    ~JoinOnExit() {
+      stop = true;
+      if (t.joinable()) t.join();
+    }
+  } join_on_exit{stop, learner};
   if (c.concurrent) {
     sac.enableActorCopy();
     learner = std::thread([&] {
@@ -262,7 +379,7 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
             m = sac.update(buffer, &buffer_mutex, hooks);
           }
           if (diverged(m)) {
-            learner_error = "non-finite loss";
+            setError("non-finite loss");
             stop = true;
             break;
           }
@@ -282,12 +399,14 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
     });
   }
   auto failIfDiverged = [&] {
-    if (!learner_error.empty() || (!c.concurrent && diverged(metrics))) {
+    const std::string e = error();
+    if (!e.empty() || (!c.concurrent && diverged(metrics))) {
       stop = true;
       if (learner.joinable()) learner.join();
+      const auto last = store.generations();
       throw SimulationError("SAC diverged at step " + std::to_string(st.steps) + " (" +
-                            (learner_error.empty() ? std::string("non-finite loss") : learner_error) +
-                            "); the last good checkpoint is kept at " + ckpt +
+                            (e.empty() ? std::string("non-finite loss") : e) + "); the last good checkpoint is kept" +
+                            (last.empty() ? std::string() : " at " + last.front().dir) +
                             ". Lower the learning rates or check the rewards.");
     }
   };
@@ -361,6 +480,7 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
       csv << st.steps << "," << st.episodes << "," << train_ret << "," << ev.mean_return << "," << ev.std_return << ","
           << ev.mean_length << "," << m.q_loss << "," << m.policy_loss << "," << m.alpha << ","
           << m.entropy << "," << m.q_mean << "," << steps_since_log / dt << "," << ups << "\n" << std::flush;
+      checkStream(csv, metrics_path);  // a full disk stops the run with the path (the checkpoints are kept)
       if (c.progress) {
         const double elapsed = std::chrono::duration<double>(now - t_start).count();
         const double frac = double(st.steps) / c.total_steps;
@@ -383,7 +503,7 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
   stop = true;
   if (learner.joinable()) learner.join();
   failIfDiverged();
-  checkpoint();
+  if (st.steps > first_step || !result.resumed) checkpoint();  // a resumed run that had nothing to do keeps its own
   failIfDiverged();
   if (c.progress) std::cerr << "\n";
   result.steps = st.steps;

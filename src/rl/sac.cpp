@@ -303,13 +303,7 @@ void Sac::save(const std::string& path) const {
     std::lock_guard<std::mutex> lock(gen.mutex());
     ar.write("torch_rng", gen.get_state());
   }
-  const std::string tmp = path + ".tmp";
-  try {
-    ar.save_to(tmp);
-  } catch (const std::exception& e) {
-    throw ConfigError("cannot write checkpoint '" + tmp + "': " + e.what());
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ConfigError("cannot move checkpoint into place at '" + path + "'");
+  nn::saveArchive(ar, path);
 }
 
 void Sac::load(const std::string& path) {
@@ -377,9 +371,7 @@ void Sac::savePolicy(const std::string& path) const {
   torch::serialize::OutputArchive ar;
   impl_->policy->save(ar);
   ar.write("dims", torch::tensor({static_cast<int64_t>(impl_->obs_dim), static_cast<int64_t>(impl_->act_dim)}));
-  const std::string tmp = path + ".tmp";
-  ar.save_to(tmp);
-  std::rename(tmp.c_str(), path.c_str());
+  nn::saveArchive(ar, path);
 }
 
 }  // namespace cassie_irl::rl

@@ -84,6 +84,10 @@ torch::Tensor parameterShape(const torch::nn::Module& module);
 // for Eigen evaluation without LibTorch: hidden layers use `hidden_activation` (relu | tanh), the
 // last `output_activation` (tanh | linear); `metadata` entries become top-level keys. Written
 // atomically; throws ConfigError for an activation the format lacks or an unwritable file.
+// serialises an archive in memory and writes it with writeFileAtomic (common/files.h): a full disk
+// or a file-size limit throws IoError naming the path and keeps the previous file
+void saveArchive(torch::serialize::OutputArchive& archive, const std::string& path);
+
 void exportMlpYaml(const std::string& path, const std::vector<std::pair<torch::Tensor, torch::Tensor>>& layers,
                    const std::string& hidden_activation, const std::string& output_activation,
                    const std::vector<std::pair<std::string, std::string>>& metadata);

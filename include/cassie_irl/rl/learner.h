@@ -1,6 +1,8 @@
-// The learner loop shared by SAC (and, later, IPMD): samples from a SampleSource into a replay
+// The learner loop shared by SAC and IPMD: samples from a SampleSource into a replay
 // buffer, updates at a configured update-to-data ratio, evaluates, logs metrics to CSV and the
-// console (progress bar, ETA), checkpoints atomically and resumes from the last checkpoint.
+// console (progress bar, ETA), checkpoints in whole generations and resumes from the newest
+// complete one. Every write is checked: a full disk or an unwritable folder stops the run with
+// the path (IoError), the previous checkpoints intact.
 #pragma once
 
 #include <cstdint>
@@ -63,8 +65,14 @@ struct LearnerConfig {
   int eval_episodes = 5;
   long checkpoint_every = 50000;
   long log_every = 2000;
-  std::string out_dir;            // metrics.csv, checkpoint.pt, replay.bin, learner_state.yaml, policy.pt
-  bool resume = true;             // continue from out_dir's checkpoint when there is one
+  // metrics.csv, policy.pt and checkpoints/<step>/ (checkpoint.pt, replay.bin, learner_state.yaml
+  // and MANIFEST.yaml, the newest two generations kept; common/checkpoint_store.h)
+  std::string out_dir;
+  // continue from out_dir's newest complete checkpoint (falling back to the previous generation
+  // when the newest is damaged). A folder holding a run with nothing to resume from, or any run
+  // with resume off, is refused unless restart is set, which removes the run's files first.
+  bool resume = true;
+  bool restart = false;
   bool progress = true;           // progress bar on stderr
   // updates on their own thread while the environments step (sampling never waits for a
   // gradient step); the update-to-data ratio is kept within max_lag updates. Not bit-
@@ -75,6 +83,10 @@ struct LearnerConfig {
   // polled once per iteration (not from YAML): true ends the run early with a checkpoint, as
   // the end of total_steps does (Ctrl-C in train_sac / train_ipmd / ipmd_trainer)
   std::function<bool()> stop_requested;
+  // more state kept in each checkpoint generation (not from YAML; IPMD: its reward network):
+  // save_extra writes its files into the generation's folder, load_extra reads them back on resume
+  // and throws ConfigError when they are unusable (the previous generation is tried then)
+  std::function<void(const std::string& dir)> save_extra, load_extra;
 };
 
 // reads the `learner:` keys of a YAML file; every key optional; throws ConfigError
