@@ -1,8 +1,12 @@
 // CassieSim: gantry holding on every terrain, release behaviour, determinism, sensors, and bad
-// input. The fixture fails any test that leaves a MuJoCo warning behind.
+// input. The fixture owns every simulation a test makes and fails the test in TearDown when one
+// of them is left with a MuJoCo warning.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/sim/cassie_sim.h"
@@ -15,7 +19,24 @@ namespace {
 class CassieSimTest : public ::testing::Test {
  protected:
   static SimConfig config() { return loadSimConfig("config/sim.yaml"); }
-  // every simulation a test made must end without MuJoCo warnings
+  // a simulation owned by the fixture: TearDown fails the test when any of them ends with a
+  // MuJoCo warning (every test makes its simulations here, so none is left unchecked)
+  CassieSim& make(const SimConfig& c) {
+    sims_.push_back(std::make_unique<CassieSim>(c));
+    return *sims_.back();
+  }
+  // the warnings of every simulation made so far ("" when there are none)
+  std::string warningsOfAll() const {
+    std::string w;
+    for (std::size_t i = 0; i < sims_.size(); ++i) {
+      if (model::hasWarnings(sims_[i]->data())) {
+        w += "simulation " + std::to_string(i) + ": " + model::describeWarnings(sims_[i]->data()) + "; ";
+      }
+    }
+    return w;
+  }
+  void TearDown() override { EXPECT_EQ(warningsOfAll(), "") << "MuJoCo warnings left behind"; }
+  // checked now as well as at the end (a loop over terrains names the one that warned)
   void expectClean(const CassieSim& s) {
     EXPECT_FALSE(model::hasWarnings(s.data())) << model::describeWarnings(s.data());
   }
@@ -30,6 +51,9 @@ class CassieSimTest : public ::testing::Test {
     for (double v : s.com_position) if (!std::isfinite(v)) return false;
     return true;
   }
+
+ private:
+  std::vector<std::unique_ptr<CassieSim>> sims_;
 };
 
 }  // namespace
@@ -39,7 +63,7 @@ TEST_F(CassieSimTest, GantryHoldsStandingTargetForTenSecondsOnEveryTerrain) {
     SimConfig c = config();
     c.terrain = terrain;
     c.terrain_seed = 4;
-    CassieSim s(c);
+    CassieSim& s = make(c);
     ASSERT_TRUE(s.onGantry());
     const PdTarget stand = s.standingTarget();
     double worst = 0.0;
@@ -59,7 +83,7 @@ TEST_F(CassieSimTest, GantryHoldsStandingTargetForTenSecondsOnEveryTerrain) {
 TEST_F(CassieSimTest, FixedTargetsDoNotKeepCassieUpAfterRelease) {
   // published fact (Menagerie model): fixed-target PD cannot balance Cassie. The figure goes in
   // the README; a balancing controller comes with the gait issue.
-  CassieSim s(config());
+  CassieSim& s = make(config());
   for (int i = 0; i < 33; ++i) s.stepControl();
   s.releaseGantry();
   const double released = s.sensors().time;
@@ -79,7 +103,7 @@ TEST_F(CassieSimTest, FixedTargetsDoNotKeepCassieUpAfterRelease) {
 TEST_F(CassieSimTest, GantryHoldsThePelvisAndReleaseDropsIt) {
   SimConfig c = config();
   c.gantry_lift = 0.05;  // feet off the ground
-  CassieSim s(c);
+  CassieSim& s = make(c);
   const double z0 = s.sensors().pelvis_position[2];
   for (int i = 0; i < 33; ++i) s.stepControl();
   EXPECT_NEAR(s.sensors().pelvis_position[2], z0, 2e-3);
@@ -99,7 +123,7 @@ TEST_F(CassieSimTest, FootWrenchesBalanceTheMomentum) {
   // impulse of the two foot wrenches minus gravity equals the change of the CoM momentum.
   SimConfig c = config();
   c.start_on_gantry = false;
-  CassieSim s(c);
+  CassieSim& s = make(c);
   const double mass = mj_getTotalmass(s.model());
   const double dt = s.physicsTimestep();
   const Vec3 v0 = s.sensors().com_velocity;
@@ -125,7 +149,7 @@ TEST_F(CassieSimTest, FootWrenchesBalanceTheMomentum) {
 TEST_F(CassieSimTest, StandingPoseHasClosedLoopsAndFeetOnTheGround) {
   SimConfig c = config();
   c.start_on_gantry = false;
-  CassieSim s(c);
+  CassieSim& s = make(c);
   const SensorSnapshot& snap = s.sensors();
   for (std::size_t l = 0; l < model::kNumLegs; ++l) EXPECT_NEAR(snap.foot_position[l][2], 0.02, 0.01);
   EXPECT_GT(snap.pelvis_position[2], 0.95);
@@ -142,7 +166,7 @@ TEST_F(CassieSimTest, SameSeedSameRunDifferentNoiseSeedDiffers) {
   auto run = [&](std::uint64_t noise_seed) {
     SimConfig cc = c;
     cc.noise.seed = noise_seed;
-    CassieSim s(cc);
+    CassieSim& s = make(cc);
     std::vector<double> trace;
     for (int i = 0; i < 40; ++i) {
       s.stepControl();
@@ -156,7 +180,7 @@ TEST_F(CassieSimTest, SameSeedSameRunDifferentNoiseSeedDiffers) {
 }
 
 TEST_F(CassieSimTest, TerrainSwitchesAtReset) {
-  CassieSim s(config());
+  CassieSim& s = make(config());
   EXPECT_EQ(s.terrain(), TerrainType::kFlat);
   ResetOptions r;
   r.terrain = "sine";
@@ -172,7 +196,7 @@ TEST_F(CassieSimTest, TerrainSwitchesAtReset) {
 }
 
 TEST_F(CassieSimTest, BadTargetsAreRefusedAndTheSimKeepsRunning) {
-  CassieSim s(config());
+  CassieSim& s = make(config());
   PdTarget bad = s.standingTarget();
   bad.q[2] = std::nan("");
   EXPECT_THROW(s.setTarget(bad), InvalidArgument);
@@ -190,7 +214,7 @@ TEST_F(CassieSimTest, BadConfigurationsGiveClearErrors) {
   SimConfig c = config();
   c.model_path = "urdf/missing.xml";
   try {
-    CassieSim s(c);
+    CassieSim& s = make(c);
     FAIL();
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("missing.xml"), std::string::npos);
@@ -201,7 +225,7 @@ TEST_F(CassieSimTest, BadConfigurationsGiveClearErrors) {
   c = config();
   c.model_path = "urdf/cassie.xml";  // the bare robot has no floor, heightfield or gantry
   try {
-    CassieSim s(c);
+    CassieSim& s = make(c);
     FAIL();
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("floor"), std::string::npos) << e.what();
@@ -213,7 +237,7 @@ TEST_F(CassieSimTest, SkippingSensorsInsideTheControlPeriodLeavesTheDynamicsUnch
   // must be bit-identical to plain mj_step under the same PD/motor loop
   SimConfig c = config();
   c.start_on_gantry = false;
-  CassieSim s(c);
+  CassieSim& s = make(c);
   const mjModel* m = s.model();
   mjData* ref = mj_copyData(nullptr, m, s.data());
   MotorModel motors(c.motor);
@@ -236,4 +260,16 @@ TEST_F(CassieSimTest, SkippingSensorsInsideTheControlPeriodLeavesTheDynamicsUnch
     for (int i = 0; i < m->nv; ++i) ASSERT_EQ(s.data()->qvel[i], ref->qvel[i]) << "period " << period << " qvel " << i;
   }
   mj_deleteData(ref);
+}
+
+TEST_F(CassieSimTest, TheFixtureSeesAWarningOfAnySimulationItMade) {
+  CassieSim& quiet = make(config());
+  CassieSim& warned = make(config());
+  ASSERT_EQ(quiet.stepControl(), StepStatus::kOk);
+  EXPECT_EQ(warningsOfAll(), "");
+  // a warning MuJoCo would raise (an unstable acceleration), set by hand on the second one
+  warned.data()->warning[mjWARN_BADQACC].number = 1;
+  const std::string w = warningsOfAll();
+  EXPECT_NE(w.find("simulation 1"), std::string::npos) << w;
+  warned.data()->warning[mjWARN_BADQACC].number = 0;  // TearDown then passes
 }

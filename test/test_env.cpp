@@ -131,7 +131,12 @@ TEST(ImitationEnv, PlayingTheReferenceTargetsIsTheBaselineToBeat) {
   } while (!r.terminated && !r.truncated);
   std::cout << "[ baseline ] reference targets with delta-a = 0 survive " << e.steps()
             << " control steps (return " << total << ")\n";
-  EXPECT_GT(e.steps(), 0);
+  // the README's figure (38 steps, return 26.1, since the kinematic pelvis height of the
+  // adaptation work; 18 steps before): deterministic on flat ground, so a change in the physics,
+  // the reference or the termination shows here; the tolerance covers other MuJoCo builds
+  EXPECT_NEAR(e.steps(), 38, 4);
+  EXPECT_NEAR(total, 26.1, 3.0);
+  EXPECT_TRUE(r.terminated) << "the baseline falls; an episode's 600 steps are the policy's to earn";
 }
 
 TEST(ImitationEnv, InverseDynamicsFeedForwardHoldsTheRobotUpLonger) {
