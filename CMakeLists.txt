@@ -224,10 +224,17 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_study_runner train_sac eval_adaptation)
   # scripts/fault_injection.sh: train_sac under SIGKILL, SIGTERM, a full disk and ulimit -f
   catkin_add_gtest(test_fault_injection test/test_main.cpp test/test_fault_injection.cpp
-    WORKING_DIRECTORY ${CASSIE_IRL_ROOT} TIMEOUT 900)
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_compile_definitions(test_fault_injection PRIVATE
     CASSIE_IRL_BIN_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
   add_dependencies(test_fault_injection train_sac eval_imitation)
+  # an installed tool reads the package files beside it (PREFIX/share/cassie_irl), not the checkout
+  catkin_add_gtest(test_install_layout test/test_main.cpp test/test_install_layout.cpp
+    WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
+  target_compile_definitions(test_install_layout PRIVATE
+    CASSIE_IRL_BIN_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}"
+    CASSIE_IRL_LIB_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_LIB_DESTINATION}")
+  add_dependencies(test_install_layout eval_imitation cassie_irl_core)
   # scripts/torch_interop.py against LibTorch and MlpNetwork (skips without python3-torch)
   catkin_add_gtest(test_torch_interop test/test_main.cpp test/test_torch_interop.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})

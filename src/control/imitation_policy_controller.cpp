@@ -36,7 +36,7 @@ sim::PdTarget ImitationPolicyController::act(const sim::SensorSnapshot& state) n
   const int next = static_cast<int>((config_.start_phase + state.step + 1) % static_cast<std::uint64_t>(n));
   const gait::ReferenceSample& ref = reference_.samples[next];
   // the height term from leg kinematics and contact, as in training (no terrain map needed)
-  env::buildObservation(state, height_(state), ref, index_, obs_.data());
+  env::buildImitationObservation(state, height_(state), ref, index_, obs_.data());
   network_->evaluate(obs_, out_);
   if (!out_.allFinite()) return sim::PdTarget::damping();
   double delta[model::kNumMotors];

@@ -7,7 +7,7 @@
 
 namespace cassie_irl::control {
 
-void buildObservation(const sim::SensorSnapshot& s, double phase, Eigen::VectorXd& out) {
+void buildPhaseObservation(const sim::SensorSnapshot& s, double phase, Eigen::VectorXd& out) {
   out.resize(kObservationSize);
   int k = 0;
   for (double v : s.q) out[k++] = v;
@@ -44,7 +44,7 @@ PolicyController::PolicyController(std::unique_ptr<PolicyNetwork> network,
 
 sim::PdTarget PolicyController::act(const sim::SensorSnapshot& state) noexcept {
   const double phase = std::fmod(state.time / config_.phase_period, 1.0);
-  buildObservation(state, phase, obs_);
+  buildPhaseObservation(state, phase, obs_);
   network_->evaluate(obs_, action_);
   if (!action_.allFinite()) return sim::PdTarget::damping();
   sim::PdTarget t = config_.base;

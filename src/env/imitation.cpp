@@ -49,8 +49,8 @@ ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::Referen
   return t;
 }
 
-void buildObservation(const sim::SensorSnapshot& s, double pelvis_height, const gait::ReferenceSample& next,
-                      const model::CassieIndex& ix, double* out) {
+void buildImitationObservation(const sim::SensorSnapshot& s, double pelvis_height,
+                               const gait::ReferenceSample& next, const model::CassieIndex& ix, double* out) {
   int k = 0;
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.q[j];
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.qd[j];
@@ -85,7 +85,7 @@ int ImitationStreamView::aimIndex(std::uint64_t step) const {
 }
 
 void ImitationStreamView::observation(const sim::SensorSnapshot& state, std::uint64_t step, double* out) const {
-  buildObservation(state, height_(state), aim(step), index_, out);
+  buildImitationObservation(state, height_(state), aim(step), index_, out);
 }
 
 void ImitationStreamView::action(const sim::MotorArray& target, std::uint64_t step, double* out) const {
@@ -209,7 +209,7 @@ const gait::ReferenceSample& ImitationEnv::nextReference() const {
 }
 
 void ImitationEnv::observe(double* obs) {
-  buildObservation(sim_.sensors(), height_(sim_.sensors()), nextReference(), sim_.index(), obs_.data());
+  buildImitationObservation(sim_.sensors(), height_(sim_.sensors()), nextReference(), sim_.index(), obs_.data());
   std::copy(obs_.begin(), obs_.end(), obs);
 }
 

@@ -1,5 +1,7 @@
 #include "cassie_irl/sim/sim_config.h"
 
+#include <dlfcn.h>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -79,6 +81,20 @@ class Reader {
 std::string packageRoot() {
   if (const char* env = std::getenv("CASSIE_IRL_ROOT"); env && *env) return env;
   std::error_code ec;
+  // installed (catkin_make install, a Debian package): this library lies in PREFIX/lib and the
+  // package's files in PREFIX/share/cassie_irl, beside its package.xml. The devel space's
+  // share/cassie_irl holds only CMake files (no package.xml), so a build tree resolves below.
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&packageRoot), &info) != 0 && info.dli_fname) {
+    const std::filesystem::path lib = std::filesystem::weakly_canonical(info.dli_fname, ec);
+    if (!ec) {
+      const std::filesystem::path share = lib.parent_path().parent_path() / "share" / "cassie_irl";
+      if (std::filesystem::exists(share / "package.xml", ec) && std::filesystem::exists(share / "config", ec)) {
+        return share.string();
+      }
+    }
+  }
+  // the checkout it was built from
   const std::filesystem::path p = std::filesystem::weakly_canonical(CASSIE_IRL_SOURCE_DIR, ec);
   return ec ? std::string(CASSIE_IRL_SOURCE_DIR) : p.string();
 }

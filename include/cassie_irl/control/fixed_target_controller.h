@@ -1,6 +1,6 @@
 // A controller that answers every state with one fixed PD target (the standing posture by
-// default). It does not balance: the gantry must hold the robot. The policy node's `stand` mode
-// until a balancing controller is plugged into the factory.
+// default). It does not balance: the gantry must hold the robot. The policy node's `hold` mode
+// (`stand` is the balancing StandingController).
 #pragma once
 
 #include <string>

@@ -18,7 +18,7 @@ namespace cassie_irl::control {
 //   IMU angular velocity (3), pelvis linear velocity in the pelvis frame (3), pelvis height (1),
 //   reference phase sin, cos (2)
 constexpr int kObservationSize = 41;
-void buildObservation(const sim::SensorSnapshot& state, double phase, Eigen::VectorXd& out);
+void buildPhaseObservation(const sim::SensorSnapshot& state, double phase, Eigen::VectorXd& out);
 
 struct PolicyControllerConfig {
   sim::PdTarget base;           // â: the reference motor targets (standing posture for now)

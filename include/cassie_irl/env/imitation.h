@@ -71,8 +71,8 @@ ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::Referen
 // writes the observation (kObsDim values) for a state, its pelvis height (PelvisHeight) and the
 // reference at the next phase; the one observation function of training, the stream (graph,
 // bags) and the policy node
-void buildObservation(const sim::SensorSnapshot& s, double pelvis_height, const gait::ReferenceSample& next,
-                      const model::CassieIndex& ix, double* out);
+void buildImitationObservation(const sim::SensorSnapshot& s, double pelvis_height,
+                               const gait::ReferenceSample& next, const model::CassieIndex& ix, double* out);
 
 // The imitation MDP seen from a stream of states and PD targets (the ROS graph, a bag, a robot):
 // an episode starts on reference sample start_phase at step 0, so the command answering the

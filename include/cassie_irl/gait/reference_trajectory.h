@@ -2,11 +2,12 @@
 // targets through full-body IK, sampled once per control period.
 //
 // File format (text, one file per gait; see save()):
-//   line 1      "# cassie_irl reference trajectory v1"
-//   "# key: value" lines: nq, nv, samples, control_dt, forward_progression, and the GaitParams
+//   line 1      "# cassie_irl reference trajectory v2" (save() writes v2; load() also reads v1)
+//   "# key: value" lines: nq, nv, samples (the row count, checked), control_dt,
+//   forward_progression, and the GaitParams
 //   one header line of comma-separated column names, then one row per sample:
 //   phase, time, qpos[nq], qvel[nv], motor_target[10], com[3], stance_left, stance_right,
-//   motor_velocity[10], motor_torque[10]   (v2; a v1 file has neither: zeros)
+//   motor_velocity[10], motor_torque[10]   (a v1 file has neither of the last two: zeros)
 // qpos/qvel follow the MuJoCo model's layout (urdf/cassie.xml); motor targets follow
 // model::kMotorNames; the pelvis x of sample i is its position in the first cycle (add
 // forward_progression per completed cycle).

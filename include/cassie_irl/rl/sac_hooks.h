@@ -21,12 +21,12 @@ struct UpdateHooks {
   // called after the critic, policy and temperature steps with the batch's observations and
   // actions (IPMD steps its reward network here)
   std::function<void(const torch::Tensor& obs, const torch::Tensor& act)> after_update;
-  // policy mirror descent: the actor loss gains mirror_eta x mean_s KL(pi(.|s) || pi_k(.|s)),
-  // pi_k the policy as it was mirror_period updates ago (a frozen copy, refreshed every
-  // mirror_period updates). 0 leaves the SAC step unchanged.
   // false once the learner's own state went bad (IPMD: a non-finite reward loss or weight): the
   // learner then stops with an error before writing a checkpoint
   std::function<bool()> healthy;
+  // policy mirror descent: the actor loss gains mirror_eta x mean_s KL(pi(.|s) || pi_k(.|s)),
+  // pi_k the policy as it was mirror_period updates ago (a frozen copy, refreshed every
+  // mirror_period updates). 0 leaves the SAC step unchanged.
   double mirror_eta = 0.0;
   int mirror_period = 1000;
 };

@@ -47,8 +47,10 @@ struct SimConfig {
 // or out of its range (naming the range).
 SimConfig loadSimConfig(const std::string& path, std::ostream* log = nullptr);
 
-// the package root the core resolves relative paths against (the source tree at build time,
-// overridable with the environment variable CASSIE_IRL_ROOT)
+// the package root the core resolves relative paths against: the environment variable
+// CASSIE_IRL_ROOT when set; else, for an installed core library (PREFIX/lib), PREFIX/share/
+// cassie_irl when it holds the package (package.xml and config/); else the checkout it was built
+// from
 std::string packageRoot();
 // a path given by the user (a command-line argument): absolute paths as they are; a relative
 // path from the current directory when it exists there, else from the package root (also when it
