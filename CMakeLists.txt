@@ -44,7 +44,7 @@ add_library(cassie_irl_core
   src/model/standing_pose.cpp
   src/model/urdf_model.cpp
   src/sim/motor_model.cpp
-  src/sim/pd_target_limits.cpp
+  src/sim/motor_command_limits.cpp
   src/sim/terrain.cpp
   src/sim/sim_config.cpp
   src/sim/cassie_sim.cpp
@@ -204,7 +204,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_main.cpp
     test/test_model.cpp
     test/test_motor_model.cpp
-    test/test_pd_target_limits.cpp
+    test/test_motor_command_limits.cpp
     test/test_terrain.cpp
     test/test_cassie_sim.cpp
     test/test_config.cpp
@@ -213,6 +213,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_standing.cpp
     test/test_adaptation.cpp
     test/test_config_validation.cpp
+    test/test_fuzz_regressions.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_core cassie_irl_core)
   # the adaptation study runner end to end (scripts/run_study.py driving train_sac and eval_adaptation)

@@ -16,7 +16,7 @@ namespace cassie_irl::test {
 
 struct FixtureEpisode {
   std::vector<sim::SensorSnapshot> states;  // steps + 1 readings (0: the reset state)
-  std::vector<sim::PdTarget> targets;       // steps PD targets, answering states[k]
+  std::vector<sim::MotorCommand> targets;       // steps PD targets, answering states[k]
   std::vector<env::Action> delta_a;         // the residual of each target (rad)
 };
 
@@ -42,7 +42,7 @@ inline std::vector<FixtureEpisode> simulateEpisodes(int episodes, int steps, uns
       e.step(da, obs.data());
       const sim::SensorSnapshot& s = e.sim().sensors();
       if (!std::all_of(s.q.begin(), s.q.end(), [](double v) { return std::isfinite(v); })) break;
-      ep.targets.push_back(sim::PdTarget::withDefaultGains(q));
+      ep.targets.push_back(sim::MotorCommand::withDefaultGains(q));
       ep.delta_a.push_back(da);
       ep.states.push_back(s);
     }

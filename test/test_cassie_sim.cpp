@@ -40,7 +40,7 @@ class CassieSimTest : public ::testing::Test {
   void expectClean(const CassieSim& s) {
     EXPECT_FALSE(model::hasWarnings(s.data())) << model::describeWarnings(s.data());
   }
-  static double maxMotorError(const SensorSnapshot& s, const PdTarget& t) {
+  static double maxMotorError(const SensorSnapshot& s, const MotorCommand& t) {
     double e = 0.0;
     for (std::size_t k = 0; k < model::kNumMotors; ++k) e = std::max(e, std::abs(s.q[model::kMotorToJoint[k]] - t.q[k]));
     return e;
@@ -65,7 +65,7 @@ TEST_F(CassieSimTest, GantryHoldsStandingTargetForTenSecondsOnEveryTerrain) {
     c.terrain_seed = 4;
     CassieSim& s = make(c);
     ASSERT_TRUE(s.onGantry());
-    const PdTarget stand = s.standingTarget();
+    const MotorCommand stand = s.standingTarget();
     double worst = 0.0;
     const int periods = static_cast<int>(10.0 / (c.control_steps * s.physicsTimestep()));
     for (int i = 0; i < periods; ++i) {
@@ -197,7 +197,7 @@ TEST_F(CassieSimTest, TerrainSwitchesAtReset) {
 
 TEST_F(CassieSimTest, BadTargetsAreRefusedAndTheSimKeepsRunning) {
   CassieSim& s = make(config());
-  PdTarget bad = s.standingTarget();
+  MotorCommand bad = s.standingTarget();
   bad.q[2] = std::nan("");
   EXPECT_THROW(s.setTarget(bad), InvalidArgument);
   EXPECT_EQ(s.target().kp[0], s.standingTarget().kp[0]);  // unchanged by a refused target
@@ -241,7 +241,7 @@ TEST_F(CassieSimTest, SkippingSensorsInsideTheControlPeriodLeavesTheDynamicsUnch
   const mjModel* m = s.model();
   mjData* ref = mj_copyData(nullptr, m, s.data());
   MotorModel motors(c.motor);
-  const PdTarget target = s.standingTarget();
+  const MotorCommand target = s.standingTarget();
   const model::CassieIndex& ix = s.index();
   for (int period = 0; period < 5; ++period) {
     ASSERT_EQ(s.stepControl(), StepStatus::kOk);

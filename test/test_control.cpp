@@ -28,12 +28,12 @@ std::string writeFile(const std::string& name, const std::string& text) {
 TEST(FixedTargetController, HoldsCassieSimsStandingTarget) {
   const sim::SimConfig config;
   sim::CassieSim sim(config);
-  const sim::PdTarget expected = sim.standingTarget();
+  const sim::MotorCommand expected = sim.standingTarget();
   control::ControllerSpec spec;
   spec.mode = "hold";
   auto controller = control::makeController(spec);
   EXPECT_EQ(controller->name(), "hold");
-  const sim::PdTarget t = controller->act(sim.sensors());
+  const sim::MotorCommand t = controller->act(sim.sensors());
   for (std::size_t m = 0; m < model::kNumMotors; ++m) {
     EXPECT_DOUBLE_EQ(t.q[m], expected.q[m]) << m;
     EXPECT_DOUBLE_EQ(t.kp[m], expected.kp[m]) << m;
@@ -42,7 +42,7 @@ TEST(FixedTargetController, HoldsCassieSimsStandingTarget) {
 }
 
 TEST(FixedTargetController, RefusesANonFiniteTarget) {
-  sim::PdTarget t = sim::PdTarget::damping();
+  sim::MotorCommand t = sim::MotorCommand::damping();
   t.q[2] = std::nan("");
   EXPECT_THROW(control::FixedTargetController c(t), InvalidArgument);
 }
@@ -109,8 +109,8 @@ TEST(PolicyController, ExampleNetworkGivesASmallResidualOnTheStandingTarget) {
   auto controller = control::makeController(spec);
   sim::CassieSim sim{sim::SimConfig{}};
   sim.reset();
-  const sim::PdTarget t = controller->act(sim.sensors());
-  const sim::PdTarget base = sim.standingTarget();
+  const sim::MotorCommand t = controller->act(sim.sensors());
+  const sim::MotorCommand base = sim.standingTarget();
   double largest = 0.0;
   for (std::size_t m = 0; m < model::kNumMotors; ++m) {
     ASSERT_TRUE(std::isfinite(t.q[m]));

@@ -208,7 +208,7 @@ TEST(ReferenceTrajectory, SaveLoadRoundTripAndBadFiles) {
   }
   EXPECT_TRUE(back.params.pd_feedforward);
   // the command of a sample: the PD delivers the feed-forward torque at the reference state
-  const sim::PdTarget cmd = referenceCommand(traj.samples[5]);
+  const sim::MotorCommand cmd = referenceCommand(traj.samples[5]);
   double largest = 0.0;
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     EXPECT_EQ(cmd.q[k], traj.samples[5].motor_target[k]);

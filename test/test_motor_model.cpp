@@ -12,7 +12,7 @@ TEST(MotorModel, PdTorqueThroughGearWithDelay) {
   MotorModelConfig cfg;
   cfg.delay_steps = 6;
   MotorModel motors(cfg);
-  PdTarget t;
+  MotorCommand t;
   t.q.fill(0.1);
   t.kp.fill(10.0);
   t.kd.fill(1.0);
@@ -32,7 +32,7 @@ TEST(MotorModel, PdTorqueThroughGearWithDelay) {
 
 TEST(MotorModel, SpeedDependentTorqueLimit) {
   MotorModel motors(MotorModelConfig{0, true});
-  PdTarget t;
+  MotorCommand t;
   t.tau_ff.fill(1e4);  // saturate
   MotorArray q{}, qd{}, ctrl{};
   for (double fraction : {0.0, 0.5, 0.75, 1.0, 1.2}) {
@@ -49,11 +49,11 @@ TEST(MotorModel, SpeedDependentTorqueLimit) {
   }
 }
 
-TEST(PdTarget, RejectsWrongSizesAndNonFiniteValues) {
+TEST(MotorCommand, RejectsWrongSizesAndNonFiniteValues) {
   const std::vector<double> ok(10, 0.0), short_v(9, 0.0);
-  EXPECT_NO_THROW(PdTarget::fromVectors(ok, ok, ok, ok, ok));
+  EXPECT_NO_THROW(MotorCommand::fromVectors(ok, ok, ok, ok, ok));
   try {
-    PdTarget::fromVectors(ok, short_v, ok, ok, ok);
+    MotorCommand::fromVectors(ok, short_v, ok, ok, ok);
     FAIL();
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("'velocity' has 9 entries"), std::string::npos) << e.what();
@@ -61,18 +61,18 @@ TEST(PdTarget, RejectsWrongSizesAndNonFiniteValues) {
   std::vector<double> nan_v = ok;
   nan_v[3] = std::nan("");
   try {
-    PdTarget::fromVectors(nan_v, ok, ok, ok, ok);
+    MotorCommand::fromVectors(nan_v, ok, ok, ok, ok);
     FAIL();
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("left_knee"), std::string::npos) << e.what();
   }
   std::vector<double> neg = ok;
   neg[0] = -1.0;
-  EXPECT_THROW(PdTarget::fromVectors(ok, ok, neg, ok, ok), InvalidArgument);
+  EXPECT_THROW(MotorCommand::fromVectors(ok, ok, neg, ok, ok), InvalidArgument);
 }
 
-TEST(PdTarget, DampingCommandHasNoStiffness) {
-  const PdTarget d = PdTarget::damping();
+TEST(MotorCommand, DampingCommandHasNoStiffness) {
+  const MotorCommand d = MotorCommand::damping();
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     EXPECT_EQ(d.kp[k], 0.0);
     EXPECT_GT(d.kd[k], 0.0);

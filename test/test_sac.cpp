@@ -177,7 +177,7 @@ TEST(Sac, ExportedPolicyRunsInTheImitationControllerAsInTheMdp) {
     // what the MDP's policy would command, and what the controller commands from the state
     sac.act(obs.data(), 1, a.data(), true);
     const gait::ReferenceSample& next = e.nextReference();
-    const sim::PdTarget t = ctl.act(e.sim().sensors());
+    const sim::MotorCommand t = ctl.act(e.sim().sensors());
     for (int k = 0; k < env::kActDim; ++k) {
       EXPECT_NEAR(t.q[k], next.motor_target[k] + 0.25 * a[k], 1e-5) << "step " << step << " motor " << k;
     }

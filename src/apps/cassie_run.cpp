@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
     trace << "time,on_gantry,pelvis_x,pelvis_y,pelvis_z,com_x,com_y,com_z,left_fz,right_fz,"
              "max_motor_error\n";
 
-    const sim::PdTarget stand = sim.standingTarget();
+    const sim::MotorCommand stand = sim.standingTarget();
     sim.setTarget(stand);
     std::unique_ptr<control::StandingController> balance;
     if (run.controller == "stand") balance = std::make_unique<control::StandingController>();

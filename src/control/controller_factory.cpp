@@ -14,7 +14,7 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
   if (spec.mode == "stand") return std::make_unique<StandingController>();
   // holds the standing posture with fixed PD targets; only the gantry keeps the robot up
   if (spec.mode == "hold") {
-    return std::make_unique<FixedTargetController>(standingPdTarget(spec.standing), "hold");
+    return std::make_unique<FixedTargetController>(standingMotorCommand(spec.standing), "hold");
   }
   // a trained stage-1 imitation policy (cassie_irl_mlp_v1 exported by train_sac) on its reference
   if (spec.mode == "imitation") {
@@ -27,7 +27,7 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
   }
   if (spec.mode == "policy") {
     PolicyControllerConfig config;
-    config.base = standingPdTarget(spec.standing);
+    config.base = standingMotorCommand(spec.standing);
     config.action_scale = spec.action_scale;
     config.phase_period = spec.phase_period;
     try {

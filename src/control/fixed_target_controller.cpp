@@ -4,16 +4,16 @@
 
 namespace cassie_irl::control {
 
-sim::PdTarget standingPdTarget(const sim::StandingPose& pose) {
+sim::MotorCommand standingMotorCommand(const sim::StandingPose& pose) {
   sim::MotorArray q{};
   for (std::size_t i = 0; i < 5; ++i) {
     q[i] = pose.motors[i];
     q[5 + i] = (i < 2) ? -pose.motors[i] : pose.motors[i];
   }
-  return sim::PdTarget::withDefaultGains(q);
+  return sim::MotorCommand::withDefaultGains(q);
 }
 
-FixedTargetController::FixedTargetController(const sim::PdTarget& target, std::string name)
+FixedTargetController::FixedTargetController(const sim::MotorCommand& target, std::string name)
     : target_(target), name_(std::move(name)) {
   target_.validate();
 }

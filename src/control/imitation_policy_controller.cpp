@@ -30,7 +30,7 @@ ImitationPolicyController::ImitationPolicyController(const ImitationPolicyConfig
   out_.resize(env::kActDim);
 }
 
-sim::PdTarget ImitationPolicyController::act(const sim::SensorSnapshot& state) noexcept {
+sim::MotorCommand ImitationPolicyController::act(const sim::SensorSnapshot& state) noexcept {
   // the reference sample this command aims at: one period after the state's
   const int n = reference_.size();
   const int next = static_cast<int>((config_.start_phase + state.step + 1) % static_cast<std::uint64_t>(n));
@@ -38,7 +38,7 @@ sim::PdTarget ImitationPolicyController::act(const sim::SensorSnapshot& state) n
   // the height term from leg kinematics and contact, as in training (no terrain map needed)
   env::buildImitationObservation(state, height_(state), ref, index_, obs_.data());
   network_->evaluate(obs_, out_);
-  if (!out_.allFinite()) return sim::PdTarget::damping();
+  if (!out_.allFinite()) return sim::MotorCommand::damping();
   double delta[model::kNumMotors];
   for (std::size_t k = 0; k < model::kNumMotors; ++k) delta[k] = action_scale_ * out_(static_cast<Eigen::Index>(k));
   return gait::referenceCommand(ref, delta);  // the policy node clamps to the joint limits

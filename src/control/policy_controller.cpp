@@ -42,12 +42,12 @@ PolicyController::PolicyController(std::unique_ptr<PolicyNetwork> network,
   action_.resize(network_->outputSize());
 }
 
-sim::PdTarget PolicyController::act(const sim::SensorSnapshot& state) noexcept {
+sim::MotorCommand PolicyController::act(const sim::SensorSnapshot& state) noexcept {
   const double phase = std::fmod(state.time / config_.phase_period, 1.0);
   buildPhaseObservation(state, phase, obs_);
   network_->evaluate(obs_, action_);
-  if (!action_.allFinite()) return sim::PdTarget::damping();
-  sim::PdTarget t = config_.base;
+  if (!action_.allFinite()) return sim::MotorCommand::damping();
+  sim::MotorCommand t = config_.base;
   for (std::size_t m = 0; m < model::kNumMotors; ++m) {
     t.q[m] += config_.action_scale * action_[static_cast<Eigen::Index>(m)];
   }

@@ -54,17 +54,17 @@ void StandingController::reset() {
   qpos_ = ik_->standingQpos();
 }
 
-sim::PdTarget StandingController::act(const sim::SensorSnapshot& state) noexcept {
+sim::MotorCommand StandingController::act(const sim::SensorSnapshot& state) noexcept {
   try {
-    sim::PdTarget t = compute(state);
+    sim::MotorCommand t = compute(state);
     t.validate();
     return t;
   } catch (...) {
-    return sim::PdTarget::damping();
+    return sim::MotorCommand::damping();
   }
 }
 
-sim::PdTarget StandingController::compute(const sim::SensorSnapshot& s) {
+sim::MotorCommand StandingController::compute(const sim::SensorSnapshot& s) {
   const StandingControllerConfig& c = config_;
   const double dt = c.control_dt;
   const Eigen::Vector3d lf(s.foot_position[0].data()), rf(s.foot_position[1].data());
@@ -122,7 +122,7 @@ sim::PdTarget StandingController::compute(const sim::SensorSnapshot& s) {
   opt.tolerance = 1e-6;
   ik_->solve(target, qpos_, opt);
 
-  sim::PdTarget t;
+  sim::MotorCommand t;
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     t.q[k] = qpos_(ix.motor_qpos[k]);
     t.kp[k] = c.gain_scale * model::motorSpec(k).kp;

@@ -273,7 +273,7 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
   }
   const gait::ReferenceSample& ref = reference_->samples[next];
   // the policy node clamps its targets to the joint limits: so does training
-  const sim::PdTarget command = gait::referenceCommand(ref, delta_a.data(), &lower_, &upper_);
+  const sim::MotorCommand command = gait::referenceCommand(ref, delta_a.data(), &lower_, &upper_);
   sim_.setTarget(command);
   const sim::StepStatus status = sim_.stepControl();
   phase_ = next;

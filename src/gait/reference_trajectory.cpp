@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/files.h"
@@ -19,6 +20,8 @@ namespace {
 
 constexpr const char* kMagic = "# cassie_irl reference trajectory v2";
 constexpr const char* kMagicV1 = "# cassie_irl reference trajectory v1";  // no velocity / torque columns
+// the most generalised coordinates a file may declare (Cassie's model: nq 35, nv 32)
+constexpr int kMaxCoordinates = 1000;
 
 IkTarget targetFor(const GaitSample& g, const CassieIk& ik) {
   IkTarget t;
@@ -59,14 +62,14 @@ void addPdFeedforward(const CassieIk& ik, ReferenceTrajectory& traj, ReferenceRe
 
 }  // namespace
 
-sim::PdTarget referenceCommand(const ReferenceSample& s, const double* delta_q, const sim::MotorArray* lower,
+sim::MotorCommand referenceCommand(const ReferenceSample& s, const double* delta_q, const sim::MotorArray* lower,
                                const sim::MotorArray* upper) {
   sim::MotorArray q{};
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     q[k] = s.motor_target[k] + (delta_q ? delta_q[k] : 0.0);
     if (lower && upper) q[k] = std::clamp(q[k], (*lower)[k], (*upper)[k]);
   }
-  sim::PdTarget t = sim::PdTarget::withDefaultGains(q);
+  sim::MotorCommand t = sim::MotorCommand::withDefaultGains(q);
   t.qd = s.motor_velocity;
   t.tau_ff = s.motor_torque;
   return t;
@@ -179,8 +182,27 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     t.nv = std::stoi(meta.at("nv"));
     t.control_dt = std::stod(meta.at("control_dt"));
     t.forward_progression = std::stod(meta.at("forward_progression"));
+    // the gait keys are numbers; a count or a flag read as a double is checked before the
+    // conversion (a double beyond int's range does not convert)
     auto opt = [&](const char* k, auto& v) {
-      if (meta.count(k)) v = static_cast<std::decay_t<decltype(v)>>(std::stod(meta[k]));
+      if (!meta.count(k)) return;
+      using T = std::decay_t<decltype(v)>;
+      double d = 0.0;
+      try {
+        d = std::stod(meta[k]);
+      } catch (const std::exception&) {
+        fail(header_lines, std::string("the header's ") + k + ": '" + meta[k] + "' is not a number");
+      }
+      if constexpr (std::is_same_v<T, bool>) {
+        if (d != 0.0 && d != 1.0) fail(header_lines, std::string("the header's ") + k + ": '" + meta[k] + "' is not 0 or 1");
+      } else if constexpr (std::is_integral_v<T>) {
+        if (!(d >= 1 && d <= 1e6) || d != std::floor(d)) {
+          fail(header_lines, std::string("the header's ") + k + ": '" + meta[k] + "' is not a count in [1, 1e6]");
+        }
+      } else if (!std::isfinite(d)) {
+        fail(header_lines, std::string("the header's ") + k + ": '" + meta[k] + "' is not a finite number");
+      }
+      v = static_cast<T>(d);
     };
     opt("gait.samples_per_cycle", t.params.samples_per_cycle);
     opt("gait.stride", t.params.stride);
@@ -193,10 +215,19 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     t.params.pd_feedforward = false;  // files written before the option held a-hat = q-hat
     opt("gait.pd_feedforward", t.params.pd_feedforward);
     t.params.control_dt = t.control_dt;
+  } catch (const ConfigError&) {
+    throw;
   } catch (const std::exception&) {
     fail(lineno, "the header lacks nq, nv, control_dt or forward_progression, or one is not a number");
   }
-  if (t.nq <= 0 || t.nv <= 0 || !(t.control_dt > 0)) fail(lineno, "nq, nv and control_dt must be positive");
+  // bounded, so that the column count below cannot overflow and a period is finite
+  if (t.nq <= 0 || t.nv <= 0 || t.nq > kMaxCoordinates || t.nv > kMaxCoordinates) {
+    fail(header_lines, "nq and nv must lie in [1, " + std::to_string(kMaxCoordinates) + "], got nq " +
+                           std::to_string(t.nq) + ", nv " + std::to_string(t.nv));
+  }
+  if (!(t.control_dt > 0 && t.control_dt <= 1.0) || !std::isfinite(t.forward_progression)) {
+    fail(header_lines, "control_dt must lie in (0, 1] s and forward_progression be finite");
+  }
   const int columns = 2 + t.nq + t.nv + static_cast<int>(model::kNumMotors) * (v1 ? 1 : 3) + 3 + 2;
   // `line` holds the column-name header
   while (std::getline(f, line)) {

@@ -29,16 +29,41 @@ RewardModel RewardModel::build(std::unique_ptr<control::PolicyNetwork> net, cons
                                const std::string& source, int expect_obs, int expect_act) {
   const YAML::Node root = YAML::Load(yaml_text);
   auto fail = [&](const std::string& what) { throw ConfigError("reward file '" + source + "': " + what); };
-  const std::string kind = root["kind"] ? root["kind"].as<std::string>() : "";
+  // each key read as its type; a value of another type is the file's problem, not an exception
+  // of yaml-cpp's
+  auto text = [&](const char* key) -> std::string {
+    if (!root[key]) return "";
+    try {
+      return root[key].as<std::string>();
+    } catch (const YAML::Exception&) {
+      fail(std::string(key) + " must be a string");
+    }
+    return "";
+  };
+  auto count = [&](const char* key, long lo, long hi) -> long {
+    long v = 0;
+    try {
+      v = root[key].as<long>();
+    } catch (const YAML::Exception&) {
+      fail(std::string(key) + " must be a whole number, got '" + YAML::Dump(root[key]) + "'");
+    }
+    if (v < lo || v > hi) {
+      fail(std::string(key) + " is " + std::to_string(v) + ", outside [" + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]");
+    }
+    return v;
+  };
+  const std::string kind = text("kind");
   if (kind != "reward") fail("kind is '" + kind + "', expected 'reward' (a policy file given as a reward?)");
-  const std::string input = root["input"] ? root["input"].as<std::string>() : "";
+  const std::string input = text("input");
   if (input != "state_action" && input != "state") fail("input must be state_action or state, got '" + input + "'");
   if (!root["obs_dim"] || !root["act_dim"]) fail("obs_dim and act_dim are missing");
   RewardModel m;
-  m.obs_dim_ = root["obs_dim"].as<int>();
-  m.act_dim_ = root["act_dim"].as<int>();
+  constexpr long kMaxDim = 1000000;
+  m.obs_dim_ = static_cast<int>(count("obs_dim", 1, kMaxDim));
+  m.act_dim_ = static_cast<int>(count("act_dim", 0, kMaxDim));
   m.state_only_ = input == "state";
-  m.version_ = root["version"] ? root["version"].as<std::uint32_t>() : 0;
+  m.version_ = root["version"] ? static_cast<std::uint32_t>(count("version", 0, 0xffffffffL)) : 0;
   m.source_ = source;
   const int in = m.obs_dim_ + (m.state_only_ ? 0 : m.act_dim_);
   if (net->inputSize() != in || net->outputSize() != 1) {

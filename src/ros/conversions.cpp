@@ -152,7 +152,7 @@ bool readStateMsg(const CassieState& msg, sim::SensorSnapshot& s, std::string* e
   return true;
 }
 
-void createPdTargetMsg(const sim::PdTarget& t, const std_msgs::Header& answers,
+void createPdTargetMsg(const sim::MotorCommand& t, const std_msgs::Header& answers,
                        std::uint64_t episode, std::uint64_t step, std::uint8_t mode,
                        PDTarget& msg) {
   msg.header.stamp = answers.stamp;
@@ -167,8 +167,8 @@ void createPdTargetMsg(const sim::PdTarget& t, const std_msgs::Header& answers,
   msg.mode = mode;
 }
 
-bool readPdTargetMsg(const PDTarget& msg, sim::PdTarget& t, std::string* error) {
-  sim::PdTarget out;
+bool readPdTargetMsg(const PDTarget& msg, sim::MotorCommand& t, std::string* error) {
+  sim::MotorCommand out;
   if (!readArray(msg.position, out.q, "position", error)) return false;
   if (!readArray(msg.velocity, out.qd, "velocity", error)) return false;
   if (!readArray(msg.kp, out.kp, "kp", error)) return false;

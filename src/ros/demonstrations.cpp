@@ -32,7 +32,7 @@ using Fail = std::function<void(const std::string&)>;
 
 // one message of the bag into states or targets; fail() throws
 void readMessage(const rosbag::MessageInstance& m, const DemonstrationReaderConfig& c,
-                 std::map<Key, RecordedState>& states, std::map<Key, sim::PdTarget>& targets, const Fail& fail) {
+                 std::map<Key, RecordedState>& states, std::map<Key, sim::MotorCommand>& targets, const Fail& fail) {
   std::string error;
   if (m.getTopic() == c.state_topic) {
     const auto msg = m.instantiate<CassieState>();
@@ -48,7 +48,7 @@ void readMessage(const rosbag::MessageInstance& m, const DemonstrationReaderConf
   } else {
     const auto msg = m.instantiate<PDTarget>();
     if (!msg) fail("topic " + c.target_topic + " does not carry cassie_irl/PDTarget");
-    sim::PdTarget t;
+    sim::MotorCommand t;
     if (!readPdTargetMsg(*msg, t, &error)) {
       fail("PD target of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
     }
@@ -93,7 +93,7 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
          "`; a bag whose recording was cut off is repaired with `rosbag reindex " + bag_path + "`");
   }
   std::map<Key, RecordedState> states;
-  std::map<Key, sim::PdTarget> targets;
+  std::map<Key, sim::MotorCommand> targets;
   // where the reading stands, for the message of a damaged bag
   long index = -1;
   std::string topic;

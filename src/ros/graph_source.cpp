@@ -60,7 +60,7 @@ GraphSource::Received GraphSource::next() {
   return r;
 }
 
-void GraphSource::answer(const Received& s, const sim::PdTarget& t) {
+void GraphSource::answer(const Received& s, const sim::MotorCommand& t) {
   PDTarget msg;
   createPdTargetMsg(t, s.header, s.episode, s.step, PDTarget::MODE_CONTROL, msg);
   target_pub_.publish(msg);
@@ -105,7 +105,7 @@ void GraphSource::step(const std::vector<double>& actions) {
     if (!std::isfinite(actions[k])) throw InvalidArgument("graph source: the action holds a non-finite value");
     delta[k] = env_.action_scale * actions[k];
   }
-  const sim::PdTarget command = gait::referenceCommand(view_->aim(current_.step), delta, &lower_, &upper_);
+  const sim::MotorCommand command = gait::referenceCommand(view_->aim(current_.step), delta, &lower_, &upper_);
   answer(current_, command);
   double applied[env::kActDim];  // the action the robot received (as ImitationEnv's rewards see it)
   view_->action(command.q, current_.step, applied);

@@ -92,7 +92,7 @@ void PolicyNode::onWeights(const NetworkWeights::ConstPtr& msg) {
 void PolicyNode::sendDamping(const std_msgs::Header& header, std::uint64_t episode,
                              std::uint64_t step) {
   auto out = boost::make_shared<PDTarget>();
-  createPdTargetMsg(sim::PdTarget::damping(config_.damping_kd_scale), header, episode, step,
+  createPdTargetMsg(sim::MotorCommand::damping(config_.damping_kd_scale), header, episode, step,
                     PDTarget::MODE_DAMPING, *out);
   target_pub_.publish(out);
 }
@@ -118,7 +118,7 @@ void PolicyNode::onState(const CassieState::ConstPtr& msg) {
     stale_ = false;
   }
   if (msg->step == 0) controller_->reset();
-  sim::PdTarget t = controller_->act(snapshot_);
+  sim::MotorCommand t = controller_->act(snapshot_);
   // safety: joint limits, and nothing non-finite leaves the node
   bool finite = true;
   for (std::size_t m = 0; m < model::kNumMotors; ++m) {

@@ -91,7 +91,7 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   std::string name_error;
   p.require(c.accept_targets_from.empty() || ::ros::names::validate(c.accept_targets_from, name_error),
             "accept_targets_from", "a node name (policy, /cassie/policy; relative to the topics' namespace) or empty");
-  sim::PdTargetLimits& l = c.target_limits;
+  sim::MotorCommandLimits& l = c.target_limits;
   p.read("target_limits/position_margin", l.position_margin);
   p.require(std::isfinite(l.position_margin) && l.position_margin >= 0.0, "target_limits/position_margin",
             "finite and >= 0 (rad beyond each motor joint's range)");
@@ -130,7 +130,7 @@ SimBridge::SimBridge(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   sim_ = std::make_unique<sim::CassieSim>(config_.sim);
   // the joint ranges from the model, the scalar bounds from the parameters
   {
-    sim::PdTargetLimits l = sim::PdTargetLimits::fromModel(sim_->model(), sim_->index(), config_.max_torque_scale);
+    sim::MotorCommandLimits l = sim::MotorCommandLimits::fromModel(sim_->model(), sim_->index(), config_.max_torque_scale);
     l.position_margin = config_.target_limits.position_margin;
     l.max_velocity = config_.target_limits.max_velocity;
     l.max_kp = config_.target_limits.max_kp;
@@ -224,9 +224,9 @@ void SimBridge::onTarget(const ::ros::MessageEvent<PDTarget const>& event) {
     return;
   }
   const PDTarget& msg = *event.getConstMessage();
-  sim::PdTarget t;
+  sim::MotorCommand t;
   std::string error;
-  if (!readPdTargetMsg(msg, t, &error) || !sim::checkPdTarget(t, config_.target_limits, &error)) {
+  if (!readPdTargetMsg(msg, t, &error) || !sim::checkMotorCommand(t, config_.target_limits, &error)) {
     {
       std::lock_guard<std::mutex> s(stats_mutex_);
       ++rejected_;
@@ -482,7 +482,7 @@ void SimBridge::lockstepLoop() {
   while (running_ && ::ros::ok()) {
     // the answer to the state just published, or the last target on timeout
     // (checked by onTarget: a refused answer never arrives here, the step then misses)
-    std::optional<sim::PdTarget> answer;
+    std::optional<sim::MotorCommand> answer;
     {
       std::unique_lock<std::mutex> lock(target_mutex_);
       target_cv_.wait_for(lock, std::chrono::duration<double>(config_.target_timeout),
@@ -573,7 +573,7 @@ void SimBridge::realtimeLoop() {
     last = now;
     // the newest accepted target, as a driver would (onTarget checked it: refused ones never
     // replace it, so they neither move the robot nor force damping)
-    std::optional<sim::PdTarget> target;
+    std::optional<sim::MotorCommand> target;
     {
       std::lock_guard<std::mutex> lock(target_mutex_);
       if (target_fresh_) {
@@ -588,7 +588,7 @@ void SimBridge::realtimeLoop() {
     }
     if (!damping && diffUs(now, last_valid) > config_.command_timeout * 1e6) {
       // the command stream went stale (the policy died or stalled): never hold an old target
-      sim_->setTargetSafe(sim::PdTarget::damping());
+      sim_->setTargetSafe(sim::MotorCommand::damping());
       damping = true;
       {
         std::lock_guard<std::mutex> s(stats_mutex_);

@@ -31,7 +31,7 @@ void StepPairer::onState(const CassieState::ConstPtr& msg) {
 
 void StepPairer::onTarget(const PDTarget::ConstPtr& msg) {
   if (msg->mode == PDTarget::MODE_DAMPING) return;
-  sim::PdTarget t;
+  sim::MotorCommand t;
   std::string error;
   if (!readPdTargetMsg(*msg, t, &error)) {
     ROS_WARN_STREAM_THROTTLE(1.0, who_ << ": rejected PD target (" << error << "), " << ++rejected_ << " so far");

@@ -116,7 +116,7 @@ void CassieSim::reset(const ResetOptions& options) {
 }
 
 void CassieSim::resetToState(const std::vector<double>& qpos, const std::vector<double>& qvel,
-                             const PdTarget& target) {
+                             const MotorCommand& target) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
   if (qpos.size() != static_cast<std::size_t>(m->nq) || qvel.size() != static_cast<std::size_t>(m->nv)) {
@@ -145,22 +145,22 @@ void CassieSim::resetToState(const std::vector<double>& qpos, const std::vector<
   takeSnapshot();
 }
 
-PdTarget CassieSim::standingTarget() const {
-  return PdTarget::withDefaultGains(mirroredMotors(config_.standing.motors));
+MotorCommand CassieSim::standingTarget() const {
+  return MotorCommand::withDefaultGains(mirroredMotors(config_.standing.motors));
 }
 
-void CassieSim::setTarget(const PdTarget& target) {
+void CassieSim::setTarget(const MotorCommand& target) {
   target.validate();
   target_ = target;
 }
 
-bool CassieSim::setTargetSafe(const PdTarget& target) noexcept {
+bool CassieSim::setTargetSafe(const MotorCommand& target) noexcept {
   try {
     setTarget(target);
     return true;
   } catch (const std::exception& e) {
     last_error_ = e.what();
-    target_ = PdTarget::damping();
+    target_ = MotorCommand::damping();
     return false;
   }
 }

@@ -23,14 +23,14 @@ void copyChecked(const std::vector<double>& v, MotorArray& out, const char* fiel
 
 }  // namespace
 
-PdTarget PdTarget::damping(double kd_scale) {
-  PdTarget t;
+MotorCommand MotorCommand::damping(double kd_scale) {
+  MotorCommand t;
   for (std::size_t k = 0; k < model::kNumMotors; ++k) t.kd[k] = kd_scale * model::motorSpec(k).kd;
   return t;
 }
 
-PdTarget PdTarget::withDefaultGains(const MotorArray& q) {
-  PdTarget t;
+MotorCommand MotorCommand::withDefaultGains(const MotorArray& q) {
+  MotorCommand t;
   t.q = q;
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     t.kp[k] = model::motorSpec(k).kp;
@@ -39,10 +39,10 @@ PdTarget PdTarget::withDefaultGains(const MotorArray& q) {
   return t;
 }
 
-PdTarget PdTarget::fromVectors(const std::vector<double>& q, const std::vector<double>& qd,
+MotorCommand MotorCommand::fromVectors(const std::vector<double>& q, const std::vector<double>& qd,
                                const std::vector<double>& kp, const std::vector<double>& kd,
                                const std::vector<double>& tau_ff) {
-  PdTarget t;
+  MotorCommand t;
   copyChecked(q, t.q, "position");
   copyChecked(qd, t.qd, "velocity");
   copyChecked(kp, t.kp, "kp");
@@ -52,7 +52,7 @@ PdTarget PdTarget::fromVectors(const std::vector<double>& q, const std::vector<d
   return t;
 }
 
-void PdTarget::validate() const {
+void MotorCommand::validate() const {
   const std::pair<const MotorArray*, const char*> fields[] = {
       {&q, "position"}, {&qd, "velocity"}, {&kp, "kp"}, {&kd, "kd"}, {&tau_ff, "torque"}};
   for (const auto& [arr, name] : fields) {
@@ -87,7 +87,7 @@ void MotorModel::reset() {
   delivered_.fill(0.0);
 }
 
-void MotorModel::update(const PdTarget& target, const double* joint_q, const double* joint_qd,
+void MotorModel::update(const MotorCommand& target, const double* joint_q, const double* joint_qd,
                         double* ctrl_out) {
   MotorArray& slot = delay_line_[head_];
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {

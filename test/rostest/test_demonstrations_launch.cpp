@@ -32,7 +32,7 @@ void onState(const CassieState::ConstPtr& m) {
 }
 
 void onTarget(const PDTarget::ConstPtr& m) {
-  sim::PdTarget t;
+  sim::MotorCommand t;
   std::string e;
   if (!graph::readPdTargetMsg(*m, t, &e)) return;
   std::lock_guard<std::mutex> l(mutex);

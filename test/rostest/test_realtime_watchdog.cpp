@@ -25,7 +25,7 @@ bool commanded(const cassie_irl::CassieState& m) {
 }
 
 void publishFor(ros::Publisher& pub, double seconds) {
-  cassie_irl::sim::PdTarget t;
+  cassie_irl::sim::MotorCommand t;
   t.tau_ff.fill(kTorque);  // kp = kd = 0
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
   while (ros::WallTime::now() < end) {

@@ -103,7 +103,7 @@ void onState(const CassieState::ConstPtr& m) {
 
 void onTarget(const PDTarget::ConstPtr& m) {
   if (m->mode == PDTarget::MODE_DAMPING) return;
-  sim::PdTarget t;
+  sim::MotorCommand t;
   std::string e;
   if (!graph::readPdTargetMsg(*m, t, &e)) return;
   std::lock_guard<std::mutex> l(mutex);
@@ -112,7 +112,7 @@ void onTarget(const PDTarget::ConstPtr& m) {
 
 void onSwapTarget(const PDTarget::ConstPtr& m) {
   if (m->mode == PDTarget::MODE_DAMPING) return;
-  sim::PdTarget t;
+  sim::MotorCommand t;
   std::string e;
   if (!graph::readPdTargetMsg(*m, t, &e)) return;
   std::lock_guard<std::mutex> l(mutex);
@@ -128,7 +128,7 @@ std::pair<int, int> matchSwap(std::size_t from, control::ImitationPolicyControll
   for (std::size_t i = from; i < swap_targets.size(); ++i) {
     const auto s = states.find(swap_targets[i].first);
     if (s == states.end()) continue;
-    const sim::PdTarget want = controller.act(s->second);
+    const sim::MotorCommand want = controller.act(s->second);
     bool same = true;
     for (std::size_t m = 0; m < model::kNumMotors; ++m) {
       const auto [lo, hi] = urdf.limits(std::string(model::kMotorNames[m]));

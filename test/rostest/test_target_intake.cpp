@@ -40,7 +40,7 @@ cassie_irl::BridgeStats stats;
 bool have_stats = false;
 
 PDTarget ourTarget(std::uint64_t episode, std::uint64_t step) {
-  cassie_irl::sim::PdTarget t;
+  cassie_irl::sim::MotorCommand t;
   t.tau_ff.fill(kTorque);  // kp = kd = 0, positions 0 (inert without stiffness)
   PDTarget msg;
   std_msgs::Header h;

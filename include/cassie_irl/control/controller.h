@@ -17,8 +17,8 @@ class Controller {
   // forget any internal state (phase clocks, filters) at an episode start
   virtual void reset() = 0;
   // the command for this state; must not throw (inside the control loop): on trouble it returns
-  // sim::PdTarget::damping()
-  virtual sim::PdTarget act(const sim::SensorSnapshot& state) noexcept = 0;
+  // sim::MotorCommand::damping()
+  virtual sim::MotorCommand act(const sim::SensorSnapshot& state) noexcept = 0;
   virtual std::string name() const = 0;
 };
 

@@ -12,19 +12,19 @@ namespace cassie_irl::control {
 
 // the standing posture's motor targets (left leg mirrored to the right: roll and yaw change sign)
 // with the published gains: what CassieSim::standingTarget() holds for the same pose
-sim::PdTarget standingPdTarget(const sim::StandingPose& pose);
+sim::MotorCommand standingMotorCommand(const sim::StandingPose& pose);
 
 class FixedTargetController : public Controller {
  public:
   // throws InvalidArgument when the target holds a non-finite value or a negative gain
-  explicit FixedTargetController(const sim::PdTarget& target, std::string name = "fixed_target");
+  explicit FixedTargetController(const sim::MotorCommand& target, std::string name = "fixed_target");
 
   void reset() override {}
-  sim::PdTarget act(const sim::SensorSnapshot& state) noexcept override { return target_; }
+  sim::MotorCommand act(const sim::SensorSnapshot& state) noexcept override { return target_; }
   std::string name() const override { return name_; }
 
  private:
-  sim::PdTarget target_;
+  sim::MotorCommand target_;
   std::string name_;
 };
 

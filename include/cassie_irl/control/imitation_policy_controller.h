@@ -35,7 +35,7 @@ class ImitationPolicyController : public Controller {
   explicit ImitationPolicyController(const ImitationPolicyConfig& config);
 
   void reset() override {}
-  sim::PdTarget act(const sim::SensorSnapshot& state) noexcept override;
+  sim::MotorCommand act(const sim::SensorSnapshot& state) noexcept override;
   std::string name() const override { return "imitation(" + network_->describe() + ")"; }
   double actionScale() const { return action_scale_; }
 

@@ -21,7 +21,7 @@ constexpr int kObservationSize = 41;
 void buildPhaseObservation(const sim::SensorSnapshot& state, double phase, Eigen::VectorXd& out);
 
 struct PolicyControllerConfig {
-  sim::PdTarget base;           // â: the reference motor targets (standing posture for now)
+  sim::MotorCommand base;           // â: the reference motor targets (standing posture for now)
   double action_scale = 0.1;    // rad per unit of network output
   double phase_period = 0.8;    // s, one gait cycle of the reference phase clock
 };
@@ -32,7 +32,7 @@ class PolicyController : public Controller {
   PolicyController(std::unique_ptr<PolicyNetwork> network, const PolicyControllerConfig& config);
 
   void reset() override {}
-  sim::PdTarget act(const sim::SensorSnapshot& state) noexcept override;
+  sim::MotorCommand act(const sim::SensorSnapshot& state) noexcept override;
   std::string name() const override { return "policy(" + network_->describe() + ")"; }
 
  private:

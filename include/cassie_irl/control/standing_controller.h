@@ -58,7 +58,7 @@ class StandingController : public Controller {
   ~StandingController() override;
 
   void reset() override;
-  sim::PdTarget act(const sim::SensorSnapshot& state) noexcept override;
+  sim::MotorCommand act(const sim::SensorSnapshot& state) noexcept override;
   std::string name() const override { return "stand"; }
 
   // the feed-forward motor torques of the standing pose (joint side, N m)
@@ -67,7 +67,7 @@ class StandingController : public Controller {
   const sim::MotorArray& nominalTargets() const { return q_nominal_; }
 
  private:
-  sim::PdTarget compute(const sim::SensorSnapshot& s);
+  sim::MotorCommand compute(const sim::SensorSnapshot& s);
 
   StandingControllerConfig config_;
   std::unique_ptr<gait::CassieIk> ik_;

@@ -73,7 +73,7 @@ struct ReferenceReport {
 // q* = a-hat + delta_q (clamped to [lower, upper] when given), q-dot* = q-hat-dot, tau_ff = the
 // inverse-dynamics torque, the published gains. With delta_q = 0 and no clamp the PD delivers
 // exactly the reference torque at the reference state.
-sim::PdTarget referenceCommand(const ReferenceSample& s, const double* delta_q = nullptr,
+sim::MotorCommand referenceCommand(const ReferenceSample& s, const double* delta_q = nullptr,
                                const sim::MotorArray* lower = nullptr, const sim::MotorArray* upper = nullptr);
 
 // runs the gait through the IK, warm-starting each sample from the previous one

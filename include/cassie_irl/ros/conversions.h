@@ -48,14 +48,14 @@ void createStateMsg(const sim::SensorSnapshot& s, const StateMeta& meta, CassieS
 // finite; s.step and s.time are taken from msg.step and msg.episode_time
 bool readStateMsg(const CassieState& msg, sim::SensorSnapshot& s, std::string* error);
 
-// ---- PDTarget <-> PdTarget
-void createPdTargetMsg(const sim::PdTarget& t, const std_msgs::Header& answers,
+// ---- PDTarget <-> MotorCommand
+void createPdTargetMsg(const sim::MotorCommand& t, const std_msgs::Header& answers,
                        std::uint64_t episode, std::uint64_t step, std::uint8_t mode,
                        PDTarget& msg);
 // false (with *error naming the field and motor) on a wrong size, non-finite value, negative gain
 // or a mode other than MODE_CONTROL / MODE_DAMPING; the bounds of the values are
-// sim::checkPdTarget's (sim/pd_target_limits.h)
-bool readPdTargetMsg(const PDTarget& msg, sim::PdTarget& t, std::string* error);
+// sim::checkMotorCommand's (sim/motor_command_limits.h)
+bool readPdTargetMsg(const PDTarget& msg, sim::MotorCommand& t, std::string* error);
 
 // ---- ResetEpisode request -> ResetOptions
 // false (with *error naming the field, the value and the valid range) on an unknown terrain, a

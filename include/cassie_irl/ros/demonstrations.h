@@ -36,7 +36,7 @@ struct DemonstrationStats {
 struct RecordedStep {
   std::uint64_t episode = 0, step = 0;  // k
   sim::SensorSnapshot state, next_state;
-  sim::PdTarget target;
+  sim::MotorCommand target;
   double stamp = 0.0;  // header stamp of state k (s)
   bool next_done = false;  // state k + 1 ends the episode, and why (CassieState::DONE_*)
   std::uint8_t next_done_reason = 0;

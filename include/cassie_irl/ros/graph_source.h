@@ -70,7 +70,7 @@ class GraphSource : public rl::SampleSource {
   };
   void onState(const CassieState::ConstPtr& msg);
   Received next();  // the next state received (blocks)
-  void answer(const Received& s, const sim::PdTarget& t);
+  void answer(const Received& s, const sim::MotorCommand& t);
   // requests a new episode and returns its first state, answering any state met meanwhile
   Received restart(const Received& last);
 

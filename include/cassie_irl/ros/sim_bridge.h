@@ -15,7 +15,7 @@
 //      relative names resolved in the topics' namespace; empty: anyone, warned at start);
 //      others' targets are dropped and counted (BridgeStats foreign_targets)
 //   2. sizes, finiteness and mode (readPdTargetMsg), then every value within
-//      ~target_limits (sim::checkPdTarget: the model's joint ranges + margin, velocity, gain and
+//      ~target_limits (sim::checkMotorCommand: the model's joint ranges + margin, velocity, gain and
 //      feed-forward bounds); a refused target is counted (rejected_targets) and never applied:
 //      the last valid target stays, and in realtime mode the command watchdog damps only when no
 //      valid target came for command_timeout, however many invalid ones arrive
@@ -37,7 +37,7 @@
 
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/ros/conversions.h"
-#include "cassie_irl/sim/pd_target_limits.h"
+#include "cassie_irl/sim/motor_command_limits.h"
 #include <cassie_irl/ResetEpisode.h>
 #include <cassie_irl/SetGantry.h>
 #include <cassie_irl/SetTerrain.h>
@@ -55,9 +55,9 @@ struct SimBridgeConfig {
   double command_timeout = 0.05;  // realtime: s (wall) without a valid PD target -> the damping
                                   // command until targets return (the hardware contract's watchdog)
   std::string accept_targets_from;  // resolved node name whose PD targets are applied (empty: any)
-  // target_limits/*: the scalar bounds of sim::PdTargetLimits (the joint ranges come from the
+  // target_limits/*: the scalar bounds of sim::MotorCommandLimits (the joint ranges come from the
   // model) and the feed-forward bound as a multiple of each motor's output torque limit
-  sim::PdTargetLimits target_limits;
+  sim::MotorCommandLimits target_limits;
   double max_torque_scale = 3.0;
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
   double fall_height = 0.55;      // m: pelvis this low above the terrain under it ends the episode
@@ -140,7 +140,7 @@ class SimBridge {
   // the newest accepted target from the subscriber (checked, in core form)
   std::mutex target_mutex_;
   std::condition_variable target_cv_;
-  sim::PdTarget latest_target_;
+  sim::MotorCommand latest_target_;
   bool target_fresh_ = false;
   // the terrain map's half extents (m), which reset_episode placements must lie within
   double map_half_x_ = 0.0, map_half_y_ = 0.0;

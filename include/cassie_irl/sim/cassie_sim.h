@@ -70,18 +70,18 @@ class CassieSim {
   // off the gantry, motors idle, the given target held; the terrain height under the pelvis is
   // added to its z. Throws InvalidArgument on a size mismatch or a non-finite value.
   void resetToState(const std::vector<double>& qpos, const std::vector<double>& qvel,
-                    const PdTarget& target);
+                    const MotorCommand& target);
   // regenerates the terrain (takes effect immediately; call reset() to re-place the robot)
   void setTerrain(const std::string& name, std::uint64_t seed);
 
   // the command held until the next call; throws InvalidArgument on non-finite values
-  void setTarget(const PdTarget& target);
+  void setTarget(const MotorCommand& target);
   // the same, never throws: a non-finite target is replaced by the damping command and false
   // is returned
-  bool setTargetSafe(const PdTarget& target) noexcept;
-  const PdTarget& target() const { return target_; }
+  bool setTargetSafe(const MotorCommand& target) noexcept;
+  const MotorCommand& target() const { return target_; }
   // the standing posture's motor positions with the published gains
-  PdTarget standingTarget() const;
+  MotorCommand standingTarget() const;
 
   // integrates one control period (config.control_steps physics steps) and takes the snapshot
   StepStatus stepControl();
@@ -121,7 +121,7 @@ class CassieSim {
   model::MjDataPtr data_;
   model::CassieIndex index_;
   MotorModel motors_;
-  PdTarget target_;
+  MotorCommand target_;
   TerrainType terrain_type_ = TerrainType::kFlat;
   Heightfield heightfield_;
   std::vector<mjtNum> standing_qpos_;  // at the origin, feet on z = 0

@@ -16,7 +16,7 @@ using MotorArray = std::array<double, model::kNumMotors>;
 
 // the command the motor drives take, per motor (joint-side units: rad, rad/s, N m/rad,
 // N m s/rad, N m)
-struct PdTarget {
+struct MotorCommand {
   MotorArray q{};
   MotorArray qd{};
   MotorArray kp{};
@@ -24,12 +24,12 @@ struct PdTarget {
   MotorArray tau_ff{};
 
   // all-zero gains except kd: the safe command when a controller has nothing valid to send
-  static PdTarget damping(double kd_scale = 1.0);
+  static MotorCommand damping(double kd_scale = 1.0);
   // position targets q with the published gains and zero velocity target / feed-forward
-  static PdTarget withDefaultGains(const MotorArray& q);
+  static MotorCommand withDefaultGains(const MotorArray& q);
   // from vectors of any size; throws InvalidArgument naming the field when a vector is not
   // of size 10 or holds a non-finite value
-  static PdTarget fromVectors(const std::vector<double>& q, const std::vector<double>& qd,
+  static MotorCommand fromVectors(const std::vector<double>& q, const std::vector<double>& qd,
                               const std::vector<double>& kp, const std::vector<double>& kd,
                               const std::vector<double>& tau_ff);
   // throws InvalidArgument naming the field and motor of the first non-finite or negative-gain entry
@@ -48,7 +48,7 @@ class MotorModel {
   void reset();
   // one PD/motor update: joint-side position/velocity of the 10 motor joints in, motor-side
   // torque commands (MuJoCo ctrl) out
-  void update(const PdTarget& target, const double* joint_q, const double* joint_qd,
+  void update(const MotorCommand& target, const double* joint_q, const double* joint_qd,
               double* ctrl_out);
   // joint-side torque delivered by the last update (after delay and limits)
   const MotorArray& deliveredTorque() const { return delivered_; }

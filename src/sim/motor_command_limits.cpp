@@ -1,4 +1,4 @@
-#include "cassie_irl/sim/pd_target_limits.h"
+#include "cassie_irl/sim/motor_command_limits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,11 +34,11 @@ void requireBound(bool ok, const std::string& what) {
 
 }  // namespace
 
-PdTargetLimits PdTargetLimits::fromModel(const mjModel* m, const model::CassieIndex& ix,
+MotorCommandLimits MotorCommandLimits::fromModel(const mjModel* m, const model::CassieIndex& ix,
                                          double max_torque_scale) {
   requireBound(std::isfinite(max_torque_scale) && max_torque_scale > 0.0,
                "max_torque_scale is " + std::to_string(max_torque_scale) + "; it must be finite and > 0");
-  PdTargetLimits l;
+  MotorCommandLimits l;
   model::motorJointLimits(m, ix, l.position_lower, l.position_upper);
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     l.max_torque[k] = max_torque_scale * model::motorSpec(k).outputTorqueLimit();
@@ -47,7 +47,7 @@ PdTargetLimits PdTargetLimits::fromModel(const mjModel* m, const model::CassieIn
   return l;
 }
 
-void PdTargetLimits::validate() const {
+void MotorCommandLimits::validate() const {
   const auto finiteNonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   requireBound(finiteNonNegative(position_margin), "position_margin must be finite and >= 0");
   requireBound(finiteNonNegative(max_velocity), "max_velocity must be finite and >= 0");
@@ -62,7 +62,7 @@ void PdTargetLimits::validate() const {
   }
 }
 
-bool checkPdTarget(const PdTarget& t, const PdTargetLimits& l, std::string* error) {
+bool checkMotorCommand(const MotorCommand& t, const MotorCommandLimits& l, std::string* error) {
   for (std::size_t m = 0; m < model::kNumMotors; ++m) {
     if (!within(t.kp[m], 0.0, l.max_kp)) return outside(error, "kp", m, t.kp[m], "N m/rad", 0.0, l.max_kp, "max_kp");
     if (!within(t.kd[m], 0.0, l.max_kd)) {

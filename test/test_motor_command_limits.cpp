@@ -1,4 +1,4 @@
-// PdTargetLimits / checkPdTarget: the bounds sim_bridge's target intake applies (ROS-free).
+// MotorCommandLimits / checkMotorCommand: the bounds sim_bridge's target intake applies (ROS-free).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,12 +7,12 @@
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/cassie_sim.h"
-#include "cassie_irl/sim/pd_target_limits.h"
+#include "cassie_irl/sim/motor_command_limits.h"
 #include "cassie_irl/sim/sim_config.h"
 
 using namespace cassie_irl;
-using sim::PdTarget;
-using sim::PdTargetLimits;
+using sim::MotorCommand;
+using sim::MotorCommandLimits;
 
 namespace {
 
@@ -23,10 +23,10 @@ class PdTargetLimitsTest : public ::testing::Test {
     delete sim_;
     sim_ = nullptr;
   }
-  static PdTargetLimits limits() { return PdTargetLimits::fromModel(sim_->model(), sim_->index()); }
-  static std::string rejected(const PdTarget& t, const PdTargetLimits& l = limits()) {
+  static MotorCommandLimits limits() { return MotorCommandLimits::fromModel(sim_->model(), sim_->index()); }
+  static std::string rejected(const MotorCommand& t, const MotorCommandLimits& l = limits()) {
     std::string error;
-    EXPECT_FALSE(sim::checkPdTarget(t, l, &error));
+    EXPECT_FALSE(sim::checkMotorCommand(t, l, &error));
     return error;
   }
   static sim::CassieSim* sim_;
@@ -36,7 +36,7 @@ sim::CassieSim* PdTargetLimitsTest::sim_ = nullptr;
 }  // namespace
 
 TEST_F(PdTargetLimitsTest, RangesComeFromTheModelAndTorquesFromTheLayout) {
-  const PdTargetLimits l = limits();
+  const MotorCommandLimits l = limits();
   // left knee: the MJCF range -2.862 .. -0.6458 rad; the foot's output limit 50 x 0.9 = 45 N m
   EXPECT_NEAR(l.position_lower[3], -2.86233997, 1e-6);
   EXPECT_NEAR(l.position_upper[3], -0.645771823, 1e-6);
@@ -46,24 +46,24 @@ TEST_F(PdTargetLimitsTest, RangesComeFromTheModelAndTorquesFromTheLayout) {
 }
 
 TEST_F(PdTargetLimitsTest, AcceptsWhatTheProjectsControllersSend) {
-  const PdTargetLimits l = limits();
+  const MotorCommandLimits l = limits();
   std::string error;
-  EXPECT_TRUE(sim::checkPdTarget(sim_->standingTarget(), l, &error)) << error;
+  EXPECT_TRUE(sim::checkMotorCommand(sim_->standingTarget(), l, &error)) << error;
   // the damping command's positions are zeros with kp = 0, outside the knee's range
-  EXPECT_TRUE(sim::checkPdTarget(PdTarget::damping(), l, &error)) << error;
-  EXPECT_TRUE(sim::checkPdTarget(PdTarget::damping(2.0), l, &error)) << error;
+  EXPECT_TRUE(sim::checkMotorCommand(MotorCommand::damping(), l, &error)) << error;
+  EXPECT_TRUE(sim::checkMotorCommand(MotorCommand::damping(2.0), l, &error)) << error;
   // every command of the shipped reference gait (velocities up to 4.8 rad/s, the foot's
   // feed-forward at its 45 N m limit)
   const gait::ReferenceTrajectory ref = gait::ReferenceTrajectory::load("config/gait/walk.traj");
   ASSERT_GT(ref.size(), 0);
   for (const gait::ReferenceSample& s : ref.samples) {
-    EXPECT_TRUE(sim::checkPdTarget(gait::referenceCommand(s), l, &error)) << error;
+    EXPECT_TRUE(sim::checkMotorCommand(gait::referenceCommand(s), l, &error)) << error;
   }
 }
 
 TEST_F(PdTargetLimitsTest, RejectsEveryFieldOutOfRangeNamingFieldMotorValueAndRange) {
-  const PdTarget ok = sim_->standingTarget();
-  PdTarget t = ok;
+  const MotorCommand ok = sim_->standingTarget();
+  MotorCommand t = ok;
   t.q[3] = 1e30;
   std::string e = rejected(t);
   EXPECT_NE(e.find("position[3] (left_knee) = 1e+30 rad"), std::string::npos) << e;
@@ -72,7 +72,7 @@ TEST_F(PdTargetLimitsTest, RejectsEveryFieldOutOfRangeNamingFieldMotorValueAndRa
   t.q[0] = limits().position_upper[0] + 0.11;  // beyond the 0.1 rad margin
   EXPECT_NE(rejected(t).find("position[0] (left_hip_roll)"), std::string::npos);
   t.q[0] = limits().position_upper[0] + 0.09;  // inside it
-  EXPECT_TRUE(sim::checkPdTarget(t, limits(), nullptr));
+  EXPECT_TRUE(sim::checkMotorCommand(t, limits(), nullptr));
   t = ok;
   t.qd[7] = -25.0;
   EXPECT_NE(rejected(t).find("velocity[7] (right_hip_pitch) = -25 rad/s is outside [-20, 20]"), std::string::npos);
@@ -91,17 +91,17 @@ TEST_F(PdTargetLimitsTest, RejectsEveryFieldOutOfRangeNamingFieldMotorValueAndRa
   EXPECT_NE(e.find("torque[4] (left_foot) = 136 N m is outside [-135, 135]"), std::string::npos) << e;
   t.tau_ff[0] = 187.9;  // what the standing controller asked of a hip roll (1.7 x 112.5): accepted
   t.tau_ff[4] = 0.0;
-  EXPECT_TRUE(sim::checkPdTarget(t, limits(), &e)) << e;
+  EXPECT_TRUE(sim::checkMotorCommand(t, limits(), &e)) << e;
   t.tau_ff[4] = -1e30;
   EXPECT_NE(rejected(t).find("torque[4] (left_foot)"), std::string::npos);
 }
 
 TEST_F(PdTargetLimitsTest, RejectsNonFiniteValuesInEveryField) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  const PdTarget ok = sim_->standingTarget();
+  const MotorCommand ok = sim_->standingTarget();
   for (double bad : {nan, inf, -inf}) {
-    for (sim::MotorArray PdTarget::*field : {&PdTarget::q, &PdTarget::qd, &PdTarget::kp, &PdTarget::kd, &PdTarget::tau_ff}) {
-      PdTarget t = ok;
+    for (sim::MotorArray MotorCommand::*field : {&MotorCommand::q, &MotorCommand::qd, &MotorCommand::kp, &MotorCommand::kd, &MotorCommand::tau_ff}) {
+      MotorCommand t = ok;
       (t.*field)[6] = bad;
       const std::string e = rejected(t);
       EXPECT_NE(e.find("[6] (right_hip_yaw)"), std::string::npos) << e;
@@ -109,7 +109,7 @@ TEST_F(PdTargetLimitsTest, RejectsNonFiniteValuesInEveryField) {
     }
   }
   // a position without stiffness is inert but still bounded and finite
-  PdTarget t = PdTarget::damping();
+  MotorCommand t = MotorCommand::damping();
   t.q[2] = nan;
   EXPECT_NE(rejected(t).find("position[2]"), std::string::npos);
   t.q[2] = 1e30;
@@ -117,8 +117,8 @@ TEST_F(PdTargetLimitsTest, RejectsNonFiniteValuesInEveryField) {
 }
 
 TEST_F(PdTargetLimitsTest, ConfiguredBoundsApplyAndBadBoundsAreRefused) {
-  PdTargetLimits l = limits();
-  PdTarget t = sim_->standingTarget();
+  MotorCommandLimits l = limits();
+  MotorCommand t = sim_->standingTarget();
   l.max_kp = 50.0;  // below the published 100
   EXPECT_NE(rejected(t, l).find("kp[0] (left_hip_roll) = 100 N m/rad is outside [0, 50] (max_kp)"), std::string::npos);
   l = limits();
@@ -131,6 +131,6 @@ TEST_F(PdTargetLimitsTest, ConfiguredBoundsApplyAndBadBoundsAreRefused) {
   std::swap(l.position_lower[1], l.position_upper[1]);
   l.position_lower[1] += 1.0;
   EXPECT_THROW(l.validate(), InvalidArgument);
-  EXPECT_THROW(PdTargetLimits::fromModel(sim_->model(), sim_->index(), 0.0), InvalidArgument);
-  EXPECT_THROW(PdTargetLimits::fromModel(sim_->model(), sim_->index(), std::nan("")), InvalidArgument);
+  EXPECT_THROW(MotorCommandLimits::fromModel(sim_->model(), sim_->index(), 0.0), InvalidArgument);
+  EXPECT_THROW(MotorCommandLimits::fromModel(sim_->model(), sim_->index(), std::nan("")), InvalidArgument);
 }

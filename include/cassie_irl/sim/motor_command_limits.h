@@ -26,7 +26,7 @@
 
 namespace cassie_irl::sim {
 
-struct PdTargetLimits {
+struct MotorCommandLimits {
   MotorArray position_lower{};  // rad, the joint range of each motor's joint
   MotorArray position_upper{};
   double position_margin = 0.1;  // rad accepted beyond the range
@@ -38,7 +38,7 @@ struct PdTargetLimits {
   // the model's motor joint ranges (model::motorJointLimits) and max_torque_scale x each motor's
   // output torque limit; the scalar bounds keep their defaults. Throws InvalidArgument when
   // max_torque_scale is not finite and > 0.
-  static PdTargetLimits fromModel(const mjModel* m, const model::CassieIndex& ix,
+  static MotorCommandLimits fromModel(const mjModel* m, const model::CassieIndex& ix,
                                   double max_torque_scale = 3.0);
   // throws InvalidArgument naming the first bound that is not finite, negative, or a range whose
   // lower end lies above its upper end
@@ -49,6 +49,6 @@ struct PdTargetLimits {
 // null) names the field, the motor, the value and the accepted range, e.g.
 // "position[3] (left_knee) = 1e+30 rad is outside [-2.962, -0.5458] (the joint range +- position_margin)".
 // Never throws but for an allocation failure while writing *error.
-bool checkPdTarget(const PdTarget& t, const PdTargetLimits& limits, std::string* error);
+bool checkMotorCommand(const MotorCommand& t, const MotorCommandLimits& limits, std::string* error);
 
 }  // namespace cassie_irl::sim
