@@ -102,6 +102,39 @@ TEST(MlpNetwork, BadFilesAreRefusedWithTheProblemNamed) {
   EXPECT_THROW(control::loadPolicyNetwork(fmt), ConfigError);
 }
 
+TEST(MlpNetwork, TruncatedNonFiniteMisShapedAndRaggedFilesAreRefusedWithTheFileAndLayer) {
+  // what held under fault injection (issue 20) and must keep holding: each damaged copy of a
+  // valid two-layer file is refused with the file's path, and the layer where it is about one
+  const std::string good =
+      "format: cassie_irl_mlp_v1\nlayers:\n"
+      "  - {weights: [[1, 0], [0, 1]], bias: [0, 0], activation: tanh}\n"
+      "  - {weights: [[1, 1]], bias: [0], activation: linear}\n";
+  ASSERT_NO_THROW(control::loadPolicyNetwork(writeFile("mlp_good.yaml", good)));
+  auto expectRefused = [](const std::string& name, const std::string& text, const std::string& fragment) {
+    const std::string path = writeFile(name, text);
+    try {
+      control::loadPolicyNetwork(path);
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << name << ": " << e.what();
+    }
+  };
+  expectRefused("mlp_truncated.yaml", good.substr(0, good.find("  - {weights: [[1, 1]]") + 12), "");
+  std::string nan = good;
+  nan.replace(nan.find("[0, 1]"), 6, "[nan, 1]");
+  expectRefused("mlp_nan.yaml", nan, "layers[0]");
+  std::string inf = good;
+  inf.replace(inf.find("bias: [0]"), 9, "bias: [.inf]");
+  expectRefused("mlp_inf.yaml", inf, "layer 1");
+  std::string ragged = good;
+  ragged.replace(ragged.find("[0, 1]]"), 7, "[0]]");
+  expectRefused("mlp_ragged.yaml", ragged, "layers[0]");
+  std::string shape = good;
+  shape.replace(shape.find("bias: [0, 0]"), 12, "bias: [0, 0, 0]");
+  expectRefused("mlp_shape.yaml", shape, "layer");
+}
+
 TEST(PolicyController, ExampleNetworkGivesASmallResidualOnTheStandingTarget) {
   control::ControllerSpec spec;
   spec.mode = "policy";
