@@ -58,6 +58,15 @@ if [ -x "$build/fuzz_demonstration_bag" ] && [ -z "$(ls -A "$corpus/demonstratio
 fi
 
 # ---- run each harness
+# Debian's rosbag_storage allocates a record header's stated length (up to 4 GiB) before reading
+# it: a garbled bag asks for ~2.3 GB and is then refused (ConfigError). Not the reader's to fix;
+# the bag harness gets the room for it, every other one 2 GB.
+mem_limit() {
+  case "$1" in
+    demonstration_bag) echo 4096 ;;
+    *) echo 2048 ;;
+  esac
+}
 max_len() {
   case "$1" in
     policy_mlp|reward_mlp|trajectory|network_weights) echo 16384 ;;
@@ -82,7 +91,7 @@ for h in "${harnesses[@]}"; do
   touch "$log.start"
   set +e
   (cd "$build" && "$bin" "$work" "$corpus/$h" -max_total_time="$seconds" -max_len="$(max_len "$h")" -timeout=10 \
-    -rss_limit_mb=2048 -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$out/" >"$log" 2>&1)
+    -rss_limit_mb="$(mem_limit "$h")" -malloc_limit_mb="$(mem_limit "$h")" -print_final_stats=1 -artifact_prefix="$out/" >"$log" 2>&1)
   rc=$?
   set -e
   execs=$(grep -m1 'stat::number_of_executed_units' "$log" | awk '{print $2}')
