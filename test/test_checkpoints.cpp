@@ -183,6 +183,15 @@ TEST(CheckpointStore, KeepsTheNewestTwoAndFallsBackPastADamagedOne) {
   // a write killed before its manifest
   fs::remove(gens[0].dir + "/MANIFEST.yaml");
   EXPECT_NE(CheckpointStore::verify(gens[0]).find("interrupted"), std::string::npos);
+  // a manifest that lists no files, or leaves one out, does not vouch for the folder
+  spit(gens[1].dir + "/extra.bin", "x");
+  EXPECT_NE(CheckpointStore::verify(gens[1]).find("extra.bin is not listed"), std::string::npos);
+  fs::remove(gens[1].dir + "/extra.bin");
+  const std::string manifest = slurp(gens[1].dir + "/MANIFEST.yaml");
+  spit(gens[1].dir + "/MANIFEST.yaml", "format: cassie_irl_checkpoint_v1\nstep: 2000\nfiles: {}\n");
+  EXPECT_NE(CheckpointStore::verify(gens[1]).find("lists no files"), std::string::npos);
+  spit(gens[1].dir + "/MANIFEST.yaml", manifest);
+  EXPECT_EQ(CheckpointStore::verify(gens[1]), "");
   // a loader's own refusal also falls back
   std::vector<std::string> reasons;
   g = store.loadNewest([](const CheckpointStore::Generation& x) { return x.step == 2000 ? "bad" : ""; }, nullptr,

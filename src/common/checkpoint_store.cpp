@@ -114,6 +114,13 @@ std::string CheckpointStore::verify(const Generation& g) {
       return std::string(kManifest) + " is not a cassie_irl_checkpoint_v1 manifest";
     }
     if (m["step"].as<long>() != g.step) return "its manifest names step " + m["step"].as<std::string>();
+    // every file of the folder is listed (a manifest of no files, or one that leaves a file out,
+    // would let that file go unchecked)
+    if (m["files"].size() == 0) return std::string(kManifest) + " lists no files";
+    for (const auto& e : fs::directory_iterator(g.dir)) {
+      const std::string name = e.path().filename().string();
+      if (name != kManifest && !m["files"][name]) return name + " is not listed in " + kManifest;
+    }
     for (const auto& f : m["files"]) {
       const std::string name = f.first.as<std::string>();
       const std::string path = g.dir + "/" + name;
