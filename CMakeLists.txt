@@ -214,6 +214,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_adaptation.cpp
     test/test_config_validation.cpp
     test/test_fuzz_regressions.cpp
+    test/test_provenance.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_core cassie_irl_core)
   # the adaptation study runner end to end (scripts/run_study.py driving train_sac and eval_adaptation)

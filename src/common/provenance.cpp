@@ -1,30 +1,64 @@
 #include "cassie_irl/common/provenance.h"
 
-#include <cstdio>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <vector>
 
 #include "cassie_irl/sim/sim_config.h"
+
+extern char** environ;
 
 namespace cassie_irl {
 namespace {
 
-std::string run(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
+// stdout of `git -C <root> args...`, run without a shell: the package root (CASSIE_IRL_ROOT or
+// where the library lies) is one argument whatever characters it holds, never shell text
+std::string runGit(const std::string& root, std::vector<std::string> args) {
+  args.insert(args.begin(), {"git", "-C", root});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int out[2];
+  if (pipe2(out, O_CLOEXEC) != 0) return {};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawnp(&pid, "git", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(out[1]);
+  std::string text;
+  if (rc == 0) {
     char buf[256];
-    while (fgets(buf, sizeof(buf), p)) out += buf;
-    pclose(p);
+    for (ssize_t n; (n = read(out[0], buf, sizeof(buf))) != 0;) {
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        break;
+      }
+      text.append(buf, static_cast<std::size_t>(n));
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) text.clear();
   }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
+  close(out[0]);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
 }
 
 }  // namespace
 
 std::string gitCommit() {
-  const std::string git = "git -C '" + sim::packageRoot() + "' ";
-  std::string commit = run(git + "rev-parse --short HEAD 2>/dev/null");
+  const std::string root = sim::packageRoot();
+  std::string commit = runGit(root, {"rev-parse", "--short", "HEAD"});
   if (commit.empty()) return "unknown";
-  if (!run(git + "status --porcelain --untracked-files=no 2>/dev/null").empty()) commit += "+dirty";
+  if (!runGit(root, {"status", "--porcelain", "--untracked-files=no"}).empty()) commit += "+dirty";
   return commit;
 }
 
