@@ -24,6 +24,9 @@ add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg NetworkWeig
 add_service_files(FILES ResetEpisode.srv SetTerrain.srv SetGantry.srv EvaluateReward.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
+# sourcing the workspace's setup.bash keeps the graph on loopback unless opened (env-hooks/)
+catkin_add_env_hooks(50.cassie_irl_network SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/env-hooks)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES cassie_irl_core cassie_irl_ros cassie_irl_ros_analysis
@@ -138,6 +141,13 @@ target_link_libraries(bench_sac cassie_irl_learn)
 
 # ---------------------------------------------------------------- ROS graph (ros/ + nodes/)
 # only these targets see ROS headers; the core above stays ROS-free
+# bind() on the any-address becomes loopback while ROS_IP / ROS_HOSTNAME is loopback: roscpp's XML-RPC
+# server ignores them (ros/loopback_bind.h). Every program linking cassie_irl_ros needs it directly,
+# ahead of the C library, though nothing calls it: hence --no-as-needed (the linker's default drops it)
+add_library(cassie_irl_loopback SHARED src/ros/loopback_bind.cpp)
+target_include_directories(cassie_irl_loopback PUBLIC include)
+target_link_libraries(cassie_irl_loopback PRIVATE ${CMAKE_DL_LIBS})
+set(CASSIE_IRL_LOOPBACK_LINK "-Wl,--push-state,--no-as-needed" cassie_irl_loopback "-Wl,--pop-state")
 add_library(cassie_irl_ros
   src/ros/conversions.cpp
   src/ros/sim_bridge.cpp
@@ -148,7 +158,7 @@ add_library(cassie_irl_ros
   src/ros/step_pairer.cpp
 )
 target_include_directories(cassie_irl_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
-target_link_libraries(cassie_irl_ros PUBLIC cassie_irl_core ${catkin_LIBRARIES})
+target_link_libraries(cassie_irl_ros PUBLIC ${CASSIE_IRL_LOOPBACK_LINK} cassie_irl_core ${catkin_LIBRARIES})
 add_dependencies(cassie_irl_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_library(cassie_irl_nodelets src/ros/nodelets.cpp)
@@ -184,7 +194,7 @@ install(TARGETS cassie_irl_analysis cassie_irl_ros_analysis feature_attribution 
 add_executable(bench_graph bench/bench_graph.cpp)
 target_link_libraries(bench_graph cassie_irl_ros)
 
-install(TARGETS cassie_irl_ros cassie_irl_nodelets sim_bridge policy reward_net ipmd_trainer sac_trainer read_demonstrations
+install(TARGETS cassie_irl_loopback cassie_irl_ros cassie_irl_nodelets sim_bridge policy reward_net ipmd_trainer sac_trainer read_demonstrations
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -313,5 +323,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/target_intake_realtime.test DEPENDENCIES test_target_intake sim_bridge)
   # graph.launch survives a killed node (issue 20, item 8)
   add_rostest(test/rostest/respawn.test DEPENDENCIES sim_bridge policy)
+  # the graph listens on loopback only after setup.bash, and opens when asked (issue 15, item 5):
+  # scripts/check_loopback.sh starts its own roscore and graph.launch
+  catkin_add_gtest(test_loopback test/test_main.cpp test/test_loopback.cpp WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
+  add_dependencies(test_loopback sim_bridge policy cassie_irl_loopback)
 endif()
 # ---------------------------------------------------------------- end rostests

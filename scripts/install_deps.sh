@@ -8,6 +8,8 @@ packages=(
   build-essential cmake pkg-config git
   # zlib: CRC-32 of checkpoint files; strace: the fault-injection test (scripts/fault_injection.sh)
   zlib1g-dev strace
+  # ss: which addresses the graph listens on (scripts/check_loopback.sh, test_loopback)
+  iproute2
   # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes
   clang-14 libclang-rt-14-dev
   # ROS 1 (Debian's ros_comm 1.15 packages live under /usr; nothing to source system-wide)

@@ -6,6 +6,11 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install_deps.sh"
 "$root/scripts/build.sh"
 cd "$root/catkin_ws"
+# the workspace's environment, as a user's shell has it: the graph on loopback (env-hooks/; an
+# exported CASSIE_IRL_NETWORK=open or ROS_IP is kept)
+set +u
+source devel/setup.bash
+set -u
 export ROS_HOME="$root/catkin_ws/build/ros_home"
 mkdir -p "$ROS_HOME"
 rm -rf build/test_results
