@@ -84,12 +84,18 @@ EOF
 }
 newest() { ls "$1/checkpoints" 2> /dev/null | grep -E '^[0-9]+$' | sort | tail -1 | sed 's/^0*//'; }
 
-# 1. SIGKILL at random moments (some land inside a checkpoint write), then resume to the end
+# 1. SIGKILL at random moments (some land inside a checkpoint write), then resume to the end;
+#    checkpoints every 500 steps here (about a second), so that most sittings make one
+cfg_often="$work/pendulum_often.yaml"
+sed 's/checkpoint_every: 2000/checkpoint_every: 500/' "$cfg" > "$cfg_often"
 out="$work/random_kills"
-lost_max=0
 for k in $(seq 1 "$kills"); do
   before=$(newest "$out"); before=${before:-0}
-  "$bin/train_sac" "$cfg" --out "$out" > "$out.log.$k" 2>&1 &
+  restart=""
+  # a sitting killed before the first checkpoint leaves a run that train_sac refuses to overwrite
+  # (tested in case 2): start it over
+  [ -d "$out" ] && [ -z "$(newest "$out")" ] && restart="--restart"
+  "$bin/train_sac" "$cfg_often" --out "$out" $restart > "$out.log.$k" 2>&1 &
   pid=$!
   sleep "$(awk -v r=$RANDOM 'BEGIN { printf "%.2f", 1.0 + 4.0 * r / 32767 }')"
   kill -KILL $pid 2> /dev/null
@@ -99,8 +105,10 @@ for k in $(seq 1 "$kills"); do
   resumed=$(grep -o 'at step [0-9]*' "$out.log.$k" | head -1 | awk '{print $3}')
   if [ -n "$resumed" ] && [ "$resumed" -lt "$before" ]; then fail "random SIGKILL $k resumed at $resumed < $before"; fi
 done
-if "$bin/train_sac" "$cfg" --out "$out" > "$out.log.final" 2>&1 && msg=$(check "$out" 8000); then
-  pass "$kills random SIGKILLs, then resumed to 8000 samples; every metrics row once, every kept checkpoint complete"
+restart=""
+[ -d "$out" ] && [ -z "$(newest "$out")" ] && restart="--restart"
+if "$bin/train_sac" "$cfg_often" --out "$out" $restart > "$out.log.final" 2>&1 && msg=$(check "$out" 8000); then
+  pass "$kills random SIGKILLs, then resumed to 8000 samples (from $(grep -ho 'at step [0-9]*' "$out".log.* | awk '{print $3}' | tr '\n' ' ')); every metrics row once, every kept checkpoint complete"
 else
   fail "after $kills random SIGKILLs: $(tail -2 "$out.log.final") ${msg:-}"
 fi
@@ -133,8 +141,11 @@ kill -TERM $pid
 wait $pid
 rc=$?
 step=$(newest "$out")
-if [ $rc -eq 0 ] && [ -n "$step" ] && [ $((step % 2000)) -ne 0 ] && msg=$(check "$out" 0); then
-  pass "SIGTERM: exit 0 with a checkpoint at step $step"
+samples=$("$py" -c "import yaml,sys; print(yaml.safe_load(open(sys.argv[1]))['samples'])" "$out/provenance.yaml" 2> /dev/null)
+# the final checkpoint is of the step the run reached (a multiple of 2000 only when the signal
+# landed in a regular checkpoint) and the run ended early
+if [ $rc -eq 0 ] && [ -n "$step" ] && [ "$samples" = "$step" ] && [ "$step" -lt 8000 ] && msg=$(check "$out" 0); then
+  pass "SIGTERM: exit 0 with a checkpoint at step $step, the step it reached"
 else
   fail "SIGTERM: exit $rc, newest checkpoint ${step:-none} ${msg:-}"
 fi
