@@ -26,7 +26,7 @@ case "$mode" in
     targets="test_core"
     filter="${2:-*}"
     export ASAN_OPTIONS="detect_leaks=1 log_path=$root/catkin_ws/build_address/asan"
-    export UBSAN_OPTIONS="print_stacktrace=1"
+    export UBSAN_OPTIONS="print_stacktrace=1 log_path=$root/catkin_ws/build_address/asan"
     ;;
   *) echo "usage: scripts/sanitize.sh thread|address [GTEST_FILTER]" >&2; exit 1 ;;
 esac
@@ -45,7 +45,7 @@ for t in $targets; do
   echo "[sanitize] $mode: $t --gtest_filter=$filter"
   "$bin" --gtest_filter="$filter" || status=1
 done
-reports=$(cat "$ws/build_$mode"/tsan.* "$ws/build_$mode"/asan.* 2> /dev/null | grep -c "^WARNING: ThreadSanitizer\|^==.*ERROR: AddressSanitizer\|runtime error" || true)
+reports=$(cat "$ws/build_$mode"/tsan.* "$ws/build_$mode"/asan.* 2> /dev/null | grep -c "^WARNING: ThreadSanitizer\|^==.*ERROR: AddressSanitizer\|^==.*ERROR: LeakSanitizer\|runtime error" || true)
 cat "$ws/build_$mode"/tsan.* "$ws/build_$mode"/asan.* 2> /dev/null > "$ws/build_$mode/sanitizer.log" || true
 echo "[sanitize] $mode: $reports report(s); tests $([ $status -eq 0 ] && echo passed || echo FAILED); log $ws/build_$mode/sanitizer.log"
 [ "$status" -eq 0 ] && [ "$reports" -eq 0 ]
