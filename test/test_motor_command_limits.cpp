@@ -16,7 +16,7 @@ using sim::MotorCommandLimits;
 
 namespace {
 
-class PdTargetLimitsTest : public ::testing::Test {
+class MotorCommandLimitsTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { sim_ = new sim::CassieSim(sim::loadSimConfig("config/sim.yaml")); }
   static void TearDownTestSuite() {
@@ -31,11 +31,11 @@ class PdTargetLimitsTest : public ::testing::Test {
   }
   static sim::CassieSim* sim_;
 };
-sim::CassieSim* PdTargetLimitsTest::sim_ = nullptr;
+sim::CassieSim* MotorCommandLimitsTest::sim_ = nullptr;
 
 }  // namespace
 
-TEST_F(PdTargetLimitsTest, RangesComeFromTheModelAndTorquesFromTheLayout) {
+TEST_F(MotorCommandLimitsTest, RangesComeFromTheModelAndTorquesFromTheLayout) {
   const MotorCommandLimits l = limits();
   // left knee: the MJCF range -2.862 .. -0.6458 rad; the foot's output limit 50 x 0.9 = 45 N m
   EXPECT_NEAR(l.position_lower[3], -2.86233997, 1e-6);
@@ -45,7 +45,7 @@ TEST_F(PdTargetLimitsTest, RangesComeFromTheModelAndTorquesFromTheLayout) {
   EXPECT_NO_THROW(l.validate());
 }
 
-TEST_F(PdTargetLimitsTest, AcceptsWhatTheProjectsControllersSend) {
+TEST_F(MotorCommandLimitsTest, AcceptsWhatTheProjectsControllersSend) {
   const MotorCommandLimits l = limits();
   std::string error;
   EXPECT_TRUE(sim::checkMotorCommand(sim_->standingTarget(), l, &error)) << error;
@@ -61,7 +61,7 @@ TEST_F(PdTargetLimitsTest, AcceptsWhatTheProjectsControllersSend) {
   }
 }
 
-TEST_F(PdTargetLimitsTest, RejectsEveryFieldOutOfRangeNamingFieldMotorValueAndRange) {
+TEST_F(MotorCommandLimitsTest, RejectsEveryFieldOutOfRangeNamingFieldMotorValueAndRange) {
   const MotorCommand ok = sim_->standingTarget();
   MotorCommand t = ok;
   t.q[3] = 1e30;
@@ -96,7 +96,7 @@ TEST_F(PdTargetLimitsTest, RejectsEveryFieldOutOfRangeNamingFieldMotorValueAndRa
   EXPECT_NE(rejected(t).find("torque[4] (left_foot)"), std::string::npos);
 }
 
-TEST_F(PdTargetLimitsTest, RejectsNonFiniteValuesInEveryField) {
+TEST_F(MotorCommandLimitsTest, RejectsNonFiniteValuesInEveryField) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   const MotorCommand ok = sim_->standingTarget();
   for (double bad : {nan, inf, -inf}) {
@@ -116,7 +116,7 @@ TEST_F(PdTargetLimitsTest, RejectsNonFiniteValuesInEveryField) {
   EXPECT_NE(rejected(t).find("widened to 0 as kp = 0"), std::string::npos);
 }
 
-TEST_F(PdTargetLimitsTest, ConfiguredBoundsApplyAndBadBoundsAreRefused) {
+TEST_F(MotorCommandLimitsTest, ConfiguredBoundsApplyAndBadBoundsAreRefused) {
   MotorCommandLimits l = limits();
   MotorCommand t = sim_->standingTarget();
   l.max_kp = 50.0;  // below the published 100
