@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "config_error_message.h"
 #include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
@@ -20,6 +21,8 @@
 #include "cassie_irl/sim/sim_config.h"
 
 using namespace cassie_irl;
+using testing_util::contains;
+using testing_util::messageOf;
 namespace fs = std::filesystem;
 
 namespace {
@@ -36,20 +39,6 @@ std::string readText(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-
-// the ConfigError's message of load(), or "accepted"
-std::string messageOf(const std::function<void()>& load) {
-  try {
-    load();
-  } catch (const ConfigError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("not a ConfigError: ") + e.what();
-  }
-  return "accepted";
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // the shipped file with one line replaced (so every other key stays valid)
 std::string withLine(const std::string& shipped, const std::string& old_line, const std::string& new_line) {

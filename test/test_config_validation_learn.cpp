@@ -9,27 +9,17 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "config_error_message.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/rl/ipmd.h"
 #include "cassie_irl/rl/learner.h"
 #include "cassie_irl/rl/sac.h"
 
 using namespace cassie_irl;
+using testing_util::contains;
+using testing_util::messageOf;
 
 namespace {
-
-std::string messageOf(const std::function<void()>& load) {
-  try {
-    load();
-  } catch (const ConfigError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("not a ConfigError: ") + e.what();
-  }
-  return "accepted";
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // config/ipmd_cassie.yaml (which holds sac:, ipmd: and learner:) with one line replaced
 std::string ipmdWith(const std::string& old_line, const std::string& new_line) {

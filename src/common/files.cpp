@@ -8,8 +8,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <sstream>
 
 namespace cassie_irl {
 
@@ -27,7 +25,17 @@ std::string cause(int err) {
 // a temporary name beside path, unique to this process
 std::string temporaryFor(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
 
-// fsync(path) then rename(tmp, path); errno-checked
+// rename(tmp, path), removing tmp when it fails; errno-checked
+void renameIntoPlace(const std::string& tmp, const std::string& path) {
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw IoError("cannot move '" + tmp + "' into place at '" + path + "': " + cause(err) +
+                  "; the previous file is kept");
+  }
+}
+
+// fsync(tmp) then renameIntoPlace; errno-checked
 void syncAndRename(const std::string& tmp, const std::string& path) {
   const int fd = ::open(tmp.c_str(), O_RDONLY);
   if (fd < 0 || ::fsync(fd) != 0) {
@@ -37,12 +45,7 @@ void syncAndRename(const std::string& tmp, const std::string& path) {
     throw IoError("cannot write '" + path + "': " + cause(err) + "; the previous file is kept");
   }
   ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw IoError("cannot move '" + tmp + "' into place at '" + path + "': " + cause(err) +
-                  "; the previous file is kept");
-  }
+  renameIntoPlace(tmp, path);
 }
 
 }  // namespace
@@ -68,32 +71,7 @@ void writeFileAtomic(const std::string& path, const std::string& bytes) {
     std::remove(tmp.c_str());
     throw IoError("cannot write '" + path + "': " + cause(err) + "; the previous file is kept");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    err = errno;
-    std::remove(tmp.c_str());
-    throw IoError("cannot move '" + tmp + "' into place at '" + path + "': " + cause(err) +
-                  "; the previous file is kept");
-  }
-}
-
-std::string readFileBytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError("cannot read '" + path + "': " + cause(errno));
-  std::ostringstream s;
-  s << f.rdbuf();
-  if (f.bad()) throw IoError("cannot read '" + path + "': a read error");
-  return s.str();
-}
-
-std::uint32_t crc32Of(const std::string& bytes) {
-  uLong c = crc32(0L, Z_NULL, 0);
-  std::size_t done = 0;
-  while (done < bytes.size()) {  // zlib takes uInt lengths
-    const uInt n = static_cast<uInt>(std::min<std::size_t>(bytes.size() - done, 1u << 30));
-    c = crc32(c, reinterpret_cast<const Bytef*>(bytes.data() + done), n);
-    done += n;
-  }
-  return static_cast<std::uint32_t>(c);
+  renameIntoPlace(tmp, path);
 }
 
 std::uint32_t crc32OfFile(const std::string& path, std::uint64_t* size) {

@@ -267,7 +267,7 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
     if (gen) {
       std::cerr << "[learner] resumed from " << gen->dir << " at step " << st.steps << "\n";
       result.resumed = true;
-    } else if (store.generations().empty() && fs::exists(c.out_dir + "/checkpoint.pt") &&
+    } else if (reasons.empty() /* no generation at all */ && fs::exists(c.out_dir + "/checkpoint.pt") &&
                fs::exists(c.out_dir + "/learner_state.yaml") && fs::exists(c.out_dir + "/replay.bin")) {
       loadCheckpoint(c.out_dir);  // the layout before checkpoint generations
       std::cerr << "[learner] resumed from " << c.out_dir << "/checkpoint.pt (an older layout; checkpoints are "
@@ -275,7 +275,7 @@ TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& c,
       result.resumed = true;
     } else {
       std::string missing;
-      if (store.generations().empty()) missing = "; it has no checkpoint (a run killed before its first one?)";
+      if (reasons.empty()) missing = "; it has no checkpoint (a run killed before its first one?)";
       for (const std::string& r : reasons) missing += "; " + r;
       throw ConfigError(holds + " but nothing to resume from" + missing +
                         ". Pass --restart to start it over (its files are removed), or choose another out folder");

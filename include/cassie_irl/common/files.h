@@ -22,11 +22,7 @@ class IoError : public ConfigError {
 // writes bytes to path atomically (temporary + fsync + rename); creates no directories
 void writeFileAtomic(const std::string& path, const std::string& bytes);
 
-// the whole file; throws IoError naming the path when it cannot be read
-std::string readFileBytes(const std::string& path);
-
-// CRC-32 (zlib's) of a buffer and of a file's contents
-std::uint32_t crc32Of(const std::string& bytes);
+// CRC-32 (zlib's) of a file's contents, and its size
 std::uint32_t crc32OfFile(const std::string& path, std::uint64_t* size = nullptr);
 
 // For outputs written as a stream (traces, CSV tables): write to stream(), then commit(). Without a
