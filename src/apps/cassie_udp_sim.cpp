@@ -1,0 +1,139 @@
+// cassie_udp_sim: the project's CassieSim acting as Cassie behind Agility's UDP packets
+// (cassie_user_in_t torques in, cassie_out_t state out), so a driver can be run against it over
+// loopback exactly as it would face the robot.
+//
+//   cassie_udp_sim [--config config/udp_sim.yaml] [--bind ADDR] [--port N] [--mode lockstep|realtime]
+//                  [--loss P] [--delay-ticks N] [--sim-config FILE] [--start gantry|ground|reference]
+//                  [--release-after S] [--sto-off]
+//
+// Arguments roslaunch appends to a <node> (__name:=..., __log:=...) are ignored, so a launch
+// file can start it. Prints the counters once per print_period and exits cleanly on SIGINT /
+// SIGTERM; SIGUSR1 toggles the SA switch (STO). Exit status 0 on a clean stop, 1 on a usage,
+// configuration or socket error.
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <thread>
+#include <vector>
+
+#include "cassie_irl/common/cli.h"
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/hw/udp_robot_sim.h"
+#include "cassie_irl/sim/sim_config.h"
+
+using namespace cassie_irl;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_toggle_sto{0};
+
+void onStop(int) { g_stop.store(true); }
+void onToggle(int) { g_toggle_sto.fetch_add(1); }
+
+void printCounters(const hw::UdpRobotSim& robot, double seconds) {
+  const hw::UdpRobotSimCounters c = robot.counters();
+  std::cout << std::fixed << std::setprecision(1) << "[cassie_udp_sim] t " << robot.simTime() << " s (wall "
+            << seconds << " s)  in " << c.packets_in << "  out " << c.packets_out << "  ticks " << c.ticks
+            << "  wrong_length " << c.wrong_length << "  out_of_order " << c.out_of_order << "  lost_in "
+            << c.lost_in << "  lost_out " << c.lost_out << "  heartbeat_trips " << c.heartbeat_trips
+            << "  sto_ticks " << c.sto_ticks << "  nan " << c.nan_commands << "  late " << c.late_ticks
+            << "  resets " << c.resets << "  motors " << (robot.motorsEnabled() ? "on" : "STO")
+            << "  peer " << robot.lastSender().toString() << std::endl;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // roslaunch appends __name:=x and __log:=y to a <node>'s arguments
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0 && std::strncmp(argv[i], "__", 2) == 0) continue;
+    args.push_back(argv[i]);
+  }
+
+  CLI::App app{"The project's CassieSim acting as Cassie behind Agility's UDP packets (cassie_user_in_t torques "
+               "in, cassie_out_t state out): lockstep or realtime, STO, heartbeat, packet loss and delay injection"};
+  std::string config_path = "config/udp_sim.yaml";
+  std::string bind, mode, sim_config, start;
+  int port = -1, delay_ticks = -1;
+  double loss = -1.0, release_after = -1.0;
+  bool sto_off = false;
+  app.add_option("--config", config_path, "simulated robot config (YAML)")->capture_default_str();
+  app.add_option("--bind", bind, "address to bind (default: the config's bind_address, 127.0.0.1)");
+  app.add_option("--port", port, "UDP port (default: the config's, 25000; 0: ephemeral)")->check(CLI::Range(0, 65535));
+  app.add_option("--mode", mode, "lockstep (one 0.5 ms step per packet) or realtime (2 kHz)")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--loss", loss, "injected packet loss probability, each direction")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--delay-ticks", delay_ticks, "injected delay in 0.5 ms ticks, each direction")
+      ->check(CLI::Range(0, 2000));
+  app.add_option("--sim-config", sim_config, "CassieSim config (hence the model) to simulate");
+  app.add_option("--start", start, "gantry, ground or reference")->check(CLI::IsMember({"gantry", "ground", "reference"}));
+  app.add_option("--release-after", release_after, "release the gantry after this many simulated seconds (0: never)")
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_flag("--sto-off", sto_off,
+               "start with Safe Torque Off engaged (SA switch off, radio channel 8 = -1): zero torque until "
+               "SIGUSR1 enables the motors");
+  if (auto exit_code = parseCommandLine(app, static_cast<int>(args.size()), args.data(), "cassie_udp_sim")) {
+    return *exit_code;
+  }
+
+  try {
+    hw::UdpRobotSimConfig config = hw::loadUdpRobotSimConfig(sim::resolvePath(config_path), &std::cout);
+    if (!bind.empty()) config.bind_address = bind;
+    if (port >= 0) config.port = port;
+    if (!mode.empty()) config.mode = hw::parseRobotSimMode(mode);
+    if (loss >= 0.0) config.loss = loss;
+    if (delay_ticks >= 0) config.delay_ticks = delay_ticks;
+    if (!sim_config.empty()) config.sim_config = sim::resolvePath(sim_config);
+    if (!start.empty()) config.start = hw::parseRobotSimStart(start);
+    if (release_after >= 0.0) config.gantry_release_after = release_after;
+    if (sto_off) config.motors_enabled = false;
+
+    hw::UdpRobotSim robot(config, &std::cout);
+    std::cout << "[cassie_udp_sim] listening on " << config.bind_address << ":" << robot.port() << ", "
+              << hw::toString(config.mode) << ", start " << hw::toString(config.start) << ", loss " << config.loss
+              << ", delay " << config.delay_ticks << " ticks, motors "
+              << (robot.motorsEnabled() ? "enabled" : "off (STO)") << std::endl;
+
+    struct sigaction sa {};
+    sa.sa_handler = onStop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    sa.sa_handler = onToggle;
+    sigaction(SIGUSR1, &sa, nullptr);
+
+    std::thread loop([&] { robot.run(g_stop); });
+    const auto t0 = std::chrono::steady_clock::now();
+    auto next_print = t0 + std::chrono::duration<double>(config.print_period);
+    int toggles_seen = 0;
+    while (!g_stop.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      const int toggles = g_toggle_sto.load();
+      if (toggles != toggles_seen) {
+        if ((toggles - toggles_seen) % 2 != 0) robot.setMotorsEnabled(!robot.motorsEnabled());
+        toggles_seen = toggles;
+        std::cout << "[cassie_udp_sim] SA switch: motors " << (robot.motorsEnabled() ? "enabled" : "off (STO)")
+                  << std::endl;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (config.print_period > 0.0 && now >= next_print) {
+        printCounters(robot, std::chrono::duration<double>(now - t0).count());
+        next_print += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(config.print_period));
+      }
+    }
+    loop.join();
+    printCounters(robot, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::cout << "[cassie_udp_sim] stopped" << std::endl;
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "[cassie_udp_sim] error: " << e.what() << std::endl;
+    return 1;
+  }
+}
