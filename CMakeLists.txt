@@ -17,6 +17,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # CRC-32 of checkpoint files (common/files.h)
+find_package(tinyxml2 REQUIRED)  # the model adapter reads and writes MJCF (model/model_adapter.h)
 
 # ---------------------------------------------------------------- messages and services
 add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg NetworkWeights.msg RewardTerms.msg
@@ -41,6 +42,7 @@ add_library(cassie_irl_core
   src/common/files.cpp
   src/common/checkpoint_store.cpp
   src/model/mujoco_model.cpp
+  src/model/model_adapter.cpp
   src/model/cassie_index.cpp
   src/model/loop_closure.cpp
   src/model/inverse_dynamics.cpp
@@ -78,7 +80,7 @@ get_filename_component(CASSIE_IRL_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/package.xml"
 get_filename_component(CASSIE_IRL_ROOT "${CASSIE_IRL_ROOT}" DIRECTORY)
 target_compile_definitions(cassie_irl_core PRIVATE CASSIE_IRL_SOURCE_DIR="${CASSIE_IRL_ROOT}")
 target_link_libraries(cassie_irl_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} Threads::Threads
-  PRIVATE ZLIB::ZLIB)
+  PRIVATE ZLIB::ZLIB tinyxml2::tinyxml2)
 
 # ---------------------------------------------------------------- programs
 add_executable(cassie_run src/apps/cassie_run.cpp)
@@ -225,6 +227,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config_validation.cpp
     test/test_fuzz_regressions.cpp
     test/test_provenance.cpp
+    test/test_model_adapter.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_core cassie_irl_core)
   # the adaptation study runner end to end (scripts/run_study.py driving train_sac and eval_adaptation)

@@ -27,6 +27,8 @@ packages=(
   python3-std-msgs python3-rosgraph-msgs
   # simulation and maths
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev
+  # MJCF reading and writing of the model adapter (Cassie models the project did not write)
+  libtinyxml2-dev
   # command-line options of the apps
   libcli11-dev
   # networks: LibTorch 1.13 (CPU) on OpenBLAS

@@ -272,7 +272,9 @@ TEST(ShippedConfigs, EveryFileLoadsThroughItsLoader) {
       "config/reward_net.yaml",             "config/feature_attribution.yaml",   "config/cassie_run.yaml",
       "config/rewards/reward_rank.yaml",    "config/policies/expert_eval.yaml",  "config/policies/irl_eval.yaml",
       "config/policies/expert_provenance.yaml", "config/policies/irl_provenance.yaml",
-      "config/policies/expert_metrics.csv", "config/policies/irl_metrics.csv"};
+      "config/policies/expert_metrics.csv", "config/policies/irl_metrics.csv",
+      // a name map of a model the project does not ship: test_model_adapter checks its keys
+      "config/models/menagerie_cassie_map.yaml"};
   for (const auto& f : fs::recursive_directory_iterator("config")) {
     if (!f.is_regular_file()) continue;
     const std::string p = f.path().string();

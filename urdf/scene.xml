@@ -23,6 +23,8 @@
     <body name="gantry" mocap="true" pos="0 0 1.0"/>
   </worldbody>
   <equality>
-    <weld name="gantry" body1="pelvis" body2="gantry" active="false" solref="0.01 1"/>
+    <!-- relpose explicit (the identity): without it MuJoCo welds at the offset of the files' poses
+         (qpos0), and a Cassie model whose pelvis body sits at another height would hang off it -->
+    <weld name="gantry" body1="pelvis" body2="gantry" relpose="0 0 0 1 0 0 0" active="false" solref="0.01 1"/>
   </equality>
 </mujoco>

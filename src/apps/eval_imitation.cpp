@@ -4,7 +4,11 @@
 // forward CoM speed within 20 % of the reference gait's.
 //
 //   eval_imitation POLICY.yaml [--env config/imitation.yaml] [--episodes 10] [--seed 20000]
-//                  [--trace FILE.csv] [--out SUMMARY.yaml]
+//                  [--trace FILE.csv] [--out SUMMARY.yaml] [--sim-model MJCF --model-map MAP.yaml]
+//
+// --sim-model and --model-map evaluate on a Cassie model the project did not write (sim-to-sim):
+// the robot's MJCF and a name map (config/models/menagerie_cassie_map.yaml for MuJoCo Menagerie's
+// Cassie), in place of the sim config's model_path / model_map.
 //
 // Prints one line per episode (length, how it ended, return, mean r_I and its three terms,
 // forward speed) and the verdict. `eval_imitation --help` lists every option with its default.
@@ -58,6 +62,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the evaluation episodes")->capture_default_str();
   app.add_option("--trace", trace_path, "CSV of every step of every episode (default: none written)");
   app.add_option("--out", out_path, "YAML summary of the evaluation and the verdict (default: none written)");
+  std::string sim_model, model_map;
+  app.add_option("--sim-model", sim_model,
+                 "a Cassie robot MJCF to evaluate on instead of the sim config's model (with --model-map: a model "
+                 "the project did not write)");
+  app.add_option("--model-map", model_map,
+                 "name map of --sim-model's model (model/model_adapter.h; e.g. config/models/menagerie_cassie_map.yaml)");
   if (const auto status = parseCommandLine(app, argc, argv, "eval_imitation")) return *status;
   try {
     if (episodes < 1) throw ConfigError("--episodes must be >= 1");
@@ -68,6 +78,14 @@ int main(int argc, char** argv) {
     const double scale = policy.action_scale;
     env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(env_path));
     ec.seed = seed;
+    if (!model_map.empty() && sim_model.empty()) throw ConfigError("--model-map needs --sim-model (the robot's MJCF)");
+    if (!sim_model.empty()) {
+      // command-line paths: from the current directory, then the package root
+      ec.sim.model_path = sim::resolvePath(sim_model);
+      ec.sim.model_map = model_map.empty() ? "" : sim::resolvePath(model_map);
+      std::cout << "[eval_imitation] model " << ec.sim.model_path
+                << (model_map.empty() ? "" : " adapted with the name map " + ec.sim.model_map) << "\n";
+    }
     if (std::abs(scale - ec.action_scale) > 1e-12) {
       std::cout << "[eval_imitation] note: the policy's action_scale " << scale << " differs from the env's "
                 << ec.action_scale << "; using the policy's\n";
@@ -150,7 +168,8 @@ int main(int argc, char** argv) {
     if (!out_path.empty()) {
       YAML::Emitter y;
       y << YAML::BeginMap << YAML::Key << "policy" << YAML::Value << policy_path << YAML::Key << "env"
-        << YAML::Value << env_path << YAML::Key << "episodes" << YAML::Value << episodes << YAML::Key << "seed"
+        << YAML::Value << env_path << YAML::Key << "model" << YAML::Value << ec.sim.model_path << YAML::Key
+        << "model_map" << YAML::Value << ec.sim.model_map << YAML::Key << "episodes" << YAML::Value << episodes << YAML::Key << "seed"
         << YAML::Value << seed << YAML::Key << "falls" << YAML::Value << falls << YAML::Key << "mean_length"
         << YAML::Value << mean(lengths) << YAML::Key << "mean_episodic_return" << YAML::Value << mean(rets)
         << YAML::Key << "mean_step_reward" << YAML::Value << mean_r << YAML::Key << "reward_bar" << YAML::Value

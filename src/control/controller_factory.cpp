@@ -23,6 +23,8 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
     config.policy_text = spec.policy_text;
     config.trajectory = spec.trajectory;
     config.start_phase = spec.start_phase;
+    config.model_path = spec.model_path;
+    config.model_map = spec.model_map;
     return std::make_unique<ImitationPolicyController>(config);
   }
   if (spec.mode == "policy") {

@@ -8,7 +8,7 @@
 namespace cassie_irl::control {
 
 ImitationPolicyController::ImitationPolicyController(const ImitationPolicyConfig& config)
-    : config_(config), height_(config.model_path) {
+    : config_(config), height_(sim::robotModelFile(config.model_path, config.model_map)) {
   const bool from_text = !config.policy_text.empty();
   const std::string file = from_text ? "weights on a topic" : sim::resolvePath(config.policy_file);
   network_ = from_text ? parsePolicyNetwork(config.policy_text, file) : loadPolicyNetwork(file);
@@ -20,12 +20,12 @@ ImitationPolicyController::ImitationPolicyController(const ImitationPolicyConfig
   }
   action_scale_ = from_text ? parseActionScale(config.policy_text, file) : loadActionScale(file);
   reference_ = gait::ReferenceTrajectory::load(sim::resolvePath(config.trajectory));
-  const model::LoadedModel m = model::loadMjcf(sim::resolvePath(config.model_path));
-  if (m.model->nq != reference_.nq) {
-    throw ConfigError("reference trajectory '" + config.trajectory + "' was made for another model (nq " +
-                      std::to_string(reference_.nq) + ", model " + std::to_string(m.model->nq) + ")");
-  }
-  index_ = model::CassieIndex::resolve(m.model.get(), false);
+  const std::string model_file = sim::robotModelFile(config.model_path, config.model_map);
+  const model::LoadedModel m = model::loadMjcf(model_file);
+  // the reference in this model's qpos layout, which index_ addresses (ConfigError when a joint
+  // does not map)
+  reference_.matchModel(m.model.get(), model_file);
+  index_ = model::CassieIndex::resolve(m.model.get(), false, model_file, config.model_map);
   obs_.resize(env::kObsDim);
   out_.resize(env::kActDim);
 }

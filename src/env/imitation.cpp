@@ -185,16 +185,14 @@ ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
                                  gait::ReferenceTrajectory::load(sim::resolvePackagePath(config.trajectory)))),
       sim_(config.sim),
       rng_(config.seed),
-      height_(config.sim.model_path),
-      reward_sum_(config.reward_terms, reference_, sim_.index(), kObsDim, kActDim),
+      height_(sim_.modelFile()),  // the model the simulation runs (an adapted one with model_map)
+      // the reference in the simulated model's qpos layout (remapped by joint name or refused)
+      // before anything indexes it with sim_.index()
+      reward_sum_(config.reward_terms,
+                  (reference_ = gait::referenceForModel(reference_, sim_.model(), sim_.modelFile())), sim_.index(),
+                  kObsDim, kActDim),
       obs_(kObsDim, 0.0) {
   const mjModel* m = sim_.model();
-  if (reference_->nq != m->nq || reference_->nv != m->nv) {
-    throw ConfigError("reference trajectory has nq = " + std::to_string(reference_->nq) + ", nv = " +
-                      std::to_string(reference_->nv) + " but the simulation model has nq = " +
-                      std::to_string(m->nq) + ", nv = " + std::to_string(m->nv) +
-                      "; regenerate it with make_gait for this model");
-  }
   model::motorJointLimits(m, sim_.index(), lower_, upper_);
   const double dt = config.sim.control_steps * sim_.physicsTimestep();
   if (std::abs(dt - reference_->control_dt) > 1e-9) {

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <type_traits>
 
@@ -18,7 +20,8 @@
 namespace cassie_irl::gait {
 namespace {
 
-constexpr const char* kMagic = "# cassie_irl reference trajectory v2";
+constexpr const char* kMagic = "# cassie_irl reference trajectory v3";
+constexpr const char* kMagicV2 = "# cassie_irl reference trajectory v2";  // no joint names
 constexpr const char* kMagicV1 = "# cassie_irl reference trajectory v1";  // no velocity / torque columns
 // the most generalised coordinates a file may declare (Cassie's model: nq 35, nv 32)
 constexpr int kMaxCoordinates = 1000;
@@ -60,7 +63,104 @@ void addPdFeedforward(const CassieIk& ik, ReferenceTrajectory& traj, ReferenceRe
   }
 }
 
+constexpr const char* kJointTypeNames[] = {"free", "ball", "slide", "hinge"};
+int qposWidth(int type) { return type == mjJNT_FREE ? 7 : type == mjJNT_BALL ? 4 : 1; }
+int dofWidth(int type) { return type == mjJNT_FREE ? 6 : type == mjJNT_BALL ? 3 : 1; }
+
+// the layout of the project's own model, which every v1/v2 file was made for; loaded once
+const std::vector<JointAddress>* projectLayout() {
+  static const std::optional<std::vector<JointAddress>> layout = []() -> std::optional<std::vector<JointAddress>> {
+    try {
+      const model::LoadedModel lm = model::loadMjcf(sim::resolvePackagePath("urdf/cassie.xml"));
+      return jointLayout(lm.model.get());
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }();
+  return layout ? &*layout : nullptr;
+}
+
+std::string describe(const JointAddress& j) {
+  return "'" + j.name + "' (" + kJointTypeNames[j.type] + ", qpos " + std::to_string(j.qpos) + ")";
+}
+
 }  // namespace
+
+std::vector<JointAddress> jointLayout(const mjModel* m) {
+  std::vector<JointAddress> out;
+  for (int j = 0; j < m->njnt; ++j) {
+    const char* n = mj_id2name(m, mjOBJ_JOINT, j);
+    std::string name = n && *n ? n : "_joint" + std::to_string(j);
+    out.push_back({name, m->jnt_type[j], m->jnt_qposadr[j], m->jnt_dofadr[j]});
+  }
+  return out;
+}
+
+void ReferenceTrajectory::matchModel(const mjModel* m, const std::string& model_file) {
+  const std::string what = "reference trajectory" + (source.empty() ? std::string() : " '" + source + "'");
+  const std::vector<JointAddress>* mine = joints.empty() ? projectLayout() : &joints;
+  if (!mine) {
+    // a v1/v2 file and no urdf/cassie.xml to read its layout from: the sizes are all there is
+    if (nq != m->nq || nv != m->nv) {
+      throw ConfigError(what + " has nq = " + std::to_string(nq) + ", nv = " + std::to_string(nv) +
+                        " but the simulation model has nq = " + std::to_string(m->nq) + ", nv = " +
+                        std::to_string(m->nv) + "; regenerate it with make_gait for this model");
+    }
+    return;
+  }
+  const std::vector<JointAddress> theirs = jointLayout(m);
+  if (*mine == theirs) {
+    if (joints.empty()) joints = theirs;
+    return;
+  }
+  const std::string file_layout = joints.empty() ? "the project's urdf/cassie.xml (the file names no joints)"
+                                                 : "the model it was made for";
+  auto refuse = [&](const std::string& why) {
+    throw ConfigError(what + " does not fit the model '" + model_file + "': " + why +
+                      ". The trajectory's qpos/qvel follow the joints of " + file_layout +
+                      "; name the model's joints as the project does (a model_map for a foreign model) or "
+                      "regenerate the trajectory with make_gait --model for this model");
+  };
+  std::map<std::string, const JointAddress*> by_name;
+  for (const JointAddress& j : *mine) by_name[j.name] = &j;
+  for (const JointAddress& j : theirs) {
+    const auto it = by_name.find(j.name);
+    if (it == by_name.end()) refuse("the model's joint " + describe(j) + " has no namesake in the trajectory");
+    if (it->second->type != j.type) {
+      refuse("joint '" + j.name + "' is a " + kJointTypeNames[j.type] + " joint in the model but a " +
+             kJointTypeNames[it->second->type] + " joint in the trajectory");
+    }
+  }
+  std::set<std::string> model_names;
+  for (const JointAddress& j : theirs) model_names.insert(j.name);
+  for (const JointAddress& j : *mine) {
+    if (!model_names.count(j.name)) refuse("the trajectory's joint " + describe(j) + " is not in the model");
+  }
+  if (nq != m->nq || nv != m->nv) {
+    refuse("nq/nv " + std::to_string(nq) + "/" + std::to_string(nv) + " against the model's " +
+           std::to_string(m->nq) + "/" + std::to_string(m->nv));
+  }
+  // every joint maps: the same motion in the model's order
+  for (ReferenceSample& s : samples) {
+    Eigen::VectorXd qpos(m->nq), qvel(m->nv);
+    for (const JointAddress& j : theirs) {
+      const JointAddress& f = *by_name.at(j.name);
+      qpos.segment(j.qpos, qposWidth(j.type)) = s.qpos.segment(f.qpos, qposWidth(j.type));
+      qvel.segment(j.dof, dofWidth(j.type)) = s.qvel.segment(f.dof, dofWidth(j.type));
+    }
+    s.qpos = qpos;
+    s.qvel = qvel;
+  }
+  joints = theirs;
+}
+
+std::shared_ptr<const ReferenceTrajectory> referenceForModel(std::shared_ptr<const ReferenceTrajectory> t,
+                                                             const mjModel* m, const std::string& model_file) {
+  if (!t->joints.empty() && t->joints == jointLayout(m)) return t;
+  auto copy = std::make_shared<ReferenceTrajectory>(*t);
+  copy->matchModel(m, model_file);
+  return copy;
+}
 
 sim::MotorCommand referenceCommand(const ReferenceSample& s, const double* delta_q, const sim::MotorArray* lower,
                                const sim::MotorArray* upper) {
@@ -80,6 +180,7 @@ ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik,
   const GaitGenerator gen(params);
   ReferenceTrajectory traj;
   const mjModel* m = ik.model();
+  traj.joints = jointLayout(m);
   traj.nq = m->nq;
   traj.nv = m->nv;
   traj.control_dt = params.control_dt;
@@ -120,6 +221,9 @@ void ReferenceTrajectory::save(const std::string& path) const {
   std::ostream& f = out.stream();
   f << kMagic << "\n";
   f << "# nq: " << nq << "\n# nv: " << nv << "\n# samples: " << size() << "\n";
+  for (const JointAddress& j : joints) {
+    f << "# joint: " << j.name << " " << kJointTypeNames[j.type] << " " << j.qpos << " " << j.dof << "\n";
+  }
   f << std::setprecision(12);
   f << "# control_dt: " << control_dt << "\n# forward_progression: " << forward_progression << "\n";
   f << "# gait.samples_per_cycle: " << params.samples_per_cycle << "\n"
@@ -164,14 +268,35 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
   };
   std::string line;
   int lineno = 1;
-  if (!std::getline(f, line) || (line != kMagic && line != kMagicV1)) {
+  if (!std::getline(f, line) || (line != kMagic && line != kMagicV2 && line != kMagicV1)) {
     fail(1, "not a cassie_irl reference trajectory (expected the first line '" + std::string(kMagic) + "')");
   }
   const bool v1 = line == kMagicV1;
   std::map<std::string, std::string> meta;
+  std::vector<JointAddress> joints;
   while (std::getline(f, line)) {
     ++lineno;
     if (line.rfind("# ", 0) != 0) break;
+    if (line.rfind("# joint: ", 0) == 0) {
+      std::istringstream js(line.substr(9));
+      JointAddress j;
+      std::string type, extra;
+      long qpos = -1, dof = -1;
+      if (!(js >> j.name >> type >> qpos >> dof) || (js >> extra)) {
+        fail(lineno, "a joint line must read '# joint: NAME TYPE QPOS DOF'");
+      }
+      const auto* end = std::end(kJointTypeNames);
+      const auto* it = std::find(std::begin(kJointTypeNames), end, type);
+      if (it == end) fail(lineno, "joint type '" + type + "' is not free, ball, slide or hinge");
+      if (qpos < 0 || dof < 0 || qpos > kMaxCoordinates || dof > kMaxCoordinates) {
+        fail(lineno, "joint addresses must lie in [0, " + std::to_string(kMaxCoordinates) + "]");
+      }
+      j.type = static_cast<int>(it - std::begin(kJointTypeNames));
+      j.qpos = static_cast<int>(qpos);
+      j.dof = static_cast<int>(dof);
+      joints.push_back(j);
+      continue;
+    }
     const auto colon = line.find(": ");
     if (colon != std::string::npos) meta[line.substr(2, colon - 2)] = line.substr(colon + 2);
   }
@@ -287,6 +412,23 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     fail(header_lines, "the header lacks samples: (the row count); regenerate the file with make_gait");
   }
   if (t.size() < 4) fail(lineno, "holds " + std::to_string(t.size()) + " samples; a cycle needs at least 4");
+  if (!joints.empty()) {
+    // the joints must tile qpos and qvel exactly: a remap reads every coordinate through them
+    std::vector<int> qcover(t.nq, 0), vcover(t.nv, 0);
+    for (const JointAddress& j : joints) {
+      if (j.qpos + qposWidth(j.type) > t.nq || j.dof + dofWidth(j.type) > t.nv) {
+        fail(header_lines, "joint '" + j.name + "' lies beyond nq " + std::to_string(t.nq) + " / nv " +
+                               std::to_string(t.nv));
+      }
+      for (int i = 0; i < qposWidth(j.type); ++i) ++qcover[j.qpos + i];
+      for (int i = 0; i < dofWidth(j.type); ++i) ++vcover[j.dof + i];
+    }
+    const bool tiled = std::all_of(qcover.begin(), qcover.end(), [](int c) { return c == 1; }) &&
+                       std::all_of(vcover.begin(), vcover.end(), [](int c) { return c == 1; });
+    if (!tiled) fail(header_lines, "the joint lines do not cover each qpos and qvel coordinate exactly once");
+  }
+  t.joints = std::move(joints);
+  t.source = path;
   return t;
 }
 

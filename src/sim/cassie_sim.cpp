@@ -45,10 +45,14 @@ CassieSim::CassieSim(const SimConfig& config)
   if (config_.control_steps < 1) {
     throw ConfigError("control_steps must be >= 1, got " + std::to_string(config_.control_steps));
   }
-  // model_path comes from a config file: package-relative
-  model::LoadedModel loaded = model::loadMjcf(resolvePackagePath(config_.model_path));
+  // model_path comes from a config file: package-relative; a foreign model is adapted first
+  model_file_ = simModelFile(config_);
+  model::LoadedModel loaded = model::loadMjcf(model_file_);
   model_ = std::move(loaded.model);
-  index_ = model::CassieIndex::resolve(model_.get(), /*require_scene=*/true);
+  index_ = model::CassieIndex::resolve(
+      model_.get(), /*require_scene=*/true,
+      config_.model_map.empty() ? model_file_ : model_file_ + " (adapted from " + config_.model_path + ")",
+      config_.model_map);
   data_ = model::makeData(model_.get());
   terrain_type_ = terrainFromName(config_.terrain);
   computeStandingQpos();

@@ -12,6 +12,7 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
+#include "cassie_irl/model/model_adapter.h"
 
 #ifndef CASSIE_IRL_SOURCE_DIR
 #define CASSIE_IRL_SOURCE_DIR "."
@@ -99,6 +100,20 @@ std::string packageRoot() {
   return ec ? std::string(CASSIE_IRL_SOURCE_DIR) : p.string();
 }
 
+std::string simModelFile(const SimConfig& config) {
+  const std::string path = resolvePackagePath(config.model_path);
+  if (config.model_map.empty()) return path;
+  model::ModelAdapterOptions o;
+  o.scene_path = resolvePackagePath("urdf/scene.xml");
+  return model::adaptCassieModel(path, resolvePackagePath(config.model_map), o);
+}
+
+std::string robotModelFile(const std::string& model_path, const std::string& model_map) {
+  const std::string path = resolvePath(model_path);
+  if (model_map.empty()) return path;
+  return model::adaptCassieModel(path, resolvePath(model_map));
+}
+
 std::string resolvePath(const std::string& path) {
   if (path.empty() || path[0] == '/') return path;
   std::error_code ec;
@@ -139,7 +154,7 @@ SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   // the keys of each section, checked before any is read: a misspelt key is refused, not
   // silently left at its default
-  checkKeys(root, {"model_path", "control_steps", "motor", "terrain", "noise", "standing", "gantry"}, path);
+  checkKeys(root, {"model_path", "model_map", "control_steps", "motor", "terrain", "noise", "standing", "gantry"}, path);
   checkKeys(root["motor"], {"delay_steps", "speed_limit"}, path, "motor.");
   checkKeys(root["terrain"],
             {"name", "seed", "random_cap", "gradual_cap", "gravel_cap", "sine_cap", "spawn_radius", "blend_width"},
@@ -152,6 +167,7 @@ SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   if (log) *log << "[sim config] " << path << "\n";
   Reader r(root, path, log);
   r.read("model_path", c.model_path);
+  r.read("model_map", c.model_map);
   r.read("control_steps", c.control_steps);
   r.read("motor.delay_steps", c.motor.delay_steps);
   r.read("motor.speed_limit", c.motor.speed_limit);

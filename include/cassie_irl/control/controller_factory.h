@@ -21,6 +21,8 @@ struct ControllerSpec {
   std::string trajectory = "config/gait/walk.traj";  // mode imitation: the reference
   std::string policy_text;           // mode imitation: the network file's text, instead of policy_file
   int start_phase = 0;               // mode imitation: the reference sample episodes start on
+  std::string model_path = "urdf/cassie.xml";  // mode imitation: the robot (ImitationPolicyConfig)
+  std::string model_map;             // mode imitation: its name map when not the project's model
 };
 
 std::vector<std::string> controllerModes();

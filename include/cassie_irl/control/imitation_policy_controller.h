@@ -24,7 +24,11 @@ struct ImitationPolicyConfig {
   std::string policy_file;                           // cassie_irl_mlp_v1 with action_scale
   std::string policy_text;  // the same file's text (weights received on a topic); used when non-empty
   std::string trajectory = "config/gait/walk.traj";  // the reference it was trained on
-  std::string model_path = "urdf/cassie.xml";        // for the reference's qpos layout
+  // the robot the policy drives, for the pelvis height's kinematics and the reference's qpos
+  // layout (the reference is remapped to it by joint name, or refused); with model_map a Cassie
+  // MJCF the project did not write, adapted through that name map (model/model_adapter.h)
+  std::string model_path = "urdf/cassie.xml";
+  std::string model_map;
   int start_phase = 0;
 };
 

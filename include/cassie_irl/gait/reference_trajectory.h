@@ -2,9 +2,12 @@
 // targets through full-body IK, sampled once per control period.
 //
 // File format (text, one file per gait; see save()):
-//   line 1      "# cassie_irl reference trajectory v2" (save() writes v2; load() also reads v1)
+//   line 1      "# cassie_irl reference trajectory v3" (save() writes v3; load() also reads v1, v2)
 //   "# key: value" lines: nq, nv, samples (the row count, checked), control_dt,
-//   forward_progression, and the GaitParams
+//   forward_progression, and the GaitParams; v3 adds one "# joint: NAME TYPE QPOS DOF" line per
+//   joint of the model the trajectory was made for (TYPE free | ball | slide | hinge; QPOS, DOF
+//   its first qpos / qvel address), so that a model with another joint order is remapped by name
+//   or refused (matchModel), never indexed silently wrong
 //   one header line of comma-separated column names, then one row per sample:
 //   phase, time, qpos[nq], qvel[nv], motor_target[10], com[3], stance_left, stance_right,
 //   motor_velocity[10], motor_torque[10]   (a v1 file has neither of the last two: zeros)
@@ -13,8 +16,11 @@
 // forward_progression per completed cycle).
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,7 +46,25 @@ struct ReferenceSample {
   std::array<bool, 2> stance{};
 };
 
+// one joint of the model a trajectory was made for: its name, type (mjtJoint) and where its
+// coordinates start in qpos and qvel
+struct JointAddress {
+  std::string name;
+  int type = 0;
+  int qpos = 0;
+  int dof = 0;
+  bool operator==(const JointAddress& o) const {
+    return name == o.name && type == o.type && qpos == o.qpos && dof == o.dof;
+  }
+};
+// the joints of a model in its order (an unnamed joint is called "_joint<id>")
+std::vector<JointAddress> jointLayout(const mjModel* m);
+
 struct ReferenceTrajectory {
+  std::string source;  // the file it was read from ("" when built in memory)
+  // the layout of the model it was made for; empty for a v1/v2 file, which make_gait wrote for
+  // the project's own model (urdf/cassie.xml): matchModel then takes that model's layout
+  std::vector<JointAddress> joints;
   int nq = 0;
   int nv = 0;
   double control_dt = 0.0;
@@ -56,7 +80,19 @@ struct ReferenceTrajectory {
   // reads it back; throws ConfigError naming the file, line and problem (missing, wrong version,
   // wrong column count, non-finite value, too few samples)
   static ReferenceTrajectory load(const std::string& path);
+
+  // puts qpos/qvel into the layout of model m (model_file names it in errors): nothing to do when
+  // the layouts agree; a remap by joint name when every joint of either side has its namesake of
+  // the same type on the other (another body order); otherwise a ConfigError naming the first
+  // joint that does not map. A file without joint names is taken as made for urdf/cassie.xml
+  // (and only nq/nv are checked when that file cannot be loaded).
+  void matchModel(const mjModel* m, const std::string& model_file);
 };
+
+// t in the layout of model m: t itself when it already is, else a remapped copy (matchModel);
+// for a trajectory shared between environments
+std::shared_ptr<const ReferenceTrajectory> referenceForModel(std::shared_ptr<const ReferenceTrajectory> t,
+                                                             const mjModel* m, const std::string& model_file);
 
 // quality of a built trajectory, as checked by the tests and printed by make_gait
 struct ReferenceReport {

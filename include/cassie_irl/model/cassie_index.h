@@ -5,10 +5,28 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <string>
 
 #include "cassie_irl/model/cassie_layout.h"
 
 namespace cassie_irl::model {
+
+// The names the project needs in a MuJoCo model beyond cassie_layout.h's joints, motors and
+// links, defined in cassie_index.cpp: the sites, the sensors (with their MuJoCo type and the
+// object they measure), and what the loop closure, the IK and the pelvis height look up (the
+// closed-chain joints, the loops' equality constraints, the foot capsules).
+struct SensorSpec {
+  const char* name;
+  mjtSensor type;
+  const char* element;  // the MJCF element that defines it (framequat, gyro, touch, subtreecom, ...)
+  const char* attr;     // the attribute naming its object (site, body, objname)
+  const char* object;   // the project's name of that object
+};
+extern const std::array<const char*, 5> kSiteNames;  // imu, the foot points and touch boxes
+extern const std::array<SensorSpec, 8> kSensors;
+extern const std::array<const char*, 8> kClosedChainJoints;  // per leg: achilles rod, heel spring, ...
+extern const std::array<const char*, 4> kLoopConstraints;   // equality constraints closing the rods
+extern const std::array<const char*, 2> kFootGeoms;         // the foot capsules
 
 struct CassieIndex {
   int pelvis_body = -1;
@@ -30,9 +48,12 @@ struct CassieIndex {
   int floor_geom = -1, terrain_geom = -1, terrain_hfield = -1;
   int gantry_eq = -1, gantry_mocap = -1;
 
-  // resolves every address; throws ModelError naming the first missing object. Scene objects
-  // are optional unless require_scene is true.
-  static CassieIndex resolve(const mjModel* m, bool require_scene);
+  // resolves every address; throws one ModelError naming every missing or mistyped object
+  // (joints, actuators, bodies, sites, sensors, geoms, constraints), where the expected names are
+  // defined, the file (when given) and, for a model made by the adapter, its name map. Scene
+  // objects are optional unless require_scene is true.
+  static CassieIndex resolve(const mjModel* m, bool require_scene, const std::string& file = "",
+                             const std::string& model_map = "");
 };
 
 // the model's joint ranges of the joints the 10 motors drive (+-1e9 for an unlimited joint): the

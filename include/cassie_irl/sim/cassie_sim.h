@@ -106,6 +106,8 @@ class CassieSim {
 
   // raw MuJoCo access (read-mostly; benchmarks, tests, viewers)
   const mjModel* model() const { return model_.get(); }
+  // the MJCF file the model was loaded from (simModelFile: the adapted scene for a model_map)
+  const std::string& modelFile() const { return model_file_; }
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
   const model::CassieIndex& index() const { return index_; }
@@ -117,6 +119,7 @@ class CassieSim {
   bool stateFinite() const;
 
   SimConfig config_;
+  std::string model_file_;
   model::MjModelPtr model_;
   model::MjDataPtr data_;
   model::CassieIndex index_;

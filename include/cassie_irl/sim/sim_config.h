@@ -30,6 +30,10 @@ struct StandingPose {
 
 struct SimConfig {
   std::string model_path = "urdf/scene.xml";  // relative paths: from the package root
+  // a name map (model/model_adapter.h) for a Cassie MJCF the project did not write: model_path
+  // then names that robot's file (not a scene) and the model adapter places it in the project's
+  // scene (urdf/scene.xml). Empty: model_path is loaded as it is (the project's own scene).
+  std::string model_map;
   int control_steps = 60;                     // physics steps per control period (60 x 0.5 ms)
   MotorModelConfig motor;
   std::string terrain = "flat";
@@ -46,6 +50,16 @@ struct SimConfig {
 // missing file, bad YAML, an unknown key (listing the valid ones), or a value of the wrong type
 // or out of its range (naming the range).
 SimConfig loadSimConfig(const std::string& path, std::ostream* log = nullptr);
+
+// the MJCF file a SimConfig's model loads from: model_path (package-relative) as it is, or, with a
+// model_map, the scene the model adapter generated for that robot (a file in the model cache).
+// Everything that loads the simulated model (CassieSim, the pelvis height, the policy
+// controller) goes through this, so all of them see the same model. Throws ModelError /
+// ConfigError naming the file and the problem.
+std::string simModelFile(const SimConfig& config);
+// the same for a bare robot (no scene): model_path as given on a command line or in a node's
+// config (resolvePath), adapted when model_map is not empty
+std::string robotModelFile(const std::string& model_path, const std::string& model_map);
 
 // the package root the core resolves relative paths against: the environment variable
 // CASSIE_IRL_ROOT when set; else, for an installed core library (PREFIX/lib), PREFIX/share/
