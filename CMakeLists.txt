@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs sensor_msgs geometry_msgs nav_msgs rosgraph_msgs visualization_msgs
-  tf2_ros message_generation nodelet pluginlib rosbag)
+  diagnostic_msgs tf2_ros message_generation nodelet pluginlib rosbag)
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -32,7 +32,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES cassie_irl_core cassie_irl_ros cassie_irl_ros_analysis
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs rosgraph_msgs
-    visualization_msgs tf2_ros message_runtime nodelet rosbag
+    visualization_msgs diagnostic_msgs tf2_ros message_runtime nodelet rosbag
 )
 
 # ---------------------------------------------------------------- ROS-free core
@@ -53,6 +53,7 @@ add_library(cassie_irl_core
   src/sim/terrain.cpp
   src/sim/sim_config.cpp
   src/sim/cassie_sim.cpp
+  src/hw/sim_robot.cpp
   src/control/fixed_target_controller.cpp
   src/control/policy_network.cpp
   src/control/policy_controller.cpp
@@ -152,6 +153,7 @@ target_link_libraries(cassie_irl_loopback PRIVATE ${CMAKE_DL_LIBS})
 set(CASSIE_IRL_LOOPBACK_LINK "-Wl,--push-state,--no-as-needed" cassie_irl_loopback "-Wl,--pop-state")
 add_library(cassie_irl_ros
   src/ros/conversions.cpp
+  src/ros/robot_side.cpp
   src/ros/sim_bridge.cpp
   src/ros/policy_node.cpp
   src/ros/demonstrations.cpp
@@ -332,3 +334,12 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_loopback sim_bridge policy cassie_irl_loopback)
 endif()
 # ---------------------------------------------------------------- end rostests
+
+# ---------------------------------------------------------------- the hardware path (issue 13)
+# ROS-free parts each in a file of their own: the UDP packet codec, socket and the simulated robot
+# behind the packets (cmake/hw_udp.cmake), the state estimator (cmake/hw_estimation.cmake); the
+# driver on both (cmake/hw_driver.cmake)
+include(cmake/hw_udp.cmake OPTIONAL)
+include(cmake/hw_estimation.cmake OPTIONAL)
+include(cmake/hw_driver.cmake)
+

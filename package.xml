@@ -22,6 +22,7 @@
   <depend>urdf</depend>
   <depend>rosbag</depend>
   <depend>visualization_msgs</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <build_depend>message_generation</build_depend>

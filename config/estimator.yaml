@@ -14,7 +14,9 @@ foot_slip: 0.05                # m/s/sqrt(Hz): random walk of a stance foot (sli
 kinematics_noise: 0.01         # m: standard deviation of a foot position from leg kinematics (model error)
 encoder_noise: 2.0e-4          # rad: encoder noise, mapped through the leg Jacobian
 initial_orientation: 0.02      # rad: initial standard deviations
-initial_velocity: 0.1          # m/s
+initial_velocity: 1.0          # m/s: large, so a robot that starts moving (the UDP loop starts on the
+                               #   walking reference) has its velocity pulled in by the legs within ~0.3 s (0.1:
+                               #   the expert fell within 3 s of such a start)
 initial_position: 0.01         # m
 initial_gyro_bias: 0.001       # rad/s
 initial_accel_bias: 0.02       # m/s^2

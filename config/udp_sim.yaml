@@ -32,6 +32,9 @@ motors_enabled: true
 # 10 ms, the published figure), until packets return. Realtime only: in lockstep time stops
 # between packets.
 heartbeat_ticks: 20
+# realtime: the robot's clock starts with the first valid packet (frozen at its start before), so
+# a robot started on a walking state of the reference (start: reference) waits for its driver
+wait_for_driver: false
 
 # fault injection, both directions: each datagram is lost with probability `loss` (seeded), and
 # delivered `delay_ticks` ticks of 0.5 ms late

@@ -20,3 +20,17 @@ float64 tick_late_max_us       # realtime: worst lateness of a tick against its 
 float64 round_trip_median_us   # lockstep: state published -> matching PD target received
 float64 round_trip_p99_us
 uint64 round_trip_samples
+# the robot side's realtime loop (sim_bridge realtime, cassie_udp_driver): include/cassie_irl/ros/robot_side.h
+string robot                   # what the robot is (CassieSim <model>, Cassie at <address>)
+uint64 robot_silent            # times no reading came from the robot within the loop's timeout:
+                               # no torque is sent until it returns
+uint64 faulty_readings         # readings with non-finite or out-of-range values: damping
+uint64 motors_disabled_ticks   # ticks with the robot's motors disabled (radio SA switch / STO)
+float64 tick_work_p99_us       # the loop's work per tick, reading in -> command out (p99)
+float64 tick_work_max_us
+# the link to the robot over the window (UDP: cassie_out_t in, cassie_user_in_t out; sim: 0)
+uint64 link_packets_in
+uint64 link_packets_out
+uint64 link_packets_dropped    # wrong length, stale or out-of-order datagrams
+float64 link_round_trip_median_us  # command sent -> the reading that acknowledges it
+float64 link_round_trip_p99_us

@@ -25,6 +25,8 @@ packages=(
   # Python API and rqt read them (test/rostest/topics.test)
   python3-sensor-msgs python3-nav-msgs python3-visualization-msgs python3-geometry-msgs
   python3-std-msgs python3-rosgraph-msgs
+  # /diagnostics of the robot side (sim_bridge, cassie_udp_driver): diagnostic_msgs/DiagnosticArray
+  libdiagnostic-msgs-dev ros-diagnostic-msgs python3-diagnostic-msgs
   # simulation and maths
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev
   # MJCF reading and writing of the model adapter (Cassie models the project did not write)

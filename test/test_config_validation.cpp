@@ -274,7 +274,12 @@ TEST(ShippedConfigs, EveryFileLoadsThroughItsLoader) {
       "config/policies/expert_provenance.yaml", "config/policies/irl_provenance.yaml",
       "config/policies/expert_metrics.csv", "config/policies/irl_metrics.csv",
       // a name map of a model the project does not ship: test_model_adapter checks its keys
-      "config/models/menagerie_cassie_map.yaml"};
+      "config/models/menagerie_cassie_map.yaml",
+      // the hardware path's loaders live in its own libraries: test_hw loads the simulated robot's
+      // file and the calibration table, test_estimation the estimator's; the driver's two files are
+      // ROS parameters (cassie_udp_driver reads them key by key; rostest udp_loop loads them)
+      "config/udp_sim.yaml", "config/hardware/calibration.yaml", "config/estimator.yaml", "config/udp_driver.yaml",
+      "config/hardware/cassie_robot.yaml"};
   for (const auto& f : fs::recursive_directory_iterator("config")) {
     if (!f.is_regular_file()) continue;
     const std::string p = f.path().string();

@@ -14,6 +14,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <pthread.h>
+#include <sched.h>
+
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -43,7 +46,8 @@ void printCounters(const hw::UdpRobotSim& robot, double seconds) {
             << c.lost_in << "  lost_out " << c.lost_out << "  heartbeat_trips " << c.heartbeat_trips
             << "  sto_ticks " << c.sto_ticks << "  nan " << c.nan_commands << "  late " << c.late_ticks
             << "  resets " << c.resets << "  motors " << (robot.motorsEnabled() ? "on" : "STO")
-            << "  peer " << robot.lastSender().toString() << std::endl;
+            << "  peer " << robot.lastSender().toString() << "  pelvis " << c.pelvis_x << " " << c.pelvis_y << " "
+            << c.pelvis_z << "  min height " << (c.min_pelvis_height > 1e8 ? 0.0 : c.min_pelvis_height) << std::endl;
 }
 
 }  // namespace
@@ -62,7 +66,8 @@ int main(int argc, char** argv) {
   std::string bind, mode, sim_config, start;
   int port = -1, delay_ticks = -1;
   double loss = -1.0, release_after = -1.0;
-  bool sto_off = false;
+  bool sto_off = false, wait_for_driver = false, realtime_priority = false;
+  int reference_phase = -1;
   app.add_option("--config", config_path, "simulated robot config (YAML)")->capture_default_str();
   app.add_option("--bind", bind, "address to bind (default: the config's bind_address, 127.0.0.1)");
   app.add_option("--port", port, "UDP port (default: the config's, 25000; 0: ephemeral)")->check(CLI::Range(0, 65535));
@@ -75,6 +80,12 @@ int main(int argc, char** argv) {
   app.add_option("--start", start, "gantry, ground or reference")->check(CLI::IsMember({"gantry", "ground", "reference"}));
   app.add_option("--release-after", release_after, "release the gantry after this many simulated seconds (0: never)")
       ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--reference-phase", reference_phase, "start reference: the reference sample to start on")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--wait-for-driver", wait_for_driver,
+               "realtime: the robot's time starts with the first valid packet (frozen at its start before)");
+  app.add_flag("--realtime-priority", realtime_priority,
+               "run the robot's loop with SCHED_FIFO priority 80 (needs CAP_SYS_NICE; warned and ignored when refused)");
   app.add_flag("--sto-off", sto_off,
                "start with Safe Torque Off engaged (SA switch off, radio channel 8 = -1): zero torque until "
                "SIGUSR1 enables the motors");
@@ -93,6 +104,8 @@ int main(int argc, char** argv) {
     if (!start.empty()) config.start = hw::parseRobotSimStart(start);
     if (release_after >= 0.0) config.gantry_release_after = release_after;
     if (sto_off) config.motors_enabled = false;
+    if (wait_for_driver) config.wait_for_driver = true;
+    if (reference_phase >= 0) config.reference_phase = reference_phase;
 
     hw::UdpRobotSim robot(config, &std::cout);
     std::cout << "[cassie_udp_sim] listening on " << config.bind_address << ":" << robot.port() << ", "
@@ -108,7 +121,18 @@ int main(int argc, char** argv) {
     sa.sa_handler = onToggle;
     sigaction(SIGUSR1, &sa, nullptr);
 
-    std::thread loop([&] { robot.run(g_stop); });
+    std::thread loop([&] {
+      if (realtime_priority) {
+        sched_param sp{};
+        sp.sched_priority = 80;
+        const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+        if (rc != 0) {
+          std::cerr << "[cassie_udp_sim] SCHED_FIFO refused (" << std::strerror(rc)
+                    << "): the loop runs at normal priority\n";
+        }
+      }
+      robot.run(g_stop);
+    });
     const auto t0 = std::chrono::steady_clock::now();
     auto next_print = t0 + std::chrono::duration<double>(config.print_period);
     int toggles_seen = 0;

@@ -156,8 +156,11 @@ void ContactEkf::resetCovariance() noexcept {
 }
 
 void ContactEkf::reset(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
-                       const Eigen::Vector3d& velocity) noexcept {
+                       const Eigen::Vector3d& velocity, double velocity_std) noexcept {
   clear();
+  if (std::isfinite(velocity_std) && velocity_std > 0.0) {
+    P_.block<3, 3>(kV, kV) = velocity_std * velocity_std * Eigen::Matrix3d::Identity();
+  }
   x_.R = orientation.normalized().toRotationMatrix();
   // the filter's base is the IMU: p_imu = p_pelvis + R r (the angular velocity term of v is
   // unknown until the first gyro reading; it is a few cm/s at most and the filter absorbs it)

@@ -75,7 +75,7 @@ UdpRobotSimConfig loadUdpRobotSimConfig(const std::string& path, std::ostream* l
   const YAML::Node n = loadYamlFile(path, "simulated robot (cassie_udp_sim) config");
   checkKeys(n,
             {"bind_address", "port", "mode", "sim_config", "start", "reference_trajectory", "reference_phase",
-             "gantry_release_after", "motors_enabled", "heartbeat_ticks", "loss", "loss_seed", "delay_ticks",
+             "gantry_release_after", "wait_for_driver", "motors_enabled", "heartbeat_ticks", "loss", "loss_seed", "delay_ticks",
              "calibration", "print_period"},
             path);
   std::string mode = toString(c.mode), start = toString(c.start);
@@ -89,6 +89,7 @@ UdpRobotSimConfig loadUdpRobotSimConfig(const std::string& path, std::ostream* l
   readKey(n, "gantry_release_after", c.gantry_release_after, path, log);
   readKey(n, "motors_enabled", c.motors_enabled, path, log);
   readKey(n, "heartbeat_ticks", c.heartbeat_ticks, path, log);
+  readKey(n, "wait_for_driver", c.wait_for_driver, path, log);
   readKey(n, "loss", c.loss, path, log);
   readKey(n, "loss_seed", c.loss_seed, path, log);
   readKey(n, "delay_ticks", c.delay_ticks, path, log);
@@ -128,13 +129,13 @@ UdpRobotSim::UdpRobotSim(const UdpRobotSimConfig& config, std::ostream* log)
   if (config_.start == RobotSimStart::kReference) {
     reference_ = std::make_unique<gait::ReferenceTrajectory>(
         gait::ReferenceTrajectory::load(sim::resolvePackagePath(config_.reference_trajectory)));
-    if (reference_->nq != sim_->model()->nq || reference_->nv != sim_->model()->nv ||
-        config_.reference_phase >= reference_->size()) {
-      throw ConfigError("reference_trajectory '" + config_.reference_trajectory + "' (nq " +
-                        std::to_string(reference_->nq) + ", " + std::to_string(reference_->size()) +
-                        " samples) does not fit the model (nq " + std::to_string(sim_->model()->nq) +
-                        ") or reference_phase " + std::to_string(config_.reference_phase) +
-                        " is past its samples; rebuild it with make_gait for this model or pick a phase in [0, " +
+    // in the simulated model's qpos layout: remapped by joint name (a model the project did not
+    // write, sim config model_map), or refused naming the joint
+    reference_->matchModel(sim_->model(), sim_->modelFile());
+    if (config_.reference_phase >= reference_->size()) {
+      throw ConfigError("reference_phase " + std::to_string(config_.reference_phase) + " is past the " +
+                        std::to_string(reference_->size()) + " samples of reference_trajectory '" +
+                        config_.reference_trajectory + "': pick a phase in [0, " +
                         std::to_string(reference_->size()) + ")");
     }
   }
@@ -322,6 +323,14 @@ void UdpRobotSim::run(const std::atomic<bool>& stop) {
     while (!stop.load()) serveOnce(50);
     return;
   }
+  if (config_.wait_for_driver) {
+    // the robot's clock starts with the driver's first packet: a robot started on a walking
+    // state of the reference does not fall before anyone commands it
+    while (!stop.load() && !receiveAll(50)) {
+    }
+    if (stop.load()) return;
+    stepOnce(true);
+  }
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
   while (!stop.load()) {
@@ -342,6 +351,14 @@ void UdpRobotSim::run(const std::atomic<bool>& stop) {
 }
 
 void UdpRobotSim::publishCounters() noexcept {
+  const sim::SensorSnapshot& s = sim_->sensors();
+  counters_.pelvis_x = s.pelvis_position[0];
+  counters_.pelvis_y = s.pelvis_position[1];
+  counters_.pelvis_z = s.pelvis_position[2];
+  if (!s.on_gantry) {
+    const double h = s.pelvis_position[2] - sim_->heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
+    counters_.min_pelvis_height = std::min(counters_.min_pelvis_height, h);
+  }
   std::lock_guard<std::mutex> lock(counters_mutex_);
   published_ = counters_;
 }

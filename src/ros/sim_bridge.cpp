@@ -1,7 +1,6 @@
 #include "cassie_irl/ros/sim_bridge.h"
 
 #include <rosgraph_msgs/Clock.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,39 +11,6 @@
 #include "cassie_irl/ros/params.h"
 
 namespace cassie_irl::graph {
-namespace {
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
-double stddev(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  double mean = 0.0;
-  for (double x : v) mean += x;
-  mean /= static_cast<double>(v.size());
-  double s = 0.0;
-  for (double x : v) s += (x - mean) * (x - mean);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-timespec addNs(timespec t, long ns) {
-  t.tv_nsec += ns;
-  while (t.tv_nsec >= 1000000000L) {
-    t.tv_nsec -= 1000000000L;
-    t.tv_sec += 1;
-  }
-  return t;
-}
-
-double diffUs(const timespec& a, const timespec& b) {  // a - b
-  return (static_cast<double>(a.tv_sec - b.tv_sec) * 1e9 + static_cast<double>(a.tv_nsec - b.tv_nsec)) * 1e-3;
-}
-
-}  // namespace
 
 SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   ParamReader p(pnh);
@@ -84,26 +50,8 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.require(c.realtime_factor >= 0.0, "lockstep/realtime_factor", ">= 0");
   p.read("realtime/physics_rate", c.physics_rate);
   p.require(c.physics_rate > 0.0 && c.physics_rate <= 20000.0, "realtime/physics_rate", "in (0, 20000]");
-  p.read("realtime/command_timeout", c.command_timeout);
-  p.require(c.command_timeout > 0.0, "realtime/command_timeout", "> 0");
-  // the target intake: whose targets, and the bounds of their values
-  p.read("accept_targets_from", c.accept_targets_from);
-  std::string name_error;
-  p.require(c.accept_targets_from.empty() || ::ros::names::validate(c.accept_targets_from, name_error),
-            "accept_targets_from", "a node name (policy, /cassie/policy; relative to the topics' namespace) or empty");
-  sim::MotorCommandLimits& l = c.target_limits;
-  p.read("target_limits/position_margin", l.position_margin);
-  p.require(std::isfinite(l.position_margin) && l.position_margin >= 0.0, "target_limits/position_margin",
-            "finite and >= 0 (rad beyond each motor joint's range)");
-  p.read("target_limits/max_velocity", l.max_velocity);
-  p.require(std::isfinite(l.max_velocity) && l.max_velocity > 0.0, "target_limits/max_velocity", "finite and > 0 (rad/s)");
-  p.read("target_limits/max_kp", l.max_kp);
-  p.require(std::isfinite(l.max_kp) && l.max_kp > 0.0, "target_limits/max_kp", "finite and > 0 (N m/rad)");
-  p.read("target_limits/max_kd", l.max_kd);
-  p.require(std::isfinite(l.max_kd) && l.max_kd > 0.0, "target_limits/max_kd", "finite and > 0 (N m s/rad)");
-  p.read("target_limits/max_torque_scale", c.max_torque_scale);
-  p.require(std::isfinite(c.max_torque_scale) && c.max_torque_scale > 0.0, "target_limits/max_torque_scale",
-            "finite and > 0 (a multiple of each motor's output torque limit)");
+  c.robot.mode = c.mode;
+  readRobotSideConfig(p, "realtime/command_timeout", c.robot);
   int max_steps = 0;
   p.read("episode/max_steps", max_steps);
   c.max_episode_steps = static_cast<std::uint64_t>(std::max(0, max_steps));
@@ -116,9 +64,6 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.read("max_control_steps", max_control);
   c.max_control_steps = static_cast<std::uint64_t>(std::max(0, max_control));
   p.read("publish_clock", c.publish_clock);
-  p.read("publish_ecosystem", c.publish_ecosystem);
-  p.read("ecosystem_decimation", c.ecosystem_decimation);
-  p.require(c.ecosystem_decimation >= 1, "ecosystem_decimation", ">= 1");
   p.read("terrain_marker_stride", c.terrain_marker_stride);
   ROS_INFO_STREAM("sim_bridge parameters (" << pnh.getNamespace() << "):\n" << p.log()
                   << "CassieSim config " << sim_config << ":\n" << sim_log.str());
@@ -128,60 +73,38 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
 SimBridge::SimBridge(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), config_(loadSimBridgeConfig(pnh)) {
   sim_ = std::make_unique<sim::CassieSim>(config_.sim);
-  // the joint ranges from the model, the scalar bounds from the parameters
-  {
-    sim::MotorCommandLimits l = sim::MotorCommandLimits::fromModel(sim_->model(), sim_->index(), config_.max_torque_scale);
-    l.position_margin = config_.target_limits.position_margin;
-    l.max_velocity = config_.target_limits.max_velocity;
-    l.max_kp = config_.target_limits.max_kp;
-    l.max_kd = config_.target_limits.max_kd;
-    l.validate();
-    config_.target_limits = l;
-  }
   latest_target_ = sim_->target();
   map_half_x_ = sim_->heightfield().half_x;
   map_half_y_ = sim_->heightfield().half_y;
-  if (config_.accept_targets_from.empty()) {
-    ROS_WARN_STREAM("sim_bridge: ~accept_targets_from is empty: PD targets from any node move the robot; "
-                    "set it to the policy node's name (launch/graph.launch does)");
-  } else {
-    config_.accept_targets_from = ::ros::names::resolve(nh_.getNamespace(), config_.accept_targets_from, false);
-    ROS_INFO_STREAM("sim_bridge: PD targets are accepted from " << config_.accept_targets_from << " only");
-  }
   if (!config_.reference_trajectory.empty()) {
     reference_ = std::make_unique<gait::ReferenceTrajectory>(
         gait::ReferenceTrajectory::load(sim::resolvePath(config_.reference_trajectory)));
-    if (reference_->nq != sim_->model()->nq || config_.reference_phase < 0 ||
-        config_.reference_phase >= reference_->size()) {
-      throw ConfigError("~episode/reference_trajectory '" + config_.reference_trajectory +
-                        "' does not fit the model, or ~episode/reference_phase is outside [0, " +
-                        std::to_string(reference_->size()) + ")");
+    // in the simulated model's qpos layout (remapped by joint name, or refused naming the joint)
+    reference_->matchModel(sim_->model(), sim_->modelFile());
+    if (config_.reference_phase < 0 || config_.reference_phase >= reference_->size()) {
+      throw ConfigError("~episode/reference_phase " + std::to_string(config_.reference_phase) + " is outside [0, " +
+                        std::to_string(reference_->size()) + "): the samples of ~episode/reference_trajectory '" +
+                        config_.reference_trajectory + "'");
     }
   }
-  state_pub_ = nh_.advertise<CassieState>("state", 10);
+  // lockstep matches each target against the state it answers; realtime takes the newest
+  RobotSide::TargetHandler handler;
+  if (config_.mode == "lockstep") {
+    handler = [this](const PDTarget& msg, const sim::MotorCommand& t, const ::ros::WallTime& received) {
+      onLockstepTarget(msg, t, received);
+    };
+  }
+  side_ = std::make_unique<RobotSide>(nh_, pnh_, config_.robot, sim_->model(), sim_->index(), "sim_bridge",
+                                      std::move(handler));
   if (config_.mode == "lockstep" && config_.publish_clock) {
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   }
-  stats_pub_ = pnh_.advertise<BridgeStats>("stats", 10);
-  if (config_.publish_ecosystem) {
-    joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
-    imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 10);
-    odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
-    wrench_pub_[0] = nh_.advertise<geometry_msgs::WrenchStamped>("left_foot_wrench", 10);
-    wrench_pub_[1] = nh_.advertise<geometry_msgs::WrenchStamped>("right_foot_wrench", 10);
-    com_pub_ = nh_.advertise<visualization_msgs::Marker>("com_marker", 10);
+  if (config_.robot.publish_ecosystem) {
     terrain_pub_ = nh_.advertise<visualization_msgs::Marker>("terrain_marker", 1, true);
-    tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   }
-  target_sub_ = nh_.subscribe("pd_target", 100, &SimBridge::onTarget, this,
-                              ::ros::TransportHints().tcpNoDelay());
   reset_srv_ = nh_.advertiseService("reset_episode", &SimBridge::onReset, this);
   terrain_srv_ = nh_.advertiseService("set_terrain", &SimBridge::onSetTerrain, this);
   gantry_srv_ = nh_.advertiseService("set_gantry", &SimBridge::onSetGantry, this);
-  window_start_ = ::ros::WallTime::now();
-  stats_timer_ = nh_.createWallTimer(::ros::WallDuration(1.0), [this](const ::ros::WallTimerEvent&) {
-    publishStats();
-  });
 }
 
 SimBridge::~SimBridge() { stop(); }
@@ -210,49 +133,15 @@ void SimBridge::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-void SimBridge::onTarget(const ::ros::MessageEvent<PDTarget const>& event) {
-  const ::ros::WallTime now = ::ros::WallTime::now();
-  const std::string& publisher = event.getPublisherName();
-  if (!config_.accept_targets_from.empty() && publisher != config_.accept_targets_from) {
-    {
-      std::lock_guard<std::mutex> s(stats_mutex_);
-      ++foreign_;
-    }
-    ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: dropped a PD target from " << publisher << ": only "
-                                      << config_.accept_targets_from
-                                      << "'s are applied (~accept_targets_from); stop that node or change the parameter");
-    return;
-  }
-  const PDTarget& msg = *event.getConstMessage();
-  sim::MotorCommand t;
-  std::string error;
-  if (!readPdTargetMsg(msg, t, &error) || !sim::checkMotorCommand(t, config_.target_limits, &error)) {
-    {
-      std::lock_guard<std::mutex> s(stats_mutex_);
-      ++rejected_;
-    }
-    ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: refused a PD target from " << publisher << " (episode " << msg.episode
-                                      << ", step " << msg.step << "): " << error
-                                      << "; the last valid target stays (~target_limits)");
-    return;
-  }
+void SimBridge::onLockstepTarget(const PDTarget& msg, const sim::MotorCommand& t, const ::ros::WallTime& received) {
   std::lock_guard<std::mutex> lock(target_mutex_);
-  if (config_.mode == "realtime") {
-    latest_target_ = t;
-    target_fresh_ = true;
-    return;
-  }
   if (!target_fresh_ && msg.episode == expect_episode_ && msg.step == expect_step_) {
     latest_target_ = t;
     target_fresh_ = true;
-    {
-      std::lock_guard<std::mutex> s(stats_mutex_);
-      window_rtt_us_.push_back((now - state_sent_).toSec() * 1e6);
-    }
+    side_->addRoundTrip((received - state_sent_).toSec() * 1e6);
     target_cv_.notify_one();
   } else {
-    std::lock_guard<std::mutex> s(stats_mutex_);
-    ++stale_;
+    side_->countStale();
   }
 }
 
@@ -369,7 +258,7 @@ void SimBridge::startEpisode(const sim::ResetOptions& options) {
 }
 
 void SimBridge::publishTerrain(const ::ros::Time& stamp) {
-  if (!config_.publish_ecosystem) return;
+  if (!config_.robot.publish_ecosystem) return;
   visualization_msgs::Marker marker;
   createTerrainMarker(sim_->heightfield(), sim_->terrain() == sim::TerrainType::kFlat,
                       config_.terrain_marker_stride, stamp, marker);
@@ -380,13 +269,11 @@ void SimBridge::publishState(const ::ros::Time& stamp) {
   meta_.stamp = stamp;
   meta_.episode = episode_;
   meta_.step = step_;
-  auto msg = boost::make_shared<CassieState>();
-  createStateMsg(sim_->sensors(), meta_, *msg);
   {
     std::lock_guard<std::mutex> lock(target_mutex_);
     expect_episode_ = episode_;
     expect_step_ = step_;
-    if (config_.mode == "lockstep") target_fresh_ = false;
+    target_fresh_ = false;
     state_sent_ = ::ros::WallTime::now();
   }
   if (clock_pub_) {
@@ -394,48 +281,7 @@ void SimBridge::publishState(const ::ros::Time& stamp) {
     clock.clock = stamp;
     clock_pub_.publish(clock);
   }
-  state_pub_.publish(msg);
-  {
-    std::lock_guard<std::mutex> s(stats_mutex_);
-    ++control_steps_;
-    ++window_controls_;
-  }
-  if (config_.publish_ecosystem && (step_ % static_cast<std::uint64_t>(config_.ecosystem_decimation)) == 0) {
-    publishEcosystem(*msg);
-  }
-}
-
-void SimBridge::publishEcosystem(const CassieState& state) {
-  if (joint_pub_.getNumSubscribers() > 0) {
-    sensor_msgs::JointState js;
-    createJointStateMsg(state, js);
-    joint_pub_.publish(js);
-  }
-  if (imu_pub_.getNumSubscribers() > 0) {
-    sensor_msgs::Imu imu;
-    createImuMsg(state, imu);
-    imu_pub_.publish(imu);
-  }
-  if (odom_pub_.getNumSubscribers() > 0) {
-    nav_msgs::Odometry odom;
-    createOdometryMsg(state, odom);
-    odom_pub_.publish(odom);
-  }
-  for (std::size_t l = 0; l < model::kNumLegs; ++l) {
-    if (wrench_pub_[l].getNumSubscribers() == 0) continue;
-    geometry_msgs::WrenchStamped w;
-    createFootWrenchMsg(state, l, w);
-    wrench_pub_[l].publish(w);
-  }
-  if (com_pub_.getNumSubscribers() > 0) {
-    visualization_msgs::Marker com;
-    createComMarker(state, com);
-    com_pub_.publish(com);
-  }
-  std::vector<geometry_msgs::TransformStamped> tfs(1 + model::kNumLegs);
-  createPelvisTransform(state, tfs[0]);
-  for (std::size_t l = 0; l < model::kNumLegs; ++l) createFootContactTransform(state, l, tfs[1 + l]);
-  tf_->sendTransform(tfs);
+  side_->publishState(sim_->sensors(), meta_);
 }
 
 void SimBridge::endOfStepChecks(sim::StepStatus status) {
@@ -466,8 +312,8 @@ void SimBridge::lockstepLoop() {
     ROS_INFO_STREAM("sim_bridge (lockstep): waiting for " << config_.wait_for_subscribers
                     << " state subscriber(s) and a pd_target publisher");
     while (running_ && ::ros::ok() &&
-           (state_pub_.getNumSubscribers() < static_cast<std::uint32_t>(config_.wait_for_subscribers) ||
-            target_sub_.getNumPublishers() == 0)) {
+           (side_->statePublisher().getNumSubscribers() < static_cast<std::uint32_t>(config_.wait_for_subscribers) ||
+            side_->targetSubscriber().getNumPublishers() == 0)) {
       drainRequests();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -493,8 +339,7 @@ void SimBridge::lockstepLoop() {
     if (answer) {
       sim_->setTargetSafe(*answer);
     } else {
-      std::lock_guard<std::mutex> s(stats_mutex_);
-      ++missed_;
+      side_->countMissed();
       ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: no PD target for step " << step_ << " within "
                                << config_.target_timeout << " s; the last target applies");
     }
@@ -537,11 +382,7 @@ void SimBridge::lockstepLoop() {
     ++step_;
     ++stepped_;
     sim_clock_ += period;
-    {
-      std::lock_guard<std::mutex> s(stats_mutex_);
-      physics_steps_ += static_cast<std::uint64_t>(sim_->config().control_steps);
-      window_physics_ += static_cast<std::uint64_t>(sim_->config().control_steps);
-    }
+    side_->countPhysics(static_cast<std::uint64_t>(sim_->config().control_steps));
     endOfStepChecks(status);
     publishState(::ros::Time(sim_clock_));
   }
@@ -551,119 +392,39 @@ void SimBridge::realtimeLoop() {
   startEpisode({});
   restarted_ = false;
   publishState(::ros::Time(::ros::WallTime::now().toSec()));
-  const long period_ns = static_cast<long>(std::llround(1e9 / config_.physics_rate));
-  const int control_steps = sim_->config().control_steps;
-  timespec next, now, last;
-  clock_gettime(CLOCK_MONOTONIC, &next);
-  last = next;
-  int tick_in_period = 0;
-  std::vector<double> ticks;
-  ticks.reserve(4096);
-  // watchdog: the last tick a valid target was applied (an episode start counts as one)
-  timespec last_valid = next;
-  bool damping = false;
-  ROS_INFO_STREAM("sim_bridge (realtime): PD loop at " << config_.physics_rate << " Hz, damping after "
-                                                      << config_.command_timeout << " s without a valid PD target");
-  while (running_ && ::ros::ok()) {
-    next = addNs(next, period_ns);
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    const double late_us = diffUs(now, next);
-    const double tick_us = diffUs(now, last);
-    last = now;
-    // the newest accepted target, as a driver would (onTarget checked it: refused ones never
-    // replace it, so they neither move the robot nor force damping)
-    std::optional<sim::MotorCommand> target;
-    {
-      std::lock_guard<std::mutex> lock(target_mutex_);
-      if (target_fresh_) {
-        target = latest_target_;
-        target_fresh_ = false;
-      }
-    }
-    if (target && sim_->setTargetSafe(*target)) {
-      last_valid = now;
-      if (damping) ROS_INFO_STREAM("sim_bridge: PD targets are back; damping ends");
-      damping = false;
-    }
-    if (!damping && diffUs(now, last_valid) > config_.command_timeout * 1e6) {
-      // the command stream went stale (the policy died or stalled): never hold an old target
-      sim_->setTargetSafe(sim::MotorCommand::damping());
-      damping = true;
-      {
-        std::lock_guard<std::mutex> s(stats_mutex_);
-        ++watchdog_trips_;
-      }
-      ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: no valid PD target for " << config_.command_timeout
-                                                                          << " s; damping until targets return");
-    }
+  hw::SimRobot robot(*sim_, config_.physics_rate);
+  RobotSide::Hooks hooks;
+  hooks.before_write = [&] {
     drainRequests();
     if (restarted_) {
       restarted_ = false;
-      tick_in_period = 0;
-      last_valid = now;  // a new episode starts on its own target
       publishState(::ros::Time(::ros::WallTime::now().toSec()));
-      continue;
+      return true;
     }
     if (config_.release_after >= 0.0 && !released_ && sim_->onGantry() &&
         sim_->sensors().time >= config_.release_after) {
       sim_->releaseGantry();
       released_ = true;
     }
-    const sim::StepStatus status = sim_->stepPhysics(1);
-    {
-      std::lock_guard<std::mutex> s(stats_mutex_);
-      ++physics_steps_;
-      ++window_physics_;
-      window_tick_us_.push_back(tick_us);
-      window_late_max_us_ = std::max(window_late_max_us_, late_us);
-    }
-    if (status == sim::StepStatus::kUnstable || ++tick_in_period >= control_steps) {
-      tick_in_period = 0;
-      ++step_;
-      endOfStepChecks(status);
+    return false;
+  };
+  hooks.end_period_now = [&] { return robot.lastStatus() == sim::StepStatus::kUnstable; };
+  hooks.period_meta = [&](StateMeta& meta) {
+    ++step_;
+    endOfStepChecks(robot.lastStatus());
+    meta_.stamp = meta.stamp;
+    meta_.episode = episode_;
+    meta_.step = step_;
+    meta = meta_;
+  };
+  hooks.after_publish = [&](const StateMeta& meta) {
+    if (meta.done && config_.auto_reset) {
+      startEpisode({});
+      restarted_ = false;
       publishState(::ros::Time(::ros::WallTime::now().toSec()));
-      if (meta_.done && config_.auto_reset) {
-        startEpisode({});
-        restarted_ = false;
-        publishState(::ros::Time(::ros::WallTime::now().toSec()));
-      }
     }
-    // far behind (a stall of 20 periods): resynchronise instead of bursting
-    if (late_us > 20.0 * period_ns * 1e-3) clock_gettime(CLOCK_MONOTONIC, &next);
-  }
-}
-
-void SimBridge::publishStats() {
-  BridgeStats msg;
-  const ::ros::WallTime now = ::ros::WallTime::now();
-  {
-    std::lock_guard<std::mutex> s(stats_mutex_);
-    msg.window_s = (now - window_start_).toSec();
-    msg.control_rate_hz = window_controls_ / std::max(1e-9, msg.window_s);
-    msg.physics_rate_hz = window_physics_ / std::max(1e-9, msg.window_s);
-    msg.tick_jitter_us = stddev(window_tick_us_);
-    msg.tick_late_max_us = window_late_max_us_;
-    msg.round_trip_median_us = percentile(window_rtt_us_, 0.5);
-    msg.round_trip_p99_us = percentile(window_rtt_us_, 0.99);
-    msg.round_trip_samples = window_rtt_us_.size();
-    msg.control_steps = control_steps_;
-    msg.missed_steps = missed_;
-    msg.stale_targets = stale_;
-    msg.watchdog_trips = watchdog_trips_;
-    msg.rejected_targets = rejected_;
-    msg.foreign_targets = foreign_;
-    msg.physics_steps = physics_steps_;
-    window_controls_ = window_physics_ = 0;
-    window_rtt_us_.clear();
-    window_tick_us_.clear();
-    window_late_max_us_ = 0.0;
-    window_start_ = now;
-  }
-  msg.header.stamp = ::ros::Time(now.toSec());
-  msg.mode = config_.mode;
-  msg.episode = episode_;
-  stats_pub_.publish(msg);
+  };
+  side_->runRealtime(robot, running_, hooks);
 }
 
 }  // namespace cassie_irl::graph

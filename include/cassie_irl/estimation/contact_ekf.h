@@ -52,7 +52,7 @@ struct EstimatorConfig {
   double encoder_noise = 2e-4;     // rad: encoder noise, mapped through the leg Jacobian
   // initial standard deviations
   double initial_orientation = 0.02;  // rad
-  double initial_velocity = 0.1;      // m/s
+  double initial_velocity = 1.0;      // m/s (large: a robot may start moving)
   double initial_position = 0.01;     // m
   double initial_gyro_bias = 0.001;   // rad/s
   double initial_accel_bias = 0.02;   // m/s^2
@@ -108,9 +108,11 @@ class ContactEkf {
   explicit ContactEkf(const EstimatorConfig& config = {});
 
   // starts from a known pelvis state (the simulator's truth, or a calibrated start); the feet
-  // enter as contact is detected. Biases zero, covariance the configured initial one.
+  // enter as contact is detected. Biases zero, covariance the configured initial one but for the
+  // velocity, known to velocity_std (m/s); initial_velocity is the uncertainty of a start the
+  // filter takes itself (clear(): at rest, while the robot may be moving)
   void reset(const Eigen::Vector3d& pelvis_position, const Eigen::Quaterniond& pelvis_orientation,
-             const Eigen::Vector3d& pelvis_velocity = Eigen::Vector3d::Zero()) noexcept;
+             const Eigen::Vector3d& pelvis_velocity = Eigen::Vector3d::Zero(), double velocity_std = 0.1) noexcept;
   // forgets everything: the next update initialises from the input (orientation from
   // imu_orientation, or roll and pitch from the accelerometer; at rest; the pelvis at the height
   // the legs give, horizontal position 0)

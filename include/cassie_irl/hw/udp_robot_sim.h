@@ -51,6 +51,7 @@ struct UdpRobotSimConfig {
   double gantry_release_after = 0.0;  // s of simulated time after the start; 0 keeps it held
   bool motors_enabled = true;         // SA switch at start; false engages STO
   int heartbeat_ticks = 20;           // 10 ms at 2 kHz
+  bool wait_for_driver = false;       // realtime: time starts with the first valid packet (frozen before)
   double loss = 0.0;                  // probability a datagram is lost, each direction
   std::uint64_t loss_seed = 1;
   int delay_ticks = 0;                // extra delay of whole ticks, each direction
@@ -82,6 +83,10 @@ struct UdpRobotSimCounters {
   std::uint64_t send_errors = 0;
   std::uint64_t late_ticks = 0;       // realtime ticks started more than one period late
   std::uint64_t resets = 0;           // episode restarts (start, unstable physics)
+  // the simulator's ground truth (never sent to the driver): the pelvis position (m) and its
+  // lowest height above the terrain since the start (m; below 0.4: a fall)
+  double pelvis_x = 0.0, pelvis_y = 0.0, pelvis_z = 0.0;
+  double min_pelvis_height = 1e9;
 };
 
 // what happened in one serveOnce / tick

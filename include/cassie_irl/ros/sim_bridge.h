@@ -1,9 +1,11 @@
-// sim_bridge: owns CassieSim and serves it on the robot's topics, as a hardware driver would.
+// sim_bridge: owns CassieSim and serves it on the robot's topics, as a hardware driver would: the
+// state publishing, target intake, watchdog and figures are the robot side's (robot_side.h), the
+// same code the UDP driver (udp_driver.h) runs for a real Cassie.
 //
 //   lockstep  publish a state, wait for the PD target stamped with that step (timeout: apply the
 //             last target, count a miss), integrate one control period, publish /clock
-//   realtime  the PD loop at wall-clock rate (2 kHz), the newest target applied at the next tick,
-//             a state every control period
+//   realtime  the robot side's realtime loop on hw::SimRobot: the PD loop at wall-clock rate
+//             (2 kHz), the newest target applied at the next tick, a state every control period
 //
 // Topics (relative to the node's namespace): state (CassieState), pd_target (PDTarget, in),
 // joint_states, imu, odom, left_foot_wrench, right_foot_wrench, com_marker, terrain_marker
@@ -24,7 +26,6 @@
 #pragma once
 
 #include <ros/ros.h>
-#include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -36,7 +37,9 @@
 #include <thread>
 
 #include "cassie_irl/gait/reference_trajectory.h"
+#include "cassie_irl/hw/sim_robot.h"
 #include "cassie_irl/ros/conversions.h"
+#include "cassie_irl/ros/robot_side.h"
 #include "cassie_irl/sim/motor_command_limits.h"
 #include <cassie_irl/ResetEpisode.h>
 #include <cassie_irl/SetGantry.h>
@@ -47,18 +50,14 @@ namespace cassie_irl::graph {
 struct SimBridgeConfig {
   std::string mode = "lockstep";  // lockstep | realtime
   sim::SimConfig sim;
+  // the robot side (robot_side.h): target intake and its limits, the realtime command watchdog
+  // (realtime/command_timeout: s without a valid PD target -> damping), the ecosystem topics
+  RobotSideConfig robot;
   double target_timeout = 0.1;    // lockstep: s (wall) to wait for the matching PD target
   int wait_for_subscribers = 1;   // lockstep: start once state has this many subscribers and
                                   // pd_target a publisher (0: start at once)
   double realtime_factor = 0.0;   // lockstep: pace simulated time at this x wall time (0: flat out)
   double physics_rate = 2000.0;   // realtime: PD-loop ticks per second (wall clock)
-  double command_timeout = 0.05;  // realtime: s (wall) without a valid PD target -> the damping
-                                  // command until targets return (the hardware contract's watchdog)
-  std::string accept_targets_from;  // resolved node name whose PD targets are applied (empty: any)
-  // target_limits/*: the scalar bounds of sim::MotorCommandLimits (the joint ranges come from the
-  // model) and the feed-forward bound as a multiple of each motor's output torque limit
-  sim::MotorCommandLimits target_limits;
-  double max_torque_scale = 3.0;
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
   double fall_height = 0.55;      // m: pelvis this low above the terrain under it ends the episode
                                   // (not on the gantry)
@@ -70,8 +69,6 @@ struct SimBridgeConfig {
   std::uint64_t max_control_steps = 0;  // lockstep: stop stepping after this many control
                                         // periods in all (0: run until shutdown)
   bool publish_clock = true;      // lockstep: /clock from simulated time
-  bool publish_ecosystem = true;  // joint_states, imu, odom, wrenches, tf, markers
-  int ecosystem_decimation = 1;   // publish those every n-th state
   int terrain_marker_stride = 2;
 };
 
@@ -96,7 +93,8 @@ class SimBridge {
 
   void lockstepLoop();
   void realtimeLoop();
-  void onTarget(const ::ros::MessageEvent<PDTarget const>& event);
+  // lockstep: a checked target from the robot side's intake, matched against the state it answers
+  void onLockstepTarget(const PDTarget& msg, const sim::MotorCommand& t, const ::ros::WallTime& received);
   bool onReset(ResetEpisode::Request& req, ResetEpisode::Response& res);
   bool onSetTerrain(SetTerrain::Request& req, SetTerrain::Response& res);
   bool onSetGantry(SetGantry::Request& req, SetGantry::Response& res);
@@ -106,22 +104,17 @@ class SimBridge {
 
   void startEpisode(const sim::ResetOptions& options);
   void publishState(const ::ros::Time& stamp);
-  void publishEcosystem(const CassieState& state);
   void publishTerrain(const ::ros::Time& stamp);
-  void publishStats();
   void endOfStepChecks(sim::StepStatus status);
 
   ::ros::NodeHandle nh_, pnh_;
   SimBridgeConfig config_;
   std::unique_ptr<sim::CassieSim> sim_;
   std::unique_ptr<gait::ReferenceTrajectory> reference_;
+  std::unique_ptr<RobotSide> side_;
 
-  ::ros::Publisher state_pub_, clock_pub_, stats_pub_, joint_pub_, imu_pub_, odom_pub_;
-  ::ros::Publisher wrench_pub_[model::kNumLegs], com_pub_, terrain_pub_;
-  ::ros::Subscriber target_sub_;
+  ::ros::Publisher clock_pub_, terrain_pub_;
   ::ros::ServiceServer reset_srv_, terrain_srv_, gantry_srv_;
-  ::ros::WallTimer stats_timer_;
-  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 
   std::thread thread_;
   std::atomic<bool> running_{false};
@@ -137,7 +130,7 @@ class SimBridge {
   double sim_clock_ = 0.0;  // s of simulated time since start, monotonic across episodes
   bool released_ = false;
 
-  // the newest accepted target from the subscriber (checked, in core form)
+  // lockstep: the answer to the state just published
   std::mutex target_mutex_;
   std::condition_variable target_cv_;
   sim::MotorCommand latest_target_;
@@ -149,15 +142,6 @@ class SimBridge {
 
   std::mutex request_mutex_;
   std::deque<Request> requests_;
-
-  // figures
-  std::mutex stats_mutex_;
-  std::uint64_t control_steps_ = 0, missed_ = 0, stale_ = 0, physics_steps_ = 0, watchdog_trips_ = 0;
-  std::uint64_t rejected_ = 0, foreign_ = 0;
-  std::uint64_t window_controls_ = 0, window_physics_ = 0;
-  std::vector<double> window_rtt_us_, window_tick_us_;
-  double window_late_max_us_ = 0.0;
-  ::ros::WallTime window_start_;
 };
 
 }  // namespace cassie_irl::graph

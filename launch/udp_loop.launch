@@ -1,0 +1,46 @@
+<?xml version="1.0"?>
+<!-- The hardware path end to end on one machine: the policy node (unchanged) <-> cassie_udp_driver
+     <-> UDP over loopback <-> cassie_udp_sim, the project's CassieSim behind Agility's packets in
+     realtime (2 kHz). The policy acts on the driver's state: encoders and IMU from the packets,
+     pelvis pose and velocity from the contact-aided invariant EKF - nothing of the simulator's
+     ground truth crosses the wire.
+       roslaunch cassie_irl udp_loop.launch                       # the expert walks
+       roslaunch cassie_irl udp_loop.launch loss:=0.02 delay_ticks:=2 rviz:=true
+       roslaunch cassie_irl udp_loop.launch sim_config:=my_model_sim.yaml   # another Cassie model -->
+<launch>
+  <arg name="policy" default="expert" doc="expert | irl | a policy_mlp.yaml file (package-relative or absolute)"/>
+  <arg name="phase" default="0" doc="the reference sample the robot starts on (and the policy's start_phase)"/>
+  <arg name="loss" default="0.0" doc="cassie_udp_sim: probability a datagram is lost, each direction"/>
+  <arg name="delay_ticks" default="0" doc="cassie_udp_sim: extra delay in 0.5 ms ticks, each direction"/>
+  <arg name="sim_config" default="config/sim.yaml" doc="cassie_udp_sim: the CassieSim settings, hence the model"/>
+  <arg name="port" default="25000" doc="cassie_udp_sim's port (the driver's robot_port)"/>
+  <arg name="driver_port" default="25001" doc="the driver's port"/>
+  <arg name="rviz" default="false" doc="open rviz following the pelvis (rviz/walk.rviz)"/>
+
+  <arg name="policy_file" value="$(eval 'config/policies/expert_mlp.yaml' if policy == 'expert' else ('config/policies/irl_policy_mlp.yaml' if policy == 'irl' else policy))"/>
+  <param name="use_sim_time" value="false"/>
+  <!-- the robot: on sample `phase` of the reference, frozen until the driver's first packet -->
+  <node pkg="cassie_irl" type="cassie_udp_sim" name="cassie_udp_sim" output="screen" required="true"
+        args="--config $(find cassie_irl)/config/udp_sim.yaml --mode realtime --start reference --wait-for-driver
+              --port $(arg port) --loss $(arg loss) --delay-ticks $(arg delay_ticks) --sim-config $(arg sim_config)
+              --reference-phase $(arg phase) --realtime-priority"/>
+  <group ns="cassie">
+    <param name="robot_description" textfile="$(find cassie_irl)/urdf/cassie.urdf"/>
+    <node pkg="cassie_irl" type="cassie_udp_driver" name="driver" output="screen" required="true">
+      <rosparam command="load" file="$(find cassie_irl)/config/udp_driver.yaml"/>
+      <param name="robot_port" value="$(arg port)"/>
+      <param name="bind_port" value="$(arg driver_port)"/>
+      <param name="realtime_priority" value="true"/>
+    </node>
+    <node pkg="cassie_irl" type="policy" name="policy" output="screen" respawn="true" respawn_delay="0.5">
+      <rosparam command="load" file="$(find cassie_irl)/config/policy.yaml"/>
+      <param name="mode" value="imitation"/>
+      <param name="policy_file" value="$(arg policy_file)"/>
+      <param name="start_phase" value="$(arg phase)"/>
+    </node>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true"/>
+  </group>
+  <group if="$(arg rviz)">
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/walk.rviz"/>
+  </group>
+</launch>
