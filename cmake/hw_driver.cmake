@@ -21,3 +21,18 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_driver test/test_main.cpp test/test_udp_driver.cpp WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_driver cassie_irl_driver)
 endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # the whole loop in realtime through ROS and UDP (the expert on estimated state), and with 2 %
+  # loss and 1 ms (2 ticks) of extra delay each way
+  add_rostest(test/rostest/udp_loop.test ARGS port:=25100 DEPENDENCIES cassie_udp_sim cassie_udp_driver policy)
+  add_rostest(test/rostest/udp_loop.test ARGS port:=25110 loss:=0.02 delay_ticks:=2
+    DEPENDENCIES cassie_udp_sim cassie_udp_driver policy)
+  # the robot side's command watchdog through the driver (the test binary of realtime_watchdog.test)
+  add_rostest(test/rostest/udp_watchdog.test DEPENDENCIES cassie_udp_sim cassie_udp_driver test_realtime_watchdog)
+endif()
+
+# the driver loop at 2 kHz against the simulated robot: jitter, lateness, work per tick, round
+# trip, estimator cost (README "Hardware path")
+add_executable(bench_driver bench/bench_driver.cpp)
+target_link_libraries(bench_driver cassie_irl_driver)

@@ -16,14 +16,16 @@
   <arg name="port" default="25000" doc="cassie_udp_sim's port (the driver's robot_port)"/>
   <arg name="driver_port" default="25001" doc="the driver's port"/>
   <arg name="rviz" default="false" doc="open rviz following the pelvis (rviz/walk.rviz)"/>
+  <arg name="summary" default="" doc="non-empty: cassie_udp_sim writes its counters and the ground truth (pelvis, lowest height) to this YAML file every second"/>
 
   <arg name="policy_file" value="$(eval 'config/policies/expert_mlp.yaml' if policy == 'expert' else ('config/policies/irl_policy_mlp.yaml' if policy == 'irl' else policy))"/>
+  <arg name="summary_option" value="$(eval '--summary ' + summary if summary else '')"/>
   <param name="use_sim_time" value="false"/>
   <!-- the robot: on sample `phase` of the reference, frozen until the driver's first packet -->
   <node pkg="cassie_irl" type="cassie_udp_sim" name="cassie_udp_sim" output="screen" required="true"
         args="--config $(find cassie_irl)/config/udp_sim.yaml --mode realtime --start reference --wait-for-driver
               --port $(arg port) --loss $(arg loss) --delay-ticks $(arg delay_ticks) --sim-config $(arg sim_config)
-              --reference-phase $(arg phase) --realtime-priority"/>
+              --reference-phase $(arg phase) --realtime-priority $(arg summary_option)"/>
   <group ns="cassie">
     <param name="robot_description" textfile="$(find cassie_irl)/urdf/cassie.urdf"/>
     <node pkg="cassie_irl" type="cassie_udp_driver" name="driver" output="screen" required="true">

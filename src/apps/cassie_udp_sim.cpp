@@ -20,11 +20,13 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <thread>
 #include <vector>
 
 #include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/hw/udp_robot_sim.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -37,6 +39,27 @@ std::atomic<int> g_toggle_sto{0};
 
 void onStop(int) { g_stop.store(true); }
 void onToggle(int) { g_toggle_sto.fetch_add(1); }
+
+// the counters and the simulator's ground truth as YAML (a test or a monitor reads it; the driver
+// never sees the truth)
+void writeSummary(const std::string& path, const hw::UdpRobotSim& robot, double seconds) {
+  if (path.empty()) return;
+  const hw::UdpRobotSimCounters c = robot.counters();
+  std::ostringstream o;
+  o << std::setprecision(9) << "wall_s: " << seconds << "\nsim_s: " << robot.simTime() << "\nticks: " << c.ticks
+    << "\npackets_in: " << c.packets_in << "\npackets_out: " << c.packets_out << "\nwrong_length: " << c.wrong_length
+    << "\nout_of_order: " << c.out_of_order << "\nresyncs: " << c.resyncs << "\nlost_in: " << c.lost_in
+    << "\nlost_out: " << c.lost_out << "\nheartbeat_trips: " << c.heartbeat_trips << "\nheartbeat_ticks: "
+    << c.heartbeat_ticks << "\nsto_ticks: " << c.sto_ticks << "\nnan_commands: " << c.nan_commands
+    << "\nlate_ticks: " << c.late_ticks << "\nresets: " << c.resets << "\npelvis: [" << c.pelvis_x << ", "
+    << c.pelvis_y << ", " << c.pelvis_z << "]\nmin_pelvis_height: "
+    << (c.min_pelvis_height > 1e8 ? -1.0 : c.min_pelvis_height) << "\n";
+  try {
+    writeFileAtomic(path, o.str());
+  } catch (const std::exception& e) {
+    std::cerr << "[cassie_udp_sim] could not write the summary: " << e.what() << std::endl;
+  }
+}
 
 void printCounters(const hw::UdpRobotSim& robot, double seconds) {
   const hw::UdpRobotSimCounters c = robot.counters();
@@ -67,6 +90,7 @@ int main(int argc, char** argv) {
   int port = -1, delay_ticks = -1;
   double loss = -1.0, release_after = -1.0;
   bool sto_off = false, wait_for_driver = false, realtime_priority = false;
+  std::string summary;
   int reference_phase = -1;
   app.add_option("--config", config_path, "simulated robot config (YAML)")->capture_default_str();
   app.add_option("--bind", bind, "address to bind (default: the config's bind_address, 127.0.0.1)");
@@ -84,6 +108,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--wait-for-driver", wait_for_driver,
                "realtime: the robot's time starts with the first valid packet (frozen at its start before)");
+  app.add_option("--summary", summary,
+                 "write the counters and the simulator's ground truth (pelvis, lowest height) to this YAML file "
+                 "every print period and at exit");
   app.add_flag("--realtime-priority", realtime_priority,
                "run the robot's loop with SCHED_FIFO priority 80 (needs CAP_SYS_NICE; warned and ignored when refused)");
   app.add_flag("--sto-off", sto_off,
@@ -148,12 +175,14 @@ int main(int argc, char** argv) {
       const auto now = std::chrono::steady_clock::now();
       if (config.print_period > 0.0 && now >= next_print) {
         printCounters(robot, std::chrono::duration<double>(now - t0).count());
+        writeSummary(summary, robot, std::chrono::duration<double>(now - t0).count());
         next_print += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
             std::chrono::duration<double>(config.print_period));
       }
     }
     loop.join();
     printCounters(robot, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    writeSummary(summary, robot, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     std::cout << "[cassie_udp_sim] stopped" << std::endl;
     return 0;
   } catch (const std::exception& e) {

@@ -167,7 +167,9 @@ ReadStatus UdpRobot::takeReading(double dt) noexcept {
   // the estimator on the robot's own measurements, nothing of a simulator's ground truth
   estimation::EstimatorInput in = estimation::inputFromSnapshot(snapshot_, dt);
   in.has_orientation = measurement_.imu_data_good || !ekf_.estimate().initialized;
+  const Clock::time_point before = Clock::now();
   const estimation::Estimate& e = ekf_.update(in);
+  estimator_us_ = std::chrono::duration<double, std::micro>(Clock::now() - before).count();
   estimation::applyEstimate(e, snapshot_);
   for (int k = 0; k < 3; ++k) {
     snapshot_.com_position[k] = snapshot_.pelvis_position[k];

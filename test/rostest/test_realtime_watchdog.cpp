@@ -1,4 +1,5 @@
-// rostest (realtime_watchdog.test): sim_bridge's realtime command watchdog.
+// rostest (realtime_watchdog.test, udp_watchdog.test): the robot side's realtime command watchdog, in
+// sim_bridge (realtime) and in cassie_udp_driver against cassie_udp_sim (the same RobotSide code).
 #include <cassie_irl/BridgeStats.h>
 #include <cassie_irl/CassieState.h>
 #include <cassie_irl/PDTarget.h>
@@ -54,6 +55,8 @@ TEST(RealtimeWatchdog, DampsWithinTheTimeoutWhenTargetsStopAndRecovers) {
   double timeout = 0.05, slack = 0.15;
   pnh.getParam("timeout", timeout);
   pnh.getParam("slack", slack);
+  std::string stats_topic = "/cassie/sim_bridge/stats";
+  pnh.getParam("stats_topic", stats_topic);
   ros::Publisher pub = nh.advertise<cassie_irl::PDTarget>("/cassie/pd_target", 10);
   ros::Subscriber s1 = nh.subscribe<cassie_irl::CassieState>(
       "/cassie/state", 100, boost::function<void(const cassie_irl::CassieState::ConstPtr&)>([](const auto& m) {
@@ -61,7 +64,7 @@ TEST(RealtimeWatchdog, DampsWithinTheTimeoutWhenTargetsStopAndRecovers) {
         states.emplace_back(ros::WallTime::now(), commanded(*m));
       }));
   ros::Subscriber s2 = nh.subscribe<cassie_irl::BridgeStats>(
-      "/cassie/sim_bridge/stats", 10, boost::function<void(const cassie_irl::BridgeStats::ConstPtr&)>([](const auto& m) {
+      stats_topic, 10, boost::function<void(const cassie_irl::BridgeStats::ConstPtr&)>([](const auto& m) {
         std::lock_guard<std::mutex> l(mutex);
         trips = m->watchdog_trips;
       }));

@@ -80,6 +80,8 @@ class UdpRobot : public RobotInterface {
   const RobotMeasurement& measurement() const { return measurement_; }
   const estimation::Estimate& estimate() const { return ekf_.estimate(); }
   const MotorArray& lastTorque() const { return torque_; }
+  // the estimator's update of the last reading (us; benchmarks)
+  double lastEstimatorMicros() const { return estimator_us_; }
   UdpRobotCounters counters() const;
   std::uint16_t localPort() const { return socket_.localPort(); }
   // forgets the estimate: the next reading initialises it (the robot was moved or restarted)
@@ -109,6 +111,7 @@ class UdpRobot : public RobotInterface {
   sim::MotorCommand held_;
   MotorArray torque_{};
   bool fault_ = false, have_reading_ = false;
+  double estimator_us_ = 0.0;
   std::uint8_t sequence_ = 0;
   std::chrono::steady_clock::time_point last_announce_{}, silent_since_{};
   bool silent_ = false;

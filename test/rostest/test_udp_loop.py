@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""The expert walks through the UDP loop (udp_loop.test): judged on cassie_udp_sim's ground truth."""
+import os
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+import yaml
+from cassie_irl.msg import BridgeStats, CassieState
+
+
+class UdpLoop(unittest.TestCase):
+    def setUp(self):
+        self.summary = rospy.get_param("~summary")
+        self.seconds = rospy.get_param("~seconds", 10.0)
+        self.loss = rospy.get_param("~loss", 0.0)
+        self.stats = []
+        self.states = 0
+        rospy.Subscriber("/cassie/driver/stats", BridgeStats, self.stats.append)
+        rospy.Subscriber("/cassie/state", CassieState, self.on_state)
+
+    def on_state(self, msg):
+        self.states += 1
+
+    def read(self):
+        try:
+            with open(self.summary) as f:
+                return yaml.safe_load(f) or {}
+        except (OSError, yaml.YAMLError):
+            return {}
+
+    def test_the_expert_walks_on_estimated_state_through_udp(self):
+        deadline = time.time() + 100.0
+        s = {}
+        while time.time() < deadline and not rospy.is_shutdown():
+            s = self.read()
+            if s.get("sim_s", 0.0) >= self.seconds:
+                break
+            time.sleep(0.5)
+        self.assertGreaterEqual(s.get("sim_s", 0.0), self.seconds, "the simulated robot did not run %s s: %s" % (self.seconds, s))
+        print("[udp_loop] %s" % s, file=sys.stderr)
+        # the simulator's truth: never below 0.6 m (a fall ends below 0.4), and it walked
+        self.assertGreater(s["min_pelvis_height"], 0.6, "the robot fell: %s" % s)
+        self.assertGreater(s["pelvis"][0], 0.35 * self.seconds, "the robot did not walk: %s" % s)
+        self.assertEqual(s["resets"], 0)
+        self.assertGreater(s["packets_in"], 0.8 * 2000 * self.seconds * (1.0 - self.loss))
+        if self.loss > 0.0:
+            self.assertGreater(s["lost_in"] + s["lost_out"], 0, "no loss was injected")
+        # the driver's figures reached ~stats
+        self.assertTrue(self.stats, "no BridgeStats from the driver")
+        self.assertEqual(self.stats[-1].mode, "hardware")
+        self.assertGreater(self.stats[-1].link_packets_in, 0)
+        self.assertGreater(self.states, 20 * self.seconds)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_udp_loop")
+    rostest.rosrun("cassie_irl", "udp_loop", UdpLoop)
