@@ -44,14 +44,20 @@ double stddev(const std::vector<double>& v) {
 int main(int argc, char** argv) {
   CLI::App app{"The UDP driver's 2 kHz loop against cassie_udp_sim's robot (realtime, loopback), the expert walking"};
   double seconds = 10.0;
-  bool fifo = false;
+  bool fifo = false, lockstep = false;
+  std::string model, model_map = "config/models/menagerie_cassie_map.yaml";
   app.add_option("--seconds", seconds, "robot time to run")->capture_default_str();
+  app.add_option("--model", model, "simulate this Cassie MJCF (one the project did not write) through --model-map");
+  app.add_option("--model-map", model_map, "the name map of --model")->capture_default_str();
+  app.add_flag("--lockstep", lockstep, "the simulated robot in lockstep (one step per packet: timing-free, the walk only)");
   app.add_flag("--realtime-priority", fifo, "SCHED_FIFO for both loops (needs CAP_SYS_NICE)");
   if (auto code = parseCommandLine(app, argc, argv, "bench_driver")) return *code;
 
   hw::UdpRobotSimConfig sc;
   sc.port = 0;
-  sc.mode = hw::RobotSimMode::kRealtime;
+  sc.mode = lockstep ? hw::RobotSimMode::kLockstep : hw::RobotSimMode::kRealtime;
+  sc.model = model;
+  if (!model.empty()) sc.model_map = model_map;
   sc.start = hw::RobotSimStart::kReference;
   sc.wait_for_driver = true;
   hw::UdpRobotSim robot(sc);
@@ -119,10 +125,11 @@ int main(int argc, char** argv) {
   const hw::UdpRobotSimCounters c = robot.counters();
   double late_max = 0.0;
   for (double i : interval) late_max = std::max(late_max, i - 500.0);
-  std::printf("bench_driver: %.1f s of robot time, %zu ticks, %ld silent reads, realtime priority %s\n", seconds,
+  std::printf("bench_driver: %.1f s of robot time (%s, model %s), %zu ticks, %ld silent reads, realtime priority %s\n",
+              seconds, lockstep ? "lockstep" : "realtime", model.empty() ? "the project's" : model.c_str(),
               interval.size(), silent, fifo ? "on" : "off");
-  std::printf("  robot: walked %.2f m, lowest pelvis %.3f m, %llu late ticks of the simulator\n", c.pelvis_x,
-              c.min_pelvis_height, static_cast<unsigned long long>(c.late_ticks));
+  std::printf("  robot: walked %.2f m, lowest pelvis %.3f m (fell at %.2f s; < 0: never), %llu late ticks of the simulator\n",
+              c.pelvis_x, c.min_pelvis_height, c.fell_at, static_cast<unsigned long long>(c.late_ticks));
   std::printf("  %-34s %10s %10s %10s\n", "figure (us)", "median", "p99", "max");
   auto row = [](const char* name, const std::vector<double>& v) {
     std::printf("  %-34s %10.1f %10.1f %10.1f\n", name, pct(v, 0.5), pct(v, 0.99), v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));

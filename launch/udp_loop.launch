@@ -6,13 +6,16 @@
      ground truth crosses the wire.
        roslaunch cassie_irl udp_loop.launch                       # the expert walks
        roslaunch cassie_irl udp_loop.launch loss:=0.02 delay_ticks:=2 rviz:=true
-       roslaunch cassie_irl udp_loop.launch sim_config:=my_model_sim.yaml   # another Cassie model -->
+       roslaunch cassie_irl udp_loop.launch model:=/path/to/menagerie/cassie.xml   # a Cassie model the
+                                                    # project did not write (model_map: its name map) -->
 <launch>
   <arg name="policy" default="expert" doc="expert | irl | a policy_mlp.yaml file (package-relative or absolute)"/>
   <arg name="phase" default="0" doc="the reference sample the robot starts on (and the policy's start_phase)"/>
   <arg name="loss" default="0.0" doc="cassie_udp_sim: probability a datagram is lost, each direction"/>
   <arg name="delay_ticks" default="0" doc="cassie_udp_sim: extra delay in 0.5 ms ticks, each direction"/>
   <arg name="sim_config" default="config/sim.yaml" doc="cassie_udp_sim: the CassieSim settings, hence the model"/>
+  <arg name="model" default="" doc="cassie_udp_sim: non-empty: simulate this Cassie MJCF (one the project did not write) through model_map"/>
+  <arg name="model_map" default="config/models/menagerie_cassie_map.yaml" doc="the name map of model"/>
   <arg name="port" default="25000" doc="cassie_udp_sim's port (the driver's robot_port)"/>
   <arg name="driver_port" default="25001" doc="the driver's port"/>
   <arg name="rviz" default="false" doc="open rviz following the pelvis (rviz/walk.rviz)"/>
@@ -20,12 +23,13 @@
 
   <arg name="policy_file" value="$(eval 'config/policies/expert_mlp.yaml' if policy == 'expert' else ('config/policies/irl_policy_mlp.yaml' if policy == 'irl' else policy))"/>
   <arg name="summary_option" value="$(eval '--summary ' + summary if summary else '')"/>
+  <arg name="model_option" value="$(eval '--model ' + model + ' --model-map ' + model_map if model else '')"/>
   <param name="use_sim_time" value="false"/>
   <!-- the robot: on sample `phase` of the reference, frozen until the driver's first packet -->
   <node pkg="cassie_irl" type="cassie_udp_sim" name="cassie_udp_sim" output="screen" required="true"
         args="--config $(find cassie_irl)/config/udp_sim.yaml --mode realtime --start reference --wait-for-driver
               --port $(arg port) --loss $(arg loss) --delay-ticks $(arg delay_ticks) --sim-config $(arg sim_config)
-              --reference-phase $(arg phase) --realtime-priority $(arg summary_option)"/>
+              --reference-phase $(arg phase) --realtime-priority $(arg summary_option) $(arg model_option)"/>
   <group ns="cassie">
     <param name="robot_description" textfile="$(find cassie_irl)/urdf/cassie.urdf"/>
     <node pkg="cassie_irl" type="cassie_udp_driver" name="driver" output="screen" required="true">

@@ -53,7 +53,7 @@ void writeSummary(const std::string& path, const hw::UdpRobotSim& robot, double 
     << c.heartbeat_ticks << "\nsto_ticks: " << c.sto_ticks << "\nnan_commands: " << c.nan_commands
     << "\nlate_ticks: " << c.late_ticks << "\nresets: " << c.resets << "\npelvis: [" << c.pelvis_x << ", "
     << c.pelvis_y << ", " << c.pelvis_z << "]\nmin_pelvis_height: "
-    << (c.min_pelvis_height > 1e8 ? -1.0 : c.min_pelvis_height) << "\n";
+    << (c.min_pelvis_height > 1e8 ? -1.0 : c.min_pelvis_height) << "\nfell_at_s: " << c.fell_at << "\n";
   try {
     writeFileAtomic(path, o.str());
   } catch (const std::exception& e) {
@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   int port = -1, delay_ticks = -1;
   double loss = -1.0, release_after = -1.0;
   bool sto_off = false, wait_for_driver = false, realtime_priority = false;
-  std::string summary;
+  std::string summary, model, model_map;
   int reference_phase = -1;
   app.add_option("--config", config_path, "simulated robot config (YAML)")->capture_default_str();
   app.add_option("--bind", bind, "address to bind (default: the config's bind_address, 127.0.0.1)");
@@ -108,6 +108,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--wait-for-driver", wait_for_driver,
                "realtime: the robot's time starts with the first valid packet (frozen at its start before)");
+  app.add_option("--model", model,
+                 "simulate this Cassie MJCF (a robot, not a scene) instead of the sim config's model: one the project "
+                 "did not write, adapted through --model-map");
+  app.add_option("--model-map", model_map, "the name map of --model (config/models/menagerie_cassie_map.yaml)");
   app.add_option("--summary", summary,
                  "write the counters and the simulator's ground truth (pelvis, lowest height) to this YAML file "
                  "every print period and at exit");
@@ -132,6 +136,8 @@ int main(int argc, char** argv) {
     if (release_after >= 0.0) config.gantry_release_after = release_after;
     if (sto_off) config.motors_enabled = false;
     if (wait_for_driver) config.wait_for_driver = true;
+    if (!model.empty()) config.model = model;
+    if (!model_map.empty()) config.model_map = model_map;
     if (reference_phase >= 0) config.reference_phase = reference_phase;
 
     hw::UdpRobotSim robot(config, &std::cout);

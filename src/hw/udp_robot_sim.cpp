@@ -124,7 +124,17 @@ UdpRobotSim::UdpRobotSim(const UdpRobotSimConfig& config, std::ostream* log)
   }
   const std::string sim_path = sim::resolvePackagePath(config_.sim_config);
   if (log) *log << "sim config " << sim_path << ":\n";
-  sim_ = std::make_unique<sim::CassieSim>(sim::loadSimConfig(sim_path, log));
+  sim::SimConfig sim_config = sim::loadSimConfig(sim_path, log);
+  if (!config_.model.empty()) {
+    if (config_.model_map.empty()) {
+      throw ConfigError("UdpRobotSim: model '" + config_.model +
+                        "' needs model_map, the name map of that Cassie MJCF (e.g. config/models/menagerie_cassie_map.yaml)");
+    }
+    sim_config.model_path = sim::resolvePath(config_.model);
+    sim_config.model_map = sim::resolvePath(config_.model_map);
+    if (log) *log << "model " << sim_config.model_path << " through " << sim_config.model_map << "\n";
+  }
+  sim_ = std::make_unique<sim::CassieSim>(sim_config);
   physics_per_tick_ = std::max(1, static_cast<int>(std::lround(kTickSeconds / sim_->physicsTimestep())));
   if (config_.start == RobotSimStart::kReference) {
     reference_ = std::make_unique<gait::ReferenceTrajectory>(
@@ -358,6 +368,7 @@ void UdpRobotSim::publishCounters() noexcept {
   if (!s.on_gantry) {
     const double h = s.pelvis_position[2] - sim_->heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
     counters_.min_pelvis_height = std::min(counters_.min_pelvis_height, h);
+    if (h < 0.4 && counters_.fell_at < 0.0) counters_.fell_at = static_cast<double>(episode_ticks_) * kTickSeconds;
   }
   std::lock_guard<std::mutex> lock(counters_mutex_);
   published_ = counters_;

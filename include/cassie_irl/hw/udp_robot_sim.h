@@ -45,6 +45,10 @@ struct UdpRobotSimConfig {
   int port = 25000;  // 0: an ephemeral port (tests)
   RobotSimMode mode = RobotSimMode::kLockstep;
   std::string sim_config = "config/sim.yaml";  // any model the sim config names
+  // non-empty: the robot simulated instead of the sim config's model: a Cassie MJCF (not a scene)
+  // adapted through model_map (model/model_adapter.h), e.g. MuJoCo Menagerie's (sim-to-sim)
+  std::string model;
+  std::string model_map;
   RobotSimStart start = RobotSimStart::kGantry;
   std::string reference_trajectory = "config/gait/walk.traj";  // start: reference
   int reference_phase = 0;
@@ -87,6 +91,7 @@ struct UdpRobotSimCounters {
   // lowest height above the terrain since the start (m; below 0.4: a fall)
   double pelvis_x = 0.0, pelvis_y = 0.0, pelvis_z = 0.0;
   double min_pelvis_height = 1e9;
+  double fell_at = -1.0;  // s of simulated time when the pelvis first went below 0.4 m (< 0: never)
 };
 
 // what happened in one serveOnce / tick
