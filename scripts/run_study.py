@@ -195,7 +195,7 @@ def main():
             if state != "partial":
                 # nothing to resume (a run killed before its first checkpoint): train_sac refuses to
                 # overwrite its metrics unless asked
-                cmd.append("--restart")
+                cmd.append("--no-resume")  # train_sac's older spelling of --restart: binaries of every age take it
             sh(cmd, log)
             commands.append(" ".join(cmd[0:1] + [os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd[1:]]))
         t_train = time.time() - t0
