@@ -213,11 +213,7 @@ void UdpRobot::fillSnapshot(double dt) noexcept {
 
 void UdpRobot::command(const sim::MotorCommand& command) noexcept {
   bool ok = true;
-  for (std::size_t m = 0; m < model::kNumMotors; ++m) {
-    ok = ok && std::isfinite(command.q[m]) && std::isfinite(command.qd[m]) && std::isfinite(command.kp[m]) &&
-         std::isfinite(command.kd[m]) && std::isfinite(command.tau_ff[m]) && command.kp[m] >= 0.0 &&
-         command.kd[m] >= 0.0;
-  }
+  for (std::size_t m = 0; m < model::kNumMotors; ++m) ok = ok && motorCommandUsable(command, m);
   held_ = ok ? command : sim::MotorCommand::damping();
 }
 

@@ -29,14 +29,19 @@ inline double dampingTorque(std::size_t motor, double qd, double kd = 0.0) noexc
   return -gain * qd;
 }
 
+// true when motor m's set points are finite and its gains >= 0 (a command the law may run)
+inline bool motorCommandUsable(const sim::MotorCommand& c, std::size_t m) noexcept {
+  return std::isfinite(c.q[m]) && std::isfinite(c.qd[m]) && std::isfinite(c.kp[m]) && std::isfinite(c.kd[m]) &&
+         std::isfinite(c.tau_ff[m]) && c.kp[m] >= 0.0 && c.kd[m] >= 0.0;
+}
+
 // q, qd: the measured joint-side position and velocity of the 10 motor joints
 inline sim::MotorArray pdTorque(const sim::MotorCommand& c, const sim::MotorArray& q, const sim::MotorArray& qd,
                                 const sim::MotorArray& limit) noexcept {
   sim::MotorArray tau{};
   for (std::size_t m = 0; m < model::kNumMotors; ++m) {
     double t;
-    const bool command_ok = std::isfinite(c.q[m]) && std::isfinite(c.qd[m]) && std::isfinite(c.kp[m]) &&
-                            std::isfinite(c.kd[m]) && std::isfinite(c.tau_ff[m]) && c.kp[m] >= 0.0 && c.kd[m] >= 0.0;
+    const bool command_ok = motorCommandUsable(c, m);
     if (!command_ok || !std::isfinite(q[m])) {
       t = dampingTorque(m, qd[m], command_ok ? c.kd[m] : 0.0);
     } else if (!std::isfinite(qd[m])) {
