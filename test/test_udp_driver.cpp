@@ -221,6 +221,24 @@ TEST(UdpDriver, ANonFiniteOrOutOfRangeReadingIsAFaultAnsweredWithDamping) {
   EXPECT_GT(driver.lastTorque()[3], 0.0);
 }
 
+TEST(UdpDriver, ANonFiniteCommandIsHeldAsTheDampingCommand) {
+  FakeRobot robot;
+  UdpRobot driver(driverConfig(robot.socket.localPort()));
+  robot.out.legs[0].drives[kKneeDrive].velocity = 2.0f;
+  robot.send(driverEndpoint(driver));
+  ASSERT_EQ(driver.read(0.2), ReadStatus::kOk);
+  sim::MotorCommand c = sim::MotorCommand::withDefaultGains(sim::MotorArray{});
+  for (double& t : c.tau_ff) t = 5.0;
+  c.q[7] = std::nan("");  // one non-finite value anywhere: the whole command is refused
+  driver.command(c);
+  driver.write();
+  for (std::size_t m = 0; m < model::kNumMotors; ++m) {
+    const double qd = driver.sensors().qd[model::kMotorToJoint[m]];
+    EXPECT_NEAR(driver.lastTorque()[m], -model::motorSpec(m).kd * qd, 1e-4) << model::kMotorNames[m];
+  }
+  EXPECT_NEAR(driver.lastTorque()[3], -9.6 * 2.0, 1e-4);  // the knee's damping, no feed-forward
+}
+
 TEST(UdpDriver, ClampsTorqueToTheMotorsLimits) {
   FakeRobot robot;
   UdpRobot driver(driverConfig(robot.socket.localPort()));
