@@ -245,6 +245,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_fault_injection PRIVATE
     CASSIE_IRL_BIN_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
   add_dependencies(test_fault_injection train_sac eval_imitation)
+  # scripts/soak.sh for two minutes: the realtime graph's rates, answers and memory (issue 15, item 4)
+  catkin_add_gtest(test_soak test/test_main.cpp test/test_soak.cpp WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
+  target_link_libraries(test_soak yaml-cpp)
+  add_dependencies(test_soak sim_bridge policy reward_net feature_attribution analyse_reward)
   # an installed tool reads the package files beside it (PREFIX/share/cassie_irl), not the checkout
   catkin_add_gtest(test_install_layout test/test_main.cpp test/test_install_layout.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})

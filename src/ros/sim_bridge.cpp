@@ -50,6 +50,7 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.require(c.realtime_factor >= 0.0, "lockstep/realtime_factor", ">= 0");
   p.read("realtime/physics_rate", c.physics_rate);
   p.require(c.physics_rate > 0.0 && c.physics_rate <= 20000.0, "realtime/physics_rate", "in (0, 20000]");
+  p.read("realtime/priority", c.realtime_priority);
   c.robot.mode = c.mode;
   readRobotSideConfig(p, "realtime/command_timeout", c.robot);
   int max_steps = 0;
@@ -392,6 +393,10 @@ void SimBridge::realtimeLoop() {
   startEpisode({});
   restarted_ = false;
   publishState(::ros::Time(::ros::WallTime::now().toSec()));
+  std::string why;
+  if (config_.realtime_priority && !setRealtimePriority(80, &why)) {
+    ROS_WARN_STREAM("sim_bridge: SCHED_FIFO refused (" << why << "); the realtime loop runs at normal priority");
+  }
   hw::SimRobot robot(*sim_, config_.physics_rate);
   RobotSide::Hooks hooks;
   hooks.before_write = [&] {

@@ -1,8 +1,5 @@
 #include "cassie_irl/ros/udp_driver.h"
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <cstring>
 #include <sstream>
 
@@ -65,15 +62,10 @@ void UdpDriver::start() {
   if (running_) return;
   running_ = true;
   thread_ = std::thread([this] {
-    if (config_.realtime_priority) {
-      sched_param sp{};
-      sp.sched_priority = 80;
-      const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
-      if (rc != 0) {
-        ROS_WARN_STREAM("cassie_udp_driver: SCHED_FIFO refused (" << std::strerror(rc)
-                                                                  << "); the loop runs at normal priority (give the "
-                                                                     "user rtprio in /etc/security/limits.conf)");
-      }
+    std::string why;
+    if (config_.realtime_priority && !setRealtimePriority(80, &why)) {
+      ROS_WARN_STREAM("cassie_udp_driver: SCHED_FIFO refused (" << why << "); the loop runs at normal priority (give "
+                                                                           "the user rtprio in /etc/security/limits.conf)");
     }
     if (config_.wait_for_policy) {
       ROS_INFO_STREAM("cassie_udp_driver: waiting for a policy (a state subscriber and a pd_target publisher) "

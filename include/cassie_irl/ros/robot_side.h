@@ -48,6 +48,10 @@ struct RobotSideConfig {
   int ecosystem_decimation = 1;   // publish those every n-th state
 };
 
+// puts the calling thread under SCHED_FIFO at this priority (a robot's loop); false with the
+// reason in *error when the system refuses (no CAP_SYS_NICE / rtprio for the user)
+bool setRealtimePriority(int priority, std::string* error);
+
 // reads the robot side's parameters into c (keeping c's values as defaults); command_timeout_key
 // names the watchdog's parameter (sim_bridge: realtime/command_timeout); throws ConfigError
 void readRobotSideConfig(ParamReader& p, const std::string& command_timeout_key, RobotSideConfig& c);
