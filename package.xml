@@ -33,6 +33,7 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>urdfdom</depend>
+  <depend>tinyxml2</depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
 

@@ -24,6 +24,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(tinyxml2 REQUIRED)  # the model adapter (model/model_adapter.h), in the core
 
 # every UB report is fatal (a finding), not a line in the log
 set(SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -42,7 +43,12 @@ add_library(fuzz_core STATIC ${CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${ROOT}/include ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(fuzz_core PRIVATE CASSIE_IRL_SOURCE_DIR="${ROOT}")
 target_link_libraries(fuzz_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES}
-  Threads::Threads ZLIB::ZLIB)
+  Threads::Threads ZLIB::ZLIB tinyxml2::tinyxml2)
+
+# the hardware path's packet codec and mapping (cmake/hw_udp.cmake's cassie_irl_hw, the part that
+# reads datagrams from the network)
+add_library(fuzz_hw STATIC ${ROOT}/src/hw/cassie_packets.cpp ${ROOT}/src/hw/cassie_out_mapping.cpp)
+target_link_libraries(fuzz_hw PUBLIC fuzz_core)
 
 # ---------------------------------------------------------------- harnesses
 set(CORE_HARNESSES policy_mlp reward_mlp trajectory sim_config imitation_config reward_terms
@@ -54,6 +60,11 @@ foreach(h ${CORE_HARNESSES})
   target_link_options(fuzz_${h} PRIVATE ${SAN} -fsanitize=fuzzer)
   list(APPEND HARNESSES fuzz_${h})
 endforeach()
+
+add_executable(fuzz_cassie_packets cassie_packets.cpp)
+target_link_libraries(fuzz_cassie_packets fuzz_hw)
+target_link_options(fuzz_cassie_packets PRIVATE ${SAN} -fsanitize=fuzzer)
+list(APPEND HARNESSES fuzz_cassie_packets)
 
 # ---------------------------------------------------------------- ROS harnesses
 set(MSG_INCLUDE "${ROOT}/catkin_ws/devel/include")
