@@ -17,7 +17,7 @@ float64 control_rate_hz        # state messages per second
 float64 physics_rate_hz        # PD-loop ticks per second
 float64 tick_jitter_us         # realtime: std of the PD-loop tick period
 float64 tick_late_max_us       # realtime: worst lateness of a tick against its deadline
-float64 round_trip_median_us   # lockstep: state published -> matching PD target received
+float64 round_trip_median_us   # state published -> the PD target answering it (its episode and step)
 float64 round_trip_p99_us
 uint64 round_trip_samples
 # the robot side's realtime loop (sim_bridge realtime, cassie_udp_driver): include/cassie_irl/ros/robot_side.h

@@ -152,6 +152,12 @@ def main():
             "foreign_targets": last.foreign_targets, "episodes": last.episode,
             "physics_rate_hz_mean": round(sum(m.physics_rate_hz for m in windows) / len(windows), 2),
             "tick_late_max_us": round(max(m.tick_late_max_us for m in windows), 1),
+            # the worst tick of the 1 s windows in which an episode restarted (the simulation's reset
+            # runs in the loop; a robot has none) and of the others
+            "tick_late_max_us_restart_windows": round(max([m.tick_late_max_us for p, m in zip(windows, windows[1:])
+                                                           if m.episode != p.episode] or [0.0]), 1),
+            "tick_late_max_us_steady_windows": round(max([m.tick_late_max_us for p, m in zip(windows, windows[1:])
+                                                          if m.episode == p.episode] or [0.0]), 1),
             "round_trip_median_us": round(pct([m.round_trip_median_us for m in windows if m.round_trip_samples], 0.5), 1),
             "round_trip_p99_us_worst_window": round(max([m.round_trip_p99_us for m in windows if m.round_trip_samples] or [0]), 1)}
     if a.bag:

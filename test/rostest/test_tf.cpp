@@ -34,9 +34,20 @@ TEST(Tf, FootFramesMatchTheSimulatorWithinAMillimetre) {
   std::lock_guard<std::mutex> l(mutex);
   ASSERT_GE(states.size(), 121u);
   double worst = 0.0;
-  std::size_t checked = 0, moving = 0;
+  std::size_t checked = 0, moving = 0, before = 0;
+  bool synced = false;
   for (const auto& s : states) {
-    if (s->step < 2) continue;  // robot_state_publisher's first joint state may precede the listener
+    // the first states may go out before robot_state_publisher's joint_states subscription or the
+    // listener is connected (sim_bridge waits for state subscribers only): from the first state tf
+    // can place, every one must be there
+    if (!synced) {
+      synced = s->step >= 2 && buffer->canTransform("world", "left_foot", s->header.stamp) &&
+               buffer->canTransform("world", "right_foot", s->header.stamp);
+      if (!synced) {
+        ++before;
+        continue;
+      }
+    }
     for (std::size_t leg = 0; leg < 2; ++leg) {
       const std::string frame = leg == 0 ? "left_foot" : "right_foot";
       std::string error;
@@ -51,7 +62,8 @@ TEST(Tf, FootFramesMatchTheSimulatorWithinAMillimetre) {
     }
     moving += !s->on_gantry;
   }
-  EXPECT_GT(checked, 200u);
+  EXPECT_LT(before, 40u) << "tf could place no foot frame for the first " << before << " states";
+  EXPECT_GT(checked, 160u);
   EXPECT_GT(moving, 50u) << "the test must cover the robot off the gantry too";
   EXPECT_LT(worst, 1e-3) << "tf foot frame vs CassieSim foot position";
   std::cout << "tf: worst foot-frame error " << worst * 1e3 << " mm over " << checked << " frames\n";

@@ -32,6 +32,9 @@ class UdpLoop(unittest.TestCase):
             return {}
 
     def test_the_expert_walks_on_estimated_state_through_udp(self):
+        # a summary of an earlier run (the simulator rewrites it every second) must not count
+        if os.path.exists(self.summary):
+            os.remove(self.summary)
         deadline = time.time() + 100.0
         s = {}
         while time.time() < deadline and not rospy.is_shutdown():
@@ -49,6 +52,9 @@ class UdpLoop(unittest.TestCase):
         if self.loss > 0.0:
             self.assertGreater(s["lost_in"] + s["lost_out"], 0, "no loss was injected")
         # the driver's figures reached ~stats
+        wait = time.time() + 3.0  # ~stats comes once a second
+        while not self.stats and time.time() < wait:
+            time.sleep(0.1)
         self.assertTrue(self.stats, "no BridgeStats from the driver")
         self.assertEqual(self.stats[-1].mode, "hardware")
         self.assertGreater(self.stats[-1].link_packets_in, 0)
