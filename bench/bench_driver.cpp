@@ -46,9 +46,12 @@ int main(int argc, char** argv) {
   double seconds = 10.0;
   bool fifo = false, lockstep = false;
   std::string model, model_map = "config/models/menagerie_cassie_map.yaml";
+  std::string policy_file = "config/policies/expert_mlp.yaml";
   app.add_option("--seconds", seconds, "robot time to run")->capture_default_str();
   app.add_option("--model", model, "simulate this Cassie MJCF (one the project did not write) through --model-map");
   app.add_option("--model-map", model_map, "the name map of --model")->capture_default_str();
+  app.add_option("--policy", policy_file, "the imitation policy acting (cassie_irl_mlp_v1 with action_scale)")
+      ->capture_default_str();
   app.add_flag("--lockstep", lockstep, "the simulated robot in lockstep (one step per packet: timing-free, the walk only)");
   app.add_flag("--realtime-priority", fifo, "SCHED_FIFO for both loops (needs CAP_SYS_NICE)");
   if (auto code = parseCommandLine(app, argc, argv, "bench_driver")) return *code;
@@ -78,7 +81,7 @@ int main(int argc, char** argv) {
   dc.robot_port = robot.port();
   hw::UdpRobot driver(dc);
   control::ImitationPolicyConfig pc;
-  pc.policy_file = "config/policies/expert_mlp.yaml";
+  pc.policy_file = policy_file;
   control::ImitationPolicyController policy(pc);
   priority();
 
@@ -125,8 +128,8 @@ int main(int argc, char** argv) {
   const hw::UdpRobotSimCounters c = robot.counters();
   double late_max = 0.0;
   for (double i : interval) late_max = std::max(late_max, i - 500.0);
-  std::printf("bench_driver: %.1f s of robot time (%s, model %s), %zu ticks, %ld silent reads, realtime priority %s\n",
-              seconds, lockstep ? "lockstep" : "realtime", model.empty() ? "the project's" : model.c_str(),
+  std::printf("bench_driver: %s, %.1f s of robot time (%s, model %s), %zu ticks, %ld silent reads, realtime priority %s\n",
+              policy_file.c_str(), seconds, lockstep ? "lockstep" : "realtime", model.empty() ? "the project's" : model.c_str(),
               interval.size(), silent, fifo ? "on" : "off");
   std::printf("  robot: walked %.2f m, lowest pelvis %.3f m (fell at %.2f s; < 0: never), %llu late ticks of the simulator\n",
               c.pelvis_x, c.min_pelvis_height, c.fell_at, static_cast<unsigned long long>(c.late_ticks));
