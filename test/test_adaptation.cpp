@@ -11,6 +11,7 @@
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/env/rewards.h"
+#include "cassie_irl/gait/reference_start.h"
 #include "cassie_irl/rl/reward_model.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -28,8 +29,7 @@ RewardTermsConfig termsFrom(const std::string& yaml) {
 // the snapshot of the robot placed exactly on reference sample i
 sim::SensorSnapshot onReference(ImitationEnv& e, int i) {
   const gait::ReferenceSample& s = e.reference().samples[i];
-  e.sim().resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
-                       std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()), gait::referenceCommand(s));
+  gait::placeOnReference(e.sim(), s);
   return e.sim().sensors();
 }
 

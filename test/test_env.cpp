@@ -7,6 +7,7 @@
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/gait/cassie_ik.h"
+#include "cassie_irl/gait/reference_start.h"
 #include "cassie_irl/sim/sim_config.h"
 #include "cassie_irl/env/vec_env.h"
 
@@ -20,8 +21,7 @@ ImitationEnvConfig config() { return loadImitationEnvConfig("config/imitation.ya
 // the sensor snapshot of the robot placed exactly on reference sample i
 sim::SensorSnapshot onReference(ImitationEnv& e, int i) {
   const gait::ReferenceSample& s = e.reference().samples[i];
-  e.sim().resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
-                       std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()), gait::referenceCommand(s));
+  gait::placeOnReference(e.sim(), s);
   return e.sim().sensors();
 }
 

@@ -19,6 +19,7 @@
 #include "cassie_irl/control/imitation_policy_controller.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/estimation/contact_ekf.h"
+#include "cassie_irl/gait/reference_start.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -58,9 +59,7 @@ struct Walk {
     ekf = std::make_unique<ContactEkf>(estimation::loadEstimatorConfig("config/estimator.yaml"));
     const gait::ReferenceTrajectory ref = gait::ReferenceTrajectory::load("config/gait/walk.traj");
     const gait::ReferenceSample& s0 = ref.samples[0];
-    sim->resetToState(std::vector<double>(s0.qpos.data(), s0.qpos.data() + s0.qpos.size()),
-                      std::vector<double>(s0.qvel.data(), s0.qvel.data() + s0.qvel.size()),
-                      gait::referenceCommand(s0));
+    gait::placeOnReference(*sim, s0);
     const sim::SensorSnapshot& t = truth();
     ekf->reset(vec(t.pelvis_position), quat(t.pelvis_orientation), vec(t.pelvis_linear_velocity));
     ekf->update(estimation::inputFromSnapshot(t, 0.0));

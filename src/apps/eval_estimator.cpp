@@ -21,6 +21,7 @@
 #include "cassie_irl/control/imitation_policy_controller.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/estimation/contact_ekf.h"
+#include "cassie_irl/gait/reference_start.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -87,8 +88,7 @@ int main(int argc, char** argv) {
     control::ImitationPolicyController controller(pc);
     const gait::ReferenceTrajectory ref = gait::ReferenceTrajectory::load(sim::resolvePath(ec.trajectory));
     const gait::ReferenceSample& s0 = ref.samples[0];
-    sim.resetToState(std::vector<double>(s0.qpos.data(), s0.qpos.data() + s0.qpos.size()),
-                     std::vector<double>(s0.qvel.data(), s0.qvel.data() + s0.qvel.size()), gait::referenceCommand(s0));
+    gait::placeOnReference(sim, s0);
 
     const double dt = sim.physicsTimestep();
     const long ticks = std::lround(seconds / dt);

@@ -9,6 +9,7 @@
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/control/policy_network.h"
+#include "cassie_irl/gait/reference_start.h"
 
 namespace cassie_irl::env {
 namespace {
@@ -235,8 +236,7 @@ void ImitationEnv::reset(double* obs) {
   cycles_ = 0;
   steps_ = 0;
   const gait::ReferenceSample& s = reference_->samples[phase_];
-  sim_.resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
-                    std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()), gait::referenceCommand(s));
+  gait::placeOnReference(sim_, s);
   observe(obs);
 }
 

@@ -11,6 +11,7 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
+#include "cassie_irl/gait/reference_start.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -166,8 +167,7 @@ void UdpRobotSim::restart() {
   if (reference_) {
     const gait::ReferenceSample& s = reference_->samples[config_.reference_phase];
     // the motors idle: the robot does what the user's torques say from the first packet
-    sim_->resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
-                       std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()), sim::MotorCommand{});
+    gait::placeOnReference(*sim_, s, sim::MotorCommand{});
   }
   sim_->setTargetSafe(sim::MotorCommand{});
   applied_torque_.fill(0.0);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/gait/reference_start.h"
 #include "cassie_irl/ros/params.h"
 
 namespace cassie_irl::graph {
@@ -239,9 +240,7 @@ void SimBridge::startEpisode(const sim::ResetOptions& options) {
   if (reference_) {
     // on the reference, as the imitation MDP starts its episodes
     const gait::ReferenceSample& s = reference_->samples[config_.reference_phase];
-    sim_->resetToState(std::vector<double>(s.qpos.data(), s.qpos.data() + s.qpos.size()),
-                       std::vector<double>(s.qvel.data(), s.qvel.data() + s.qvel.size()),
-                       gait::referenceCommand(s));
+    gait::placeOnReference(*sim_, s);
   }
   if (options.terrain_seed) terrain_seed_ = *options.terrain_seed;
   if (!first) {
