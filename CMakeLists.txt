@@ -346,4 +346,5 @@ endif()
 include(cmake/hw_udp.cmake OPTIONAL)
 include(cmake/hw_estimation.cmake OPTIONAL)
 include(cmake/hw_driver.cmake)
+include(cmake/bench_policy.cmake)
 

@@ -2,9 +2,15 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
@@ -12,10 +18,76 @@
 
 namespace cassie_irl::control {
 
+namespace {
+
+// panel heights: float accumulators fill 8 SSE registers at 32 rows, double ones at 16
+constexpr int kFloatPanel = 32;
+constexpr int kDoublePanel = 16;
+
+// the height of the next panel with `left` (a multiple of 4) rows left
+int panelHeight(int left, int largest) {
+  int h = largest;
+  while (h > 4 && h > left) h /= 2;
+  return h;
+}
+
+// y[0, H) = bias + sum_k w[idx[k]] val[k], w one panel stored column after column (H floats each)
+template <int H>
+void floatPanel(const float* w, const int* idx, const float* val, int nnz, const float* bias, float* y) {
+  using V = Eigen::Matrix<float, H, 1>;
+  V acc = Eigen::Map<const V>(bias);
+  for (int k = 0; k < nnz; ++k) {
+    acc.noalias() += Eigen::Map<const V, Eigen::Aligned16>(w + static_cast<std::size_t>(idx[k]) * H) * val[k];
+  }
+  Eigen::Map<V> dst(y);
+  dst = acc;
+}
+
+// the same with float weights and double inputs and accumulators (the first layer)
+template <int H>
+void mixedPanel(const float* w, const int* idx, const double* val, int nnz, const double* bias, double* y) {
+#if defined(__SSE2__)
+  __m128d acc[H / 2];
+  for (int r = 0; r < H / 2; ++r) acc[r] = _mm_loadu_pd(bias + 2 * r);
+  for (int k = 0; k < nnz; ++k) {
+    const float* c = w + static_cast<std::size_t>(idx[k]) * H;
+    const __m128d v = _mm_set1_pd(val[k]);
+    for (int r = 0; r < H / 2; ++r) {
+      // two floats widened to two doubles
+      const __m128d wd = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(c + 2 * r))));
+      acc[r] = _mm_add_pd(acc[r], _mm_mul_pd(wd, v));
+    }
+  }
+  for (int r = 0; r < H / 2; ++r) _mm_storeu_pd(y + 2 * r, acc[r]);
+#else
+  double acc[H];
+  for (int r = 0; r < H; ++r) acc[r] = bias[r];
+  for (int k = 0; k < nnz; ++k) {
+    const float* c = w + static_cast<std::size_t>(idx[k]) * H;
+    for (int r = 0; r < H; ++r) acc[r] += static_cast<double>(c[r]) * val[k];
+  }
+  for (int r = 0; r < H; ++r) y[r] = acc[r];
+#endif
+}
+
+// the non-zero entries of x[0, n) (ReLU zeros contribute nothing), without a branch per entry
+template <typename T>
+int nonZeros(const T* x, int n, int* idx, T* val) {
+  int nnz = 0;
+  for (int j = 0; j < n; ++j) {
+    idx[nnz] = j;
+    val[nnz] = x[j];
+    nnz += x[j] != T(0);
+  }
+  return nnz;
+}
+
+}  // namespace
+
 MlpNetwork::MlpNetwork(std::vector<Layer> layers, Eigen::VectorXd input_mean,
-                       Eigen::VectorXd input_std)
+                       Eigen::VectorXd input_std, Precision precision)
     : layers_(std::move(layers)), input_mean_(std::move(input_mean)),
-      input_std_(std::move(input_std)) {
+      input_std_(std::move(input_std)), precision_(precision) {
   if (layers_.empty()) throw InvalidArgument("an MLP needs at least one layer");
   for (std::size_t i = 0; i < layers_.size(); ++i) {
     const Layer& l = layers_[i];
@@ -45,12 +117,62 @@ MlpNetwork::MlpNetwork(std::vector<Layer> layers, Eigen::VectorXd input_mean,
   }
   buffers_.resize(layers_.size());
   for (std::size_t i = 0; i < layers_.size(); ++i) buffers_[i].resize(layers_[i].bias.size());
+  // a weight beyond float32's range stays in double
+  constexpr double kFloatWeightRange = 1e30;
+  for (const Layer& l : layers_) {
+    if (l.weights.cwiseAbs().maxCoeff() > kFloatWeightRange || l.bias.cwiseAbs().maxCoeff() > kFloatWeightRange) {
+      precision_ = Precision::kDouble;
+    }
+  }
+
+  // the float32 panels
+  int widest = n;
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    const Layer& l = layers_[i];
+    PanelLayer p;
+    p.rows = static_cast<int>(l.weights.rows());
+    p.cols = static_cast<int>(l.weights.cols());
+    p.padded_rows = (p.rows + 3) / 4 * 4;
+    p.activation = l.activation;
+    p.weights.assign(static_cast<std::size_t>(p.padded_rows) * p.cols, 0.0f);
+    p.bias.assign(static_cast<std::size_t>(p.padded_rows), 0.0f);
+    const int largest = i == 0 ? kDoublePanel : kFloatPanel;
+    for (int r0 = 0; r0 < p.padded_rows; r0 += panelHeight(p.padded_rows - r0, largest)) {
+      const int h = panelHeight(p.padded_rows - r0, largest);
+      float* panel = p.weights.data() + static_cast<std::size_t>(r0) * p.cols;
+      for (int c = 0; c < p.cols; ++c) {
+        for (int r = 0; r < h && r0 + r < p.rows; ++r) panel[c * h + r] = static_cast<float>(l.weights(r0 + r, c));
+      }
+    }
+    for (int r = 0; r < p.rows; ++r) p.bias[static_cast<std::size_t>(r)] = static_cast<float>(l.bias(r));
+    if (i == 0) {
+      first_bias_.assign(static_cast<std::size_t>(p.padded_rows), 0.0);
+      for (int r = 0; r < p.rows; ++r) first_bias_[static_cast<std::size_t>(r)] = l.bias(r);
+      first_out_.assign(static_cast<std::size_t>(p.padded_rows), 0.0);
+    }
+    widest = std::max(widest, p.padded_rows);
+    panels_.push_back(std::move(p));
+  }
+  z_.assign(static_cast<std::size_t>(n), 0.0);
+  nz_value_d_.assign(static_cast<std::size_t>(n), 0.0);
+  nz_value_f_.assign(static_cast<std::size_t>(widest), 0.0f);
+  nz_index_.assign(static_cast<std::size_t>(widest), 0);
+  act_[0].assign(static_cast<std::size_t>(widest), 0.0f);
+  act_[1].assign(static_cast<std::size_t>(widest), 0.0f);
 }
 
 int MlpNetwork::inputSize() const { return static_cast<int>(layers_.front().weights.cols()); }
 int MlpNetwork::outputSize() const { return static_cast<int>(layers_.back().weights.rows()); }
 
 void MlpNetwork::evaluate(const Eigen::VectorXd& in, Eigen::VectorXd& out) const noexcept {
+  if (precision_ == Precision::kDouble) {
+    evaluateDouble(in, out);
+  } else {
+    evaluateFloat(in, out);
+  }
+}
+
+void MlpNetwork::evaluateDouble(const Eigen::VectorXd& in, Eigen::VectorXd& out) const noexcept {
   out.resize(outputSize());
   const Eigen::VectorXd* x = nullptr;
   for (std::size_t i = 0; i < layers_.size(); ++i) {
@@ -70,6 +192,91 @@ void MlpNetwork::evaluate(const Eigen::VectorXd& in, Eigen::VectorXd& out) const
     x = &y;
   }
   out = *x;
+}
+
+void MlpNetwork::evaluateFloat(const Eigen::VectorXd& in, Eigen::VectorXd& out) const noexcept {
+  out.resize(outputSize());
+  // normalise; a non-finite input is flagged, a large one evaluated in double
+  const int n = inputSize();
+  bool finite = true, in_range = true;
+  for (int j = 0; j < n; ++j) {
+    const double z = (in[j] - input_mean_[j]) / input_std_[j];
+    z_[static_cast<std::size_t>(j)] = z;
+    finite = finite && std::isfinite(in[j]);
+    in_range = in_range && std::abs(z) <= kFloatInputRange;
+  }
+  if (!finite) {
+    out.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  if (!in_range) {
+    evaluateDouble(in, out);
+    return;
+  }
+  const std::size_t last = panels_.size() - 1;
+  // first layer: float weights, double accumulators
+  const PanelLayer& first = panels_[0];
+  int nnz = nonZeros(z_.data(), n, nz_index_.data(), nz_value_d_.data());
+  for (int r0 = 0; r0 < first.padded_rows;) {
+    const int h = panelHeight(first.padded_rows - r0, kDoublePanel);
+    const float* w = first.weights.data() + static_cast<std::size_t>(r0) * first.cols;
+    const double* b = first_bias_.data() + r0;
+    double* y = first_out_.data() + r0;
+    switch (h) {
+      case 16: mixedPanel<16>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y); break;
+      case 8: mixedPanel<8>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y); break;
+      default: mixedPanel<4>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y); break;
+    }
+    r0 += h;
+  }
+  // the output layer's activation in double
+  auto finish = [&](auto value, Activation act) {
+    for (int r = 0; r < static_cast<int>(out.size()); ++r) {
+      const double v = value(r);
+      out[r] = act == Activation::kTanh ? std::tanh(v) : act == Activation::kRelu ? std::max(v, 0.0) : v;
+    }
+  };
+  if (last == 0) {
+    finish([&](int r) { return first_out_[static_cast<std::size_t>(r)]; }, first.activation);
+    return;
+  }
+  // hidden activations in float32
+  auto activate = [](float* y, int rows, Activation act) {
+    if (act == Activation::kRelu) {
+      for (int r = 0; r < rows; ++r) y[r] = std::max(y[r], 0.0f);
+    } else if (act == Activation::kTanh) {
+      Eigen::Map<Eigen::ArrayXf> a(y, rows);
+      a = a.tanh();
+    }
+  };
+  float* x = act_[0].data();
+  for (int r = 0; r < first.rows; ++r) x[r] = static_cast<float>(first_out_[static_cast<std::size_t>(r)]);
+  activate(x, first.rows, first.activation);
+  int width = first.rows;
+  for (std::size_t i = 1; i <= last; ++i) {
+    const PanelLayer& l = panels_[i];
+    float* y = act_[i % 2].data();
+    nnz = nonZeros(x, width, nz_index_.data(), nz_value_f_.data());
+    for (int r0 = 0; r0 < l.padded_rows;) {
+      const int h = panelHeight(l.padded_rows - r0, kFloatPanel);
+      const float* w = l.weights.data() + static_cast<std::size_t>(r0) * l.cols;
+      const float* b = l.bias.data() + r0;
+      switch (h) {
+        case 32: floatPanel<32>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0); break;
+        case 16: floatPanel<16>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0); break;
+        case 8: floatPanel<8>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0); break;
+        default: floatPanel<4>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0); break;
+      }
+      r0 += h;
+    }
+    if (i == last) {
+      finish([&](int r) { return static_cast<double>(y[r]); }, l.activation);
+      return;
+    }
+    activate(y, l.rows, l.activation);
+    x = y;
+    width = l.rows;
+  }
 }
 
 std::string MlpNetwork::describe() const {
@@ -210,7 +417,10 @@ std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std
   if (root["input_mean"]) mean = readVector(root["input_mean"], path, "input_mean");
   if (root["input_std"]) stddev = readVector(root["input_std"], path, "input_std");
   try {
-    return std::make_unique<MlpNetwork>(std::move(layers), std::move(mean), std::move(stddev));
+    // a reward network's values are compared and ranked to 1e-9: double; a policy: float32
+    const bool reward = root["kind"] && root["kind"].IsScalar() && root["kind"].Scalar() == "reward";
+    return std::make_unique<MlpNetwork>(std::move(layers), std::move(mean), std::move(stddev),
+                                        reward ? MlpNetwork::Precision::kDouble : MlpNetwork::Precision::kFloat);
   } catch (const InvalidArgument& e) {
     throw ConfigError("policy file '" + path + "': " + e.what());
   }
