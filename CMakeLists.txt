@@ -51,6 +51,7 @@ add_library(cassie_irl_core
   src/sim/motor_model.cpp
   src/sim/motor_command_limits.cpp
   src/sim/terrain.cpp
+  src/sim/perturbation.cpp
   src/sim/sim_config.cpp
   src/sim/cassie_sim.cpp
   src/hw/sim_robot.cpp
@@ -62,6 +63,8 @@ add_library(cassie_irl_core
   src/gait/cassie_ik.cpp
   src/gait/reference_trajectory.cpp
   src/env/imitation.cpp
+  src/env/rollout.cpp
+  src/env/robustness.cpp
   src/env/rewards.cpp
   src/env/pelvis_height.cpp
   src/env/vec_env.cpp
@@ -92,6 +95,9 @@ target_link_libraries(make_gait cassie_irl_core)
 
 add_executable(eval_imitation src/apps/eval_imitation.cpp)
 target_link_libraries(eval_imitation cassie_irl_core)
+
+add_executable(eval_robustness src/apps/eval_robustness.cpp)
+target_link_libraries(eval_robustness cassie_irl_core)
 
 add_executable(eval_adaptation src/apps/eval_adaptation.cpp)
 target_link_libraries(eval_adaptation cassie_irl_core)
@@ -230,6 +236,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_fuzz_regressions.cpp
     test/test_provenance.cpp
     test/test_model_adapter.cpp
+    test/test_perturbation.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_core cassie_irl_core)
   # the adaptation study runner end to end (scripts/run_study.py driving train_sac and eval_adaptation)

@@ -16,6 +16,7 @@
 #include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/robustness.h"
 #include "cassie_irl/gait/gait_generator.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/sim_config.h"
@@ -245,6 +246,8 @@ TEST(ShippedConfigs, EveryFileLoadsThroughItsLoader) {
   load("config/sim.yaml", [](const std::string& p) { sim::loadSimConfig(p); });
   load("config/imitation.yaml", imitationEnv);
   load("config/adaptation/base.yaml", imitationEnv);
+  load("config/imitation_randomised.yaml", imitationEnv);
+  load("config/robustness/sweep.yaml", [](const std::string& p) { env::loadRobustnessPlan(p); });
   load("config/gait/walk.yaml", [](const std::string& p) { gait::loadGaitParams(p); });
   load("config/gait/stand.yaml", [](const std::string& p) { gait::loadGaitParams(p); });
   load("config/gait/walk.traj", [](const std::string& p) { gait::ReferenceTrajectory::load(p); });

@@ -28,17 +28,11 @@
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/rollout.h"
 
 using namespace cassie_irl;
 
 namespace {
-
-struct Episode {
-  int length = 0;
-  std::string ended = "time limit";
-  double ret = 0.0, joint = 0.0, com = 0.0, orient = 0.0;
-  double speed = 0.0;  // forward CoM speed (m/s)
-};
 
 double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
 
@@ -91,7 +85,6 @@ int main(int argc, char** argv) {
                 << ec.action_scale << "; using the policy's\n";
     }
     env::ImitationEnv env(ec);
-    const double dt = ec.sim.control_steps * env.sim().physicsTimestep();
     const double ref_speed = env.reference().forward_progression / env.reference().period();
     const double r_max = ec.reward.maximum();
 
@@ -103,54 +96,33 @@ int main(int argc, char** argv) {
       trace << "episode,step,phase,reward,joint,com,orient,pelvis_x,pelvis_y,pelvis_z,com_x,com_vx\n";
     }
 
-    Eigen::VectorXd obs(env::kObsDim), out(env::kActDim);
-    env::Action a{};
-    std::vector<Episode> eps;
+    std::vector<env::EpisodeSummary> eps;
     for (int e = 0; e < episodes; ++e) {
-      Episode ep;
-      env.reset(obs.data());
-      const double x0 = env.sim().sensors().com_position[0];
-      for (;;) {
-        net->evaluate(obs, out);
-        for (int k = 0; k < env::kActDim; ++k) a[k] = scale * out(k);
-        const env::StepResult r = env.step(a, obs.data());
+      int step = 0;
+      const env::EpisodeSummary ep = env::runEpisode(env, *net, scale, [&](const env::StepResult&) {
+        ++step;
+        if (!trace_file) return;
         const env::ImitationTerms& t = env.lastTerms();
         const sim::SensorSnapshot& s = env.sim().sensors();
-        ++ep.length;
-        ep.ret += t.total;
-        ep.joint += t.joint;
-        ep.com += t.com;
-        ep.orient += t.orient;
-        if (trace_file) {
-          trace << e << "," << ep.length << "," << env.phase() << "," << t.total << "," << t.joint << "," << t.com
-                << "," << t.orient << "," << s.pelvis_position[0] << "," << s.pelvis_position[1] << ","
-                << s.pelvis_position[2] << "," << s.com_position[0] << "," << s.com_velocity[0] << "\n";
-        }
-        if (r.terminated) {
-          const double ground = env.sim().heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
-          if (s.pelvis_position[2] - ground < ec.min_height) ep.ended = "fell (pelvis low)";
-          else if (t.total < ec.min_reward) ep.ended = "r_I below min_reward";
-          else ep.ended = "simulation unstable";
-          break;
-        }
-        if (r.truncated) break;
-      }
-      ep.speed = (env.sim().sensors().com_position[0] - x0) / (ep.length * dt);
+        trace << e << "," << step << "," << env.phase() << "," << t.total << "," << t.joint << "," << t.com << ","
+              << t.orient << "," << s.pelvis_position[0] << "," << s.pelvis_position[1] << "," << s.pelvis_position[2]
+              << "," << s.com_position[0] << "," << s.com_velocity[0] << "\n";
+      });
       eps.push_back(ep);
       std::cout << std::fixed << std::setprecision(3) << "episode " << e << ": " << ep.length << " steps, "
-                << ep.ended << ", return " << ep.ret << ", mean r_I " << ep.ret / ep.length << " (joint "
+                << ep.ended << ", return " << ep.r_i << ", mean r_I " << ep.meanReward() << " (joint "
                 << ep.joint / ep.length << ", com " << ep.com / ep.length << ", orient " << ep.orient / ep.length
                 << "), speed " << ep.speed << " m/s\n";
     }
 
     std::vector<double> rets, per_step, speeds, lengths;
     int falls = 0;
-    for (const Episode& ep : eps) {
-      rets.push_back(ep.ret);
-      per_step.push_back(ep.ret / ep.length);
+    for (const env::EpisodeSummary& ep : eps) {
+      rets.push_back(ep.r_i);
+      per_step.push_back(ep.meanReward());
       speeds.push_back(ep.speed);
       lengths.push_back(ep.length);
-      if (ep.ended != "time limit") ++falls;
+      if (ep.fell) ++falls;
     }
     const double mean_r = mean(per_step), mean_speed = mean(speeds);
     const bool ok_falls = falls == 0;

@@ -27,6 +27,13 @@ double quatDistance(const sim::Quat& q, const Eigen::Vector4d& r) {
   return std::sqrt(std::min(plus, minus));
 }
 
+// the randomisation's draws: a stream of their own, so that turning randomisation on leaves the
+// episodes' start phases and maps as they were
+std::mt19937_64 randomisationStream(std::uint64_t seed) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), 0x7a11d0u};
+  return std::mt19937_64(seq);
+}
+
 }  // namespace
 
 ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::ReferenceSample& ref,
@@ -105,7 +112,8 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
   const YAML::Node n = loadYamlFile(path, "imitation env config");
   // the keys this loader owns, checked before any is read (reward_terms' own keys: rewards.cpp)
   checkKeys(n, {"sim_config", "trajectory", "episode_steps", "min_height", "min_reward", "random_phase",
-                "action_scale", "seed", "reward", "reward_terms", "terrain", "terrain_maps", "terrain_mix"},
+                "action_scale", "seed", "reward", "reward_terms", "terrain", "terrain_maps", "terrain_mix",
+                "randomisation"},
             path);
   checkKeys(n["reward"], {"c_joint", "c_com", "c_orient", "joint_scale", "joint_weights", "com_scale", "orient_scale"},
             path, "reward.");
@@ -165,6 +173,31 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
       throw ConfigError("config '" + path + "': terrain_mix must be a list of terrain names");
     }
   }
+  if (const YAML::Node dr = n["randomisation"]; dr && !dr.IsNull()) {
+    std::vector<std::string> names;
+    for (const sim::PerturbationParameter& p : sim::perturbationParameters()) names.emplace_back(p.name);
+    checkKeys(dr, names, path, "randomisation.");
+    for (const auto& kv : dr) {
+      RandomisationRange range;
+      range.parameter = kv.first.as<std::string>();
+      const std::string key = "randomisation." + range.parameter;
+      std::vector<double> bounds;
+      try {
+        bounds = kv.second.as<std::vector<double>>();
+      } catch (const YAML::Exception&) {
+      }
+      if (bounds.size() != 2 || !(bounds[0] <= bounds[1])) {
+        throw ConfigError("config '" + path + "': " + key + " must be a range [lo, hi] of two numbers with lo <= hi");
+      }
+      sim::Perturbation probe;
+      sim::setPerturbationParameter(probe, range.parameter, bounds[0], "config '" + path + "' " + key + "[0]");
+      sim::setPerturbationParameter(probe, range.parameter, bounds[1], "config '" + path + "' " + key + "[1]");
+      range.lo = bounds[0];
+      range.hi = bounds[1];
+      if (log) *log << "  " << key << ": [" << range.lo << ", " << range.hi << "]\n";
+      c.randomisation.ranges.push_back(range);
+    }
+  }
   // sim_config is a reference inside the file: package-relative
   c.sim = sim::loadSimConfig(sim::resolvePackagePath(sim_path), log);
   if (!c.terrain.empty() && c.terrain != "mixed") {
@@ -178,6 +211,15 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
   return c;
 }
 
+sim::Perturbation DomainRandomisation::draw(const sim::Perturbation& base, std::mt19937_64& rng) const {
+  sim::Perturbation p = base;
+  for (const RandomisationRange& r : ranges) {
+    const double v = r.lo == r.hi ? r.lo : std::uniform_real_distribution<double>(r.lo, r.hi)(rng);
+    sim::setPerturbationParameter(p, r.parameter, v, "randomisation");
+  }
+  return p;
+}
+
 ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
                            std::shared_ptr<const gait::ReferenceTrajectory> reference)
     : config_(config),
@@ -186,6 +228,7 @@ ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
                                  gait::ReferenceTrajectory::load(sim::resolvePackagePath(config.trajectory)))),
       sim_(config.sim),
       rng_(config.seed),
+      randomisation_rng_(randomisationStream(config.seed)),
       height_(sim_.modelFile()),  // the model the simulation runs (an adapted one with model_map)
       // the reference in the simulated model's qpos layout (remapped by joint name or refused)
       // before anything indexes it with sim_.index()
@@ -208,7 +251,9 @@ const gait::ReferenceSample& ImitationEnv::nextReference() const {
 }
 
 void ImitationEnv::observe(double* obs) {
-  buildImitationObservation(sim_.sensors(), height_(sim_.sensors()), nextReference(), sim_.index(), obs_.data());
+  // what the robot reports (delayed, noisy under a perturbation); the rewards judge the truth
+  const sim::SensorSnapshot& seen = sim_.observed();
+  buildImitationObservation(seen, height_(seen), nextReference(), sim_.index(), obs_.data());
   std::copy(obs_.begin(), obs_.end(), obs);
 }
 
@@ -235,6 +280,10 @@ void ImitationEnv::reset(double* obs) {
   phase_ = config_.random_phase ? std::uniform_int_distribution<int>(0, n - 1)(rng_) : 0;
   cycles_ = 0;
   steps_ = 0;
+  pushed_at_ = -1;
+  if (config_.randomisation.enabled()) {
+    sim_.setPerturbation(config_.randomisation.draw(config_.sim.perturbation, randomisation_rng_), randomisation_rng_());
+  }
   const gait::ReferenceSample& s = reference_->samples[phase_];
   gait::placeOnReference(sim_, s);
   observe(obs);
@@ -273,6 +322,7 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
   // the policy node clamps its targets to the joint limits: so does training
   const sim::MotorCommand command = gait::referenceCommand(ref, delta_a.data(), &lower_, &upper_);
   sim_.setTarget(command);
+  schedulePush(next);
   const sim::StepStatus status = sim_.stepControl();
   phase_ = next;
   ++steps_;
@@ -292,6 +342,22 @@ StepResult ImitationEnv::step(const Action& delta_a, double* obs) {
   r.truncated = !r.terminated && steps_ >= config_.episode_steps;
   observe(obs);
   return r;
+}
+
+void ImitationEnv::schedulePush(int next_phase) {
+  const sim::Perturbation& p = sim_.perturbation();
+  if (p.push_impulse <= 0 || pushed_at_ >= 0) return;
+  const double dt = config_.sim.control_steps * sim_.physicsTimestep();
+  const int n = reference_->size();
+  const int phase = std::min(n - 1, static_cast<int>(p.push_phase * n));
+  if (steps_ * dt < p.push_time || next_phase != phase) return;
+  // the direction from the robot's heading (the pelvis's yaw), counter-clockwise
+  const sim::Quat& q = sim_.sensors().pelvis_orientation;
+  const double yaw = std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+  const double angle = yaw + p.push_direction * M_PI / 180.0;
+  const double force = p.push_impulse / p.push_duration;
+  sim_.push({force * std::cos(angle), force * std::sin(angle), 0.0}, p.push_duration);
+  pushed_at_ = steps_;
 }
 
 }  // namespace cassie_irl::env

@@ -1,5 +1,7 @@
 #include "cassie_irl/sim/cassie_sim.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,6 +40,33 @@ void physicsStep(const mjModel* m, mjData* d) {
   mj_Euler(m, d);
 }
 
+// a point mass rigidly added to a body: its mass, centre of mass and principal inertia (the
+// combined inertia tensor about the new centre of mass, diagonalised) change
+void addPointMass(mjModel* m, int body, double mass, const Eigen::Vector3d& at) {
+  const double m0 = m->body_mass[body];
+  const Eigen::Vector3d c0(m->body_ipos + 3 * body);
+  mjtNum r[9];
+  mju_quat2Mat(r, m->body_iquat + 4 * body);
+  const Eigen::Matrix3d rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r);
+  const Eigen::Vector3d principal(m->body_inertia + 3 * body);
+  const double total = m0 + mass;
+  const Eigen::Vector3d c = (m0 * c0 + mass * at) / total;
+  auto shifted = [](double mm, const Eigen::Vector3d& d) {
+    return Eigen::Matrix3d(mm * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  const Eigen::Matrix3d inertia =
+      rot * principal.asDiagonal() * rot.transpose() + shifted(m0, c0 - c) + shifted(mass, at - c);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) *= -1.0;
+  mju_mat2Quat(m->body_iquat + 4 * body, axes.data());
+  for (int a = 0; a < 3; ++a) {
+    m->body_inertia[3 * body + a] = eig.eigenvalues()(a);
+    m->body_ipos[3 * body + a] = c(a);
+  }
+  m->body_mass[body] = total;
+}
+
 }  // namespace
 
 CassieSim::CassieSim(const SimConfig& config)
@@ -54,10 +83,63 @@ CassieSim::CassieSim(const SimConfig& config)
       config_.model_map.empty() ? model_file_ : model_file_ + " (adapted from " + config_.model_path + ")",
       config_.model_map);
   data_ = model::makeData(model_.get());
+  nominal_ = model::copyModel(model_.get());
   terrain_type_ = terrainFromName(config_.terrain);
   computeStandingQpos();
   applyTerrain();
+  setPerturbation(config_.perturbation, config_.noise.seed);
   reset();
+}
+
+void CassieSim::setPerturbation(const Perturbation& p, std::uint64_t seed) {
+  validatePerturbation(p, "the simulation's perturbation");
+  perturbation_ = p;
+  sensing_rng_.seed(seed);
+  applyModelPerturbation();
+  const double dt = physicsTimestep();
+  const int delay = p.motor_delay < 0 ? config_.motor.delay_steps : static_cast<int>(std::lround(p.motor_delay * 1e-3 / dt));
+  motors_.setPerturbation(p.motor_strength, p.pd_gain_scale, delay);
+  observation_delay_steps_ = static_cast<int>(std::lround(p.observation_delay * 1e-3 / dt));
+}
+
+void CassieSim::applyModelPerturbation() {
+  mjModel* m = model_.get();
+  const mjModel* n = nominal_.get();
+  const Perturbation& p = perturbation_;
+  std::copy_n(n->body_mass, m->nbody, m->body_mass);
+  std::copy_n(n->body_inertia, 3 * m->nbody, m->body_inertia);
+  std::copy_n(n->body_ipos, 3 * m->nbody, m->body_ipos);
+  std::copy_n(n->body_iquat, 4 * m->nbody, m->body_iquat);
+  std::copy_n(n->geom_friction, 3 * m->ngeom, m->geom_friction);
+  std::copy_n(n->jnt_stiffness, m->njnt, m->jnt_stiffness);
+  for (int b = 1; b < m->nbody; ++b) {
+    m->body_mass[b] *= p.mass_scale;
+    for (int a = 0; a < 3; ++a) m->body_inertia[3 * b + a] *= p.mass_scale;
+  }
+  if (p.payload_mass > 0) {
+    addPointMass(m, index_.pelvis_body, p.payload_mass, Eigen::Vector3d(p.payload_x, p.payload_y, p.payload_z));
+  }
+  // 1 keeps the model's own coefficients; another value is every contact's (MuJoCo takes the
+  // larger of the two geoms' coefficients)
+  if (p.friction != 1.0) {
+    for (int g = 0; g < m->ngeom; ++g) m->geom_friction[3 * g] = p.friction;
+  }
+  for (int j = 0; j < m->njnt; ++j) m->jnt_stiffness[j] *= p.spring_stiffness;
+  // the quantities MuJoCo derives from the masses (subtree masses, the constraint solver's
+  // inverse weights), recomputed as the compiler did; also on the way back to the nominal masses
+  if (p.changesMass() || mass_changed_) mj_setConst(m, data_.get());
+  mass_changed_ = p.changesMass();
+}
+
+void CassieSim::push(const Vec3& force, double duration) {
+  mjData* d = data_.get();
+  const int b = index_.pelvis_body;
+  for (int a = 0; a < 3; ++a) {
+    d->xfrc_applied[6 * b + a] = std::isfinite(force[a]) ? force[a] : 0.0;
+    d->xfrc_applied[6 * b + 3 + a] = 0.0;
+  }
+  const double steps = std::isfinite(duration) ? duration / physicsTimestep() : 0.0;
+  push_steps_left_ = static_cast<int>(std::clamp(std::lround(steps), 1L, 1000000L));
 }
 
 void CassieSim::computeStandingQpos() {
@@ -106,6 +188,8 @@ void CassieSim::reset(const ResetOptions& options) {
   pelvis[3] = std::cos(options.yaw / 2);
   pelvis[6] = std::sin(options.yaw / 2);
   motors_.reset();
+  push_steps_left_ = 0;
+  physics_steps_ = 0;
   target_ = standingTarget();
   last_error_.clear();
   m->eq_active[index_.gantry_eq] = 0;
@@ -116,6 +200,7 @@ void CassieSim::reset(const ResetOptions& options) {
   }
   mj_forward(m, d);
   snapshot_ = SensorSnapshot{};
+  startObservations();
   takeSnapshot();
 }
 
@@ -142,11 +227,28 @@ void CassieSim::resetToState(const std::vector<double>& qpos, const std::vector<
   pelvis[2] += heightfield_.heightAt(pelvis[0], pelvis[1]);
   m->eq_active[index_.gantry_eq] = 0;
   motors_.reset();
+  push_steps_left_ = 0;
+  physics_steps_ = 0;
   target_ = target;
   last_error_.clear();
   mj_forward(m, d);
   snapshot_ = SensorSnapshot{};
+  startObservations();
   takeSnapshot();
+}
+
+void CassieSim::startObservations() {
+  pending_.clear();
+  if (!perturbation_.changesSensing()) return;
+  // this episode's biases: every encoder off by +-encoder_bias, the orientation tilted about a
+  // horizontal axis, the velocity estimate off in a horizontal direction
+  const Perturbation& p = perturbation_;
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
+  std::bernoulli_distribution sign(0.5);
+  for (double& offset : encoder_offset_) offset = sign(sensing_rng_) ? p.encoder_bias : -p.encoder_bias;
+  const double a = angle(sensing_rng_), b = angle(sensing_rng_);
+  tilt_axis_ = {std::cos(a), std::sin(a), 0.0};
+  velocity_offset_ = {p.velocity_bias * std::cos(b), p.velocity_bias * std::sin(b), 0.0};
 }
 
 MotorCommand CassieSim::standingTarget() const {
@@ -207,6 +309,19 @@ StepStatus CassieSim::stepPhysics(int n) {
     } else {
       physicsStep(m, d);
     }
+    ++physics_steps_;
+    if (push_steps_left_ > 0 && --push_steps_left_ == 0) {
+      std::fill_n(d->xfrc_applied + 6 * index_.pelvis_body, 6, 0.0);
+    }
+    // a delayed observation: the reading the controller will receive observation_delay later, at
+    // the end of a control period
+    const int delay = observation_delay_steps_;
+    if (delay > 0 && perturbation_.changesSensing() &&
+        (physics_steps_ + static_cast<std::uint64_t>(delay)) % static_cast<std::uint64_t>(config_.control_steps) == 0) {
+      SensorSnapshot reading = snapshot_;
+      readSensors(reading);
+      pending_.emplace_back(physics_steps_, std::move(reading));
+    }
   }
   StepStatus status = StepStatus::kOk;
   if (d->warning[mjWARN_BADQACC].number > bad_before || !stateFinite()) {
@@ -231,11 +346,57 @@ bool CassieSim::stateFinite() const {
 }
 
 void CassieSim::takeSnapshot() {
+  readSensors(snapshot_);
+  if (!perturbation_.changesSensing()) return;
+  if (observation_delay_steps_ == 0) {
+    observed_ = snapshot_;
+  } else {
+    if (physics_steps_ == 0) pending_.emplace_back(0, snapshot_);
+    // the newest reading at least the delay old (the episode's first before that much time)
+    const std::int64_t wanted = static_cast<std::int64_t>(physics_steps_) - observation_delay_steps_;
+    while (pending_.size() > 1 && static_cast<std::int64_t>(pending_[1].first) <= wanted) pending_.pop_front();
+    observed_ = pending_.front().second;
+  }
+  perturbObservation(observed_);
+}
+
+void CassieSim::perturbObservation(SensorSnapshot& s) {
+  const Perturbation& p = perturbation_;
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (std::size_t j = 0; j < kNumJoints; ++j) {
+    s.q[j] += encoder_offset_[j] + (p.encoder_noise > 0 ? p.encoder_noise * n(sensing_rng_) : 0.0);
+    if (p.encoder_velocity_noise > 0) s.qd[j] += p.encoder_velocity_noise * n(sensing_rng_);
+  }
+  if (p.imu_bias > 0 || p.imu_noise > 0) {
+    // a small rotation of the estimate, world frame: the bias tilt and the reading's noise
+    mjtNum v[3];
+    for (int a = 0; a < 3; ++a) v[a] = p.imu_bias * tilt_axis_[a] + (p.imu_noise > 0 ? p.imu_noise * n(sensing_rng_) : 0.0);
+    const mjtNum angle = mju_normalize3(v);
+    if (angle > 0) {
+      mjtNum dq[4], out[4];
+      mju_axisAngle2Quat(dq, v, angle);
+      mju_mulQuat(out, dq, s.pelvis_orientation.data());
+      std::copy_n(out, 4, s.pelvis_orientation.begin());
+      mju_mulQuat(out, dq, s.imu_orientation.data());
+      std::copy_n(out, 4, s.imu_orientation.begin());
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (p.gyro_noise > 0) {
+      const double e = p.gyro_noise * n(sensing_rng_);
+      s.pelvis_angular_velocity[a] += e;
+      s.imu_gyro[a] += e;
+    }
+    s.pelvis_linear_velocity[a] +=
+        velocity_offset_[a] + (p.velocity_noise > 0 ? p.velocity_noise * n(sensing_rng_) : 0.0);
+  }
+}
+
+void CassieSim::readSensors(SensorSnapshot& s) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   // mj_step leaves sensors at the start of the last step: refresh them at the current state
   mj_forward(m, d);
-  SensorSnapshot& s = snapshot_;
   s.time = d->time;
   s.on_gantry = onGantry();
   for (std::size_t j = 0; j < kNumJoints; ++j) {

@@ -81,6 +81,18 @@ MotorModel::MotorModel(const MotorModelConfig& config) : config_(config) {
   reset();
 }
 
+void MotorModel::setPerturbation(double strength, double gain_scale, int delay_steps) {
+  if (!(strength >= 0) || !(gain_scale >= 0) || delay_steps < 0) {
+    throw InvalidArgument("motor perturbation needs strength >= 0, gain scale >= 0 and delay >= 0 steps, got " +
+                          std::to_string(strength) + ", " + std::to_string(gain_scale) + ", " +
+                          std::to_string(delay_steps));
+  }
+  strength_ = strength;
+  gain_scale_ = gain_scale;
+  delay_line_.assign(static_cast<std::size_t>(delay_steps) + 1, MotorArray{});
+  reset();
+}
+
 void MotorModel::reset() {
   for (auto& slot : delay_line_) slot.fill(0.0);
   head_ = 0;
@@ -92,13 +104,15 @@ void MotorModel::update(const MotorCommand& target, const double* joint_q, const
   MotorArray& slot = delay_line_[head_];
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     const model::MotorSpec& spec = model::motorSpec(k);
-    const double tau = target.kp[k] * (target.q[k] - joint_q[k]) +
-                       target.kd[k] * (target.qd[k] - joint_qd[k]) + target.tau_ff[k];
-    double limit = spec.motor_torque_limit;
+    const double tau = gain_scale_ * (target.kp[k] * (target.q[k] - joint_q[k]) +
+                                      target.kd[k] * (target.qd[k] - joint_qd[k])) +
+                       target.tau_ff[k];
+    const double tmax = strength_ * spec.motor_torque_limit;
+    double limit = tmax;
     if (config_.speed_limit) {
       const double w = std::abs(joint_qd[k] * spec.gear);
       const double wmax = spec.no_load_rpm * kRpmToRadPerSec;
-      limit = std::clamp(2.0 * spec.motor_torque_limit * (1.0 - w / wmax), 0.0, limit);
+      limit = std::clamp(2.0 * tmax * (1.0 - w / wmax), 0.0, limit);
     }
     slot[k] = std::clamp(tau / spec.gear, -limit, limit);
   }

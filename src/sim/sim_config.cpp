@@ -154,7 +154,8 @@ SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   // the keys of each section, checked before any is read: a misspelt key is refused, not
   // silently left at its default
-  checkKeys(root, {"model_path", "model_map", "control_steps", "motor", "terrain", "noise", "standing", "gantry"}, path);
+  checkKeys(root, {"model_path", "model_map", "control_steps", "motor", "terrain", "noise", "standing", "gantry", "perturbation"},
+            path);
   checkKeys(root["motor"], {"delay_steps", "speed_limit"}, path, "motor.");
   checkKeys(root["terrain"],
             {"name", "seed", "random_cap", "gradual_cap", "gravel_cap", "sine_cap", "spawn_radius", "blend_width"},
@@ -189,6 +190,7 @@ SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   r.read("standing.ground_clearance", c.standing.ground_clearance);
   r.read("gantry.start_held", c.start_on_gantry);
   r.read("gantry.lift", c.gantry_lift);
+  c.perturbation = readPerturbation(root["perturbation"], c.perturbation, path, "perturbation.", log);
 
   // ranges: NaN, inf and values the simulation cannot use are refused, naming the range
   requireRange(c.control_steps, 1, 1000, path, "control_steps", "physics steps of 0.5 ms");

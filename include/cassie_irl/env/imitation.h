@@ -110,6 +110,21 @@ enum class TerrainMaps {
   kPerEpisode,  // a fresh map every episode from the training stream (trainingMapSeed)
 };
 
+// Domain randomisation: every episode draws each named parameter of sim/perturbation.h uniformly
+// from its [lo, hi] (on top of the sim config's `perturbation:`), from a stream seeded by the
+// env's seed; the env config's `randomisation:` section, e.g.
+//   randomisation: {mass_scale: [0.85, 1.15], motor_delay: [3, 10], push_impulse: [0, 3]}
+struct RandomisationRange {
+  std::string parameter;
+  double lo = 0.0, hi = 0.0;
+};
+struct DomainRandomisation {
+  std::vector<RandomisationRange> ranges;
+  bool enabled() const { return !ranges.empty(); }
+  // a perturbation drawn from the ranges on top of base
+  sim::Perturbation draw(const sim::Perturbation& base, std::mt19937_64& rng) const;
+};
+
 struct ImitationEnvConfig {
   sim::SimConfig sim;
   std::string trajectory = "config/gait/walk.traj";
@@ -127,6 +142,7 @@ struct ImitationEnvConfig {
   // maps from the evaluation stream: episode e of this env runs on evaluationMapSeed(first_eval_map + e)
   bool evaluation_maps = false;
   std::uint64_t first_eval_map = 0;
+  DomainRandomisation randomisation;  // none by default
 };
 
 // reads the env keys (and the sim config file it names) from YAML; throws ConfigError
@@ -158,6 +174,8 @@ class ImitationEnv : public Env {
   const std::string& mapTerrain() const { return map_terrain_; }
   std::uint64_t mapSeed() const { return map_seed_; }
   std::uint64_t episodes() const { return episodes_; }
+  // the control step of this episode at which the perturbation's push started (-1: none yet)
+  int pushedAt() const { return pushed_at_; }
   int phase() const { return phase_; }
   int steps() const { return steps_; }
   const sim::CassieSim& sim() const { return sim_; }
@@ -170,11 +188,14 @@ class ImitationEnv : public Env {
  private:
   void observe(double* obs);
   void drawMap();
+  void schedulePush(int next_phase);
 
   ImitationEnvConfig config_;
   std::shared_ptr<const gait::ReferenceTrajectory> reference_;
   sim::CassieSim sim_;
   std::mt19937_64 rng_;
+  std::mt19937_64 randomisation_rng_;
+  int pushed_at_ = -1;
   int phase_ = 0;    // index of the current reference sample
   int cycles_ = 0;   // completed cycles since reset (x offset = cycles * progression)
   int steps_ = 0;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <random>
 #include <string>
@@ -12,6 +13,7 @@
 #include "cassie_irl/model/cassie_index.h"
 #include "cassie_irl/model/mujoco_model.h"
 #include "cassie_irl/sim/motor_model.h"
+#include "cassie_irl/sim/perturbation.h"
 #include "cassie_irl/sim/sim_config.h"
 #include "cassie_irl/sim/terrain.h"
 
@@ -88,6 +90,24 @@ class CassieSim {
   // integrates n physics steps under the PD/motor loop and takes the snapshot
   StepStatus stepPhysics(int n);
 
+  // perturbs the robot and its sensing (sim/perturbation.h; the constructor applies the config's
+  // `perturbation`): the model's masses, friction and springs and the drives change now, and hold
+  // from the next reset() / resetToState() on (call one next: the change clears the motors' delay
+  // line and the state); `seed` draws the sensing noise and the per-episode biases. The nominal
+  // Perturbation{} restores the model as loaded, with bit-identical dynamics. Throws ConfigError
+  // naming the parameter for a value out of its range.
+  void setPerturbation(const Perturbation& p, std::uint64_t seed = 0);
+  const Perturbation& perturbation() const { return perturbation_; }
+  // the reading a controller receives: sensors() observation_delay ago (the reset state before
+  // that much time has passed), with the perturbation's encoder, IMU and velocity noise and bias;
+  // sensors() itself when the perturbation changes no sensing. Only the controller's view: rewards
+  // and terminations judge sensors().
+  const SensorSnapshot& observed() const { return perturbation_.changesSensing() ? observed_ : snapshot_; }
+  // a force on the pelvis's centre of mass (world frame, N) for `duration` s of physics steps from
+  // the next step on (a push: impulse = force x duration); reset() cancels it
+  void push(const Vec3& force, double duration);
+  bool pushing() const { return push_steps_left_ > 0; }
+
   void holdOnGantry();   // weld the pelvis where it is now
   void releaseGantry();
   bool onGantry() const;
@@ -116,6 +136,10 @@ class CassieSim {
   void applyTerrain();
   void computeStandingQpos();
   void takeSnapshot();
+  void readSensors(SensorSnapshot& s);
+  void startObservations();
+  void perturbObservation(SensorSnapshot& s);
+  void applyModelPerturbation();
   bool stateFinite() const;
 
   SimConfig config_;
@@ -130,6 +154,18 @@ class CassieSim {
   std::vector<mjtNum> standing_qpos_;  // at the origin, feet on z = 0
   std::mt19937_64 noise_rng_;
   SensorSnapshot snapshot_;
+  // perturbation: the model as loaded, the delayed readings (physics step, reading), the draws
+  model::MjModelPtr nominal_;
+  Perturbation perturbation_;
+  int observation_delay_steps_ = 0;
+  std::uint64_t physics_steps_ = 0;  // since the last reset
+  std::deque<std::pair<std::uint64_t, SensorSnapshot>> pending_;
+  SensorSnapshot observed_;
+  std::mt19937_64 sensing_rng_;
+  JointArray encoder_offset_{};
+  Vec3 tilt_axis_{1, 0, 0}, velocity_offset_{};
+  int push_steps_left_ = 0;
+  bool mass_changed_ = false;
   std::string last_error_;
   std::array<double, model::kNumMotors> q_motor_{}, qd_motor_{}, ctrl_{};
   bool profiling_ = false;

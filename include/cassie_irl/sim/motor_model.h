@@ -46,6 +46,11 @@ class MotorModel {
   explicit MotorModel(const MotorModelConfig& config = {});
 
   void reset();
+  // a drive that differs from the commanded one (sim/perturbation.h): torque limits x strength,
+  // kp and kd x gain_scale, and a torque delay of delay_steps physics steps (the delay line is
+  // emptied: call between episodes). Throws InvalidArgument on a negative value.
+  void setPerturbation(double strength, double gain_scale, int delay_steps);
+  int delaySteps() const { return static_cast<int>(delay_line_.size()) - 1; }
   // one PD/motor update: joint-side position/velocity of the 10 motor joints in, motor-side
   // torque commands (MuJoCo ctrl) out
   void update(const MotorCommand& target, const double* joint_q, const double* joint_qd,
@@ -55,6 +60,7 @@ class MotorModel {
 
  private:
   MotorModelConfig config_;
+  double strength_ = 1.0, gain_scale_ = 1.0;
   std::vector<MotorArray> delay_line_;  // ring buffer of motor-side torques
   std::size_t head_ = 0;
   MotorArray delivered_{};

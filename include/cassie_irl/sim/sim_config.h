@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cassie_irl/sim/motor_model.h"
+#include "cassie_irl/sim/perturbation.h"
 #include "cassie_irl/sim/terrain.h"
 
 namespace cassie_irl::sim {
@@ -43,6 +44,8 @@ struct SimConfig {
   StandingPose standing;
   bool start_on_gantry = true;  // reset() hangs the pelvis on the gantry
   double gantry_lift = 0.0;     // pelvis height above the standing height while held (m)
+  // the robot and its sensing perturbed (sim/perturbation.h); default: the model as it is
+  Perturbation perturbation;
 };
 
 // reads a YAML file; every key is optional (defaults above). Writes each value to log, marking
