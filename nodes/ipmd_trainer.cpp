@@ -26,6 +26,7 @@
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/ros/demonstrations.h"
+#include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/graph_source.h"
 #include "cassie_irl/ros/params.h"
 #include "cassie_irl/sim/sim_config.h"
@@ -68,8 +69,10 @@ int main(int argc, char** argv) {
     p.read("restart", restart);
     p.read("reward_topic", reward_topic);
     p.read("policy_topic", policy_topic);
-    p.read("trajectory", reader.trajectory);
-    p.read("start_phase", reader.start_phase);
+    env::StreamViewFiles files = graph::streamViewFiles(reader);  // action_scale: the env config's, below
+    graph::readStreamViewParams(p, files, false);
+    reader.trajectory = files.trajectory;
+    reader.start_phase = files.start_phase;
     p.read("source", source_kind);
     p.read("bridge_ns", gc.ns);
     p.require(source_kind == "inprocess" || source_kind == "graph", "source", "inprocess or graph");
@@ -97,12 +100,9 @@ int main(int argc, char** argv) {
     auto publish = [&](const rl::IrlCheckpoint& k) {
       for (const auto& [pub, kind, file] : {std::make_tuple(&reward_pub, "reward", k.reward_file),
                                             std::make_tuple(&policy_pub, "policy", k.policy_file)}) {
+        const ros::Time stamp = ros::Time::now();
         NetworkWeights w;
-        w.header.stamp = ros::Time::now();
-        w.kind = kind;
-        w.version = k.version;
-        w.trained_steps = static_cast<std::uint64_t>(k.steps);
-        w.yaml = readFile(file);
+        graph::createNetworkWeightsMsg(kind, k.version, static_cast<std::uint64_t>(k.steps), readFile(file), stamp, w);
         pub->publish(w);
       }
       ROS_INFO_STREAM("ipmd_trainer: published weights version " << k.version << " at " << k.steps << " samples");

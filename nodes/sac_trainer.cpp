@@ -25,6 +25,7 @@
 #include "cassie_irl/common/files.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/graph_source.h"
 #include "cassie_irl/ros/params.h"
 #include "cassie_irl/sim/sim_config.h"
@@ -90,15 +91,12 @@ int main(int argc, char** argv) {
                                         {"version", std::to_string(version)},
                                         {"trained_steps", std::to_string(trained)},
                                         {"trained_by", "sac_trainer " + config + " (commit " + gitCommit() + ")"}});
-      NetworkWeights w;
-      w.header.stamp = ros::Time::now();
-      w.kind = "policy";
-      w.version = version;
-      w.trained_steps = static_cast<std::uint64_t>(trained);
+      const ros::Time stamp = ros::Time::now();
       std::ifstream f(policy_file);
       std::stringstream text;
       text << f.rdbuf();
-      w.yaml = text.str();
+      NetworkWeights w;
+      graph::createNetworkWeightsMsg("policy", version, static_cast<std::uint64_t>(trained), text.str(), stamp, w);
       policy_pub.publish(w);
       ROS_INFO_STREAM("sac_trainer: published policy version " << version << " at " << trained << " samples");
     };

@@ -10,7 +10,7 @@
 
 #include "cassie_irl/analysis/reward_analysis.h"
 #include "cassie_irl/common/errors.h"
-#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/sim/sim_config.h"
 #include "stream_fixture.h"
 
@@ -21,13 +21,8 @@ namespace {
 
 const char* kReward = "test/data/reward_small_a.yaml";
 
-env::ImitationStreamView makeView() {
-  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-  return env::ImitationStreamView(std::make_shared<const gait::ReferenceTrajectory>(
-                                      gait::ReferenceTrajectory::load(sim::resolvePath("config/gait/walk.traj"))),
-                                  model::CassieIndex::resolve(lm.model.get(), false), ec.action_scale, 0, ec.reward);
-}
+// config/imitation.yaml, urdf/cassie.xml, config/gait/walk.traj, start phase 0
+env::ImitationStreamView makeView() { return env::loadStreamView({}).view; }
 
 // a small model: the tests check the plumbing, not the fit
 ValueDecompositionConfig smallModel(MixerType mixer) {

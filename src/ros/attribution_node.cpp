@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
-#include "cassie_irl/model/mujoco_model.h"
 #include "cassie_irl/ros/params.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -20,10 +19,6 @@ std::string join(const std::vector<std::string>& v) {
   return "[" + s + "]";
 }
 
-std::uint8_t eventCode(analysis::GaitEventType t) {
-  return t == analysis::GaitEventType::kTouchdown ? FeatureAttribution::EVENT_TOUCHDOWN : FeatureAttribution::EVENT_LIFTOFF;
-}
-
 }  // namespace
 
 AttributionNodeConfig loadAttributionNodeConfig(const ::ros::NodeHandle& pnh) {
@@ -34,9 +29,7 @@ AttributionNodeConfig loadAttributionNodeConfig(const ::ros::NodeHandle& pnh) {
   p.read("ig_steps", c.ig_steps);
   p.read("ig_method", c.ig_method);
   p.read("baseline", c.baseline);
-  p.read("trajectory", c.trajectory);
-  p.read("env_config", c.env_config);
-  p.read("start_phase", c.start_phase);
+  readStreamViewParams(p, c.stream);
   p.read("torch_threads", c.torch_threads);
   p.read("gait/touchdown_force", c.gait.touchdown_force);
   p.read("gait/liftoff_force", c.gait.liftoff_force);
@@ -66,11 +59,7 @@ AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : config_(loadAttributionNodeConfig(pnh)),
       gait_(config_.gait),
       pairer_("feature_attribution", [this](const StepPairer::Step& k) { onStep(k); }) {
-  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(config_.env_config));
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-  view_ = std::make_unique<env::ImitationStreamView>(
-      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(config_.trajectory))),
-      model::CassieIndex::resolve(lm.model.get(), false), ec.action_scale, config_.start_phase, ec.reward);
+  view_ = std::make_unique<env::ImitationStreamView>(env::loadStreamView(config_.stream).view);
 
   if (!config_.reward_file.empty()) {
     try {
@@ -125,19 +114,11 @@ AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   // step is not slowed by LibTorch's lazy set-up)
   analysis::integratedGradients(*vdn_, ig_.baseline, ig_);
 
-  layout_.header.frame_id = kWorldFrame;
-  layout_.reward_source = reward_ ? reward_->source() : "";
-  layout_.reward_version = reward_ ? reward_->version() : 0;
-  layout_.vdn_source = vdn_path;
-  layout_.attribution_method = "integrated_gradients " + config_.ig_method + " " + std::to_string(ig_.steps) +
-                               " steps, " + config_.baseline + " baseline";
-  layout_.feature_names = features_->dimensionNames();
-  layout_.feature_units = features_->dimensionUnits();
-  for (const analysis::FeatureGroup& g : features_->groups()) {
-    layout_.group_names.push_back(g.name);
-    layout_.group_offset.push_back(static_cast<std::uint32_t>(g.offset));
-    layout_.group_dim.push_back(static_cast<std::uint32_t>(g.dim));
-  }
+  createFeatureAttributionLayout(*features_, reward_ ? reward_->source() : "", reward_ ? reward_->version() : 0,
+                                 vdn_path,
+                                 "integrated_gradients " + config_.ig_method + " " + std::to_string(ig_.steps) +
+                                     " steps, " + config_.baseline + " baseline",
+                                 layout_);
   ROS_INFO_STREAM("feature_attribution: " << features_->dim() << " features in " << names.size() << " groups, "
                                           << analysis::toString(vdn_->config().mixer) << " model " << vdn_path
                                           << ", r_theta "
@@ -164,24 +145,15 @@ void AttributionNode::onStep(const StepPairer::Step& k) {
     }
     const std::vector<analysis::GaitEvent> events = gait_.update(f.foot_force);
 
+    AttributionStep s;
+    s.stamp = k.next_stamp;
+    s.episode = episode;
+    s.step = step;
+    s.r_theta = reward_ ? reward_->evaluate(in.observation.data(), in.action.data()) : kNaN;
+    s.contact = {gait_.inContact()[0], gait_.inContact()[1]};
+    s.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     FeatureAttribution out = layout_;
-    out.header.stamp = k.next_stamp;
-    out.episode = episode;
-    out.step = step;
-    out.r_theta = reward_ ? reward_->evaluate(in.observation.data(), in.action.data()) : kNaN;
-    out.vdn_output = a.output[0];
-    out.baseline_output = a.baseline_output[0];
-    out.delta = a.delta[0];
-    out.feature_values = x_;
-    out.attributions = a.features;
-    out.group_attributions = a.group;
-    out.group_utilities = d.utilities;
-    out.group_mixer_weights = d.mixer_weights;
-    out.left_contact = gait_.inContact()[0];
-    out.right_contact = gait_.inContact()[1];
-    out.left_event = out.right_event = FeatureAttribution::EVENT_NONE;
-    for (const analysis::GaitEvent& e : events) (e.leg == 0 ? out.left_event : out.right_event) = eventCode(e.type);
-    out.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    createFeatureAttributionMsg(s, x_, a, d, events, out);
     pub_.publish(out);
     ++published_;
   } catch (const std::exception& e) {

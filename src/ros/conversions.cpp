@@ -1,7 +1,13 @@
 #include "cassie_irl/ros/conversions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "cassie_irl/analysis/features.h"
+#include "cassie_irl/analysis/gait_events.h"
+#include "cassie_irl/analysis/integrated_gradients.h"
+#include "cassie_irl/analysis/value_decomposition.h"
 
 namespace cassie_irl::graph {
 namespace {
@@ -356,6 +362,217 @@ void createTerrainMarker(const sim::Heightfield& field, bool flat, int stride,
       msg.points.insert(msg.points.end(), {p00, p10, p11, p00, p11, p01});
     }
   }
+}
+
+// ---- ResetEpisode
+void createResetEpisodeRequest(const sim::ResetOptions& options, ResetEpisode::Request& req) {
+  req.terrain = options.terrain.value_or("");
+  req.seed = options.terrain_seed ? static_cast<std::int64_t>(*options.terrain_seed) : -1;
+  req.x = options.x;
+  req.y = options.y;
+  req.yaw = options.yaw;
+  req.gantry = !options.on_gantry ? ResetEpisode::Request::GANTRY_DEFAULT
+                                  : (*options.on_gantry ? ResetEpisode::Request::GANTRY_HOLD
+                                                        : ResetEpisode::Request::GANTRY_FREE);
+}
+
+void createResetEpisodeResponse(bool success, const std::string& message, std::uint64_t episode,
+                                ResetEpisode::Response& res) {
+  res.success = success;
+  res.message = message;
+  res.episode = episode;
+}
+
+// ---- RewardTerms
+void createRewardTermsMsg(const StepRewards& r, RewardTerms& msg) {
+  msg.header.stamp = r.stamp;
+  msg.header.frame_id = kWorldFrame;
+  msg.episode = r.episode;
+  msg.step = r.step;
+  msg.reward_version = r.reward_version;
+  msg.r_theta = r.r_theta;
+  msg.r_imitation = r.imitation.total;
+  msg.r_imitation_joint = r.imitation.joint;
+  msg.r_imitation_com = r.imitation.com;
+  msg.r_imitation_orient = r.imitation.orient;
+  msg.r_hand = r.terms.hand;
+  msg.r_regulariser = r.terms.regulariser;
+  msg.r_total = r.terms.total;
+}
+
+void readRewardTermsMsg(const RewardTerms& msg, StepRewards& r) {
+  r.stamp = msg.header.stamp;
+  r.episode = msg.episode;
+  r.step = msg.step;
+  r.reward_version = msg.reward_version;
+  r.r_theta = msg.r_theta;
+  r.imitation.total = msg.r_imitation;
+  r.imitation.joint = msg.r_imitation_joint;
+  r.imitation.com = msg.r_imitation_com;
+  r.imitation.orient = msg.r_imitation_orient;
+  r.terms = env::RewardBreakdown{};
+  r.terms.imitation = msg.r_imitation;
+  r.terms.learned = msg.r_theta;
+  r.terms.hand = msg.r_hand;
+  r.terms.regulariser = msg.r_regulariser;
+  r.terms.total = msg.r_total;
+}
+
+// ---- NetworkWeights
+void createNetworkWeightsMsg(const std::string& kind, std::uint32_t version, std::uint64_t trained_steps,
+                             const std::string& yaml, const ::ros::Time& stamp, NetworkWeights& msg) {
+  msg.header.stamp = stamp;
+  msg.kind = kind;
+  msg.version = version;
+  msg.trained_steps = trained_steps;
+  msg.yaml = yaml;
+}
+
+// ---- FeatureAttribution
+void createFeatureAttributionLayout(const analysis::FeatureSet& features, const std::string& reward_source,
+                                    std::uint32_t reward_version, const std::string& vdn_source,
+                                    const std::string& attribution_method, FeatureAttribution& msg) {
+  msg.header.frame_id = kWorldFrame;
+  msg.reward_source = reward_source;
+  msg.reward_version = reward_version;
+  msg.vdn_source = vdn_source;
+  msg.attribution_method = attribution_method;
+  msg.feature_names = features.dimensionNames();
+  msg.feature_units = features.dimensionUnits();
+  msg.group_names.clear();
+  msg.group_offset.clear();
+  msg.group_dim.clear();
+  for (const analysis::FeatureGroup& g : features.groups()) {
+    msg.group_names.push_back(g.name);
+    msg.group_offset.push_back(static_cast<std::uint32_t>(g.offset));
+    msg.group_dim.push_back(static_cast<std::uint32_t>(g.dim));
+  }
+}
+
+void createFeatureAttributionMsg(const AttributionStep& s, const std::vector<double>& x,
+                                 const analysis::Attributions& a, const analysis::Decomposition& d,
+                                 const std::vector<analysis::GaitEvent>& events, FeatureAttribution& msg) {
+  msg.header.stamp = s.stamp;
+  msg.episode = s.episode;
+  msg.step = s.step;
+  msg.r_theta = s.r_theta;
+  msg.vdn_output = a.output[0];
+  msg.baseline_output = a.baseline_output[0];
+  msg.delta = a.delta[0];
+  msg.feature_values = x;
+  msg.attributions = a.features;
+  msg.group_attributions = a.group;
+  msg.group_utilities = d.utilities;
+  msg.group_mixer_weights = d.mixer_weights;
+  msg.left_contact = s.contact[0];
+  msg.right_contact = s.contact[1];
+  msg.left_event = msg.right_event = FeatureAttribution::EVENT_NONE;
+  for (const analysis::GaitEvent& e : events) {
+    (e.leg == 0 ? msg.left_event : msg.right_event) = e.type == analysis::GaitEventType::kTouchdown
+                                                          ? FeatureAttribution::EVENT_TOUCHDOWN
+                                                          : FeatureAttribution::EVENT_LIFTOFF;
+  }
+  msg.compute_seconds = s.compute_seconds;
+}
+
+// ---- BridgeStats and /diagnostics
+namespace {
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  double mean = 0.0;
+  for (double x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  double s = 0.0;
+  for (double x : v) s += (x - mean) * (x - mean);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+diagnostic_msgs::KeyValue keyValue(const std::string& key, const std::string& value) {
+  diagnostic_msgs::KeyValue kv;
+  kv.key = key;
+  kv.value = value;
+  return kv;
+}
+
+std::string number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+void createBridgeStatsMsg(const RobotSideFigures& f, BridgeStats& msg) {
+  msg.header.stamp = f.stamp;
+  msg.mode = f.mode;
+  msg.robot = f.robot;
+  msg.episode = f.episode;
+  msg.window_s = f.window_s;
+  msg.control_rate_hz = f.window_controls / std::max(1e-9, f.window_s);
+  msg.physics_rate_hz = f.window_physics / std::max(1e-9, f.window_s);
+  msg.tick_jitter_us = stddev(f.tick_us);
+  msg.tick_late_max_us = f.tick_late_max_us;
+  msg.tick_work_p99_us = percentile(f.work_us, 0.99);
+  msg.tick_work_max_us = f.work_us.empty() ? 0.0 : *std::max_element(f.work_us.begin(), f.work_us.end());
+  msg.round_trip_median_us = percentile(f.round_trip_us, 0.5);
+  msg.round_trip_p99_us = percentile(f.round_trip_us, 0.99);
+  msg.round_trip_samples = f.round_trip_us.size();
+  msg.control_steps = f.control_steps;
+  msg.missed_steps = f.missed_steps;
+  msg.stale_targets = f.stale_targets;
+  msg.watchdog_trips = f.watchdog_trips;
+  msg.rejected_targets = f.rejected_targets;
+  msg.foreign_targets = f.foreign_targets;
+  msg.physics_steps = f.physics_steps;
+  msg.robot_silent = f.robot_silent;
+  msg.faulty_readings = f.faulty_readings;
+  msg.motors_disabled_ticks = f.motors_disabled_ticks;
+  msg.link_packets_in = f.link.packets_in;
+  msg.link_packets_out = f.link.packets_out;
+  msg.link_packets_dropped = f.link.packets_dropped;
+  msg.link_round_trip_median_us = percentile(f.link.round_trip_us, 0.5);
+  msg.link_round_trip_p99_us = percentile(f.link.round_trip_us, 0.99);
+}
+
+void createDiagnosticsMsg(const RobotSideFigures& f, const BridgeStats& stats, diagnostic_msgs::DiagnosticArray& msg) {
+  msg.header.stamp = stats.header.stamp;
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = f.status_name;
+  st.hardware_id = f.robot.empty() ? f.mode : f.robot;
+  if (f.silent) {
+    st.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    st.message = "the robot is silent: no torque sent";
+  } else if (!f.motors_enabled) {
+    st.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    st.message = "motors disabled (radio SA switch / STO): zero torque";
+  } else if (f.damping) {
+    st.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    st.message = "no valid PD target: damping";
+  } else {
+    st.level = diagnostic_msgs::DiagnosticStatus::OK;
+    st.message = f.mode;
+  }
+  st.values.push_back(keyValue("control_rate_hz", number(stats.control_rate_hz)));
+  st.values.push_back(keyValue("physics_rate_hz", number(stats.physics_rate_hz)));
+  st.values.push_back(keyValue("tick_jitter_us", number(stats.tick_jitter_us)));
+  st.values.push_back(keyValue("tick_work_p99_us", number(stats.tick_work_p99_us)));
+  st.values.push_back(keyValue("watchdog_trips", std::to_string(stats.watchdog_trips)));
+  st.values.push_back(keyValue("rejected_targets", std::to_string(stats.rejected_targets)));
+  st.values.push_back(keyValue("foreign_targets", std::to_string(stats.foreign_targets)));
+  st.values.push_back(keyValue("robot_silent", std::to_string(stats.robot_silent)));
+  st.values.push_back(keyValue("faulty_readings", std::to_string(stats.faulty_readings)));
+  st.values.push_back(keyValue("motors_disabled_ticks", std::to_string(stats.motors_disabled_ticks)));
+  for (const auto& [k, v] : f.robot_values) st.values.push_back(keyValue(k, v));
+  msg.status.clear();
+  msg.status.push_back(st);
 }
 
 }  // namespace cassie_irl::graph

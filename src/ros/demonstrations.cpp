@@ -13,7 +13,6 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
-#include "cassie_irl/model/mujoco_model.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -150,14 +149,21 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
   return steps;
 }
 
+env::StreamViewFiles streamViewFiles(const DemonstrationReaderConfig& c) {
+  env::StreamViewFiles f;
+  f.model = c.model_path;
+  f.trajectory = c.trajectory;
+  f.env_config = "";
+  f.start_phase = c.start_phase;
+  f.action_scale = c.action_scale;
+  return f;
+}
+
 rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const DemonstrationReaderConfig& c,
                                     DemonstrationStats* stats) {
   const std::vector<RecordedStep> steps = readRecordedSteps(bag_path, c, stats);
   const Fail fail = [&](const std::string& what) { throw ConfigError("demonstration bag '" + bag_path + "': " + what); };
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath(c.model_path));
-  const env::ImitationStreamView view_of(
-      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(c.trajectory))),
-      model::CassieIndex::resolve(lm.model.get(), false), c.action_scale, c.start_phase);
+  const env::ImitationStreamView view_of = env::loadStreamView(streamViewFiles(c)).view;
   rl::ReplayBuffer buffer(static_cast<long>(steps.size()), env::kObsDim, env::kActDim);
   std::vector<double> obs(env::kObsDim), next(env::kObsDim), action(env::kActDim);
   for (const RecordedStep& r : steps) {

@@ -3,22 +3,24 @@
 #include <cassie_irl/ResetEpisode.h>
 
 #include "cassie_irl/common/errors.h"
-#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/sim/sim_config.h"
 
 namespace cassie_irl::graph {
 
 GraphSource::GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config)
-    : config_(config), env_(env::loadImitationEnvConfig(sim::resolvePath(config.env_config))) {
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-  const mjModel* m = lm.model.get();
-  const model::CassieIndex ix = model::CassieIndex::resolve(m, false);
-  model::motorJointLimits(m, ix, lower_, upper_);  // the limits ImitationEnv clamps to
-  const auto reference = std::make_shared<const gait::ReferenceTrajectory>(
-      gait::ReferenceTrajectory::load(sim::resolvePath(env_.trajectory)));
-  view_ = std::make_unique<env::ImitationStreamView>(reference, ix, env_.action_scale, config.start_phase, env_.reward);
-  sum_ = std::make_unique<env::RewardSum>(env_.reward_terms, reference, ix, env::kObsDim, env::kActDim);
+    : config_(config) {
+  env::StreamViewFiles files;
+  files.trajectory = "";  // the env config's, as ImitationEnv has it
+  files.env_config = config.env_config;
+  files.start_phase = config.start_phase;
+  env::LoadedStreamView sv = env::loadStreamView(files);
+  env_ = std::move(sv.env);
+  lower_ = sv.lower;  // the limits ImitationEnv clamps to
+  upper_ = sv.upper;
+  view_ = std::make_unique<env::ImitationStreamView>(std::move(sv.view));
+  sum_ = std::make_unique<env::RewardSum>(env_.reward_terms, sv.reference, sv.index, env::kObsDim, env::kActDim);
   obs_.assign(env::kObsDim, 0.0);
   final_obs_.assign(env::kObsDim, 0.0);
   rewards_.assign(1, 0.0);
@@ -68,8 +70,9 @@ void GraphSource::answer(const Received& s, const sim::MotorCommand& t) {
 
 GraphSource::Received GraphSource::restart(const Received& last) {
   ResetEpisode srv;
-  srv.request.seed = -1;
-  srv.request.gantry = ResetEpisode::Request::GANTRY_FREE;
+  sim::ResetOptions options;  // the current terrain and seed, off the gantry
+  options.on_gantry = false;
+  createResetEpisodeRequest(options, srv.request);
   // the bridge handles the request between two steps; the call returns once it has
   if (!reset_client_.call(srv) || !srv.response.success) {
     throw SimulationError("graph source: " + config_.ns + "/reset_episode failed: " + srv.response.message);

@@ -19,9 +19,12 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
   p.read("urdf", c.urdf);
   p.read("action_scale", c.action_scale);
   p.read("phase_period", c.phase_period);
-  p.read("trajectory", c.trajectory);
-  p.read("start_phase", c.start_phase);
-  p.require(c.start_phase >= 0, "start_phase", ">= 0");
+  env::StreamViewFiles files;  // mode imitation: the reference and its start (action_scale above)
+  files.trajectory = c.trajectory;
+  files.start_phase = c.start_phase;
+  readStreamViewParams(p, files, false);
+  c.trajectory = files.trajectory;
+  c.start_phase = files.start_phase;
   p.require(c.phase_period > 0.0, "phase_period", "> 0");
   p.read("stale_timeout", c.stale_timeout);
   p.require(c.stale_timeout > 0.0, "stale_timeout", "> 0");

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "cassie_irl/model/mujoco_model.h"
 #include "cassie_irl/ros/params.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -19,23 +18,17 @@ RewardNodeConfig loadRewardNodeConfig(const ::ros::NodeHandle& pnh) {
   ParamReader p(pnh);
   p.read("reward_file", c.reward_file);
   p.read("weights_topic", c.weights_topic);
-  p.read("trajectory", c.trajectory);
-  p.read("env_config", c.env_config);
-  p.read("start_phase", c.start_phase);
+  readStreamViewParams(p, c.stream);
   ROS_INFO_STREAM("reward_net parameters:\n" << p.log());
   return c;
 }
 
 RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : config_(loadRewardNodeConfig(pnh)), pairer_("reward_net", [this](const StepPairer::Step& k) { onStep(k); }) {
-  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(config_.env_config));
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-  const auto reference = std::make_shared<const gait::ReferenceTrajectory>(
-      gait::ReferenceTrajectory::load(sim::resolvePath(config_.trajectory)));
-  const model::CassieIndex ix = model::CassieIndex::resolve(lm.model.get(), false);
-  view_ = std::make_unique<env::ImitationStreamView>(reference, ix, ec.action_scale, config_.start_phase, ec.reward);
-  sum_ = std::make_unique<env::RewardSum>(ec.reward_terms, reference, ix, env::kObsDim, env::kActDim, false);
-  ROS_INFO_STREAM("reward_net: r_total = " << sum_->describe() << " (reward_terms of " << config_.env_config << ")");
+  env::LoadedStreamView sv = env::loadStreamView(config_.stream);
+  view_ = std::make_unique<env::ImitationStreamView>(std::move(sv.view));
+  sum_ = std::make_unique<env::RewardSum>(sv.env.reward_terms, sv.reference, sv.index, env::kObsDim, env::kActDim, false);
+  ROS_INFO_STREAM("reward_net: r_total = " << sum_->describe() << " (reward_terms of " << config_.stream.env_config << ")");
   if (!config_.reward_file.empty()) {
     model_ = rl::RewardModel::fromFile(sim::resolvePath(config_.reward_file), env::kObsDim, env::kActDim);
     ROS_INFO_STREAM("reward_net: r_theta from " << model_->source() << " (version " << model_->version() << ")");
@@ -73,22 +66,16 @@ void RewardNode::onStep(const StepPairer::Step& k) {
   view_->observation(k.state, k.step, obs);
   view_->action(k.target, k.step, act);
   const env::ImitationTerms terms = view_->reward(k.next, k.step);
+  StepRewards r;
+  r.stamp = k.next_stamp;
+  r.episode = k.episode;
+  r.step = k.step;
+  r.reward_version = model_ ? model_version_override_.value_or(model_->version()) : 0;
+  r.r_theta = model_ ? model_->evaluate(obs, act) : kNaN;
+  r.imitation = terms;
+  r.terms = sum_->evaluate(obs, act, k.next, view_->aimIndex(k.step), terms.total, &r.r_theta);
   RewardTerms out;
-  out.header.stamp = k.next_stamp;
-  out.header.frame_id = kWorldFrame;
-  out.episode = k.episode;
-  out.step = k.step;
-  out.reward_version = model_ ? model_version_override_.value_or(model_->version()) : 0;
-  out.r_theta = model_ ? model_->evaluate(obs, act) : kNaN;
-  const env::RewardBreakdown b =
-      sum_->evaluate(obs, act, k.next, view_->aimIndex(k.step), terms.total, &out.r_theta);
-  out.r_imitation = terms.total;
-  out.r_imitation_joint = terms.joint;
-  out.r_imitation_com = terms.com;
-  out.r_imitation_orient = terms.orient;
-  out.r_hand = b.hand;
-  out.r_regulariser = b.regulariser;
-  out.r_total = b.total;
+  createRewardTermsMsg(r, out);
   reward_pub_.publish(out);
 }
 

@@ -1,6 +1,5 @@
 #include "cassie_irl/ros/robot_side.h"
 
-#include <diagnostic_msgs/DiagnosticArray.h>
 #include <pthread.h>
 #include <sched.h>
 #include <time.h>
@@ -15,34 +14,10 @@
 namespace cassie_irl::graph {
 namespace {
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
-double stddev(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  double mean = 0.0;
-  for (double x : v) mean += x;
-  mean /= static_cast<double>(v.size());
-  double s = 0.0;
-  for (double x : v) s += (x - mean) * (x - mean);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
 double monotonicUs() {
   timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
-}
-
-diagnostic_msgs::KeyValue keyValue(const std::string& key, const std::string& value) {
-  diagnostic_msgs::KeyValue kv;
-  kv.key = key;
-  kv.value = value;
-  return kv;
 }
 
 }  // namespace
@@ -375,42 +350,35 @@ void RobotSide::runRealtime(hw::RobotInterface& robot, const std::atomic<bool>& 
 }
 
 void RobotSide::publishFigures() {
-  BridgeStats msg;
+  RobotSideFigures f;
   const ::ros::WallTime now = ::ros::WallTime::now();
-  hw::RobotInterface::LinkFigures link;
-  std::vector<std::pair<std::string, std::string>> robot_values;
-  std::string robot_name;
-  bool silent = false, enabled = true;
   {
     std::lock_guard<std::mutex> s(stats_mutex_);
     if (robot_) {
-      robot_->takeLinkFigures(link);
-      robot_->diagnostics(robot_values);
-      robot_name = robot_->describe();
+      robot_->takeLinkFigures(f.link);
+      robot_->diagnostics(f.robot_values);
+      f.robot = robot_->describe();
     }
-    msg.window_s = (now - window_start_).toSec();
-    msg.control_rate_hz = window_controls_ / std::max(1e-9, msg.window_s);
-    msg.physics_rate_hz = window_physics_ / std::max(1e-9, msg.window_s);
-    msg.tick_jitter_us = stddev(window_tick_us_);
-    msg.tick_late_max_us = window_late_max_us_;
-    msg.tick_work_p99_us = percentile(window_work_us_, 0.99);
-    msg.tick_work_max_us = window_work_us_.empty() ? 0.0 : *std::max_element(window_work_us_.begin(), window_work_us_.end());
-    msg.round_trip_median_us = percentile(window_rtt_us_, 0.5);
-    msg.round_trip_p99_us = percentile(window_rtt_us_, 0.99);
-    msg.round_trip_samples = window_rtt_us_.size();
-    msg.control_steps = control_steps_;
-    msg.missed_steps = missed_;
-    msg.stale_targets = stale_;
-    msg.watchdog_trips = watchdog_trips_;
-    msg.rejected_targets = rejected_;
-    msg.foreign_targets = foreign_;
-    msg.physics_steps = physics_steps_;
-    msg.robot_silent = silent_;
-    msg.faulty_readings = faulty_;
-    msg.motors_disabled_ticks = disabled_ticks_;
-    msg.episode = episode_;
-    silent = silent_now_;
-    enabled = motors_enabled_;
+    f.window_s = (now - window_start_).toSec();
+    f.window_controls = window_controls_;
+    f.window_physics = window_physics_;
+    f.tick_us = window_tick_us_;  // copies: the windows keep their capacity for the loop
+    f.work_us = window_work_us_;
+    f.round_trip_us = window_rtt_us_;
+    f.tick_late_max_us = window_late_max_us_;
+    f.control_steps = control_steps_;
+    f.missed_steps = missed_;
+    f.stale_targets = stale_;
+    f.watchdog_trips = watchdog_trips_;
+    f.rejected_targets = rejected_;
+    f.foreign_targets = foreign_;
+    f.physics_steps = physics_steps_;
+    f.robot_silent = silent_;
+    f.faulty_readings = faulty_;
+    f.motors_disabled_ticks = disabled_ticks_;
+    f.episode = episode_;
+    f.silent = silent_now_;
+    f.motors_enabled = motors_enabled_;
     window_controls_ = window_physics_ = 0;
     window_rtt_us_.clear();
     window_tick_us_.clear();
@@ -418,51 +386,16 @@ void RobotSide::publishFigures() {
     window_late_max_us_ = 0.0;
     window_start_ = now;
   }
-  msg.link_packets_in = link.packets_in;
-  msg.link_packets_out = link.packets_out;
-  msg.link_packets_dropped = link.packets_dropped;
-  msg.link_round_trip_median_us = percentile(link.round_trip_us, 0.5);
-  msg.link_round_trip_p99_us = percentile(link.round_trip_us, 0.99);
-  msg.header.stamp = ::ros::Time(now.toSec());
-  msg.mode = config_.mode;
-  msg.robot = robot_name;
+  f.stamp = ::ros::Time(now.toSec());
+  f.mode = config_.mode;
+  f.status_name = pnh_.getNamespace() + ": robot";
+  BridgeStats msg;
+  createBridgeStatsMsg(f, msg);
   stats_pub_.publish(msg);
 
+  f.damping = damping_;
   diagnostic_msgs::DiagnosticArray diag;
-  diag.header.stamp = msg.header.stamp;
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = pnh_.getNamespace() + ": robot";
-  st.hardware_id = robot_name.empty() ? config_.mode : robot_name;
-  if (silent) {
-    st.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    st.message = "the robot is silent: no torque sent";
-  } else if (!enabled) {
-    st.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    st.message = "motors disabled (radio SA switch / STO): zero torque";
-  } else if (damping_) {
-    st.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    st.message = "no valid PD target: damping";
-  } else {
-    st.level = diagnostic_msgs::DiagnosticStatus::OK;
-    st.message = config_.mode;
-  }
-  auto number = [](double v) {
-    std::ostringstream o;
-    o << v;
-    return o.str();
-  };
-  st.values.push_back(keyValue("control_rate_hz", number(msg.control_rate_hz)));
-  st.values.push_back(keyValue("physics_rate_hz", number(msg.physics_rate_hz)));
-  st.values.push_back(keyValue("tick_jitter_us", number(msg.tick_jitter_us)));
-  st.values.push_back(keyValue("tick_work_p99_us", number(msg.tick_work_p99_us)));
-  st.values.push_back(keyValue("watchdog_trips", std::to_string(msg.watchdog_trips)));
-  st.values.push_back(keyValue("rejected_targets", std::to_string(msg.rejected_targets)));
-  st.values.push_back(keyValue("foreign_targets", std::to_string(msg.foreign_targets)));
-  st.values.push_back(keyValue("robot_silent", std::to_string(msg.robot_silent)));
-  st.values.push_back(keyValue("faulty_readings", std::to_string(msg.faulty_readings)));
-  st.values.push_back(keyValue("motors_disabled_ticks", std::to_string(msg.motors_disabled_ticks)));
-  for (const auto& [k, v] : robot_values) st.values.push_back(keyValue(k, v));
-  diag.status.push_back(st);
+  createDiagnosticsMsg(f, msg, diag);
   diag_pub_.publish(diag);
 }
 

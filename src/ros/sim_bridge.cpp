@@ -184,34 +184,30 @@ bool SimBridge::onReset(ResetEpisode::Request& req, ResetEpisode::Response& res)
   sim::ResetOptions options;
   std::string error;
   if (!readResetEpisodeRequest(req, map_half_x_, map_half_y_, options, &error)) {
-    res.success = false;
-    res.message = "reset_episode refused: " + error;
+    createResetEpisodeResponse(false, "reset_episode refused: " + error, 0, res);
     ROS_WARN_STREAM("sim_bridge: " << res.message);
     return true;
   }
   const bool ran = runOnSimThread([&] {
     try {
       startEpisode(options);
-      res.success = true;
-      res.message = "episode " + std::to_string(episode_) + " on " + sim::terrainName(sim_->terrain());
-      res.episode = episode_;
+      createResetEpisodeResponse(true, "episode " + std::to_string(episode_) + " on " + sim::terrainName(sim_->terrain()),
+                                 episode_, res);
     } catch (const std::exception& e) {
-      res.success = false;
-      res.message = e.what();
+      createResetEpisodeResponse(false, e.what(), 0, res);
     }
   }, 10.0);
-  if (!ran) {
-    res.success = false;
-    res.message = "the simulation thread did not answer within 10 s";
-  }
+  if (!ran) createResetEpisodeResponse(false, "the simulation thread did not answer within 10 s", 0, res);
   return true;
 }
 
 bool SimBridge::onSetTerrain(SetTerrain::Request& req, SetTerrain::Response& res) {
+  sim::ResetOptions options;  // the placement and gantry as configured
+  options.terrain = req.terrain.empty() ? std::string("flat") : req.terrain;
+  options.terrain_seed = req.seed;
   ResetEpisode::Request r;
   ResetEpisode::Response a;
-  r.terrain = req.terrain.empty() ? std::string("flat") : req.terrain;
-  r.seed = static_cast<std::int64_t>(req.seed);
+  createResetEpisodeRequest(options, r);
   onReset(r, a);
   res.success = a.success;
   res.message = a.message;

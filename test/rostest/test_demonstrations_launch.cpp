@@ -9,7 +9,7 @@
 #include <mutex>
 
 #include "cassie_irl/env/imitation.h"
-#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/demonstrations.h"
 #include "cassie_irl/sim/sim_config.h"
@@ -57,10 +57,7 @@ TEST(Demonstrations, TheLaunchFilesBagReadsBackIntoTheStreamsTransitions) {
   EXPECT_EQ(falls, 0) << "the shipped expert should not fall in 30 steps";
 
   // content: transition i of episode e is (state e,i ; target e,i ; state e,i+1) of the stream
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-  const env::ImitationStreamView view(
-      std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(sim::resolvePath(rc.trajectory))),
-      model::CassieIndex::resolve(lm.model.get(), false), rc.action_scale, rc.start_phase);
+  const env::ImitationStreamView view = env::loadStreamView(graph::streamViewFiles(rc)).view;
   std::lock_guard<std::mutex> l(mutex);
   ASSERT_FALSE(states.empty());
   const std::uint64_t first_episode = states.begin()->first.first;

@@ -26,7 +26,7 @@
 
 #include "../stream_fixture.h"
 #include "cassie_irl/analysis/reward_analysis.h"
-#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -266,11 +266,7 @@ TEST(FeatureAttributionNode, OneMessagePerStepConsistentWithTheCore) {
   }
 
   // the same computation in the test, from the same inputs
-  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-  const env::ImitationStreamView view(std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(
-                                          sim::resolvePath("config/gait/walk.traj"))),
-                                      model::CassieIndex::resolve(lm.model.get(), false), ec.action_scale, 0, ec.reward);
+  const env::ImitationStreamView view = env::loadStreamView({}).view;  // the node's defaults
   const rl::RewardModel reward = rl::RewardModel::fromFile(sim::resolvePath(reward_path), env::kObsDim, env::kActDim);
   const analysis::ValueDecomposition vdn = analysis::ValueDecomposition::fromFile(dir + "/vdn.pt");
   analysis::FeatureSet features;

@@ -16,7 +16,7 @@
 #include "cassie_irl/control/imitation_policy_controller.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/model/urdf_model.h"
-#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/rl/reward_model.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/sim/sim_config.h"
@@ -40,13 +40,8 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
-env::ImitationStreamView makeView() {
-  const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
-  const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-  return env::ImitationStreamView(std::make_shared<const gait::ReferenceTrajectory>(
-                                      gait::ReferenceTrajectory::load(sim::resolvePath("config/gait/walk.traj"))),
-                                  model::CassieIndex::resolve(lm.model.get(), false), ec.action_scale, 0, ec.reward);
-}
+// config/imitation.yaml, urdf/cassie.xml, config/gait/walk.traj, start phase 0
+env::ImitationStreamView makeView() { return env::loadStreamView({}).view; }
 
 // waits until pred holds on the received rewards (under the lock), up to `wait` s
 bool waitFor(double wait, const std::function<bool()>& pred) {

@@ -31,6 +31,7 @@
 #include "cassie_irl/analysis/reward_analysis.h"
 #include "cassie_irl/analysis/value_decomposition.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/rl/reward_model.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/step_pairer.h"
@@ -44,9 +45,9 @@ struct AttributionNodeConfig {
   int ig_steps = 50;
   std::string ig_method = "gausslegendre";           // analysis::parseIgMethod
   std::string baseline = "zero";                     // zero | mean
-  std::string trajectory = "config/gait/walk.traj";  // the reference of the imitation MDP
-  std::string env_config = "config/imitation.yaml";  // action_scale, r_I coefficients
-  int start_phase = 0;                               // sim_bridge's reference_phase
+  // ~trajectory (the reference of the imitation MDP), ~env_config (action_scale, r_I
+  // coefficients), ~start_phase (sim_bridge's reference_phase)
+  env::StreamViewFiles stream;
   int torch_threads = 1;
   analysis::GaitEventConfig gait;
 };

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/rl/replay_buffer.h"
 #include "cassie_irl/sim/cassie_sim.h"
@@ -25,6 +26,10 @@ struct DemonstrationReaderConfig {
   int start_phase = 0;        // the reference sample episodes start on (sim_bridge reference_phase)
   double action_scale = 0.25;  // rad per unit of policy output (the expert's)
 };
+
+// the files of the reader's stream view: the model, the trajectory and start phase above, no env
+// config (action_scale above; r_I is not read)
+env::StreamViewFiles streamViewFiles(const DemonstrationReaderConfig& c);
 
 struct DemonstrationStats {
   long transitions = 0;

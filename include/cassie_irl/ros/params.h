@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/env/stream_view_factory.h"
 
 namespace cassie_irl::graph {
 
@@ -34,5 +35,11 @@ class ParamReader {
   ::ros::NodeHandle pnh_;
   std::ostringstream log_;
 };
+
+// The parameter block of the nodes that see the imitation MDP in the stream: ~trajectory,
+// ~env_config (only when with_env_config: the policy node and ipmd_trainer take their
+// action_scale elsewhere) and ~start_phase (>= 0), read into files; the values files holds are the
+// defaults. The model is not a parameter (urdf/cassie.xml, files.model).
+void readStreamViewParams(ParamReader& p, env::StreamViewFiles& files, bool with_env_config = true);
 
 }  // namespace cassie_irl::graph

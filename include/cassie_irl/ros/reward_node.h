@@ -25,6 +25,7 @@
 #include <utility>
 
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/rl/reward_model.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/step_pairer.h"
@@ -34,9 +35,9 @@ namespace cassie_irl::graph {
 struct RewardNodeConfig {
   std::string reward_file;                           // cassie_irl_mlp_v1 reward (optional)
   std::string weights_topic = "/ipmd/reward_weights";
-  std::string trajectory = "config/gait/walk.traj";  // the reference of the imitation MDP
-  std::string env_config = "config/imitation.yaml";  // r_I coefficients, action_scale
-  int start_phase = 0;                               // sim_bridge's reference_phase
+  // ~trajectory (the reference of the imitation MDP), ~env_config (r_I coefficients, action_scale,
+  // reward_terms), ~start_phase (sim_bridge's reference_phase)
+  env::StreamViewFiles stream;
 };
 
 RewardNodeConfig loadRewardNodeConfig(const ::ros::NodeHandle& pnh);
