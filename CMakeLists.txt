@@ -354,4 +354,5 @@ include(cmake/hw_udp.cmake OPTIONAL)
 include(cmake/hw_estimation.cmake OPTIONAL)
 include(cmake/hw_driver.cmake)
 include(cmake/bench_policy.cmake)
+include(cmake/structure.cmake)
 
