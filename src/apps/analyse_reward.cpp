@@ -21,7 +21,7 @@
 #include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/provenance.h"
-#include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/ros/demonstrations.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -129,11 +129,8 @@ int main(int argc, char** argv) {
 
     // the inputs first, so that a wrong file fails before the bag is read
     const rl::RewardModel reward = rl::RewardModel::fromFile(locate(reward_path), env::kObsDim, env::kActDim);
-    const env::ImitationEnvConfig ec = env::loadImitationEnvConfig(locate(env_config));
-    const model::LoadedModel lm = model::loadMjcf(sim::resolvePath("urdf/cassie.xml"));
-    const env::ImitationStreamView view(
-        std::make_shared<const gait::ReferenceTrajectory>(gait::ReferenceTrajectory::load(locate(trajectory))),
-        model::CassieIndex::resolve(lm.model.get(), false), ec.action_scale, start_phase, ec.reward);
+    const env::ImitationStreamView view =
+        env::loadStreamView({"urdf/cassie.xml", locate(trajectory), locate(env_config), start_phase}).view;
     analysis::FeatureSet features(groups);
     analysis::ValueDecomposition model(features.groups(), mc);
 
