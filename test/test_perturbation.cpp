@@ -16,6 +16,7 @@
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/env/robustness.h"
 #include "cassie_irl/env/rollout.h"
+#include "cassie_irl/hw/sim_robot.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
 using namespace cassie_irl;
@@ -461,4 +462,17 @@ TEST(Robustness, APayloadTheExpertCannotCarryFellsItWhereTheNominalRobotWalks) {
   EXPECT_GT(walk.speed, 0.6);
   EXPECT_TRUE(fall.fell) << "a 10 kg payload 0.1 m above the pelvis: " << fall.length << " steps";
   EXPECT_LT(fall.length, 200);
+}
+
+TEST(Perturbation, TheSimulatedRobotReportsTheObservationNotTheTruth) {
+  // sim_bridge's realtime robot (and its lockstep publishing) hand on what the robot reports
+  SimConfig c = simConfig();
+  c.perturbation.encoder_bias = 0.01;
+  CassieSim s(c);
+  hw::SimRobot robot(s, 2000.0);
+  robot.write();
+  for (std::size_t j = 0; j < model::kNumJoints; ++j) {
+    EXPECT_NEAR(std::abs(robot.sensors().q[j] - s.sensors().q[j]), 0.01, 1e-12) << "joint " << j;
+    EXPECT_EQ(robot.sensors().q[j], s.observed().q[j]);
+  }
 }

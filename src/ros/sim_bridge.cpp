@@ -277,7 +277,9 @@ void SimBridge::publishState(const ::ros::Time& stamp) {
     clock.clock = stamp;
     clock_pub_.publish(clock);
   }
-  side_->publishState(sim_->sensors(), meta_);
+  // what the robot reports (delayed or noisy under the sim config's perturbation); the episode's
+  // checks below judge the truth
+  side_->publishState(sim_->observed(), meta_);
 }
 
 void SimBridge::endOfStepChecks(sim::StepStatus status) {

@@ -16,7 +16,9 @@ class SimRobot : public RobotInterface {
   // sleeps until the next tick's deadline (far behind, 20 ticks: resynchronises instead of
   // bursting); always kOk
   ReadStatus read(double timeout_s) noexcept override;
-  const sim::SensorSnapshot& sensors() const noexcept override { return sim_.sensors(); }
+  // what the simulated robot reports: CassieSim::observed() (the truth unless the sim config's
+  // perturbation delays or corrupts the sensing)
+  const sim::SensorSnapshot& sensors() const noexcept override { return sim_.observed(); }
   void command(const sim::MotorCommand& command) noexcept override { sim_.setTargetSafe(command); }
   // one physics step under the held target
   void write() noexcept override;
