@@ -22,6 +22,7 @@
       <arg name="max_control_steps" value="$(eval warmup + steps + 5 if mode == 'lockstep' else 0)"/>
       <arg name="policy_mode" value="$(arg policy_mode)"/>
     </include>
+    <!-- required: its exit (the figures printed, or an error) ends the benchmark -->
     <node pkg="cassie_irl" type="bench_graph" name="bench_graph" output="screen" required="true">
       <param name="mode" value="$(arg mode)"/>
       <param name="transport" value="$(arg transport)"/>

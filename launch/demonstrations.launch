@@ -33,6 +33,7 @@
     </include>
   </group>
   <arg name="messages" value="$(eval episodes * (episode_steps + 1))"/>
-  <node pkg="rosbag" type="record" name="record_demonstrations" output="screen"
+  <!-- not respawned (a restarted rosbag record -O would overwrite the bag) and not required (it ends at its message limit, inside demonstrations.test's own launch) -->
+  <node pkg="rosbag" type="record" name="record_demonstrations" output="screen" respawn="false" required="false"
         args="-O $(arg bag) -l $(arg messages) /cassie/state /cassie/pd_target"/>
 </launch>

@@ -31,6 +31,7 @@
   <arg name="accept_targets_from" default="$(eval 'cassie_manager' if nodelet else 'policy')" doc="the node whose PD targets sim_bridge applies (relative to this namespace; empty: any node)"/>
 
   <group unless="$(arg nodelet)">
+    <!-- respawned by default: the subscribers reconnect to the new bridge (episode 0 again); respawn false: required -->
     <node pkg="cassie_irl" type="sim_bridge" name="sim_bridge" output="screen"
           respawn="$(arg respawn)" respawn_delay="1.0" required="$(eval not respawn)">
       <rosparam command="load" file="$(arg bridge_config)"/>
@@ -47,6 +48,7 @@
       <param name="episode/reference_phase" value="$(arg reference_phase)"/>
       <param name="accept_targets_from" value="$(arg accept_targets_from)"/>
     </node>
+    <!-- respawned by default: meanwhile sim_bridge's watchdog damps (realtime); respawn false: required -->
     <node pkg="cassie_irl" type="policy" name="policy" output="screen"
           respawn="$(arg respawn)" respawn_delay="0.5" required="$(eval not respawn)">
       <rosparam command="load" file="$(arg policy_config)"/>

@@ -24,10 +24,12 @@
     <arg name="nodelet" value="$(arg nodelet)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
   </include>
+  <!-- not respawned (a restarted rosbag record -O would overwrite the bag) and not required (with duration it ends when done; the graph stays up) -->
   <group if="$(eval duration > 0)">
-    <node pkg="rosbag" type="record" name="record" args="-a -O $(arg bag) --duration=$(arg duration)" output="screen"/>
+    <node pkg="rosbag" type="record" name="record" args="-a -O $(arg bag) --duration=$(arg duration)" output="screen"
+          respawn="false" required="false"/>
   </group>
   <group unless="$(eval duration > 0)">
-    <node pkg="rosbag" type="record" name="record" args="-a -O $(arg bag)" output="screen"/>
+    <node pkg="rosbag" type="record" name="record" args="-a -O $(arg bag)" output="screen" respawn="false" required="false"/>
   </group>
 </launch>

@@ -12,6 +12,7 @@
   <!-- required: the end of the bag ends the replay -->
   <node pkg="rosbag" type="play" name="play" args="--clock -r $(arg rate) $(arg bag)" output="screen" required="true"/>
   <group if="$(arg rviz)">
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/cassie.rviz"/>
+    <!-- neither respawned nor required: a viewer; closing it ends nothing and does not bring it back -->
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/cassie.rviz" respawn="false" required="false"/>
   </group>
 </launch>

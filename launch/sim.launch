@@ -28,10 +28,12 @@
       <arg name="realtime_factor" value="$(arg realtime_factor)"/>
       <arg name="respawn" value="$(arg respawn)"/>
     </include>
-    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true"/>
+    <!-- respawned: it only turns joint_states into /tf for viewers, nothing in the control loop waits on it -->
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true" respawn_delay="1.0"/>
   </group>
 
   <group if="$(arg rviz)">
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/cassie.rviz"/>
+    <!-- neither respawned nor required: a viewer; closing it ends nothing and does not bring it back -->
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/cassie.rviz" respawn="false" required="false"/>
   </group>
 </launch>

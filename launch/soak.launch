@@ -19,6 +19,7 @@
   <!-- the 2 kHz loop under SCHED_FIFO, as on a robot's computer (warned and ignored when refused) -->
   <param name="/cassie/sim_bridge/realtime/priority" value="true"/>
   <group ns="cassie">
+    <!-- respawned when it dies: a monitor, the soak goes on without it (rostest node_restart) -->
     <node pkg="cassie_irl" type="feature_attribution" name="feature_attribution" output="screen" respawn="true" respawn_delay="1.0">
       <rosparam command="load" file="$(find cassie_irl)/config/feature_attribution.yaml"/>
       <param name="vdn_file" value="$(arg vdn_file)"/>

@@ -51,6 +51,7 @@
       <arg name="wait_for_subscribers" value="2"/>
     </include>
     <param name="policy/weights_topic" value="/ipmd/policy_weights"/>
+    <!-- respawned when it dies: it only scores the monitor's steps; the latched weights come back -->
     <node pkg="cassie_irl" type="reward_net" name="reward_net" output="screen" respawn="true" respawn_delay="1.0">
       <rosparam command="load" file="$(find cassie_irl)/config/reward_net.yaml"/>
     </node>

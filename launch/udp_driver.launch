@@ -17,18 +17,21 @@
   <param name="use_sim_time" value="false"/>
   <group ns="cassie">
     <param name="robot_description" textfile="$(find cassie_irl)/urdf/cassie.urdf"/>
+    <!-- required: the robot's only link; its death ends the launch (the robot's heartbeat zeroes the torque) rather than reconnecting to a robot in an unknown state -->
     <node pkg="cassie_irl" type="cassie_udp_driver" name="driver" output="screen" required="true">
       <rosparam command="load" file="$(find cassie_irl)/config/udp_driver.yaml"/>
       <rosparam if="$(arg robot)" command="load" file="$(find cassie_irl)/config/hardware/cassie_robot.yaml"/>
       <param if="$(eval robot_address != '')" name="robot_address" value="$(arg robot_address)"/>
       <param if="$(eval bind_address != '')" name="bind_address" value="$(arg bind_address)"/>
     </node>
+    <!-- respawned: while it is gone the driver's 50 ms command watchdog damps the motors -->
     <node if="$(eval policy != '')" pkg="cassie_irl" type="policy" name="policy" output="screen" respawn="true" respawn_delay="0.5">
       <rosparam command="load" file="$(find cassie_irl)/config/policy.yaml"/>
       <param name="mode" value="imitation"/>
       <param name="policy_file" value="$(arg policy_file)"/>
       <param name="start_phase" value="$(arg phase)"/>
     </node>
-    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true"/>
+    <!-- respawned: it only turns joint_states into /tf for viewers, nothing in the control loop waits on it -->
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true" respawn_delay="1.0"/>
   </group>
 </launch>

@@ -26,27 +26,32 @@
   <arg name="model_option" value="$(eval '--model ' + model + ' --model-map ' + model_map if model else '')"/>
   <param name="use_sim_time" value="false"/>
   <!-- the robot: on sample `phase` of the reference, frozen until the driver's first packet -->
+  <!-- required: the robot; without it the loop has nothing to drive -->
   <node pkg="cassie_irl" type="cassie_udp_sim" name="cassie_udp_sim" output="screen" required="true"
         args="--config $(find cassie_irl)/config/udp_sim.yaml --mode realtime --start reference --wait-for-driver
               --port $(arg port) --loss $(arg loss) --delay-ticks $(arg delay_ticks) --sim-config $(arg sim_config)
               --reference-phase $(arg phase) --realtime-priority $(arg summary_option) $(arg model_option)"/>
   <group ns="cassie">
     <param name="robot_description" textfile="$(find cassie_irl)/urdf/cassie.urdf"/>
+    <!-- required, as on the robot (udp_driver.launch): the only link to the robot -->
     <node pkg="cassie_irl" type="cassie_udp_driver" name="driver" output="screen" required="true">
       <rosparam command="load" file="$(find cassie_irl)/config/udp_driver.yaml"/>
       <param name="robot_port" value="$(arg port)"/>
       <param name="bind_port" value="$(arg driver_port)"/>
       <param name="realtime_priority" value="true"/>
     </node>
+    <!-- respawned: while it is gone the driver's 50 ms command watchdog damps the motors -->
     <node pkg="cassie_irl" type="policy" name="policy" output="screen" respawn="true" respawn_delay="0.5">
       <rosparam command="load" file="$(find cassie_irl)/config/policy.yaml"/>
       <param name="mode" value="imitation"/>
       <param name="policy_file" value="$(arg policy_file)"/>
       <param name="start_phase" value="$(arg phase)"/>
     </node>
-    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true"/>
+    <!-- respawned: it only turns joint_states into /tf for viewers, nothing in the control loop waits on it -->
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true" respawn_delay="1.0"/>
   </group>
   <group if="$(arg rviz)">
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/walk.rviz"/>
+    <!-- neither respawned nor required: a viewer; closing it ends nothing and does not bring it back -->
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/walk.rviz" respawn="false" required="false"/>
   </group>
 </launch>

@@ -47,13 +47,16 @@
       <param name="env_config" value="$(arg env_config)"/>
       <param name="start_phase" value="$(arg phase)"/>
     </node>
-    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true"/>
+    <!-- respawned: it only turns joint_states into /tf for viewers, nothing in the control loop waits on it -->
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true" respawn_delay="1.0"/>
   </group>
   <group if="$(arg rviz)">
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/walk.rviz"/>
+    <!-- neither respawned nor required: a viewer; closing it ends nothing and does not bring it back -->
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find cassie_irl)/rviz/walk.rviz" respawn="false" required="false"/>
   </group>
   <group if="$(eval bag != '')">
-    <node pkg="rosbag" type="record" name="record_walk" output="screen"
+    <!-- not respawned (a restarted rosbag record -O would overwrite the bag) and not required: a recording that stops must not end the walk -->
+    <node pkg="rosbag" type="record" name="record_walk" output="screen" respawn="false" required="false"
           args="$(eval '-O ' + bag + ' /cassie/state /cassie/pd_target' + (' /cassie/reward_net/reward' if reward else ''))"/>
   </group>
 </launch>
