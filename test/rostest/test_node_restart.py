@@ -292,6 +292,9 @@ class NodeRestart(unittest.TestCase):
 
     def test_3_policy(self):
         name = NS + "/policy"
+        # kill inside an episode (600 steps), not at its time limit: the damping is read in the episode
+        # of the last target
+        self.assertTrue(wait_for(lambda: 10 < self.rec.take("states")[-1]["key"][1] < 500, 30.0))
         trips_before = self.rec.stats[-1][1].watchdog_trips if self.rec.stats else 0
         old, killed = self.kill(name)
         up = self.respawned(name, old)
