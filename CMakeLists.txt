@@ -356,3 +356,4 @@ include(cmake/hw_driver.cmake)
 include(cmake/bench_policy.cmake)
 include(cmake/structure.cmake)
 
+include(cmake/step_pairing.cmake)

@@ -58,7 +58,7 @@ AttributionNodeConfig loadAttributionNodeConfig(const ::ros::NodeHandle& pnh) {
 AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : config_(loadAttributionNodeConfig(pnh)),
       gait_(config_.gait),
-      pairer_("feature_attribution", [this](const StepPairer::Step& k) { onStep(k); }) {
+      pairer_("feature_attribution", [this](const env::ControlStep& k) { onStep(k); }) {
   view_ = std::make_unique<env::ImitationStreamView>(env::loadStreamView(config_.stream).view);
 
   if (!config_.reward_file.empty()) {
@@ -126,15 +126,15 @@ AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
                                           << layout_.attribution_method);
 
   pub_ = pnh.advertise<FeatureAttribution>("attribution", 100);
-  target_sub_ = nh.subscribe("pd_target", 100, &StepPairer::onTarget, &pairer_, ::ros::TransportHints().tcpNoDelay());
-  state_sub_ = nh.subscribe("state", 100, &StepPairer::onState, &pairer_, ::ros::TransportHints().tcpNoDelay());
+  target_sub_ = nh.subscribe("pd_target", 100, &StepStream::onTarget, &pairer_, ::ros::TransportHints().tcpNoDelay());
+  state_sub_ = nh.subscribe("state", 100, &StepStream::onState, &pairer_, ::ros::TransportHints().tcpNoDelay());
 }
 
-void AttributionNode::onStep(const StepPairer::Step& k) {
+void AttributionNode::onStep(const env::ControlStep& k) {
   const std::uint64_t episode = k.episode, step = k.step;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    const analysis::StepInputs in = analysis::stepInputs(*view_, k.state, k.target, step);
+    const analysis::StepInputs in = analysis::stepInputs(*view_, k.state, k.target.q, step);
     const analysis::LocomotionFeatures f = features_->computeAll(k.state, in.delta_a);
     features_->flatten(f, x_.data());
     const analysis::Attributions a = analysis::integratedGradients(*vdn_, x_, ig_);
@@ -146,7 +146,7 @@ void AttributionNode::onStep(const StepPairer::Step& k) {
     const std::vector<analysis::GaitEvent> events = gait_.update(f.foot_force);
 
     AttributionStep s;
-    s.stamp = k.next_stamp;
+    s.stamp = rosTime(k.next_stamp_ns);
     s.episode = episode;
     s.step = step;
     s.r_theta = reward_ ? reward_->evaluate(in.observation.data(), in.action.data()) : kNaN;

@@ -3,56 +3,47 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
-#include <map>
 #include <sstream>
 #include <utility>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/ros/conversions.h"
+#include "cassie_irl/ros/step_pairer.h"
 #include "cassie_irl/sim/sim_config.h"
 
 namespace cassie_irl::graph {
 namespace {
 
-struct RecordedState {
-  sim::SensorSnapshot snapshot;
-  bool done = false;
-  std::uint8_t reason = CassieState::DONE_NONE;
-  double stamp = 0.0;
-};
-
-using Key = std::pair<std::uint64_t, std::uint64_t>;  // (episode, step)
 using Fail = std::function<void(const std::string&)>;
 
-// one message of the bag into states or targets; fail() throws
-void readMessage(const rosbag::MessageInstance& m, const DemonstrationReaderConfig& c,
-                 std::map<Key, RecordedState>& states, std::map<Key, sim::MotorCommand>& targets, const Fail& fail) {
+// one message of the bag into the pairer; fail() throws. A damaged message refuses the whole bag
+// (a damping target too, though it is then skipped: the safety fallback is no demonstration)
+void readMessage(const rosbag::MessageInstance& m, const DemonstrationReaderConfig& c, env::StepPairer& pairer,
+                 const Fail& fail) {
   std::string error;
   if (m.getTopic() == c.state_topic) {
     const auto msg = m.instantiate<CassieState>();
     if (!msg) fail("topic " + c.state_topic + " does not carry cassie_irl/CassieState");
-    RecordedState r;
-    if (!readStateMsg(*msg, r.snapshot, &error)) {
+    env::StreamState s;
+    if (!readStreamState(*msg, s, &error)) {
       fail("state of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
     }
-    r.done = msg->done;
-    r.reason = msg->done_reason;
-    r.stamp = msg->header.stamp.toSec();
-    states[{msg->episode, msg->step}] = r;
+    pairer.addState(s);
   } else {
     const auto msg = m.instantiate<PDTarget>();
     if (!msg) fail("topic " + c.target_topic + " does not carry cassie_irl/PDTarget");
-    sim::MotorCommand t;
-    if (!readPdTargetMsg(*msg, t, &error)) {
+    env::StreamTarget t;
+    if (!readStreamTarget(*msg, t, &error)) {
       fail("PD target of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
     }
-    if (msg->mode == PDTarget::MODE_DAMPING) return;  // the safety fallback is no demonstration
-    targets[{msg->episode, msg->step}] = t;
+    if (msg->mode == PDTarget::MODE_DAMPING) return;
+    pairer.addTarget(t);
   }
 }
 
@@ -91,8 +82,9 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
     fail(std::string("cannot be read (") + e.what() + "); check it with `rosbag check " + bag_path +
          "`; a bag whose recording was cut off is repaired with `rosbag reindex " + bag_path + "`");
   }
-  std::map<Key, RecordedState> states;
-  std::map<Key, sim::MotorCommand> targets;
+  // the one pairer, unbounded: a bag is read to its end before its steps are judged
+  std::vector<RecordedStep> steps;
+  env::StepPairer pairer([&steps](const env::ControlStep& k) { steps.push_back(k); }, 0);
   // where the reading stands, for the message of a damaged bag
   long index = -1;
   std::string topic;
@@ -101,7 +93,7 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
     for (const rosbag::MessageInstance& m : view) {
       ++index;
       topic = m.getTopic();
-      readMessage(m, c, states, targets, fail);
+      readMessage(m, c, pairer, fail);
     }
   } catch (const ConfigError&) {
     throw;
@@ -113,36 +105,26 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
     fail("is damaged: " + where + " cannot be read (" + e.what() + "); check the file with `rosbag check " + bag_path +
          "`, try `rosbag reindex " + bag_path + "` if its recording was cut off, else record it again");
   }
-  if (states.empty()) fail("no messages on " + c.state_topic + " (record the state topic, e.g. with launch/demonstrations.launch)");
-  if (targets.empty()) fail("no messages on " + c.target_topic + " (record the PD-target topic too)");
-
-  std::vector<RecordedStep> steps;
-  steps.reserve(targets.size());
+  const env::StepPairingStats& ps = pairer.stats();
+  if (ps.states == 0) fail("no messages on " + c.state_topic + " (record the state topic, e.g. with launch/demonstrations.launch)");
+  if (ps.targets == 0) fail("no messages on " + c.target_topic + " (record the PD-target topic too)");
+  const std::vector<env::StepPairer::Key> orphans = pairer.targetsWithoutState();
+  if (!orphans.empty()) {
+    fail("the PD target of episode " + std::to_string(orphans.front().first) + " step " +
+         std::to_string(orphans.front().second) +
+         " answers no recorded state (mismatched steps: was the bag cut, or recorded from two graphs?)");
+  }
+  // in (episode, step) order, whatever order the topics interleaved in
+  std::stable_sort(steps.begin(), steps.end(), [](const RecordedStep& x, const RecordedStep& y) {
+    return std::make_pair(x.episode, x.step) < std::make_pair(y.episode, y.step);
+  });
   DemonstrationStats st;
-  st.states = static_cast<long>(states.size());
-  st.targets = static_cast<long>(targets.size());
+  st.states = static_cast<long>(ps.states);
+  st.targets = static_cast<long>(ps.targets);
   std::uint64_t last_episode = ~0ULL;
-  for (const auto& [key, target] : targets) {
-    const auto s = states.find(key);
-    if (s == states.end()) {
-      fail("the PD target of episode " + std::to_string(key.first) + " step " + std::to_string(key.second) +
-           " answers no recorded state (mismatched steps: was the bag cut, or recorded from two graphs?)");
-    }
-    if (s->second.done) continue;  // nothing is applied after an episode's last state
-    const auto after = states.find({key.first, key.second + 1});
-    if (after == states.end()) continue;  // the bag ends before the next state
-    RecordedStep r;
-    r.episode = key.first;
-    r.step = key.second;
-    r.state = s->second.snapshot;
-    r.next_state = after->second.snapshot;
-    r.target = target;
-    r.stamp = s->second.stamp;
-    r.next_done = after->second.done;
-    r.next_done_reason = after->second.reason;
-    steps.push_back(r);
+  for (const RecordedStep& r : steps) {
     ++st.transitions;
-    if (key.first != last_episode) ++st.episodes, last_episode = key.first;
+    if (r.episode != last_episode) ++st.episodes, last_episode = r.episode;
   }
   if (steps.empty()) fail("holds no complete (state, target, next state) triple");
   if (stats) *stats = st;

@@ -24,7 +24,7 @@ RewardNodeConfig loadRewardNodeConfig(const ::ros::NodeHandle& pnh) {
 }
 
 RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
-    : config_(loadRewardNodeConfig(pnh)), pairer_("reward_net", [this](const StepPairer::Step& k) { onStep(k); }) {
+    : config_(loadRewardNodeConfig(pnh)), pairer_("reward_net", [this](const env::ControlStep& k) { onStep(k); }) {
   env::LoadedStreamView sv = env::loadStreamView(config_.stream);
   view_ = std::make_unique<env::ImitationStreamView>(std::move(sv.view));
   sum_ = std::make_unique<env::RewardSum>(sv.env.reward_terms, sv.reference, sv.index, env::kObsDim, env::kActDim, false);
@@ -38,8 +38,8 @@ RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   reward_pub_ = pnh.advertise<RewardTerms>("reward", 100);
   evaluate_srv_ = pnh.advertiseService("evaluate", &RewardNode::onEvaluate, this);
   weights_sub_ = nh.subscribe(config_.weights_topic, 2, &RewardNode::onWeights, this);
-  target_sub_ = nh.subscribe("pd_target", 100, &StepPairer::onTarget, &pairer_, ::ros::TransportHints().tcpNoDelay());
-  state_sub_ = nh.subscribe("state", 100, &StepPairer::onState, &pairer_, ::ros::TransportHints().tcpNoDelay());
+  target_sub_ = nh.subscribe("pd_target", 100, &StepStream::onTarget, &pairer_, ::ros::TransportHints().tcpNoDelay());
+  state_sub_ = nh.subscribe("state", 100, &StepStream::onState, &pairer_, ::ros::TransportHints().tcpNoDelay());
 }
 
 void RewardNode::onWeights(const NetworkWeights::ConstPtr& msg) {
@@ -61,19 +61,19 @@ void RewardNode::onWeights(const NetworkWeights::ConstPtr& msg) {
   }
 }
 
-void RewardNode::onStep(const StepPairer::Step& k) {
+void RewardNode::onStep(const env::ControlStep& k) {
   double obs[env::kObsDim], act[env::kActDim];
   view_->observation(k.state, k.step, obs);
-  view_->action(k.target, k.step, act);
-  const env::ImitationTerms terms = view_->reward(k.next, k.step);
+  view_->action(k.target.q, k.step, act);
+  const env::ImitationTerms terms = view_->reward(k.next_state, k.step);
   StepRewards r;
-  r.stamp = k.next_stamp;
+  r.stamp = rosTime(k.next_stamp_ns);
   r.episode = k.episode;
   r.step = k.step;
   r.reward_version = model_ ? model_version_override_.value_or(model_->version()) : 0;
   r.r_theta = model_ ? model_->evaluate(obs, act) : kNaN;
   r.imitation = terms;
-  r.terms = sum_->evaluate(obs, act, k.next, view_->aimIndex(k.step), terms.total, &r.r_theta);
+  r.terms = sum_->evaluate(obs, act, k.next_state, view_->aimIndex(k.step), terms.total, &r.r_theta);
   RewardTerms out;
   createRewardTermsMsg(r, out);
   reward_pub_.publish(out);

@@ -3,54 +3,51 @@
 #include "cassie_irl/ros/conversions.h"
 
 namespace cassie_irl::graph {
-namespace {
 
-constexpr std::size_t kKeep = 64;  // (episode, step) entries kept while waiting for a partner
-
-template <typename Map>
-void prune(Map& m) {
-  while (m.size() > kKeep) m.erase(m.begin());
+bool readStreamState(const CassieState& msg, env::StreamState& s, std::string* error) {
+  if (!readStateMsg(msg, s.snapshot, error)) return false;
+  s.episode = msg.episode;
+  s.step = msg.step;
+  s.done = msg.done;
+  s.done_reason = msg.done_reason;
+  s.stamp_ns = msg.header.stamp.toNSec();
+  return true;
 }
 
-}  // namespace
+bool readStreamTarget(const PDTarget& msg, env::StreamTarget& t, std::string* error) {
+  if (!readPdTargetMsg(msg, t.command, error)) return false;
+  t.episode = msg.episode;
+  t.step = msg.step;
+  return true;
+}
 
-StepPairer::StepPairer(std::string who, std::function<void(const Step&)> on_step)
-    : who_(std::move(who)), on_step_(std::move(on_step)) {}
+StepStream::StepStream(std::string who, std::function<void(const env::ControlStep&)> on_step)
+    : who_(std::move(who)), pairer_(std::move(on_step)) {}
 
-void StepPairer::onState(const CassieState::ConstPtr& msg) {
-  sim::SensorSnapshot s;
+void StepStream::onState(const CassieState::ConstPtr& msg) {
+  env::StreamState s;
   std::string error;
-  if (!readStateMsg(*msg, s, &error)) {
+  if (!readStreamState(*msg, s, &error)) {
     ROS_WARN_STREAM_THROTTLE(1.0, who_ << ": rejected state (" << error << "), " << ++rejected_ << " so far");
     return;
   }
-  states_[{msg->episode, msg->step}] = {s, msg->header.stamp};
-  prune(states_);
-  if (msg->step > 0) completeIfReady(msg->episode, msg->step - 1);
+  const std::uint64_t restarts = pairer_.stats().restarts;
+  pairer_.addState(s);
+  if (pairer_.stats().restarts != restarts) {
+    ROS_WARN_STREAM(who_ << ": episode " << s.episode << " step 0 after later states: the stream started over "
+                         "(a restarted bridge or a replayed bag); the steps held so far are dropped");
+  }
 }
 
-void StepPairer::onTarget(const PDTarget::ConstPtr& msg) {
+void StepStream::onTarget(const PDTarget::ConstPtr& msg) {
   if (msg->mode == PDTarget::MODE_DAMPING) return;
-  sim::MotorCommand t;
+  env::StreamTarget t;
   std::string error;
-  if (!readPdTargetMsg(*msg, t, &error)) {
+  if (!readStreamTarget(*msg, t, &error)) {
     ROS_WARN_STREAM_THROTTLE(1.0, who_ << ": rejected PD target (" << error << "), " << ++rejected_ << " so far");
     return;
   }
-  targets_[{msg->episode, msg->step}] = t.q;
-  prune(targets_);
-  completeIfReady(msg->episode, msg->step);
-}
-
-void StepPairer::completeIfReady(std::uint64_t episode, std::uint64_t step) {
-  const auto s = states_.find({episode, step});
-  const auto t = targets_.find({episode, step});
-  const auto next = states_.find({episode, step + 1});
-  if (s == states_.end() || t == targets_.end() || next == states_.end()) return;
-  on_step_(Step{episode, step, s->second.first, t->second, next->second.first, next->second.second});
-  // each step is handed on once; state k + 1 stays: it is state k of the next step
-  states_.erase(s);
-  targets_.erase(t);
+  pairer_.addTarget(t);
 }
 
 }  // namespace cassie_irl::graph

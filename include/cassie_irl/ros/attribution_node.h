@@ -63,7 +63,7 @@ class AttributionNode {
   std::uint64_t published() const { return published_; }
 
  private:
-  void onStep(const StepPairer::Step& k);
+  void onStep(const env::ControlStep& k);
 
   AttributionNodeConfig config_;
   std::unique_ptr<env::ImitationStreamView> view_;
@@ -76,7 +76,7 @@ class AttributionNode {
   FeatureAttribution layout_;                  // the constant fields, copied into each message
   ::ros::Subscriber state_sub_, target_sub_;
   ::ros::Publisher pub_;
-  StepPairer pairer_;
+  StepStream pairer_;
   std::vector<double> x_;
   std::uint64_t failed_ = 0, published_ = 0;
 };

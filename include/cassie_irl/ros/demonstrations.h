@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cassie_irl/env/step_pairing.h"
 #include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/rl/replay_buffer.h"
@@ -37,19 +38,14 @@ struct DemonstrationStats {
   long states = 0, targets = 0;
 };
 
-// one control step of a recorded stream: state k, the PD target answering it, state k + 1
-struct RecordedStep {
-  std::uint64_t episode = 0, step = 0;  // k
-  sim::SensorSnapshot state, next_state;
-  sim::MotorCommand target;
-  double stamp = 0.0;  // header stamp of state k (s)
-  bool next_done = false;  // state k + 1 ends the episode, and why (CassieState::DONE_*)
-  std::uint8_t next_done_reason = 0;
-};
+// one control step of a recorded stream: the one step type (env/step_pairing.h); this name stays
+// for the callers of readRecordedSteps
+using RecordedStep = env::ControlStep;
 
-// every (state, answering target, next state) triple of each episode, in (episode, step) order.
-// A target answering an episode's last state (done) or one whose next state is not in the bag
-// (cut at the end) makes no step; damping (safety fallback) targets are skipped. Throws
+// every (state, answering target, next state) triple of each episode, in (episode, step) order,
+// paired by env::StepPairer (its rules, unbounded): a target answering an episode's last state
+// (done) or one whose next state is not in the bag (cut at the end) makes no step; damping (safety
+// fallback) targets are skipped; no step is read twice. Throws
 // ConfigError naming the bag and the problem: unreadable bag (with `rosbag check` / `rosbag
 // reindex` to repair it), a damaged message (its index and topic), no messages on a topic, a
 // message of another type on it, a target answering no recorded state, arrays of the wrong size, a

@@ -47,7 +47,7 @@ class RewardNode {
   RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh);
 
  private:
-  void onStep(const StepPairer::Step& k);
+  void onStep(const env::ControlStep& k);
   void onWeights(const NetworkWeights::ConstPtr& msg);
   bool onEvaluate(EvaluateReward::Request& req, EvaluateReward::Response& res);
 
@@ -59,7 +59,7 @@ class RewardNode {
   ::ros::Subscriber state_sub_, target_sub_, weights_sub_;
   ::ros::Publisher reward_pub_;
   ::ros::ServiceServer evaluate_srv_;
-  StepPairer pairer_;
+  StepStream pairer_;
 };
 
 }  // namespace cassie_irl::graph

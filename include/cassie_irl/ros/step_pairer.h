@@ -1,9 +1,9 @@
-// Pairs a stream of states and PD targets into control steps, for the nodes that score or
-// explain what the policy did (reward_net, feature_attribution): step k is complete once state k,
-// the PD target answering it and state k + 1 have arrived, in any order; each complete step is
-// handed to the callback once. Damping targets (the safety fallback) are no policy action and are
-// skipped; a malformed state or target is dropped with a throttled warning. A bounded number of
-// unmatched entries is kept, so a lost message costs one step, not memory.
+// The state and pd_target topics into the one pairer (env/step_pairing.h), for the nodes that
+// score or explain what the policy did (reward_net, feature_attribution): each message is read
+// into the core types and handed to env::StepPairer, whose rules decide the steps; each complete
+// step (state k, the PD target answering it, state k + 1) goes to the callback once. Here, before
+// the pairer: damping targets (the safety fallback) are no policy action and are skipped; a
+// malformed state or target is dropped with a throttled warning.
 #pragma once
 
 #include <cassie_irl/CassieState.h>
@@ -11,38 +11,32 @@
 #include <ros/ros.h>
 
 #include <functional>
-#include <map>
 #include <string>
-#include <utility>
 
-#include "cassie_irl/sim/cassie_sim.h"
+#include "cassie_irl/env/step_pairing.h"
 
 namespace cassie_irl::graph {
 
-class StepPairer {
+// a CassieState as the pairer takes it; false with *error when the message is malformed
+bool readStreamState(const CassieState& msg, env::StreamState& s, std::string* error);
+// a PDTarget as the pairer takes it (whatever its mode); false with *error when malformed
+bool readStreamTarget(const PDTarget& msg, env::StreamTarget& t, std::string* error);
+// a stamp of the pairer (ns) as a ROS time, exactly
+inline ::ros::Time rosTime(std::uint64_t stamp_ns) { return ::ros::Time().fromNSec(stamp_ns); }
+
+class StepStream {
  public:
-  struct Step {
-    std::uint64_t episode = 0, step = 0;  // k
-    const sim::SensorSnapshot& state;     // state k
-    const sim::MotorArray& target;        // the PD target positions answering it
-    const sim::SensorSnapshot& next;      // state k + 1
-    ::ros::Time next_stamp;               // header stamp of state k + 1
-  };
   // `who` names the node in warnings
-  StepPairer(std::string who, std::function<void(const Step&)> on_step);
+  StepStream(std::string who, std::function<void(const env::ControlStep&)> on_step);
 
   void onState(const CassieState::ConstPtr& msg);
   void onTarget(const PDTarget::ConstPtr& msg);
   std::uint64_t rejected() const { return rejected_; }
+  const env::StepPairingStats& stats() const { return pairer_.stats(); }
 
  private:
-  void completeIfReady(std::uint64_t episode, std::uint64_t step);
-
-  using Key = std::pair<std::uint64_t, std::uint64_t>;  // (episode, step)
   std::string who_;
-  std::function<void(const Step&)> on_step_;
-  std::map<Key, std::pair<sim::SensorSnapshot, ::ros::Time>> states_;
-  std::map<Key, sim::MotorArray> targets_;
+  env::StepPairer pairer_;
   std::uint64_t rejected_ = 0;
 };
 
