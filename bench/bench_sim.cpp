@@ -3,6 +3,8 @@
 //   - the same loop on MuJoCo Menagerie's Cassie (path given as an argument), for the ratio
 //   - CassieSim's full loop (PD + motor model every step, snapshot every control period) over
 //     bare mj_step on the same model: the overhead
+//   - sim_bridge's realtime tick (hw::SimRobot::write, one physics step) reading the sensors at
+//     every tick against once per control period (issue 19, structure item 5), alternating rounds
 // Each episode starts at the standing pose and runs 0.5 s of simulated time before a reset, so
 // both models see the same mix of standing and folding contacts.
 //
@@ -15,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cassie_irl/hw/sim_robot.h"
 #include "cassie_irl/model/cassie_layout.h"
 #include "cassie_irl/model/mujoco_model.h"
 #include "cassie_irl/sim/cassie_sim.h"
@@ -97,6 +100,28 @@ double cassieSimRate(sim::CassieSim& s, double seconds) {
   return steps / elapsed;
 }
 
+// microseconds per realtime tick: one physics step, the sensors read at every tick or once per period
+double tickMicros(sim::CassieSim& s, bool every_tick, double seconds) {
+  hw::SimRobot robot(s, 2000.0);
+  const int period = s.config().control_steps;
+  long ticks = 0;
+  const auto t0 = Clock::now();
+  double elapsed = 0.0;
+  while (elapsed < seconds) {
+    sim::ResetOptions r;
+    r.on_gantry = false;
+    s.reset(r);
+    for (int i = 0; i < 1000; ++i) {
+      if (every_tick) s.stepPhysics(1);
+      else robot.write();
+      if ((i + 1) % period == 0) (void)robot.sensors();
+    }
+    ticks += 1000;
+    elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  return 1e6 * elapsed / ticks;
+}
+
 std::vector<std::string> motorJoints(const char* sep) {
   std::vector<std::string> out;
   for (auto name : model::kMotorNames) {
@@ -136,6 +161,21 @@ int main(int argc, char** argv) {
     std::cout << "  cassie_irl " << std::setw(8) << terrain << ": bare mj_step+PD " << std::setw(7)
               << bare << "   CassieSim loop " << std::setw(7) << full << "   overhead "
               << std::setprecision(1) << 100.0 * (bare / full - 1.0) << "%\n"
+              << std::setprecision(0);
+  }
+  {
+    cfg.terrain = "flat";
+    sim::CassieSim s(cfg);
+    std::vector<double> every, once;
+    for (int r = 0; r < 5; ++r) {
+      every.push_back(tickMicros(s, true, seconds / 10));
+      once.push_back(tickMicros(s, false, seconds / 10));
+    }
+    std::sort(every.begin(), every.end());
+    std::sort(once.begin(), once.end());
+    std::cout << std::setprecision(1) << "  realtime tick (flat, median of 5 alternating rounds): sensors every tick "
+              << every[2] << " us, once per period " << once[2] << " us: " << std::setprecision(2)
+              << every[2] / once[2] << "x\n"
               << std::setprecision(0);
   }
   if (!menagerie.empty()) {

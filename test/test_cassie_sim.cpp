@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/hw/sim_robot.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
 using namespace cassie_irl;
@@ -260,6 +261,31 @@ TEST_F(CassieSimTest, SkippingSensorsInsideTheControlPeriodLeavesTheDynamicsUnch
     for (int i = 0; i < m->nv; ++i) ASSERT_EQ(s.data()->qvel[i], ref->qvel[i]) << "period " << period << " qvel " << i;
   }
   mj_deleteData(ref);
+}
+
+TEST_F(CassieSimTest, RealtimeTicksSkipTheSensorsAndMatchTheLockstepPeriodBitForBit) {
+  // sim_bridge's realtime robot steps one physics step per tick without the sensors and reads
+  // them when the robot side asks, once per control period: the same dynamics as stepControl
+  SimConfig c = config();
+  c.start_on_gantry = false;
+  CassieSim& lockstep = make(c);
+  CassieSim& realtime = make(c);
+  hw::SimRobot robot(realtime, 2000.0);
+  for (int period = 0; period < 5; ++period) {
+    ASSERT_EQ(lockstep.stepControl(), StepStatus::kOk);
+    for (int i = 0; i < c.control_steps; ++i) {
+      robot.write();
+      ASSERT_TRUE(realtime.sensorsStale()) << "a tick reads no sensors";
+    }
+    const SensorSnapshot& seen = robot.sensors();
+    EXPECT_FALSE(realtime.sensorsStale());
+    ASSERT_EQ(robot.lastStatus(), StepStatus::kOk);
+    for (int i = 0; i < lockstep.model()->nq; ++i) {
+      ASSERT_EQ(realtime.data()->qpos[i], lockstep.data()->qpos[i]) << "period " << period << " qpos " << i;
+    }
+    for (std::size_t j = 0; j < model::kNumJoints; ++j) ASSERT_EQ(seen.q[j], lockstep.sensors().q[j]);
+    EXPECT_EQ(seen.time, lockstep.sensors().time);
+  }
 }
 
 TEST_F(CassieSimTest, TheFixtureSeesAWarningOfAnySimulationItMade) {

@@ -42,7 +42,7 @@ ReadStatus SimRobot::read(double) noexcept {
   return ReadStatus::kOk;
 }
 
-void SimRobot::write() noexcept { last_status_ = sim_.stepPhysics(1); }
+void SimRobot::write() noexcept { last_status_ = sim_.stepPhysics(1, /*read_sensors=*/false); }
 
 std::string SimRobot::describe() const { return "CassieSim " + sim_.config().model_path; }
 

@@ -403,8 +403,8 @@ void SimBridge::realtimeLoop() {
       publishState(::ros::Time(::ros::WallTime::now().toSec()));
       return true;
     }
-    if (config_.release_after >= 0.0 && !released_ && sim_->onGantry() &&
-        sim_->sensors().time >= config_.release_after) {
+    // the simulation's time (its sensors are read once per control period)
+    if (config_.release_after >= 0.0 && !released_ && sim_->onGantry() && sim_->data()->time >= config_.release_after) {
       sim_->releaseGantry();
       released_ = true;
     }
@@ -413,6 +413,7 @@ void SimBridge::realtimeLoop() {
   hooks.end_period_now = [&] { return robot.lastStatus() == sim::StepStatus::kUnstable; };
   hooks.period_meta = [&](StateMeta& meta) {
     ++step_;
+    sim_->refreshSensors();  // the period's reading, for the episode checks
     endOfStepChecks(robot.lastStatus());
     meta_.stamp = meta.stamp;
     meta_.episode = episode_;

@@ -291,7 +291,7 @@ bool CassieSim::onGantry() const { return model_->eq_active[index_.gantry_eq] !=
 
 StepStatus CassieSim::stepControl() { return stepPhysics(config_.control_steps); }
 
-StepStatus CassieSim::stepPhysics(int n) {
+StepStatus CassieSim::stepPhysics(int n, bool read_sensors) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   const int bad_before = d->warning[mjWARN_BADQACC].number;
@@ -330,7 +330,8 @@ StepStatus CassieSim::stepPhysics(int n) {
     status = StepStatus::kUnstable;
   }
   snapshot_.step += 1;
-  takeSnapshot();
+  if (read_sensors) takeSnapshot();
+  else sensors_stale_ = true;
   return status;
 }
 
@@ -346,6 +347,7 @@ bool CassieSim::stateFinite() const {
 }
 
 void CassieSim::takeSnapshot() {
+  sensors_stale_ = false;
   readSensors(snapshot_);
   if (!perturbation_.changesSensing()) return;
   if (observation_delay_steps_ == 0) {

@@ -17,10 +17,14 @@ class SimRobot : public RobotInterface {
   // bursting); always kOk
   ReadStatus read(double timeout_s) noexcept override;
   // what the simulated robot reports: CassieSim::observed() (the truth unless the sim config's
-  // perturbation delays or corrupts the sensing)
-  const sim::SensorSnapshot& sensors() const noexcept override { return sim_.observed(); }
+  // perturbation delays or corrupts the sensing), read when asked for (once per control period:
+  // the ticks in between skip the sensors, as a lockstep control period does)
+  const sim::SensorSnapshot& sensors() const noexcept override {
+    sim_.refreshSensors();
+    return sim_.observed();
+  }
   void command(const sim::MotorCommand& command) noexcept override { sim_.setTargetSafe(command); }
-  // one physics step under the held target
+  // one physics step under the held target, without reading the sensors
   void write() noexcept override;
   int ticksPerControlPeriod() const noexcept override { return sim_.config().control_steps; }
   double tickPeriod() const noexcept override { return 1.0 / rate_; }

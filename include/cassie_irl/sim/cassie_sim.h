@@ -87,8 +87,15 @@ class CassieSim {
 
   // integrates one control period (config.control_steps physics steps) and takes the snapshot
   StepStatus stepControl();
-  // integrates n physics steps under the PD/motor loop and takes the snapshot
-  StepStatus stepPhysics(int n);
+  // integrates n physics steps under the PD/motor loop and takes the snapshot; with
+  // read_sensors false the snapshot is left for refreshSensors() (the realtime loop steps one
+  // physics step per 2 kHz tick and reads the sensors once per control period)
+  StepStatus stepPhysics(int n, bool read_sensors = true);
+  // takes the snapshot now if a stepPhysics(n, false) left it behind the state
+  void refreshSensors() {
+    if (sensors_stale_) takeSnapshot();
+  }
+  bool sensorsStale() const { return sensors_stale_; }
 
   // perturbs the robot and its sensing (sim/perturbation.h; the constructor applies the config's
   // `perturbation`): the model's masses, friction and springs and the drives change now, and hold
@@ -166,6 +173,7 @@ class CassieSim {
   Vec3 tilt_axis_{1, 0, 0}, velocity_offset_{};
   int push_steps_left_ = 0;
   bool mass_changed_ = false;
+  bool sensors_stale_ = false;
   std::string last_error_;
   std::array<double, model::kNumMotors> q_motor_{}, qd_motor_{}, ctrl_{};
   bool profiling_ = false;
