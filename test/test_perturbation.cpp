@@ -410,6 +410,7 @@ TEST(Robustness, TheShippedPlanLoadsAndBadPlansAreRefusedByName) {
   refused("sweeps:\n  - {name: m, parameter: mass_scale, levels: [1, 9]}\n", "sweep 'm', level 1");
   refused("sweeps:\n  - {name: m, parameter: mass_scale, terrain: gravel, levels: [1]}\n", "exactly one of");
   refused("sweeps:\n  - {name: g, terrain: flat, levels: [0.1]}\n", "rough terrain");
+  refused("sweeps:\n  - {name: g, terrain: gravel, levels: [0, 0.1]}\n", "height cap");
   refused("sweeps:\n  - {name: m, parameter: mass_scale, levels: [1]}\naim:\n  - {sweep: mas, lo: 1, hi: 1}\n",
           "not a sweep");
 }

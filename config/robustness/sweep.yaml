@@ -26,7 +26,7 @@ sweeps:
   - {name: push_left_mid, parameter: push_impulse, levels: [0, 3, 6, 9, 12], with: {push_direction: 90, push_phase: 0.5}}
   - {name: push_forward, parameter: push_impulse, levels: [0, 3, 6, 9, 12], with: {push_direction: 0}}
   - {name: push_backward, parameter: push_impulse, levels: [0, 3, 6, 9, 12], with: {push_direction: 180}}
-  - {name: gravel, terrain: gravel, levels: [0, 0.025, 0.05, 0.075, 0.1]}     # height cap (m), held-out maps
+  - {name: gravel, terrain: gravel, levels: [0.02, 0.04, 0.06, 0.08, 0.1]}   # height cap (m), held-out maps
 # the envelope a real Cassie needs (the issue's aim for a randomised expert)
 aim:
   - {sweep: mass, lo: 0.85, hi: 1.15}

@@ -9,7 +9,10 @@
 //                   [--plan config/robustness/sweep.yaml] [--episodes N] [--only a,b] [--threads 2]
 //
 // Writes DIR/robustness.csv (one row per sweep and level) and DIR/robustness.yaml (the same with
-// the envelopes, the aim and the provenance); scripts/plot_robustness.py draws the heat map.
+// the envelopes, the aim and the provenance); scripts/plot_robustness.py draws the heat map. Every
+// finished level is kept in DIR/levels.cache as it ends: a run that is stopped or fails goes on
+// from there when started again with the same policy, env config, episodes, seed and commit
+// (--fresh ignores it).
 // Exit status: 0 done and the aim met (or none given), 1 usage or configuration error, 2 the aim
 // is missed.
 #include <yaml-cpp/yaml.h>
@@ -17,6 +20,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -42,6 +46,59 @@ struct Job {
   std::string key;  // levels with the same key are the same experiment (run once)
 };
 
+std::string fileDigest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return std::to_string(std::hash<std::string>{}(bytes.str()));
+}
+
+// the finished levels of an earlier run with the same inputs: key -> its episodes
+using Cache = std::map<std::string, std::vector<env::EpisodeSummary>>;
+
+Cache readCache(const std::string& path, const std::string& header) {
+  Cache cache;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line) || line != header) return cache;
+  while (std::getline(in, line)) {
+    const auto tab = line.find('\t');
+    if (tab == std::string::npos) continue;
+    std::vector<env::EpisodeSummary> eps;
+    std::stringstream rest(line.substr(tab + 1));
+    std::string ep;
+    bool ok = true;
+    while (std::getline(rest, ep, ';')) {
+      env::EpisodeSummary e;
+      int fell = 0;
+      std::stringstream f(ep);
+      char c1, c2, c3, c4, c5, c6, c7;
+      if (!(f >> e.length >> c1 >> fell >> c2 >> e.r_i >> c3 >> e.joint >> c4 >> e.com >> c5 >> e.orient >> c6 >>
+            e.speed >> c7 >> e.lateral_drift)) {
+        ok = false;  // a line cut by a kill: that level runs again
+        break;
+      }
+      e.fell = fell != 0;
+      e.ended = e.fell ? "fell" : "time limit";
+      eps.push_back(e);
+    }
+    if (ok && !eps.empty()) cache[line.substr(0, tab)] = eps;
+  }
+  return cache;
+}
+
+std::string cacheLine(const std::string& key, const std::vector<env::EpisodeSummary>& eps) {
+  std::ostringstream line;
+  line.precision(17);
+  line << key << "\t";
+  for (std::size_t i = 0; i < eps.size(); ++i) {
+    const env::EpisodeSummary& e = eps[i];
+    line << (i ? ";" : "") << e.length << "," << (e.fell ? 1 : 0) << "," << e.r_i << "," << e.joint << "," << e.com
+         << "," << e.orient << "," << e.speed << "," << e.lateral_drift;
+  }
+  return line.str() + "\n";
+}
+
 std::string levelKey(const env::ImitationEnvConfig& c) {
   std::ostringstream k;
   k << sim::describePerturbation(c.sim.perturbation) << "|" << c.sim.terrain << "|"
@@ -62,6 +119,7 @@ int main(int argc, char** argv) {
   std::string only;
   int episodes = 0;
   int threads = 2;
+  bool fresh = false;
   app.add_option("policy", policy_path, "cassie_irl_mlp_v1 policy with action_scale (train_sac's policy_mlp.yaml)")
       ->required();
   app.add_option("--out", out_dir, "directory for robustness.csv and robustness.yaml")->required();
@@ -71,6 +129,7 @@ int main(int argc, char** argv) {
   app.add_option("--episodes", episodes, "episodes per level (default: the plan's)");
   app.add_option("--only", only, "comma-separated sweep names to run (default: all)");
   app.add_option("--threads", threads, "episodes run on this many threads")->capture_default_str();
+  app.add_flag("--fresh", fresh, "run every level again, ignoring DIR/levels.cache of an earlier run");
   if (const auto status = parseCommandLine(app, argc, argv, "eval_robustness")) return *status;
   try {
     if (threads < 1 || threads > 64) throw ConfigError("--threads must be in [1, 64]");
@@ -124,19 +183,48 @@ int main(int argc, char** argv) {
               << " levels (" << jobs.size() << " distinct) x " << plan.episodes << " episodes on " << threads
               << " threads\n";
 
+    // the levels an interrupted run of the same inputs finished
+    std::filesystem::create_directories(out_dir);
+    const std::string cache_path = out_dir + "/levels.cache";
+    const std::string header = "# eval_robustness levels v1\t" + fileDigest(policy_file) + "\t" +
+                               fileDigest(sim::resolvePath(env_path)) + "\t" + std::to_string(plan.episodes) + "\t" +
+                               std::to_string(plan.seed) + "\t" + gitCommit();
+    Cache cache = fresh ? Cache{} : readCache(cache_path, header);
     std::vector<std::vector<env::EpisodeSummary>> outcome(jobs.size());
-    std::atomic<std::size_t> next{0}, done{0};
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const auto hit = cache.find(jobs[i].key);
+      if (hit != cache.end() && static_cast<int>(hit->second.size()) == plan.episodes) outcome[i] = hit->second;
+      else todo.push_back(i);
+    }
+    if (todo.size() < jobs.size()) {
+      std::cout << "[eval_robustness] " << jobs.size() - todo.size() << " levels from " << cache_path
+                << " (an earlier run with the same inputs; --fresh runs them again)\n";
+    }
+    {
+      // the cache holds this run's inputs from here on: the finished levels, then each new one
+      std::ostringstream keep;
+      keep << header << "\n";
+      for (std::size_t i = 0; i < jobs.size(); ++i) {
+        if (!outcome[i].empty()) keep << cacheLine(jobs[i].key, outcome[i]);
+      }
+      writeFileAtomic(cache_path, keep.str());
+    }
+    std::ofstream cache_out(cache_path, std::ios::app);
+    std::atomic<std::size_t> next{0}, done{jobs.size() - todo.size()};
     std::mutex print;
     std::string failure;
     auto worker = [&] {
       try {
         const control::ImitationPolicyFile policy =
             control::loadImitationPolicyFile(policy_file, env::kObsDim, env::kActDim);
-        for (std::size_t i = next++; i < jobs.size(); i = next++) {
+        for (std::size_t t = next++; t < todo.size(); t = next++) {
+          const std::size_t i = todo[t];
           env::ImitationEnv e(jobs[i].config);
           for (int k = 0; k < plan.episodes; ++k) outcome[i].push_back(env::runEpisode(e, *policy.network, scale));
           const std::size_t n = ++done;
           std::lock_guard<std::mutex> lock(print);
+          cache_out << cacheLine(jobs[i].key, outcome[i]) << std::flush;
           int falls = 0;
           for (const auto& ep : outcome[i]) falls += ep.fell;
           std::cout << "[eval_robustness] " << n << "/" << jobs.size() << " " << plan.sweeps[jobs[i].sweep].name
@@ -146,13 +234,16 @@ int main(int argc, char** argv) {
       } catch (const std::exception& ex) {
         std::lock_guard<std::mutex> lock(print);
         failure = ex.what();
-        next = jobs.size();
+        next = todo.size();
       }
     };
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
-    if (!failure.empty()) throw std::runtime_error(failure);
+    if (!failure.empty()) {
+      throw std::runtime_error(failure + " (the levels finished so far are kept in " + cache_path +
+                               "; fix the cause and run the same command again to go on)");
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::vector<env::RobustnessResult> results;
@@ -161,7 +252,6 @@ int main(int argc, char** argv) {
                                             outcome[level_job[i].second]));
     }
 
-    std::filesystem::create_directories(out_dir);
     std::ostringstream csv;
     csv << "sweep,parameter,unit,level,episodes,falls,fall_rate,mean_length,mean_step_r_i,speed,lateral_drift\n";
     YAML::Emitter y;

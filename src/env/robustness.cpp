@@ -71,7 +71,8 @@ RobustnessPlan loadRobustnessPlan(const std::string& path) {
       } else {
         sim::TerrainConfig probe;
         terrainCap(probe, sim::terrainFromName(sweep.terrain));
-        requireRange(sweep.levels[l], 0.0, 2.0, path, "sweep '" + sweep.name + "' level " + std::to_string(l), "m");
+        requireAbove(sweep.levels[l], 0.0, 2.0, path, "sweep '" + sweep.name + "' level " + std::to_string(l),
+                     "m (a height cap; the flat robot is every other sweep's nominal level)");
       }
     }
     plan.sweeps.push_back(sweep);
@@ -139,6 +140,8 @@ RobustnessResult summariseLevel(const std::string& sweep, double level, const st
 }
 
 std::optional<double> nominalLevel(const RobustnessSweep& sweep, double motor_delay_ms) {
+  // a terrain sweep starts from its lowest cap (the flat ground is the other sweeps' nominal level)
+  if (!sweep.terrain.empty()) return *std::min_element(sweep.levels.begin(), sweep.levels.end());
   double nominal = 0.0;
   if (sweep.parameter == "motor_delay") nominal = motor_delay_ms;
   else if (!sweep.parameter.empty()) nominal = sim::Perturbation{}.*sim::perturbationParameter(sweep.parameter).field;

@@ -6,7 +6,7 @@
 //   seed: 30000                   # the env's seed: the same start phases at every level
 //   sweeps:
 //     - {name: payload, parameter: payload_mass, levels: [0, 2.5, 5, 7.5, 10], with: {payload_z: 0.1}}
-//     - {name: gravel, terrain: gravel, levels: [0, 0.05, 0.1]}   # levels: the terrain's cap (m)
+//     - {name: gravel, terrain: gravel, levels: [0.02, 0.05, 0.1]}  # levels: the terrain's cap (m, > 0)
 //   aim:                          # optional: levels that must never fell the policy
 //     - {sweep: payload, lo: 0, hi: 5}
 // `with` fixes other parameters for the whole sweep (a push's direction, a payload's place).
@@ -69,8 +69,8 @@ struct Envelope {
 };
 std::optional<Envelope> robustnessEnvelope(const RobustnessSweep& sweep, const std::vector<RobustnessResult>& results,
                                            double motor_delay_ms);
-// the level of a sweep that leaves the robot as it is (its parameter's nominal value, cap 0), if
-// it is one of the sweep's levels
+// the level of a sweep that leaves the robot as it is (its parameter's nominal value), if it is one
+// of the sweep's levels; a terrain sweep's lowest cap
 std::optional<double> nominalLevel(const RobustnessSweep& sweep, double motor_delay_ms);
 
 }  // namespace cassie_irl::env
