@@ -357,3 +357,4 @@ include(cmake/bench_policy.cmake)
 include(cmake/structure.cmake)
 
 include(cmake/step_pairing.cmake)
+include(cmake/node_restart.cmake)
