@@ -71,6 +71,7 @@ add_library(cassie_irl_core
   src/env/pendulum.cpp
   src/rl/replay_buffer.cpp
   src/rl/reward_model.cpp
+  src/rl/learn_configs.cpp
   src/control/standing_controller.cpp
   src/control/imitation_policy_controller.cpp
   src/analysis/features.cpp

@@ -62,7 +62,7 @@ target_link_libraries(fuzz_hw PUBLIC fuzz_core)
 
 # ---------------------------------------------------------------- harnesses
 set(CORE_HARNESSES policy_mlp reward_mlp trajectory sim_config imitation_config reward_terms
-  gait_params replay_file checkpoint_manifest robustness_plan)
+  gait_params replay_file checkpoint_manifest robustness_plan learn_config)
 set(HARNESSES)
 foreach(h ${CORE_HARNESSES})
   add_executable(fuzz_${h} ${h}.cpp)

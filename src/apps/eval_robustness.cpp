@@ -186,9 +186,10 @@ int main(int argc, char** argv) {
     // the levels an interrupted run of the same inputs finished
     std::filesystem::create_directories(out_dir);
     const std::string cache_path = out_dir + "/levels.cache";
+    const std::string commit = gitCommit();  // at the start: the code the levels ran with
     const std::string header = "# eval_robustness levels v1\t" + fileDigest(policy_file) + "\t" +
                                fileDigest(sim::resolvePath(env_path)) + "\t" + std::to_string(plan.episodes) + "\t" +
-                               std::to_string(plan.seed) + "\t" + gitCommit();
+                               std::to_string(plan.seed) + "\t" + commit;
     Cache cache = fresh ? Cache{} : readCache(cache_path, header);
     std::vector<std::vector<env::EpisodeSummary>> outcome(jobs.size());
     std::vector<std::size_t> todo;
@@ -259,7 +260,7 @@ int main(int argc, char** argv) {
     y << YAML::Key << "policy" << YAML::Value << policy_path << YAML::Key << "env" << YAML::Value << env_path;
     y << YAML::Key << "plan" << YAML::Value << plan_path << YAML::Key << "episodes_per_level" << YAML::Value
       << plan.episodes << YAML::Key << "seed" << YAML::Value << plan.seed;
-    y << YAML::Key << "commit" << YAML::Value << gitCommit() << YAML::Key << "command" << YAML::Value
+    y << YAML::Key << "commit" << YAML::Value << commit << YAML::Key << "command" << YAML::Value
       << commandLine(argc, argv) << YAML::Key << "machine" << YAML::Value << machineDescription() << YAML::Key
       << "threads" << YAML::Value << threads << YAML::Key << "wall_seconds" << YAML::Value << wall;
     y << YAML::Key << "sweeps" << YAML::Value << YAML::BeginSeq;

@@ -19,30 +19,6 @@ namespace cassie_irl::rl {
 
 namespace fs = std::filesystem;
 
-ImitationIrlConfig loadImitationIrlConfig(const std::string& path, std::ostream* log) {
-  const YAML::Node n = loadYamlFile(path, "stage-two (IPMD on Cassie) config");
-  // the top level: this loader's keys and the sections loadSacConfig, loadIpmdConfig and
-  // loadLearnerConfig check
-  checkKeys(n, {"env_config", "num_envs", "env_threads", "sac", "ipmd", "learner"}, path);
-  ImitationIrlConfig c;
-  c.config_path = path;
-  readKey(n, "env_config", c.env_config, path, log, "");
-  readKey(n, "num_envs", c.num_envs, path, log, "");
-  readKey(n, "env_threads", c.env_threads, path, log, "");
-  requireRange(c.num_envs, 1, 1024, path, "num_envs");
-  requireRange(c.env_threads, 1, 1024, path, "env_threads");
-  // each section is required: without one its loader would read the top level as its own
-  for (const char* section : {"sac", "ipmd", "learner"}) {
-    if (!n[section]) {
-      throw ConfigError("config '" + path + "': the section '" + section + ":' is missing (see config/ipmd_cassie.yaml)");
-    }
-  }
-  c.sac = loadSacConfig(path, log);
-  c.ipmd = loadIpmdConfig(path, log);
-  c.learner = loadLearnerConfig(path, log);
-  return c;
-}
-
 ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBuffer& demos, const std::string& command,
                                      const std::function<void(const IrlCheckpoint&)>& on_checkpoint,
                                      SampleSource* external_source) {

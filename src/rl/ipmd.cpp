@@ -11,52 +11,6 @@
 
 namespace cassie_irl::rl {
 
-IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
-  const YAML::Node root = loadYamlFile(path, "IPMD config");
-  const YAML::Node n = root["ipmd"] ? root["ipmd"] : root;
-  // the `ipmd:` section's keys (a file without one holds other sections' keys at its top)
-  if (root["ipmd"]) {
-    checkKeys(n, {"state_only", "lr_reward", "reward_l2", "reward_penalty", "average_reward", "rho", "rho_momentum",
-                  "mirror_eta", "mirror_period", "reward_every", "reward_batch", "seed", "reward_hidden"},
-              path, "ipmd.");
-  }
-  IpmdConfig c;
-  auto read = [&](const char* key, auto& v) { readKey(n, key, v, path, log, "ipmd."); };
-  read("state_only", c.state_only);
-  read("lr_reward", c.lr_reward);
-  read("reward_l2", c.reward_l2);
-  read("reward_penalty", c.reward_penalty);
-  read("average_reward", c.average_reward);
-  read("rho", c.rho);
-  read("rho_momentum", c.rho_momentum);
-  read("mirror_eta", c.mirror_eta);
-  read("mirror_period", c.mirror_period);
-  read("reward_every", c.reward_every);
-  read("reward_batch", c.reward_batch);
-  read("seed", c.seed);
-  readKey(n, "reward_hidden", c.reward_net.hidden, path, nullptr, "ipmd.");
-  if (c.reward_penalty != "rms" && c.reward_penalty != "square") {
-    throw ConfigError("IPMD config '" + path + "': reward_penalty must be rms or square, got '" + c.reward_penalty + "'");
-  }
-  if (c.rho != "batch_mean" && c.rho != "running") {
-    throw ConfigError("IPMD config '" + path + "': rho must be batch_mean or running, got '" + c.rho + "'");
-  }
-  requireAbove(c.lr_reward, 0, 1, path, "ipmd.lr_reward");
-  requireRange(c.reward_l2, 0, 1e3, path, "ipmd.reward_l2");
-  requireRange(c.rho_momentum, 0, 1, path, "ipmd.rho_momentum");
-  requireRange(c.mirror_eta, 0, 1e3, path, "ipmd.mirror_eta");
-  requireRange(c.mirror_period, 1, 1e9, path, "ipmd.mirror_period", "updates");
-  requireRange(c.reward_every, 1, 1e9, path, "ipmd.reward_every", "updates");
-  requireRange(c.reward_batch, 1, 1e6, path, "ipmd.reward_batch", "transitions");
-  if (c.reward_net.hidden.empty()) {
-    throw ConfigError("config '" + path + "': ipmd.reward_hidden must list at least one layer width");
-  }
-  for (std::size_t i = 0; i < c.reward_net.hidden.size(); ++i) {
-    requireRange(c.reward_net.hidden[i], 1, 1e5, path, "ipmd.reward_hidden[" + std::to_string(i) + "]", "units");
-  }
-  return c;
-}
-
 struct Ipmd::Impl {
   Impl(int obs_dim, int act_dim, const IpmdConfig& c, const ReplayBuffer& e)
       : config(c),

@@ -37,45 +37,6 @@ void VecEnvSource::step(const std::vector<double>& actions) {
   vec_.step(scaled_);
 }
 
-LearnerConfig loadLearnerConfig(const std::string& path, std::ostream* log) {
-  const YAML::Node root = loadYamlFile(path, "learner config");
-  const YAML::Node n = root["learner"] ? root["learner"] : root;
-  // the `learner:` section's keys (a file without one holds other sections' keys at its top)
-  if (root["learner"]) {
-    checkKeys(n, {"total_steps", "start_steps", "update_after", "updates_per_step", "replay_capacity", "eval_every",
-                  "eval_episodes", "checkpoint_every", "log_every", "out_dir", "resume", "concurrent", "max_lag",
-                  "seed"},
-              path, "learner.");
-  }
-  LearnerConfig c;
-  auto read = [&](const char* key, auto& v) { readKey(n, key, v, path, log, "learner."); };
-  read("total_steps", c.total_steps);
-  read("start_steps", c.start_steps);
-  read("update_after", c.update_after);
-  read("updates_per_step", c.updates_per_step);
-  read("replay_capacity", c.replay_capacity);
-  read("eval_every", c.eval_every);
-  read("eval_episodes", c.eval_episodes);
-  read("checkpoint_every", c.checkpoint_every);
-  read("log_every", c.log_every);
-  read("out_dir", c.out_dir);
-  read("resume", c.resume);
-  read("concurrent", c.concurrent);
-  read("max_lag", c.max_lag);
-  read("seed", c.seed);
-  requireRange(c.total_steps, 1, 1e12, path, "learner.total_steps", "transitions");
-  requireRange(c.start_steps, 0, 1e12, path, "learner.start_steps", "transitions");
-  requireRange(c.update_after, 0, 1e12, path, "learner.update_after", "transitions");
-  requireRange(c.updates_per_step, 0, 1000, path, "learner.updates_per_step", "updates per transition");
-  requireRange(c.replay_capacity, 1, 1e10, path, "learner.replay_capacity", "transitions");
-  requireRange(c.eval_every, 0, 1e12, path, "learner.eval_every", "transitions");
-  requireRange(c.eval_episodes, 1, 1e6, path, "learner.eval_episodes");
-  requireRange(c.checkpoint_every, 0, 1e12, path, "learner.checkpoint_every", "transitions");
-  requireRange(c.log_every, 1, 1e12, path, "learner.log_every", "transitions");
-  requireRange(c.max_lag, 0, 1e12, path, "learner.max_lag", "updates");
-  return c;
-}
-
 EvalResult evaluatePolicy(Sac& sac, env::Env& env, int episodes, bool deterministic) {
   std::vector<double> obs(env.obsDim()), a(env.actDim()), scaled(env.actDim());
   std::vector<double> returns;

@@ -81,59 +81,6 @@ struct Sac::Impl {
   std::mutex actor_mutex;
 };
 
-SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
-  const YAML::Node root = loadYamlFile(path, "SAC config");
-  const YAML::Node n = root["sac"] ? root["sac"] : root;
-  // the `sac:` section's keys (a file without one holds other sections' keys at its top)
-  if (root["sac"]) {
-    checkKeys(n, {"gamma", "tau", "lr_policy", "lr_critic", "lr_alpha", "batch", "init_alpha", "auto_alpha",
-                  "torch_threads", "device", "seed", "hidden", "activation"},
-              path, "sac.");
-  }
-  SacConfig c;
-  auto read = [&](const char* key, auto& v) { readKey(n, key, v, path, nullptr, "sac."); };
-  read("gamma", c.gamma);
-  read("tau", c.tau);
-  read("lr_policy", c.lr_policy);
-  read("lr_critic", c.lr_critic);
-  read("lr_alpha", c.lr_alpha);
-  read("batch", c.batch);
-  read("init_alpha", c.init_alpha);
-  read("auto_alpha", c.auto_alpha);
-  read("torch_threads", c.torch_threads);
-  read("device", c.device);
-  read("seed", c.seed);
-  readKey(n, "hidden", c.policy.hidden, path, nullptr, "sac.");
-  readKey(n, "activation", c.policy.activation, path, nullptr, "sac.");
-  c.critic.hidden = c.policy.hidden;
-  c.critic.activation = c.policy.activation;
-  if (log) {
-    *log << "[sac config] " << path << ": gamma " << c.gamma << ", tau " << c.tau << ", lr " << c.lr_policy
-         << "/" << c.lr_critic << "/" << c.lr_alpha << ", batch " << c.batch << ", hidden";
-    for (int h : c.policy.hidden) *log << " " << h;
-    *log << ", threads " << c.torch_threads << ", device " << c.device << "\n";
-  }
-  requireAbove(c.gamma, 0, 1, path, "sac.gamma");
-  requireAbove(c.tau, 0, 1, path, "sac.tau");
-  requireAbove(c.lr_policy, 0, 1, path, "sac.lr_policy");
-  requireAbove(c.lr_critic, 0, 1, path, "sac.lr_critic");
-  requireRange(c.lr_alpha, 0, 1, path, "sac.lr_alpha");
-  requireRange(c.batch, 1, 1e6, path, "sac.batch", "transitions");
-  requireAbove(c.init_alpha, 0, 1e3, path, "sac.init_alpha");
-  requireRange(c.torch_threads, 1, 1024, path, "sac.torch_threads");
-  if (c.policy.hidden.empty()) throw ConfigError("config '" + path + "': sac.hidden must list at least one layer width");
-  for (std::size_t i = 0; i < c.policy.hidden.size(); ++i) {
-    requireRange(c.policy.hidden[i], 1, 1e5, path, "sac.hidden[" + std::to_string(i) + "]", "units");
-  }
-  if (c.policy.activation != "relu" && c.policy.activation != "tanh" && c.policy.activation != "elu") {
-    throw ConfigError("config '" + path + "': sac.activation '" + c.policy.activation + "' is unknown (relu | tanh | elu)");
-  }
-  if (c.device != "cpu" && c.device.rfind("cuda", 0) != 0) {
-    throw ConfigError("config '" + path + "': sac.device '" + c.device + "' is unknown (cpu | cuda | cuda:N)");
-  }
-  return c;
-}
-
 Sac::Sac(int obs_dim, int act_dim, const SacConfig& config) {
   torch::manual_seed(config.seed);
   at::set_num_threads(config.torch_threads);
