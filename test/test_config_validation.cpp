@@ -254,6 +254,7 @@ TEST(ShippedConfigs, EveryFileLoadsThroughItsLoader) {
   load("config/policies/example_mlp.yaml", network);
   load("config/policies/expert_mlp.yaml", policy);
   load("config/policies/irl_policy_mlp.yaml", policy);
+  load("config/policies/expert_dr_mlp.yaml", policy);
   load("config/rewards/reward_mlp.yaml", network);
   load("test/data/adaptation_graph.yaml", imitationEnv);
   for (const char* f : {"test/data/policy_small_a.yaml", "test/data/policy_small_b.yaml"}) load(f, network);
@@ -276,6 +277,8 @@ TEST(ShippedConfigs, EveryFileLoadsThroughItsLoader) {
       "config/rewards/reward_rank.yaml",    "config/policies/expert_eval.yaml",  "config/policies/irl_eval.yaml",
       "config/policies/expert_provenance.yaml", "config/policies/irl_provenance.yaml",
       "config/policies/expert_metrics.csv", "config/policies/irl_metrics.csv",
+      "config/policies/expert_dr_eval.yaml", "config/policies/expert_dr_provenance.yaml",
+      "config/policies/expert_dr_metrics.csv",
       // a name map of a model the project does not ship: test_model_adapter checks its keys
       "config/models/menagerie_cassie_map.yaml",
       // the hardware path's loaders live in its own libraries: test_hw loads the simulated robot's

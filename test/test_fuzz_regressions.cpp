@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/gait/reference_trajectory.h"
+#include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/rl/reward_model.h"
 
 using namespace cassie_irl;
@@ -117,4 +119,24 @@ TEST(FuzzRegressions, RewardFileWithANegativeOrHugeSizeIsRefused) {
     EXPECT_NE(e.find("outside"), std::string::npos) << keys << ": " << e;
   }
   EXPECT_NO_THROW(rl::RewardModel::fromText(rewardFile("obs_dim: 2\nact_dim: 1\nversion: 4\n"), "fuzz input"));
+}
+
+TEST(FuzzRegressions, ATrainingFileThatIsNotAMappingIsAConfigError) {
+  // fuzz/learn_config.cpp: a scalar document (the shipped adaptation config with a newline lost
+  // inside a comment) made the SAC, IPMD and learner loaders throw yaml-cpp's BadSubscript
+  const std::string path = writeTemp("scalar.yaml", "# a comment\ntch on the adaptation MDP\n");
+  for (const auto& load : std::vector<std::function<void()>>{[&] { rl::loadSacConfig(path); },
+                                                               [&] { rl::loadIpmdConfig(path); },
+                                                               [&] { rl::loadLearnerConfig(path); },
+                                                               [&] { rl::loadImitationIrlConfig(path); }}) {
+    try {
+      load();
+      ADD_FAILURE() << "a scalar document was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  // an empty file is every section's defaults, as before
+  const std::string empty = writeTemp("empty.yaml", "");
+  EXPECT_EQ(rl::loadSacConfig(empty).batch, rl::SacConfig{}.batch);
 }

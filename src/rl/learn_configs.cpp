@@ -13,12 +13,27 @@
 #include "cassie_irl/rl/sac.h"
 
 namespace cassie_irl::rl {
+namespace {
+
+// a section of a training file: root[name] when the file has one, else the file's top level; a
+// file that is not a mapping of keys is refused (found by fuzz/learn_config.cpp: a scalar
+// document made yaml-cpp throw BadSubscript)
+YAML::Node section(const YAML::Node& root, const char* name, const std::string& path) {
+  if (root.IsNull()) return root;
+  if (!root.IsMap()) {
+    throw ConfigError("config '" + path + "' is not a mapping of keys (e.g. '" + name +
+                      ": {...}'); see config/sac_imitation.yaml");
+  }
+  return root[name] ? root[name] : root;
+}
+
+}  // namespace
 
 SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
   const YAML::Node root = loadYamlFile(path, "SAC config");
-  const YAML::Node n = root["sac"] ? root["sac"] : root;
+  const YAML::Node n = section(root, "sac", path);
   // the `sac:` section's keys (a file without one holds other sections' keys at its top)
-  if (root["sac"]) {
+  if (root.IsMap() && root["sac"]) {
     checkKeys(n, {"gamma", "tau", "lr_policy", "lr_critic", "lr_alpha", "batch", "init_alpha", "auto_alpha",
                   "torch_threads", "device", "seed", "hidden", "activation"},
               path, "sac.");
@@ -69,9 +84,9 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
 
 IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
   const YAML::Node root = loadYamlFile(path, "IPMD config");
-  const YAML::Node n = root["ipmd"] ? root["ipmd"] : root;
+  const YAML::Node n = section(root, "ipmd", path);
   // the `ipmd:` section's keys (a file without one holds other sections' keys at its top)
-  if (root["ipmd"]) {
+  if (root.IsMap() && root["ipmd"]) {
     checkKeys(n, {"state_only", "lr_reward", "reward_l2", "reward_penalty", "average_reward", "rho", "rho_momentum",
                   "mirror_eta", "mirror_period", "reward_every", "reward_batch", "seed", "reward_hidden"},
               path, "ipmd.");
@@ -115,9 +130,9 @@ IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
 
 LearnerConfig loadLearnerConfig(const std::string& path, std::ostream* log) {
   const YAML::Node root = loadYamlFile(path, "learner config");
-  const YAML::Node n = root["learner"] ? root["learner"] : root;
+  const YAML::Node n = section(root, "learner", path);
   // the `learner:` section's keys (a file without one holds other sections' keys at its top)
-  if (root["learner"]) {
+  if (root.IsMap() && root["learner"]) {
     checkKeys(n, {"total_steps", "start_steps", "update_after", "updates_per_step", "replay_capacity", "eval_every",
                   "eval_episodes", "checkpoint_every", "log_every", "out_dir", "resume", "concurrent", "max_lag",
                   "seed"},

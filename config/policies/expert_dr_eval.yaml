@@ -1,0 +1,14 @@
+policy: config/policies/expert_dr_mlp.yaml
+env: config/imitation.yaml
+model: urdf/scene.xml
+model_map: ""
+episodes: 10
+seed: 20000
+falls: 0
+mean_length: 400
+mean_episodic_return: 314.30917914547877
+mean_step_reward: 0.785772947863697
+reward_bar: 0.67500000000000004
+forward_speed: 0.7731883649166349
+reference_speed: 0.79012345679012352
+meets_bar: true
