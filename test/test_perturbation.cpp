@@ -477,3 +477,39 @@ TEST(Perturbation, TheSimulatedRobotReportsTheObservationNotTheTruth) {
     EXPECT_EQ(robot.sensors().q[j], s.observed().q[j]);
   }
 }
+
+TEST(ShippedRandomisedExpert, MeetsTheBarAndCarriesAPayloadThatFellsTheNominalExpert) {
+  // config/policies/expert_dr_mlp.yaml (trained on config/imitation_randomised.yaml): its
+  // recorded evaluation on the nominal robot (expert_dr_eval.yaml) and a 7.5 kg payload 0.1 m
+  // above the pelvis, which fells the nominal expert in every episode of the sweep
+  const control::ImitationPolicyFile dr =
+      control::loadImitationPolicyFile("config/policies/expert_dr_mlp.yaml", env::kObsDim, env::kActDim);
+  const control::ImitationPolicyFile nominal =
+      control::loadImitationPolicyFile("config/policies/expert_mlp.yaml", env::kObsDim, env::kActDim);
+  env::ImitationEnvConfig base = env::loadImitationEnvConfig("config/imitation.yaml");
+  base.seed = 20000;  // eval_imitation's episodes
+  const YAML::Node recorded = YAML::LoadFile("config/policies/expert_dr_eval.yaml");
+  env::ImitationEnv e(base);
+  double reward = 0.0;
+  int steps = 0;
+  for (int k = 0; k < 10; ++k) {
+    const env::EpisodeSummary ep = env::runEpisode(e, *dr.network, dr.action_scale);
+    EXPECT_FALSE(ep.fell) << "episode " << k << ": " << ep.ended;
+    reward += ep.r_i;
+    steps += ep.length;
+  }
+  EXPECT_NEAR(reward / steps, recorded["mean_step_reward"].as<double>(), 2e-3) << "the recorded evaluation";
+  EXPECT_GE(reward / steps, 0.75 * base.reward.maximum()) << "the expert bar";
+
+  env::RobustnessPlan plan;
+  env::RobustnessSweep payload;
+  payload.name = "payload";
+  payload.parameter = "payload_mass";
+  payload.with.payload_z = 0.1;
+  env::ImitationEnv carry_dr(env::robustnessLevelConfig(base, plan, payload, 7.5));
+  env::ImitationEnv carry_nominal(env::robustnessLevelConfig(base, plan, payload, 7.5));
+  const env::EpisodeSummary with_dr = env::runEpisode(carry_dr, *dr.network, dr.action_scale);
+  const env::EpisodeSummary with_nominal = env::runEpisode(carry_nominal, *nominal.network, nominal.action_scale);
+  EXPECT_FALSE(with_dr.fell) << "the randomised expert with 7.5 kg: " << with_dr.ended << " at " << with_dr.length;
+  EXPECT_TRUE(with_nominal.fell) << "the nominal expert with 7.5 kg walked " << with_nominal.length << " steps";
+}
