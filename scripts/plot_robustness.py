@@ -5,10 +5,10 @@
 
 Rows: the sweeps of the plan; columns: their levels in order (each cell names its level); colour:
 the fall rate over the level's episodes (white 0, dark red 1); a cell with no fall but a mean
-per-step r_I below 0.75 x 0.9 (the expert bar) is hatched. The nominal level of each row is
-outlined. The title of each panel names the policy, the episodes per level, the commit and the
-machine. Also prints a Markdown table of the envelopes (the fall-free range around the nominal
-level) of every policy side by side.
+per-step r_I below 0.75 x 0.9 (the expert bar) is hatched. Right of each row: its envelope, the
+fall-free range of levels around the nominal one. The title of each panel names the policy, the
+episodes per level and the commit; the machine is in the corner. Also prints a Markdown table of
+the envelopes of every policy side by side.
 """
 import argparse
 import os
@@ -49,8 +49,6 @@ def panel(ax, data, label):
                                        hatch="//" if rate == 0 and lv["mean_step_r_i"] < BAR else None))
             ax.text(col + 0.5, row + 0.5, fmt(lv["level"]), ha="center", va="center", fontsize=7,
                     color="white" if rate > 0.6 else "black")
-            if envelope and lv["level"] in envelope and lv["falls"] == 0:
-                pass
         if envelope is None:
             ax.text(width + 0.1, row + 0.5, "falls at nominal" if s["levels"] else "", va="center", fontsize=7,
                     color="#b2182b")
@@ -59,7 +57,7 @@ def panel(ax, data, label):
     ax.set_xlim(0, width + 1.6)
     ax.set_ylim(len(sweeps), 0)
     ax.set_yticks([r + 0.5 for r in range(len(sweeps))])
-    ax.set_yticklabels([f"{s['name']} ({s['unit']})" for s in sweeps], fontsize=7)
+    ax.set_yticklabels([f"{s['name']} ({s['unit']})" if s["unit"] else s["name"] for s in sweeps], fontsize=7)
     ax.set_xticks([])
     for side in ("top", "right", "bottom"):
         ax.spines[side].set_visible(False)
@@ -80,10 +78,10 @@ def main():
     fig, axes = plt.subplots(1, len(data), figsize=(5.2 * len(data), 0.32 * rows + 1.4), squeeze=False)
     for ax, d, label in zip(axes[0], data, labels):
         panel(ax, d, label)
-    fig.suptitle("Fall rate per perturbation level (white: never falls; hatched: walks below the r_I bar); "
-                 "right: the fall-free envelope around the nominal level", fontsize=8)
+    fig.suptitle("Fall rate per perturbation level (white: never falls; hatched: no fall but below the r_I bar)\n"
+                 "right of each row: the fall-free envelope around the nominal level", fontsize=8)
     fig.text(0.01, 0.005, data[0].get("machine", ""), fontsize=6, color="#666666")
-    fig.tight_layout(rect=(0, 0.02, 1, 0.95))
+    fig.tight_layout(rect=(0, 0.02, 1, 0.93))
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     fig.savefig(args.out, dpi=120)
     print(f"plot_robustness: wrote {args.out}")
