@@ -2,27 +2,56 @@
 // FLOPs over the measured sgemm throughput (efficiency), an IPMD update against it (ratio),
 // batch-1 policy inference (us), and
 // end-to-end training throughput on Cassie (samples/s, updates/s) with the share of time in
-// simulation vs learning.
+// simulation vs learning; then the update against the Python PyTorch reference
+// (bench/sac_update_reference.py, the same update in plain PyTorch) at batch 256 and 512 with
+// 1 and 2 torch threads, the two measured in alternating rounds in one run.
 //
-//   bench_sac [--updates N] [--threads T]
+//   bench_sac [--updates N] [--threads T] [--reference | --no-reference] [--rounds R] [--python PATH]
 #include <malloc.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <numeric>
 #include <random>
+#include <sstream>
+#include <thread>
 
 #include <torch/torch.h>
 
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/ipmd.h"
 #include "cassie_irl/rl/learner.h"
+#include "cassie_irl/sim/sim_config.h"
 
 using namespace cassie_irl;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+constexpr const char* kUsage =
+    "usage: bench_sac [--updates N] [--threads T] [--reference | --no-reference] [--rounds R] [--python PATH]\n"
+    "  --updates N     timed updates per figure (default 200); with the reference, per side and\n"
+    "                  configuration, split over the rounds\n"
+    "  --threads T     torch threads of the figures before the reference table (default 1)\n"
+    "  --reference     print only the table of the C++ update against the Python PyTorch reference\n"
+    "                  (bench/sac_update_reference.py under the package root): batch 256 and 512,\n"
+    "                  1 and 2 threads, C++ and PyTorch alternating round by round, medians per\n"
+    "                  update, their ratio and the sgemm bound; without python3 + torch the PyTorch\n"
+    "                  columns are skipped with a line saying why and the C++ figures still print.\n"
+    "                  By default the table follows the other figures\n"
+    "  --no-reference  the figures without the reference table\n"
+    "  --rounds R      alternating rounds of the reference table (default 4)\n"
+    "  --python PATH   the interpreter of the reference (default /usr/bin/python3, Debian's\n"
+    "                  python3-torch, then python3 on PATH)\n";
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -33,19 +62,265 @@ double mlpFlops(int batch, const std::vector<int>& widths) {
   return f;
 }
 
+// FLOPs of one SAC update: target (policy + 2 Q forward), critic step (2 Q fwd + bwd), policy step
+// (policy and 2 Q forward and backward); a backward pass costs about twice its forward
+double sacUpdateFlops(int batch, int obs, int act) {
+  const double f_pol = mlpFlops(batch, {obs, 256, 256, 2 * act});
+  const double f_q = mlpFlops(batch, {obs + act, 256, 256, 1});
+  return (f_pol + 2 * f_q) + 3 * (2 * f_q) + 3 * (f_pol + 2 * f_q);
+}
+
+// sgemm throughput (GFLOP/s) of the shape that dominates an update at this batch
+double sgemmGflops(int batch, int reps) {
+  torch::Tensor a = torch::randn({batch, 256}), b = torch::randn({256, 256});
+  for (int i = 0; i < 20; ++i) torch::mm(a, b);
+  const auto t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) torch::mm(a, b);
+  return reps * 2.0 * batch * 256 * 256 / seconds(t0) / 1e9;
+}
+
+// the buffer the update benchmarks sample: normal observations and rewards, tanh-normal actions
+void fillRandom(rl::ReplayBuffer& buffer, int rows, int obs, int act) {
+  std::mt19937 rng(0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> o(obs), n(obs), u(act);
+  for (int i = 0; i < rows; ++i) {
+    for (double& v : o) v = g(rng);
+    for (double& v : n) v = g(rng);
+    for (double& v : u) v = std::tanh(g(rng));
+    buffer.add(o.data(), u.data(), g(rng), n.data(), false);
+  }
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
+
+// bench/sac_update_reference.py --serve as a child process: "measure B T N W" requests on its
+// stdin, one result line each on its stdout
+class PythonReference {
+ public:
+  ~PythonReference() { stop(); }
+
+  // starts the first interpreter that imports torch; false with why() saying what each one said
+  bool start(const std::vector<std::string>& pythons, const std::string& script) {
+    if (!std::filesystem::exists(script)) {
+      why_ = "the script " + script + " does not exist";
+      return false;
+    }
+    for (const std::string& python : pythons) {
+      if (spawn(python, script)) return true;
+    }
+    return false;
+  }
+
+  // per-update times (ms) of n updates after `warmup`; empty (and why() set) on failure
+  std::vector<double> measure(int batch, int threads, int n, int warmup) {
+    std::vector<double> times;
+    if (std::fprintf(to_, "measure %d %d %d %d\n", batch, threads, n, warmup) < 0 || std::fflush(to_) != 0) {
+      why_ = "the reference process stopped reading";
+      return times;
+    }
+    const std::string reply = readLine();
+    const std::size_t at = reply.find(" times=");
+    if (reply.rfind("reference_update_ms", 0) != 0 || at == std::string::npos) {
+      why_ = "the reference answered '" + reply + "'";
+      return times;
+    }
+    std::istringstream in(reply.substr(at + 7));
+    for (std::string t; std::getline(in, t, ',');) times.push_back(std::stod(t));
+    return times;
+  }
+
+  const std::string& why() const { return why_; }
+  const std::string& version() const { return version_; }
+  const std::string& python() const { return python_; }
+
+ private:
+  bool spawn(const std::string& python, const std::string& script) {
+    int to[2], from[2];
+    if (pipe(to) != 0 || pipe(from) != 0) {
+      why_ += (why_.empty() ? "" : "; ") + std::string("pipe: ") + std::strerror(errno);
+      return false;
+    }
+    pid_ = fork();
+    if (pid_ == 0) {
+      dup2(to[0], 0), dup2(from[1], 1), dup2(from[1], 2);
+      close(to[0]), close(to[1]), close(from[0]), close(from[1]);
+      execlp(python.c_str(), python.c_str(), script.c_str(), "--serve", static_cast<char*>(nullptr));
+      std::printf("skip: cannot run %s: %s\n", python.c_str(), std::strerror(errno));
+      std::fflush(stdout);
+      _exit(127);
+    }
+    close(to[0]), close(from[1]);
+    to_ = fdopen(to[1], "w"), from_ = fdopen(from[0], "r");
+    const std::string hello = readLine();
+    if (hello.rfind("ready", 0) == 0) {
+      python_ = python;
+      version_ = hello.substr(hello.find('=') + 1);
+      return true;
+    }
+    const std::string said = hello.rfind("skip: ", 0) == 0 ? hello.substr(6) : hello;
+    why_ += (why_.empty() ? "" : "; ") + (said.empty() ? python + " exited without a word" : said);
+    stop();
+    return false;
+  }
+
+  std::string readLine() {
+    char* line = nullptr;
+    std::size_t size = 0;
+    const ssize_t got = getline(&line, &size, from_);
+    std::string s = got > 0 ? std::string(line, got) : std::string();
+    std::free(line);
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+    return s;
+  }
+
+  // closing its stdin ends the script's request loop
+  void stop() {
+    if (to_) std::fclose(to_);
+    if (from_) std::fclose(from_);
+    to_ = from_ = nullptr;
+    if (pid_ > 0) waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
+  pid_t pid_ = -1;
+  FILE* to_ = nullptr;
+  FILE* from_ = nullptr;
+  std::string why_, version_, python_;
+};
+
+// the C++ update against the Python reference at batch 256 and 512, 1 and 2 threads: each round
+// measures every configuration on both sides (which side goes first alternates round by round), so
+// machine load falls on both alike; medians over all rounds' per-update times
+void referenceTable(int updates, int rounds, const std::string& python_flag) {
+  const int obs = env::kObsDim, act = env::kActDim;
+  const std::vector<int> batches = {256, 512}, thread_counts = {1, 2};
+  const int per_round = std::max(1, updates / rounds), warmup = 10, rewarm = 2;
+  signal(SIGPIPE, SIG_IGN);
+
+  std::vector<std::string> pythons;
+  if (!python_flag.empty()) pythons.push_back(python_flag);
+  else {
+    if (std::filesystem::exists("/usr/bin/python3")) pythons.push_back("/usr/bin/python3");
+    pythons.push_back("python3");
+  }
+  const std::string script = sim::resolvePackagePath("bench/sac_update_reference.py");
+  PythonReference ref;
+  bool have_ref = ref.start(pythons, script);
+  std::cout << "SAC update against the Python PyTorch reference (" << script << "): obs " << obs << ", act " << act
+            << ", MLPs 256x256 relu, " << rounds << " rounds x " << per_round
+            << " updates per side and configuration, sides alternating; medians per update\n";
+  if (have_ref) std::cout << "  reference: " << ref.python() << ", torch " << ref.version() << "\n";
+  else std::cout << "  PyTorch reference skipped: " << ref.why() << "\n";
+
+  rl::ReplayBuffer buffer(20000, obs, act);
+  fillRandom(buffer, 20000, obs, act);
+  std::vector<std::unique_ptr<rl::Sac>> sacs;
+  for (int b : batches) {
+    rl::SacConfig sc;
+    sc.batch = b;
+    sacs.push_back(std::make_unique<rl::Sac>(obs, act, sc));
+  }
+  struct Cell {
+    int batch, threads;
+    std::vector<double> gflops, cpp, py;
+  };
+  std::vector<Cell> cells;
+  for (int b : batches) {
+    for (int t : thread_counts) cells.push_back({b, t, {}, {}, {}});
+  }
+
+  for (int r = 0; r < rounds; ++r) {
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      Cell& c = cells[k];
+      rl::Sac& sac = *sacs[c.batch == batches[0] ? 0 : 1];
+      const int w = r == 0 ? warmup : rewarm;
+      // the sgemm rate in every round too (about 32 GFLOP), so that it sees the same load
+      at::set_num_threads(c.threads);
+      c.gflops.push_back(sgemmGflops(c.batch, 250000 / c.batch));
+      std::function<void()> cpp = [&] {
+        at::set_num_threads(c.threads);
+        for (int i = 0; i < w; ++i) sac.update(buffer);
+        for (int i = 0; i < per_round; ++i) {
+          const auto t0 = Clock::now();
+          sac.update(buffer);
+          c.cpp.push_back(seconds(t0) * 1e3);
+        }
+      };
+      const std::function<void()> py = [&] {
+        if (!have_ref) return;
+        const std::vector<double> t = ref.measure(c.batch, c.threads, per_round, w);
+        if (t.empty()) {
+          std::cout << "  PyTorch reference stopped: " << ref.why() << "\n";
+          have_ref = false;
+        }
+        c.py.insert(c.py.end(), t.begin(), t.end());
+      };
+      // a pause between the sides lets the other process's idle OpenMP threads stop spinning
+      const bool cpp_first = (r + k) % 2 == 0;
+      (cpp_first ? cpp : py)();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      (cpp_first ? py : cpp)();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+
+  std::cout << "  batch  threads  sgemm GFLOP/s  bound ms   C++ ms (mean)    PyTorch ms (mean)  C++/PyTorch"
+               "  C++ % sgemm  PyTorch % sgemm\n";
+  for (const Cell& c : cells) {
+    const double flops = sacUpdateFlops(c.batch, obs, act);
+    const double gflops = median(c.gflops), bound = flops / (gflops * 1e9) * 1e3;
+    const double cpp = median(c.cpp), py = median(c.py);
+    std::ostringstream line;
+    line << std::fixed << std::setw(7) << c.batch << std::setw(9) << c.threads << std::setprecision(1) << std::setw(15)
+         << gflops << std::setprecision(2) << std::setw(10) << bound << std::setw(9) << cpp << " ("
+         << std::setw(6) << mean(c.cpp) << ")";
+    if (!c.py.empty()) {
+      line << std::setw(11) << py << " (" << std::setw(6) << mean(c.py) << ")" << std::setw(13) << cpp / py;
+    } else {
+      line << std::setw(20) << "-" << std::setw(13) << "-";
+    }
+    line << std::setprecision(0) << std::setw(12) << 100.0 * bound / cpp << "%";
+    if (!c.py.empty()) line << std::setw(16) << 100.0 * bound / py << "%";
+    else line << std::setw(17) << "-";
+    std::cout << line.str() << "\n";
+  }
+  std::cout << "  bound = the update's " << std::setprecision(2) << std::fixed
+            << sacUpdateFlops(512, obs, act) / 1e9 << " GFLOP (batch 512; half at 256) at the sgemm rate "
+            << "of batch x 256 x 256 with that thread count (median of the rounds); % sgemm = bound / measured\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
-  int updates = 200, threads = 1;
+  int updates = 200, threads = 1, rounds = 4;
+  bool figures = true, reference = true;
+  std::string python;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--updates") && i + 1 < argc) updates = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::max(1, std::stoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--python") && i + 1 < argc) python = argv[++i];
+    else if (!std::strcmp(argv[i], "--reference")) figures = false;
+    else if (!std::strcmp(argv[i], "--no-reference")) reference = false;
     else {
-      std::cerr << "usage: bench_sac [--updates N] [--threads T]\n";
-      return 1;
+      std::cerr << kUsage;
+      return std::strcmp(argv[i], "--help") && std::strcmp(argv[i], "-h") ? 1 : 0;
     }
+  }
+  if (!figures) {
+    referenceTable(updates, rounds, python);
+    return 0;
   }
   at::set_num_threads(threads);
   const int obs = env::kObsDim, act = env::kActDim, batch = 512;
@@ -54,12 +329,7 @@ int main(int argc, char** argv) {
 
   // sgemm throughput of the shape that dominates an update
   {
-    torch::Tensor a = torch::randn({512, 256}), b = torch::randn({256, 256});
-    for (int i = 0; i < 20; ++i) torch::mm(a, b);
-    const auto t0 = Clock::now();
-    const int reps = 2000;
-    for (int i = 0; i < reps; ++i) torch::mm(a, b);
-    const double gflops = reps * 2.0 * 512 * 256 * 256 / seconds(t0) / 1e9;
+    const double gflops = sgemmGflops(512, 2000);
     std::cout << "  sgemm 512x256x256: " << std::setprecision(1) << gflops << " GFLOP/s\n";
 
     rl::SacConfig sc;
@@ -67,24 +337,13 @@ int main(int argc, char** argv) {
     sc.torch_threads = threads;
     rl::Sac sac(obs, act, sc);
     rl::ReplayBuffer buffer(20000, obs, act);
-    std::mt19937 rng(0);
-    std::normal_distribution<double> g(0.0, 1.0);
-    std::vector<double> o(obs), n(obs), u(act);
-    for (int i = 0; i < 20000; ++i) {
-      for (double& v : o) v = g(rng);
-      for (double& v : n) v = g(rng);
-      for (double& v : u) v = std::tanh(g(rng));
-      buffer.add(o.data(), u.data(), g(rng), n.data(), false);
-    }
+    fillRandom(buffer, 20000, obs, act);
+    const std::vector<double> o(buffer.obs(buffer.size() - 1), buffer.obs(buffer.size() - 1) + obs);
     for (int i = 0; i < 10; ++i) sac.update(buffer);
     const auto t1 = Clock::now();
     for (int i = 0; i < updates; ++i) sac.update(buffer);
     const double ms = seconds(t1) / updates * 1e3;
-    const double f_pol = mlpFlops(batch, {obs, 256, 256, 2 * act});
-    const double f_q = mlpFlops(batch, {obs + act, 256, 256, 1});
-    // target (policy + 2 Q forward), critic step (2 Q fwd + bwd), policy step (policy and
-    // 2 Q forward and backward); a backward pass costs about twice its forward
-    const double flops = (f_pol + 2 * f_q) + 3 * (2 * f_q) + 3 * (f_pol + 2 * f_q);
+    const double flops = sacUpdateFlops(batch, obs, act);
     std::cout << "  SAC update: " << std::setprecision(2) << ms << " ms, " << std::setprecision(2)
               << flops / 1e9 << " GFLOP -> " << std::setprecision(1) << flops / (ms * 1e-3) / 1e9
               << " GFLOP/s = " << 100.0 * flops / (ms * 1e-3) / 1e9 / gflops << "% of sgemm\n";
@@ -151,6 +410,10 @@ int main(int argc, char** argv) {
     std::cout << "  Cassie imitation, 4 envs / 2 threads, 1 update per 4 samples: " << std::setprecision(0)
               << samples / total << " samples/s, " << n_updates / total << " updates/s; time in simulation "
               << std::setprecision(0) << 100 * t_sim / total << "%, learning " << 100 * t_learn / total << "%\n";
+  }
+  if (reference) {
+    std::cout << "\n";
+    referenceTable(updates, rounds, python);
   }
   return 0;
 }
