@@ -53,6 +53,9 @@ constexpr const char* kUsage =
     "  --python PATH   the interpreter of the reference (default /usr/bin/python3, Debian's\n"
     "                  python3-torch, then python3 on PATH)\n";
 
+// glibc's mmap and trim thresholds, as train_sac sets them: big blocks stay mapped between updates
+constexpr int kMallocThreshold = 256 * 1024 * 1024;
+
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // multiply-adds x 2 of one forward pass of an MLP with the given layer widths
@@ -213,11 +216,18 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
     pythons.push_back("python3");
   }
   const std::string script = sim::resolvePackagePath("bench/sac_update_reference.py");
+  // the reference runs with the allocator settings main() gives this process (and train_sac
+  // itself): without them glibc maps and unmaps every large tensor, and PyTorch's batch-512 update
+  // swings between 24 and 34 ms on page faults
+  const std::string threshold = std::to_string(kMallocThreshold);
+  setenv("MALLOC_MMAP_THRESHOLD_", threshold.c_str(), 1);
+  setenv("MALLOC_TRIM_THRESHOLD_", threshold.c_str(), 1);
   PythonReference ref;
   bool have_ref = ref.start(pythons, script);
   std::cout << "SAC update against the Python PyTorch reference (" << script << "): obs " << obs << ", act " << act
             << ", MLPs 256x256 relu, " << rounds << " rounds x " << per_round
-            << " updates per side and configuration, sides alternating; medians per update\n";
+            << " updates per side and configuration, sides alternating; medians per update; both processes "
+            << "with glibc's mmap and trim thresholds at " << (kMallocThreshold >> 20) << " MiB\n";
   if (have_ref) std::cout << "  reference: " << ref.python() << ", torch " << ref.version() << "\n";
   else std::cout << "  PyTorch reference skipped: " << ref.why() << "\n";
 
@@ -301,8 +311,8 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+  mallopt(M_MMAP_THRESHOLD, kMallocThreshold);
+  mallopt(M_TRIM_THRESHOLD, kMallocThreshold);
   int updates = 200, threads = 1, rounds = 4;
   bool figures = true, reference = true;
   std::string python;

@@ -46,6 +46,9 @@ Usage:
       of batch B (built on first use, kept) at T torch threads, and prints the line above followed
       by " times=t1,t2,..." (ms); prints "ready torch=<version>" first. bench_sac drives it this way.
 Exit status 3 with a line "skip: ..." when torch cannot be imported.
+bench_sac starts it with MALLOC_MMAP_THRESHOLD_ and MALLOC_TRIM_THRESHOLD_ at 268435456, the glibc
+settings train_sac and bench_sac give themselves with mallopt; run by hand, set them the same way
+(without them the batch-512 update swings between 24 and 34 ms here, on page faults).
 """
 
 import argparse
