@@ -212,7 +212,7 @@ install(TARGETS cassie_irl_loopback cassie_irl_ros cassie_irl_nodelets sim_bridg
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY msg srv rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac train_ipmd eval_imitation eval_adaptation rank_reward
+install(TARGETS cassie_irl_core cassie_irl_learn cassie_run train_sac train_ipmd eval_imitation eval_robustness eval_adaptation rank_reward
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
