@@ -13,6 +13,10 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/gait/reference_trajectory.h"
+#include "cassie_irl/sim/sim_config.h"
+#include "cassie_irl/common/yaml_config.h"
+#include "cassie_irl/control/policy_network.h"
+#include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/rl/reward_model.h"
 
@@ -139,4 +143,19 @@ TEST(FuzzRegressions, ATrainingFileThatIsNotAMappingIsAConfigError) {
   // an empty file is every section's defaults, as before
   const std::string empty = writeTemp("empty.yaml", "");
   EXPECT_EQ(rl::loadSacConfig(empty).batch, rl::SacConfig{}.batch);
+}
+
+TEST(FuzzRegressions, ADirectoryWhereAConfigFileBelongsIsAConfigError) {
+  // fuzz/imitation_config.cpp: `sim_config: config` (a folder) made yaml-cpp's reader throw
+  // std::ios_base::failure ("Is a directory") out of the sim config loader
+  const std::string env = writeTemp("dir_env.yaml", "sim_config: config\n");
+  try {
+    env::loadImitationEnvConfig(env);
+    ADD_FAILURE() << "a directory was read as the sim config";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(loadYamlFile("config", "test config"), ConfigError);
+  EXPECT_THROW(control::loadPolicyNetwork("config/policies"), ConfigError);
+  EXPECT_THROW(sim::loadSimConfig("config"), ConfigError);
 }

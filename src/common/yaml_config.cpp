@@ -61,11 +61,16 @@ YAML::Node loadYamlFile(const std::string& path, const std::string& what) {
   if (!std::filesystem::exists(path)) {
     throw ConfigError(what + " file '" + path + "' does not exist (" + sim::pathLookupRule() + ")");
   }
+  if (std::filesystem::is_directory(path)) {
+    throw ConfigError(what + " '" + path + "' is a directory; give the path of a YAML file in it");
+  }
   try {
     YAML::Node n = YAML::LoadFile(path);
     return n.IsNull() ? YAML::Node(YAML::NodeType::Map) : n;
   } catch (const YAML::BadFile&) {
     throw ConfigError(what + " file '" + path + "' cannot be read (check its permissions)");
+  } catch (const std::ios_base::failure& e) {
+    throw ConfigError(what + " file '" + path + "' cannot be read (" + e.what() + ")");
   } catch (const YAML::Exception& e) {
     throw ConfigError(what + " file '" + path + "' is not valid YAML: " + e.what());
   }

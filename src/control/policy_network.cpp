@@ -330,11 +330,16 @@ std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path) {
                       "' does not exist; set the policy node's ~policy_file parameter to a "
                       "cassie_irl_mlp_v1 YAML file (see config/policies/; " + sim::pathLookupRule() + ")");
   }
+  if (std::filesystem::is_directory(path)) {
+    throw ConfigError("policy file '" + path + "' is a directory; give the path of a cassie_irl_mlp_v1 YAML file");
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     throw ConfigError("policy file '" + path + "' is not valid YAML: " + e.what());
+  } catch (const std::ios_base::failure& e) {
+    throw ConfigError("policy file '" + path + "' cannot be read (" + e.what() + ")");
   }
   return readNetwork(root, path);
 }

@@ -143,8 +143,15 @@ SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
     throw ConfigError("config file '" + path + "' does not exist; pass the path of a YAML file such as "
                       "config/sim.yaml (" + pathLookupRule() + ")");
   }
+  if (std::filesystem::is_directory(path)) {
+    // found by fuzz/imitation_config.cpp: `sim_config: config` made yaml-cpp's reader throw
+    // std::ios_base::failure ("Is a directory")
+    throw ConfigError("config '" + path + "' is a directory; pass the path of a YAML file such as config/sim.yaml");
+  }
   try {
     root = YAML::LoadFile(path);
+  } catch (const std::ios_base::failure& e) {
+    throw ConfigError("config file '" + path + "' cannot be read (" + e.what() + ")");
   } catch (const YAML::BadFile&) {
     throw ConfigError("config file '" + path + "' cannot be read (check its permissions); pass the "
                       "path of a YAML file such as config/sim.yaml");
