@@ -362,8 +362,11 @@ class NodeRestart(unittest.TestCase):
         for n, pid in monitors.items():
             self.assertEqual(pid_of(NS + "/" + n), pid, "%s was restarted too" % n)
 
-        # the policy's watchdog: damping 50 ms after the last state, until states return
-        last_stamp = max(s["stamp"] for s in self.rec.take("states", lambda s: s["stamp"] <= killed))
+        # the policy's watchdog: damping 50 ms after the last state it received, until states return.
+        # That state is the last one it answered: the test's own subscriber may have received one
+        # more that the kill kept from the policy (a clean-clone CI run measured 25 ms from it)
+        last_stamp = max(t["stamp"] for t in self.rec.take("targets", lambda t: self.controls(t) and
+                                                           t["stamp"] <= killed))
         damping = [t["at"] for t in self.rec.take("targets", lambda t: t["who"] == NS + "/policy" and
                                                   t["mode"] == PDTarget.MODE_DAMPING and last_stamp < t["at"] < back)]
         self.assertTrue(damping, "the policy sent no damping command while sim_bridge was gone")
