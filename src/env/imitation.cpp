@@ -174,9 +174,7 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
     }
   }
   if (const YAML::Node dr = n["randomisation"]; dr && !dr.IsNull()) {
-    std::vector<std::string> names;
-    for (const sim::PerturbationParameter& p : sim::perturbationParameters()) names.emplace_back(p.name);
-    checkKeys(dr, names, path, "randomisation.");
+    checkKeys(dr, sim::perturbationParameterNames(), path, "randomisation.");
     for (const auto& kv : dr) {
       RandomisationRange range;
       range.parameter = kv.first.as<std::string>();

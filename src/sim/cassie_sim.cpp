@@ -316,7 +316,7 @@ StepStatus CassieSim::stepPhysics(int n, bool read_sensors) {
     // a delayed observation: the reading the controller will receive observation_delay later, at
     // the end of a control period
     const int delay = observation_delay_steps_;
-    if (delay > 0 && perturbation_.changesSensing() &&
+    if (delay > 0 &&
         (physics_steps_ + static_cast<std::uint64_t>(delay)) % static_cast<std::uint64_t>(config_.control_steps) == 0) {
       SensorSnapshot reading = snapshot_;
       readSensors(reading);

@@ -11,12 +11,6 @@
 namespace cassie_irl::sim {
 namespace {
 
-std::vector<std::string> parameterNames() {
-  std::vector<std::string> names;
-  for (const PerturbationParameter& p : perturbationParameters()) names.emplace_back(p.name);
-  return names;
-}
-
 std::string joined(const std::vector<std::string>& names) {
   std::string s;
   for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
@@ -66,11 +60,17 @@ const std::vector<PerturbationParameter>& perturbationParameters() {
   return table;
 }
 
+std::vector<std::string> perturbationParameterNames() {
+  std::vector<std::string> names;
+  for (const PerturbationParameter& p : perturbationParameters()) names.emplace_back(p.name);
+  return names;
+}
+
 const PerturbationParameter& perturbationParameter(const std::string& name) {
   for (const PerturbationParameter& p : perturbationParameters()) {
     if (name == p.name) return p;
   }
-  const std::vector<std::string> names = parameterNames();
+  const std::vector<std::string> names = perturbationParameterNames();
   const std::string close = closestKey(name, names);
   throw ConfigError("unknown perturbation parameter '" + name + "'" +
                     (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; the parameters are " +
@@ -101,7 +101,7 @@ Perturbation readPerturbation(const YAML::Node& node, const Perturbation& base, 
                               const std::string& prefix, std::ostream* log) {
   Perturbation p = base;
   if (!node || node.IsNull()) return p;
-  checkKeys(node, parameterNames(), file, prefix);
+  checkKeys(node, perturbationParameterNames(), file, prefix);
   for (const auto& kv : node) {
     const std::string name = kv.first.as<std::string>();
     double value = 0.0;

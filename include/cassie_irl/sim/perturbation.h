@@ -82,6 +82,8 @@ struct PerturbationParameter {
 
 // every parameter, in the order of the header comment
 const std::vector<PerturbationParameter>& perturbationParameters();
+// their names, in the same order (the valid keys of a perturbation or randomisation section)
+std::vector<std::string> perturbationParameterNames();
 // the parameter of that name; throws ConfigError naming it, the one it probably meant and the
 // valid names
 const PerturbationParameter& perturbationParameter(const std::string& name);
