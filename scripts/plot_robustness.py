@@ -64,6 +64,52 @@ def panel(ax, data, label):
     ax.set_title(f"{label}\n{data['episodes_per_level']} episodes per level, commit {data['commit']}", fontsize=8)
 
 
+def figure(data, labels, out):
+    """the heat maps of the results `data` (loaded with load), one panel per label, written to `out` (PNG)"""
+    rows = max(len(d["sweeps"]) for d in data)
+    fig, axes = plt.subplots(1, len(data), figsize=(5.2 * len(data), 0.32 * rows + 1.4), squeeze=False)
+    for ax, d, label in zip(axes[0], data, labels):
+        panel(ax, d, label)
+    fig.suptitle("Fall rate per perturbation level (white: never falls; hatched: no fall but below the r_I bar)\n"
+                 "right of each row: the fall-free envelope around the nominal level", fontsize=8)
+    fig.text(0.01, 0.005, data[0].get("machine", ""), fontsize=6, color="#666666")
+    fig.tight_layout(rect=(0, 0.02, 1, 0.93))
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def envelope_cell(sweep):
+    """the envelope of one sweep as the table prints it ("lo–hi unit", or "falls at nominal")"""
+    if sweep.get("envelope") is None:
+        return "falls at nominal"
+    e = sweep["envelope"]
+    return f"{fmt(e[0])}–{fmt(e[1])} {sweep['unit']}"
+
+
+def envelope_table(data, labels):
+    """the Markdown table of the envelopes of every policy side by side, as a list of lines"""
+    names = [s["name"] for s in data[0]["sweeps"]]
+    lines = ["| sweep | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
+    for name in names:
+        cells = []
+        for d in data:
+            s = next((x for x in d["sweeps"] if x["name"] == name), None)
+            cells.append("–" if s is None else envelope_cell(s))
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def aim_lines(data, labels):
+    """one line per result with an aim: met, or the sweeps it missed"""
+    lines = []
+    for d, label in zip(data, labels):
+        if "aim" in d:
+            missed = [a["sweep"] for a in d["aim"] if not a["met"]]
+            lines.append(f"aim {label}: " + ("met" if not missed else "missed on " + ", ".join(missed)))
+    return lines
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("results", nargs="+")
@@ -74,37 +120,11 @@ def main():
     labels = args.labels.split(",") if args.labels else [os.path.basename(d["policy"]) for d in data]
     if len(labels) != len(data):
         sys.exit("plot_robustness: --labels needs one label per result")
-    rows = max(len(d["sweeps"]) for d in data)
-    fig, axes = plt.subplots(1, len(data), figsize=(5.2 * len(data), 0.32 * rows + 1.4), squeeze=False)
-    for ax, d, label in zip(axes[0], data, labels):
-        panel(ax, d, label)
-    fig.suptitle("Fall rate per perturbation level (white: never falls; hatched: no fall but below the r_I bar)\n"
-                 "right of each row: the fall-free envelope around the nominal level", fontsize=8)
-    fig.text(0.01, 0.005, data[0].get("machine", ""), fontsize=6, color="#666666")
-    fig.tight_layout(rect=(0, 0.02, 1, 0.93))
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    fig.savefig(args.out, dpi=120)
+    figure(data, labels, args.out)
     print(f"plot_robustness: wrote {args.out}")
     # the envelopes side by side
-    names = [s["name"] for s in data[0]["sweeps"]]
-    print("| sweep | " + " | ".join(labels) + " |")
-    print("|---|" + "---|" * len(labels))
-    for name in names:
-        cells = []
-        for d in data:
-            s = next((x for x in d["sweeps"] if x["name"] == name), None)
-            if s is None:
-                cells.append("–")
-            elif s.get("envelope") is None:
-                cells.append("falls at nominal")
-            else:
-                e = s["envelope"]
-                cells.append(f"{fmt(e[0])}–{fmt(e[1])} {s['unit']}")
-        print(f"| {name} | " + " | ".join(cells) + " |")
-    for d, label in zip(data, labels):
-        if "aim" in d:
-            missed = [a["sweep"] for a in d["aim"] if not a["met"]]
-            print(f"aim {label}: " + ("met" if not missed else "missed on " + ", ".join(missed)))
+    for line in envelope_table(data, labels) + aim_lines(data, labels):
+        print(line)
 
 
 if __name__ == "__main__":
