@@ -855,6 +855,24 @@ def table(runs, zero_shots, extras, study):
 
 # ---------------------------------------------------------------------------------------------------
 
+def figure_makers(runs, zero_shots, out_dir):
+    """[(file name, make)] of every figure of the study, in the order main writes them; make() writes the figure
+    into out_dir and returns its path, or a string starting with "skipped" and the reason"""
+    style = Style(runs)
+    extras = sorted({x for r in runs for x in r.extra})
+    terrain = pick_terrain(runs)
+    figures = [("speed_table.png", lambda: fig_speed_table(runs, zero_shots, style, out_dir)),
+               ("travel_distance.png", lambda: fig_travel(runs, style, out_dir)),
+               ("lateral.png", lambda: fig_lateral(runs, terrain, style, out_dir) if terrain
+                else "skipped: no run has a trace.csv or an evaluation.yaml"),
+               ("grf.png", lambda: fig_grf(runs, terrain, style, out_dir) if terrain
+                else "skipped: no run has a trace.csv")]
+    for x in sorted(set(extras) | {"sine"}):
+        figures.append((f"zero_shot_{x}.png", lambda x=x: fig_zero_shot(runs, x, zero_shots, style, out_dir)))
+    figures.append(("learning_curves.png", lambda: fig_learning_curves(runs, style, out_dir)))
+    return figures
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
                                  usage="%(prog)s STUDY_DIR [--out DIR] [--zero-shot FILE.yaml ...]")
@@ -874,20 +892,8 @@ def main():
         die(f"cannot create the output folder {out_dir}: {e}")
     note(f"{len(runs)} runs in {a.study}: " + ", ".join(r.name for r in sorted(
         runs, key=lambda r: (order_key(TERRAIN_ORDER)(r.terrain), order_key(REWARD_ORDER)(r.reward), r.seed))))
-    style = Style(runs)
     extras = sorted({x for r in runs for x in r.extra})
-    terrain = pick_terrain(runs)
-
-    figures = [("speed_table.png", lambda: fig_speed_table(runs, zero_shots, style, out_dir)),
-               ("travel_distance.png", lambda: fig_travel(runs, style, out_dir)),
-               ("lateral.png", lambda: fig_lateral(runs, terrain, style, out_dir) if terrain
-                else "skipped: no run has a trace.csv or an evaluation.yaml"),
-               ("grf.png", lambda: fig_grf(runs, terrain, style, out_dir) if terrain
-                else "skipped: no run has a trace.csv")]
-    for x in sorted(set(extras) | {"sine"}):
-        figures.append((f"zero_shot_{x}.png", lambda x=x: fig_zero_shot(runs, x, zero_shots, style, out_dir)))
-    figures.append(("learning_curves.png", lambda: fig_learning_curves(runs, style, out_dir)))
-    for name, make in figures:
+    for name, make in figure_makers(runs, zero_shots, out_dir):
         result = make()
         note(f"{name} {result}" if result.startswith("skipped") else f"wrote {result}")
 
