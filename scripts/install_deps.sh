@@ -39,6 +39,8 @@ packages=(
   xvfb xauth imagemagick python3-matplotlib python3-numpy python3-pil python3-yaml
   # PyTorch interop (scripts/torch_interop.py and its test)
   python3-torch
+  # headless Chromium: test/report/test_report.py renders scripts/make_report.py's report.html
+  chromium-headless-shell
 )
 
 missing=()
