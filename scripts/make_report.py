@@ -118,6 +118,22 @@ def lenient_yaml(text):
     return out
 
 
+def localise(path):
+    """a path an artefact recorded, as a file of this checkout: as it is when it exists (relative paths are
+    package-relative); an absolute path of another checkout by the longest tail that exists under ROOT"""
+    if not path:
+        return path
+    p = path if os.path.isabs(path) else os.path.join(ROOT, path)
+    if os.path.exists(p) and (not os.path.isabs(path) or os.path.realpath(p).startswith(ROOT + os.sep)):
+        return p
+    parts = [x for x in os.path.normpath(path).split(os.sep) if x]
+    for i in range(len(parts)):
+        candidate = os.path.join(ROOT, *parts[i:])
+        if os.path.exists(candidate):
+            return candidate
+    return p
+
+
 def load_yaml(path):
     """the mapping in a YAML file, or None when it is missing or not a mapping; a file that is not valid YAML
     is read leniently (lenient_yaml) and named in PROBLEMS"""
@@ -739,7 +755,7 @@ def section_analysis(doc, provs):
     if not files:
         doc.p("Not run: no `docs/figures/analysis/summary_*_baseline.yaml`.")
         return
-    reward = (files[0][3].get("reward") or {}).get("file")
+    reward = localise((files[0][3].get("reward") or {}).get("file"))
     _, ipmd = provenance_of_reward(reward, provs)
     reward_rel = rel(reward) if reward else "unknown"
     reward_doc = None
