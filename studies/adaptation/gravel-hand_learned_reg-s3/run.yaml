@@ -1,0 +1,26 @@
+run: gravel-hand_learned_reg-s3
+hash: 453be56c562b3da2
+terrain: gravel
+reward: hand_learned_reg
+reward_terms:
+  hand:
+    weight: 1.0
+  learned:
+    weight: 0.02
+    file: config/rewards/reward_mlp.yaml
+  regulariser:
+    weight: 1.0
+    form: paper
+seed: 3
+samples: 300000
+evaluation:
+  episodes: 10
+  first_map: 0
+  extra_terrains:
+  - sine
+study: studies/adaptation.yaml
+train_seconds_this_sitting: 938.2
+commands:
+- /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/gravel-hand_learned_reg-s3/env.yaml
+  --seed 3 --steps 300000 --out results/studies/adaptation/gravel-hand_learned_reg-s3
+finished: '2026-12-15 09:04:15'
