@@ -167,6 +167,7 @@ add_library(cassie_irl_ros
   src/ros/reward_node.cpp
   src/ros/graph_source.cpp
   src/ros/step_pairer.cpp
+  src/ros/trainer_node.cpp
 )
 target_include_directories(cassie_irl_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(cassie_irl_ros PUBLIC ${CASSIE_IRL_LOOPBACK_LINK} cassie_irl_core ${catkin_LIBRARIES})

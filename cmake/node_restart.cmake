@@ -6,4 +6,6 @@
 if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/node_restart.test
     DEPENDENCIES sim_bridge policy reward_net feature_attribution analyse_reward)
+  # the trainer nodes SIGKILLed inside their launch files and started again (test_trainer_restart.py)
+  add_rostest(test/rostest/trainer_restart.test DEPENDENCIES sim_bridge policy sac_trainer ipmd_trainer)
 endif()

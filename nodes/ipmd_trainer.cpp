@@ -12,61 +12,29 @@
 // trajectory / start_phase (the reference the expert tracked; action_scale from the env config),
 // source: inprocess (default, the fast path) | graph (the agent acts through a lockstep
 // sim_bridge at bridge_ns, graph::GraphSource; launch it as launch/sac_trainer.launch does).
-#include <cassie_irl/NetworkWeights.h>
-#include <ros/ros.h>
+#include <memory>
 
-#include <atomic>
-#include <csignal>
-#include <fstream>
-#include <sstream>
-
-#include "cassie_irl/common/errors.h"
-#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/ros/demonstrations.h"
-#include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/graph_source.h"
-#include "cassie_irl/ros/params.h"
+#include "cassie_irl/ros/trainer_node.h"
 #include "cassie_irl/sim/sim_config.h"
 
 using namespace cassie_irl;
 
-namespace {
-
-std::atomic<bool> interrupted{false};
-
-std::string readFile(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "ipmd_trainer", ros::init_options::NoSigintHandler);
-  std::signal(SIGINT, [](int) { interrupted = true; });
-  std::signal(SIGTERM, [](int) { interrupted = true; });  // roslaunch's escalation: still a checkpoint
-  reportFileSizeLimitAsError();
-  ros::NodeHandle nh, pnh("~");
-  try {
+  return graph::runTrainerNode(argc, argv, "ipmd_trainer", [&](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     graph::ParamReader p(pnh);
-    std::string config = "config/ipmd_cassie.yaml", bag, out_dir;
-    std::string reward_topic = "/ipmd/reward_weights", policy_topic = "/ipmd/policy_weights";
-    int steps = 0;
-    bool resume = true, restart = false;
+    graph::TrainerParams tp;
+    tp.config = "config/ipmd_cassie.yaml";
+    std::string bag, reward_topic = "/ipmd/reward_weights", policy_topic = "/ipmd/policy_weights";
     std::string source_kind = "inprocess";
     graph::GraphSourceConfig gc;
     graph::DemonstrationReaderConfig reader;
-    p.read("config", config);
+    graph::readTrainerParams(p, tp);
     p.read("demonstrations", bag);
-    p.read("out_dir", out_dir);
-    p.read("steps", steps);
-    p.read("resume", resume);
-    p.read("restart", restart);
     p.read("reward_topic", reward_topic);
     p.read("policy_topic", policy_topic);
     env::StreamViewFiles files = graph::streamViewFiles(reader);  // action_scale: the env config's, below
@@ -79,13 +47,8 @@ int main(int argc, char** argv) {
     ROS_INFO_STREAM("ipmd_trainer parameters:\n" << p.log());
     p.require(!bag.empty(), "demonstrations", "a bag of expert episodes (record one with launch/demonstrations.launch)");
 
-    rl::ImitationIrlConfig c = rl::loadImitationIrlConfig(sim::resolvePath(config));
-    if (!out_dir.empty()) c.learner.out_dir = out_dir;
-    if (steps > 0) c.learner.total_steps = steps;
-    c.learner.resume = resume;
-    c.learner.restart = restart;
-    c.learner.out_dir = sim::resolvePath(c.learner.out_dir);
-    c.learner.stop_requested = [] { return interrupted.load() || !ros::ok(); };
+    rl::ImitationIrlConfig c = rl::loadImitationIrlConfig(sim::resolvePath(tp.config));
+    graph::applyTrainerParams(tp, c.learner, "results/ipmd_graph");
     reader.action_scale = env::loadImitationEnvConfig(sim::resolvePath(c.env_config)).action_scale;
 
     graph::DemonstrationStats stats;
@@ -93,19 +56,13 @@ int main(int argc, char** argv) {
     ROS_INFO_STREAM("ipmd_trainer: " << stats.transitions << " expert transitions from " << stats.episodes
                                      << " episodes of " << bag);
 
-    ros::Publisher reward_pub = nh.advertise<NetworkWeights>(reward_topic, 1, true);
-    ros::Publisher policy_pub = nh.advertise<NetworkWeights>(policy_topic, 1, true);
+    graph::WeightsPublisher reward_pub(nh, reward_topic, "reward", "ipmd_trainer");
+    graph::WeightsPublisher policy_pub(nh, policy_topic, "policy", "ipmd_trainer");
     ros::AsyncSpinner spinner(1);
     spinner.start();
     auto publish = [&](const rl::IrlCheckpoint& k) {
-      for (const auto& [pub, kind, file] : {std::make_tuple(&reward_pub, "reward", k.reward_file),
-                                            std::make_tuple(&policy_pub, "policy", k.policy_file)}) {
-        const ros::Time stamp = ros::Time::now();
-        NetworkWeights w;
-        graph::createNetworkWeightsMsg(kind, k.version, static_cast<std::uint64_t>(k.steps), readFile(file), stamp, w);
-        pub->publish(w);
-      }
-      ROS_INFO_STREAM("ipmd_trainer: published weights version " << k.version << " at " << k.steps << " samples");
+      reward_pub.publish(k.version, static_cast<std::uint64_t>(k.steps), k.reward_file);
+      policy_pub.publish(k.version, static_cast<std::uint64_t>(k.steps), k.policy_file);
     };
     std::unique_ptr<graph::GraphSource> graph_source;
     if (source_kind == "graph") {
@@ -117,9 +74,5 @@ int main(int argc, char** argv) {
     ROS_INFO_STREAM("ipmd_trainer: done, " << r.train.steps << " samples; IRL agent on the true r_I: return "
                                            << r.final_eval.mean_return << ", length " << r.final_eval.mean_length);
     spinner.stop();
-    return 0;
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("ipmd_trainer: " << e.what());
-    return 1;
-  }
+  });
 }

@@ -11,66 +11,39 @@
 // policy_topic (/sac/policy_weights). The bridge needs episode/reference_trajectory set to the
 // env config's trajectory, episode/max_steps to its episode_steps and episode/fall_height to its
 // min_height (launch/sac_trainer.launch sets them).
-#include <cassie_irl/NetworkWeights.h>
 #include <malloc.h>
-#include <ros/ros.h>
 #include <yaml-cpp/yaml.h>
 
-#include <atomic>
-#include <csignal>
-#include <fstream>
 #include <sstream>
 
-#include "cassie_irl/common/errors.h"
-#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
-#include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/graph_source.h"
-#include "cassie_irl/ros/params.h"
+#include "cassie_irl/ros/trainer_node.h"
 #include "cassie_irl/sim/sim_config.h"
 
 using namespace cassie_irl;
 
-namespace {
-std::atomic<bool> interrupted{false};
-}  // namespace
-
 int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);  // as train_sac
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
-  ros::init(argc, argv, "sac_trainer", ros::init_options::NoSigintHandler);
-  std::signal(SIGINT, [](int) { interrupted = true; });
-  std::signal(SIGTERM, [](int) { interrupted = true; });  // roslaunch's escalation: still a checkpoint
-  reportFileSizeLimitAsError();
-  ros::NodeHandle nh, pnh("~");
-  try {
+  return graph::runTrainerNode(argc, argv, "sac_trainer", [&](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     graph::ParamReader p(pnh);
-    std::string config = "config/sac_imitation.yaml", out_dir, policy_topic = "/sac/policy_weights";
-    int steps = 0;
-    bool resume = true, restart = false;
+    graph::TrainerParams tp;
+    tp.config = "config/sac_imitation.yaml";
+    std::string policy_topic = "/sac/policy_weights";
     graph::GraphSourceConfig gc;
-    p.read("config", config);
-    p.read("out_dir", out_dir);
-    p.read("steps", steps);
-    p.read("resume", resume);
-    p.read("restart", restart);
+    graph::readTrainerParams(p, tp);
     p.read("bridge_ns", gc.ns);
     p.read("start_phase", gc.start_phase);
     p.read("policy_topic", policy_topic);
     ROS_INFO_STREAM("sac_trainer parameters:\n" << p.log());
-    const std::string config_path = sim::resolvePath(config);
+    const std::string config_path = sim::resolvePath(tp.config);
     rl::LearnerConfig lc = rl::loadLearnerConfig(config_path);
     const rl::SacConfig sc = rl::loadSacConfig(config_path);
     const YAML::Node root = YAML::LoadFile(config_path);
     gc.env_config = root["env_config"] ? root["env_config"].as<std::string>() : "config/imitation.yaml";
-    if (!out_dir.empty()) lc.out_dir = out_dir;
-    if (lc.out_dir.empty()) lc.out_dir = "results/sac_graph";
-    lc.out_dir = sim::resolvePath(lc.out_dir);
-    if (steps > 0) lc.total_steps = steps;
-    lc.resume = resume;
-    lc.restart = restart;
-    lc.stop_requested = [] { return interrupted.load() || !ros::ok(); };
+    graph::applyTrainerParams(tp, lc, "results/sac_graph");
 
     ros::AsyncSpinner spinner(2);
     spinner.start();
@@ -79,37 +52,26 @@ int main(int argc, char** argv) {
     ec.seed = 10000 + lc.seed;
     env::ImitationEnv eval_env(ec);
     rl::Sac sac(source.obsDim(), source.actDim(), sc);
-    ros::Publisher policy_pub = nh.advertise<NetworkWeights>(policy_topic, 1, true);
-    std::uint32_t version = 0;
+    graph::WeightsPublisher policy_pub(nh, policy_topic, "policy", "sac_trainer");
     std::ostringstream scale;
     scale << ec.action_scale;
     const std::string policy_file = lc.out_dir + "/policy_mlp.yaml";
+    // a resumed run's versions go on from its last export (the policy node shows the newest)
+    std::uint32_t version = lc.resume && !lc.restart ? rl::exportedVersion(policy_file, &std::cerr) : 0;
     auto publish = [&](long trained) {
       ++version;
       sac.exportPolicyMlp(policy_file, {{"observation", "cassie_irl_imitation_v1 (env/imitation.h)"},
                                         {"action_scale", scale.str()},
                                         {"version", std::to_string(version)},
                                         {"trained_steps", std::to_string(trained)},
-                                        {"trained_by", "sac_trainer " + config + " (commit " + gitCommit() + ")"}});
-      const ros::Time stamp = ros::Time::now();
-      std::ifstream f(policy_file);
-      std::stringstream text;
-      text << f.rdbuf();
-      NetworkWeights w;
-      graph::createNetworkWeightsMsg("policy", version, static_cast<std::uint64_t>(trained), text.str(), stamp, w);
-      policy_pub.publish(w);
-      ROS_INFO_STREAM("sac_trainer: published policy version " << version << " at " << trained << " samples");
+                                        {"trained_by", "sac_trainer " + tp.config + " (commit " + gitCommit() + ")"}});
+      policy_pub.publish(version, static_cast<std::uint64_t>(trained), policy_file);
     };
     ROS_INFO_STREAM("sac_trainer: learning through the graph at " << gc.ns << " -> " << lc.out_dir);
-    const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
-      return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);
-    }, nullptr, publish);
+    const rl::TrainResult r = rl::Learner(source, sac, lc).run(
+        [&](rl::Sac& s) { return rl::evaluatePolicy(s, eval_env, lc.eval_episodes); }, publish);
     ROS_INFO_STREAM("sac_trainer: done, " << r.steps << " samples, " << r.updates << " updates, "
                                           << r.total_wall_seconds << " s in all");
     spinner.stop();
-    return 0;
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("sac_trainer: " << e.what());
-    return 1;
-  }
+  });
 }

@@ -91,7 +91,7 @@ struct PendulumRun {
     sc.policy.hidden = sc.critic.hidden = {32, 32};
     sc.batch = 64;
     auto sac = std::make_unique<rl::Sac>(3, 1, sc);
-    const rl::TrainResult r = rl::trainSac(source, *sac, lc, [](rl::Sac&) { return rl::EvalResult{}; });
+    const rl::TrainResult r = rl::Learner(source, *sac, lc).run([](rl::Sac&) { return rl::EvalResult{}; });
     if (keep) *keep = std::move(sac);
     return r;
   }

@@ -57,7 +57,7 @@ TEST(Sac, LearnsPendulumSwingUp) {
   const rl::LearnerConfig lc = pendulumLearner("/tmp/cassie_irl_test_sac", 2000, 0);
   env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
   // the random policy's score on the same evaluation episodes, for reference
-  const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
+  const rl::TrainResult r = rl::Learner(source, sac, lc).run([&](rl::Sac& s) {
     return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);
   });
   ASSERT_FALSE(r.evals.empty());
@@ -92,7 +92,7 @@ TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
   lc.concurrent = true;
   lc.max_lag = 50;
   env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
-  const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
+  const rl::TrainResult r = rl::Learner(source, sac, lc).run([&](rl::Sac& s) {
     return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);
   });
   std::cout << "[ sac ] concurrent: " << r.updates << " updates for " << r.steps << " steps in " << r.wall_seconds

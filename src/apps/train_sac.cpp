@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
     rl::Sac sac(source.obsDim(), source.actDim(), sc);
     std::cout << "[train_sac] " << task << ": " << num_envs << " envs on " << threads << " threads, "
               << lc.total_steps << " steps -> " << lc.out_dir << "\n";
-    const rl::TrainResult r = rl::trainSac(source, sac, lc, [&](rl::Sac& s) {
+    const rl::TrainResult r = rl::Learner(source, sac, lc).run([&](rl::Sac& s) {
       return rl::evaluatePolicy(s, *eval_env, lc.eval_episodes);
     });
     const rl::EvalResult final_eval = rl::evaluatePolicy(sac, *eval_env, 10);

@@ -45,17 +45,8 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
   Ipmd ipmd(source.obsDim(), source.actDim(), c.ipmd, demos);  // validates the demonstrations
 
   const std::string reward_yaml = lc.out_dir + "/reward_mlp.yaml", policy_yaml = lc.out_dir + "/policy_mlp.yaml";
-  std::uint32_t version = 0;
-  if (lc.resume && !lc.restart && fs::exists(reward_yaml)) {
-    // the published weights' version keeps rising over the sittings of a run
-    try {
-      const YAML::Node y = YAML::LoadFile(reward_yaml);
-      if (y["version"]) version = y["version"].as<std::uint32_t>();
-    } catch (const YAML::Exception& e) {
-      std::cerr << "[ipmd] warning: cannot read the version of " << reward_yaml << " (" << e.what()
-                << "); versions start again from 1\n";
-    }
-  }
+  // the published weights' version keeps rising over the sittings of a run
+  std::uint32_t version = lc.resume && !lc.restart ? exportedVersion(reward_yaml, &std::cerr) : 0;
   // the reward network and its optimiser are part of every checkpoint generation
   LearnerConfig learner = lc;
   learner.save_extra = [&](const std::string& dir) { ipmd.saveReward(dir + "/reward.pt"); };
@@ -85,8 +76,8 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
                                 : std::to_string(c.num_envs) + " envs on " + std::to_string(c.env_threads) + " threads")
             << "; " << (c.ipmd.average_reward ? "average-reward" : "discounted") << " criterion -> "
             << lc.out_dir << "\n";
-  r.train = trainSac(source, sac, learner, [&](Sac& s) { return evaluatePolicy(s, eval_env, lc.eval_episodes); },
-                     &ipmd.hooks(), writeWeights);
+  r.train = Learner(source, sac, learner, &ipmd.hooks())
+                .run([&](Sac& s) { return evaluatePolicy(s, eval_env, lc.eval_episodes); }, writeWeights);
   r.final_eval = evaluatePolicy(sac, eval_env, 10);
 
   YAML::Emitter y;

@@ -1,7 +1,7 @@
 // Inverse Policy Mirror Descent (Wu et al. 2023): learns a reward r_theta(s, a) from expert
 // transitions while a SAC-style agent learns under it, with the average-reward criterion.
 //
-// Per learner update (trainSac with Ipmd::hooks()):
+// Per learner update (rl::Learner with Ipmd::hooks()):
 //   policy evaluation  Q(s, a) <- r_theta(s, a) - rho + min Q'(s', a') - alpha log pi(a'|s')
 //                      (no discount; rho = the batch mean of r_theta, or a running mean);
 //   policy step        the entropy-regularised mirror-descent step: the SAC actor loss plus
@@ -59,7 +59,7 @@ class Ipmd {
   Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffer& expert);
   ~Ipmd();
 
-  // pass to trainSac together with the agent
+  // pass to rl::Learner together with the agent
   const UpdateHooks& hooks() const;
   // r_theta of n state-actions (row-major; actions in policy units)
   void reward(const double* obs, const double* act, int n, double* out) const;

@@ -109,12 +109,41 @@ struct TrainResult {
   bool resumed = false;
 };
 
-// trains until config.total_steps transitions; `eval` is called every eval_every steps and
-// `on_checkpoint` after each checkpoint is written (with the learner paused). Throws
-// SimulationError, keeping the last good checkpoint, when an update produces non-finite values
-// or the weights (or the hooks' own state) are not finite when a checkpoint is due.
-TrainResult trainSac(SampleSource& source, Sac& sac, const LearnerConfig& config,
-                     const std::function<EvalResult(Sac&)>& eval, const UpdateHooks* hooks = nullptr,
-                     const std::function<void(long steps)>& on_checkpoint = {});
+// the `version` of a network a run exported before (policy_mlp.yaml, reward_mlp.yaml), so that the
+// versions a trainer publishes keep rising over the sittings of a run; 0 when the file is missing,
+// and 0 with a warning on log when it cannot be read
+std::uint32_t exportedVersion(const std::string& exported_yaml, std::ostream* log);
+
+// One training run: transitions from a SampleSource into a replay buffer, SAC updates (with the
+// hooks IPMD adds) at the configured update-to-data ratio, an evaluation every eval_every steps,
+// a metrics log and checkpoints. Used by train_sac, sac_trainer, IPMD (rl/imitation_irl.h,
+// rl/pendulum_irl.h) and the adaptation runs. Its parts (learner.cpp): the Checkpointer (a run
+// folder's generations: refuse, restart or resume from the newest good one; write one), the
+// MetricsLog (metrics.csv, cut back to the checkpoint on resume; the progress line) and the
+// Updater (the updates inline, or on their own thread within max_lag; divergence reported once).
+class Learner {
+ public:
+  using Evaluate = std::function<EvalResult(Sac&)>;
+  using OnCheckpoint = std::function<void(long steps)>;
+
+  // source, sac and hooks must outlive the learner
+  Learner(SampleSource& source, Sac& sac, LearnerConfig config, const UpdateHooks* hooks = nullptr);
+
+  // trains until config.total_steps transitions (or stop_requested); `eval` is called every
+  // eval_every steps and `on_checkpoint` after each checkpoint is written (with the updates
+  // paused). Throws SimulationError, keeping the last good checkpoint, when an update produces
+  // non-finite values or the weights (or the hooks' own state) are not finite when a checkpoint
+  // is due; IoError naming the path when a write fails; ConfigError when the out folder holds a
+  // run it may not resume.
+  TrainResult run(const Evaluate& eval, const OnCheckpoint& on_checkpoint = {});
+
+  const LearnerConfig& config() const { return config_; }
+
+ private:
+  SampleSource& source_;
+  Sac& sac_;
+  LearnerConfig config_;
+  const UpdateHooks* hooks_;
+};
 
 }  // namespace cassie_irl::rl

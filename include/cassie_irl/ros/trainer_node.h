@@ -1,0 +1,58 @@
+// What the trainer nodes (sac_trainer, ipmd_trainer) share: their main (signals that end the run
+// with a checkpoint, a fatal error logged by name), the parameter block that chooses the learner
+// run, and the WeightsPublisher that puts each exported network on its topic, versioned and
+// latched, for the policy and reward_net nodes to switch to.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "cassie_irl/ros/params.h"
+#include "cassie_irl/rl/learner.h"
+
+namespace cassie_irl::graph {
+
+// ~config, ~out_dir, ~steps, ~resume, ~restart
+struct TrainerParams {
+  std::string config;   // the training file (package-relative paths resolved)
+  std::string out_dir;  // "" keeps the config's learner.out_dir
+  int steps = 0;        // > 0 replaces the config's learner.total_steps
+  bool resume = true;   // a folder holding a run is resumed, never overwritten
+  bool restart = false; // removes that run first
+};
+
+// reads the block into t (its values are the defaults); throws ConfigError naming a bad parameter
+void readTrainerParams(ParamReader& p, TrainerParams& t);
+
+// lays the parameters over the config's learner section: out_dir (resolved; default_out when
+// neither names one), total_steps, resume, restart, and a stop requested by SIGINT / SIGTERM or
+// a ROS shutdown
+void applyTrainerParams(const TrainerParams& t, rl::LearnerConfig& lc, const std::string& default_out);
+
+// true once SIGINT or SIGTERM reached a node run by runTrainerNode, or ROS is shutting down
+bool trainerStopRequested();
+
+// main() of a trainer node: ros::init without roscpp's SIGINT handler; SIGINT and SIGTERM
+// (roslaunch's escalation) end the run with a checkpoint; a file-size limit is an error, not a
+// kill; an exception from body is logged as fatal with the node's name and gives exit status 1
+int runTrainerNode(int argc, char** argv, const std::string& name,
+                   const std::function<void(ros::NodeHandle& nh, ros::NodeHandle& pnh)>& body);
+
+// NetworkWeights of one kind ("policy" | "reward") on one topic, latched: publish() sends an
+// exported network file with its version and the samples it was trained on
+class WeightsPublisher {
+ public:
+  WeightsPublisher(ros::NodeHandle& nh, const std::string& topic, std::string kind, std::string node);
+  // false (logged, nothing sent) when the file cannot be read: training goes on
+  bool publish(std::uint32_t version, std::uint64_t trained_steps, const std::string& file);
+  const std::string& topic() const { return topic_; }
+
+ private:
+  ros::Publisher pub_;
+  std::string topic_, kind_, node_;
+};
+
+}  // namespace cassie_irl::graph
