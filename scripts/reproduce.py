@@ -359,6 +359,7 @@ class Ctx:
         self.current = None       # the running child process
         self.interrupted = False
         self._bin_hash = {}
+        self.bin_info = {}        # tool -> sha256 of the executable, of each project library, combined
         self.rates = {}           # rate kind -> samples/s measured in this sitting
 
     def sdir(self, stage, *parts):
@@ -382,7 +383,9 @@ class Ctx:
         path = name if os.path.isabs(name) else self.tool(name)
         if not os.path.exists(path):
             return None
-        h = hashlib.sha256(sha256_file(path).encode())
+        exe = sha256_file(path)
+        h = hashlib.sha256(exe.encode())
+        info = {"sha256": exe, "libraries": {}}
         if os.access(path, os.X_OK) and not path.endswith(".py"):
             try:
                 out = subprocess.run(["ldd", path], capture_output=True, text=True, timeout=20).stdout
@@ -393,8 +396,11 @@ class Ctx:
                                   os.path.dirname(self.bin))))))
             for lib in libs:
                 if os.path.exists(lib):
+                    info["libraries"][os.path.basename(lib)] = sha256_file(lib)
                     h.update(("%s %s\n" % (os.path.basename(lib), sha256_file(lib))).encode())
         self._bin_hash[name] = h.hexdigest()
+        info["with_libraries"] = self._bin_hash[name]
+        self.bin_info[os.path.basename(name)] = info
         return self._bin_hash[name]
 
 
@@ -946,17 +952,36 @@ def stage_key(c, pl):
     return sha256_text(blob), inputs, binaries, files
 
 
-def state_of(c, stage, pl=None, key=None):
+def what_changed(c, rec, pl, inputs, binaries, files):
+    """the parts of a stage's key that differ from its record, for --list and the console"""
+    out = []
+    old_in = {k: (v or {}).get("sha256") for k, v in (rec.get("inputs") or {}).items()}
+    d = sorted(k for k in set(old_in) | set(inputs) if old_in.get(k) != inputs.get(k))
+    if d:
+        out.append("inputs " + ", ".join(d))
+    old_bin = {k: (v or {}).get("with_libraries") for k, v in (rec.get("binaries") or {}).items()}
+    d = sorted(k for k in set(old_bin) | set(binaries) if old_bin.get(k) != binaries.get(k))
+    if d:
+        out.append("binaries " + ", ".join(d) + " (rebuilt)")
+    if dump(rec.get("config")) != dump(pl.config):
+        out.append("preset section")
+    if (rec.get("files") or {}) != files:
+        out.append("derived configs")
+    if (rec.get("commands") or []) != pl.commands():
+        out.append("commands")
+    return ", ".join(out) or "its key"
+
+
+def state_of(c, stage, pl):
     """done | partial | stale | missing, and a note"""
     rec = c.record(stage)
     if rec is None:
         return "missing", "never run"
     if rec.get("status") == "corrupt":
         return "stale", "its record is unreadable"
-    if key is None:
-        return "stale", ""
+    key, inputs, binaries, files = stage_key(c, pl)
     if rec.get("key") != key:
-        return "stale", "inputs, preset, commands or binaries changed since it ran"
+        return "stale", "changed since it ran: " + what_changed(c, rec, pl, inputs, binaries, files)
     if rec.get("status") == "running":
         return "partial", "interrupted: resumes (%d of %d jobs done)" % (len(rec.get("jobs_done") or []), len(pl.jobs))
     missing = [p for p in (rec.get("outputs") or {}).values() if not os.path.exists(path_of(p))]
@@ -1252,7 +1277,7 @@ class Runner:
     def run_stage(self, stage, pl, key, inputs, binaries, files, index):
         c = self.c
         rec = c.record(stage) or {}
-        state, note = state_of(c, stage, pl, key)
+        state, note = state_of(c, stage, pl)
         if state == "done" and not c.args.force:
             say("%d/%d %s: done, skipped (%s)" % (index + 1, len(STAGES), stage, note))
             return "skipped"
@@ -1273,8 +1298,8 @@ class Runner:
                   "started": rec.get("started", now_iso()) if resuming else now_iso(),
                   "inputs": {k: {"path": rel(pl.inputs[k]), "sha256": v} for k, v in inputs.items()},
                   "config": pl.config,
-                  "binaries": {os.path.basename(b): {"path": rel(b if os.path.isabs(b) else c.tool(b)),
-                                                     "sha256": binaries[os.path.basename(b)]} for b in pl.binaries},
+                  "binaries": {os.path.basename(b): dict({"path": rel(b if os.path.isabs(b) else c.tool(b))},
+                                                         **c.bin_info[os.path.basename(b)]) for b in pl.binaries},
                   "files": files, "commands": pl.commands(), "outputs": {k: rel(v) for k, v in pl.outputs.items()},
                   "samples_total": pl.samples_total, "jobs_done": jobs_done, "wall_seconds": wall_before}
         write_record(c, stage, record)
@@ -1372,7 +1397,7 @@ def remaining_estimate(c, start):
         if pl is not None and getattr(pl, "missing_tool", None):
             continue
         try:
-            if pl is not None and state_of(c, st, pl, stage_key(c, pl)[0])[0] == "done":
+            if pl is not None and state_of(c, st, pl)[0] == "done":
                 continue
         except PipelineError:
             pass
@@ -1487,8 +1512,7 @@ def list_states(c, selected):
             if st == "report" and getattr(pl, "missing_tool", None):
                 print("%-12s %-8s %s" % (st, "skipped", "make_report.py not found"))
                 continue
-            key = stage_key(c, pl)[0]
-            state, note = state_of(c, st, pl, key)
+            state, note = state_of(c, st, pl)
         except NotReady as e:
             state, note = ("missing", "waits for: %s" % e) if c.record(st) is None else ("stale", "its inputs: %s" % e)
         except PipelineError as e:
@@ -1588,9 +1612,9 @@ def main():
                 ppl = PLANNERS[prior](c)
                 if prior == "report":
                     continue
-                state = state_of(c, prior, ppl, stage_key(c, ppl)[0])[0]
+                state = state_of(c, prior, ppl)[0]
                 if state != "done":
-                    raise PipelineError(st, "stage %s, whose outputs it reads, is %s" % (prior, state),
+                    raise PipelineError(st, "the earlier stage %s is %s" % (prior, state),
                                         hint="run it first: drop --only/--from, or use --from %s" % prior)
             key, inputs, binaries, files = stage_key(c, pl)
             r = runner.run_stage(st, pl, key, inputs, binaries, files, i)
