@@ -1302,6 +1302,8 @@ class Runner:
                                                          **c.bin_info[os.path.basename(b)]) for b in pl.binaries},
                   "files": files, "commands": pl.commands(), "outputs": {k: rel(v) for k, v in pl.outputs.items()},
                   "samples_total": pl.samples_total, "jobs_done": jobs_done, "wall_seconds": wall_before}
+        if resuming and rec.get("exit_status"):
+            record["exit_status"] = dict(rec["exit_status"])  # eval_imitation's 2s of an earlier sitting
         write_record(c, stage, record)
         est = estimate(c, stage, pl)
         rest = remaining_estimate(c, index + 1)

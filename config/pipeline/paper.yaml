@@ -5,7 +5,8 @@
 #
 # Estimate at the README's measured rates on the 2-core VM (107 / 167 / 136 samples/s for the
 # expert / IPMD / adaptation runs): expert 3 x 5e6 ~ 39 h, ipmd 3 x 5e6 ~ 25 h, adaptation
-# 12 x 5e6 ~ 123 h: about 8 days; run it on a bigger machine (the runs of a stage are sequential,
+# 12 x 5e6 ~ 123 h: about 8 days (about 12 days at the 85 / 80 samples/s measured with another job
+# on the second core); run it on a bigger machine (the runs of a stage are sequential,
 # one trainer at a time; every stage resumes after an interruption).
 preset: paper
 seeds: [0, 1, 2]

@@ -8,7 +8,9 @@
 # IPMD 440k in 44 min = 167 samples/s, the study's gravel runs 300k in ~37 min = 136 samples/s):
 #   expert 3 x 200k ~ 93 min, ipmd 3 x 300k ~ 90 min, adaptation 2 x 150k ~ 37 min,
 #   evaluations, graph recordings (10 x 400 and 3 x 3 x 400 steps), 3 analyses of 400 epochs and
-#   the report ~ 10-15 min: about 3 h 50 min in all (more while another job shares the cores).
+#   the report ~ 10-15 min: about 3 h 50 min in all. Measured 2026-12-15 with a training job on
+#   the other core (20k-sample runs of the shipped configs): train_sac 85 and train_ipmd 80
+#   samples/s once the updates run, which makes it about 6 h 20 min.
 preset: small
 seeds: [0, 1, 2]
 rates: {train_sac: 107, train_ipmd: 167, adaptation: 136}   # samples/s, the first ETA before a rate is seen
