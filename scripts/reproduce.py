@@ -1607,6 +1607,7 @@ def main():
                 write_record(c, "report", {"stage": "report", "status": "skipped",
                                            "reason": "make_report.py not found", "checked": now_iso()})
                 write_manifest(c)
+                ran.append((st, "not run (make_report.py not found)"))
                 continue
             for prior in STAGES[:i]:
                 if prior in selected:
