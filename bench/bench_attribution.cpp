@@ -38,14 +38,21 @@ int main(int argc, char** argv) {
   int threads = 1, steps = 50, rows = IgConfig{}.max_batch_rows;
   std::string mixer = "qmix", weights = ValueDecompositionConfig{}.mixing_weights;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) budget = std::stod(argv[++i]);
-    else if (!std::strcmp(argv[i], "--mixer") && i + 1 < argc) mixer = argv[++i];
-    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::stoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::stoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--rows") && i + 1 < argc) rows = std::stoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--weights") && i + 1 < argc) weights = argv[++i];
+    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc)
+      budget = std::stod(argv[++i]);
+    else if (!std::strcmp(argv[i], "--mixer") && i + 1 < argc)
+      mixer = argv[++i];
+    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc)
+      steps = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--rows") && i + 1 < argc)
+      rows = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--weights") && i + 1 < argc)
+      weights = argv[++i];
     else {
-      std::cerr << "usage: bench_attribution [--seconds S] [--mixer qmix|vdn] [--steps N] [--threads T] [--rows R] [--weights softplus|abs]\n";
+      std::cerr << "usage: bench_attribution [--seconds S] [--mixer qmix|vdn] [--steps N] [--threads T] [--rows R] "
+                   "[--weights softplus|abs]\n";
       return 1;
     }
   }
@@ -93,11 +100,14 @@ int main(int argc, char** argv) {
   }
   const int samples = static_cast<int>(readings.size());
   std::vector<double> mean(dim, 0.0), sd(dim, 0.0), c(dim);
-  for (int i = 0; i < samples; ++i) for (int j = 0; j < dim; ++j) mean[j] += x_all[i * dim + j] / samples;
-  for (int i = 0; i < samples; ++i) for (int j = 0; j < dim; ++j) sd[j] += std::pow(x_all[i * dim + j] - mean[j], 2) / samples;
+  for (int i = 0; i < samples; ++i)
+    for (int j = 0; j < dim; ++j) mean[j] += x_all[i * dim + j] / samples;
+  for (int i = 0; i < samples; ++i)
+    for (int j = 0; j < dim; ++j) sd[j] += std::pow(x_all[i * dim + j] - mean[j], 2) / samples;
   for (int j = 0; j < dim; ++j) sd[j] = sd[j] > 1e-12 ? std::sqrt(sd[j]) : 1.0, c[j] = noise(rng) * 20.0;
   std::vector<double> y_all(samples, 0.0);
-  for (int i = 0; i < samples; ++i) for (int j = 0; j < dim; ++j) y_all[i] += c[j] * std::tanh((x_all[i * dim + j] - mean[j]) / sd[j]);
+  for (int i = 0; i < samples; ++i)
+    for (int j = 0; j < dim; ++j) y_all[i] += c[j] * std::tanh((x_all[i * dim + j] - mean[j]) / sd[j]);
   FitConfig fc;
   fc.epochs = 30;
   fc.batch = 64;
@@ -107,11 +117,13 @@ int main(int argc, char** argv) {
   ig.steps = steps;
   ig.max_batch_rows = rows;
 
-  std::cout << "bench_attribution: " << features.dim() << " features in " << features.groups().size()
-            << " groups, " << toString(vc.mixer) << " mixer (" << (vc.mixer == MixerType::kQmix ? vc.mixing_weights + " weights, " : "") << "utilities " << vc.utility_hidden[0] << "x"
-            << vc.utility_hidden[1] << ", embed " << vc.embed << ", hypernet " << vc.hypernet_hidden << "), IG "
-            << steps << " Gauss-Legendre steps, " << threads << " torch thread(s)\n"
-            << std::fixed << std::setprecision(3) << "  model fitted on " << samples << " readings of a pushed standing "
+  std::cout << "bench_attribution: " << features.dim() << " features in " << features.groups().size() << " groups, "
+            << toString(vc.mixer) << " mixer ("
+            << (vc.mixer == MixerType::kQmix ? vc.mixing_weights + " weights, " : "") << "utilities "
+            << vc.utility_hidden[0] << "x" << vc.utility_hidden[1] << ", embed " << vc.embed << ", hypernet "
+            << vc.hypernet_hidden << "), IG " << steps << " Gauss-Legendre steps, " << threads << " torch thread(s)\n"
+            << std::fixed << std::setprecision(3) << "  model fitted on " << samples
+            << " readings of a pushed standing "
             << "robot: held-out R^2 " << fit.holdout.r2 << "\n";
 
   // per-step cost of each stage, then the whole chain as the node runs it
@@ -123,9 +135,8 @@ int main(int argc, char** argv) {
     return seconds(t0) / n;
   };
   std::vector<double> x(features.dim());
-  const double t_features = time([&](int i) {
-    features.compute(readings[i % readings.size()], actions[i % actions.size()], x.data());
-  });
+  const double t_features =
+      time([&](int i) { features.compute(readings[i % readings.size()], actions[i % actions.size()], x.data()); });
   const double t_forward = time([&](int) { model.evaluate(x); });
   const double t_ig = time([&](int) { integratedGradients(model, x, ig); });
   const double t_chain = time([&](int i) {

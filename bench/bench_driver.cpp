@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
   app.add_option("--model-map", model_map, "the name map of --model")->capture_default_str();
   app.add_option("--policy", policy_file, "the imitation policy acting (cassie_irl_mlp_v1 with action_scale)")
       ->capture_default_str();
-  app.add_flag("--lockstep", lockstep, "the simulated robot in lockstep (one step per packet: timing-free, the walk only)");
+  app.add_flag("--lockstep", lockstep,
+               "the simulated robot in lockstep (one step per packet: timing-free, the walk only)");
   app.add_flag("--realtime-priority", fifo, "SCHED_FIFO for both loops (needs CAP_SYS_NICE)");
   if (auto code = parseCommandLine(app, argc, argv, "bench_driver")) return *code;
 
@@ -128,14 +129,17 @@ int main(int argc, char** argv) {
   const hw::UdpRobotSimCounters c = robot.counters();
   double late_max = 0.0;
   for (double i : interval) late_max = std::max(late_max, i - 500.0);
-  std::printf("bench_driver: %s, %.1f s of robot time (%s, model %s), %zu ticks, %ld silent reads, realtime priority %s\n",
-              policy_file.c_str(), seconds, lockstep ? "lockstep" : "realtime", model.empty() ? "the project's" : model.c_str(),
-              interval.size(), silent, fifo ? "on" : "off");
-  std::printf("  robot: walked %.2f m, lowest pelvis %.3f m (fell at %.2f s; < 0: never), %llu late ticks of the simulator\n",
-              c.pelvis_x, c.min_pelvis_height, c.fell_at, static_cast<unsigned long long>(c.late_ticks));
+  std::printf(
+      "bench_driver: %s, %.1f s of robot time (%s, model %s), %zu ticks, %ld silent reads, realtime priority %s\n",
+      policy_file.c_str(), seconds, lockstep ? "lockstep" : "realtime", model.empty() ? "the project's" : model.c_str(),
+      interval.size(), silent, fifo ? "on" : "off");
+  std::printf(
+      "  robot: walked %.2f m, lowest pelvis %.3f m (fell at %.2f s; < 0: never), %llu late ticks of the simulator\n",
+      c.pelvis_x, c.min_pelvis_height, c.fell_at, static_cast<unsigned long long>(c.late_ticks));
   std::printf("  %-34s %10s %10s %10s\n", "figure (us)", "median", "p99", "max");
   auto row = [](const char* name, const std::vector<double>& v) {
-    std::printf("  %-34s %10.1f %10.1f %10.1f\n", name, pct(v, 0.5), pct(v, 0.99), v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));
+    std::printf("  %-34s %10.1f %10.1f %10.1f\n", name, pct(v, 0.5), pct(v, 0.99),
+                v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));
   };
   row("tick period", interval);
   std::printf("  %-34s %10.1f\n", "tick period jitter (std)", stddev(interval));

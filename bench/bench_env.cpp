@@ -58,15 +58,17 @@ int main(int argc, char** argv) {
   double seconds = 3.0;
   int envs = 4;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::stod(argv[++i]);
-    else if (!std::strcmp(argv[i], "--envs") && i + 1 < argc) envs = std::stoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc)
+      seconds = std::stod(argv[++i]);
+    else if (!std::strcmp(argv[i], "--envs") && i + 1 < argc)
+      envs = std::stoi(argv[++i]);
     else {
       std::cerr << "usage: bench_env [--seconds S] [--envs N]\n";
       return 1;
     }
   }
-  std::cout << "bench_env: imitation env control steps/s (60 physics steps each), " << seconds
-            << " s per figure\n" << std::fixed << std::setprecision(0);
+  std::cout << "bench_env: imitation env control steps/s (60 physics steps each), " << seconds << " s per figure\n"
+            << std::fixed << std::setprecision(0);
   for (const char* terrain : {"flat", "gravel"}) {
     env::ImitationEnvConfig c = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
     c.sim.terrain = terrain;
@@ -79,11 +81,11 @@ int main(int argc, char** argv) {
     env::VecEnv many(c, envs, 2);
     const double rn = rate(many, seconds);
     const double pair = independentPairRate(c, seconds);
-    std::cout << "  " << std::setw(6) << terrain << ": 1 env 1 core " << std::setw(5) << r1
-              << "   " << envs << " envs 2 threads " << std::setw(5) << rn << "   scaling "
-              << std::setprecision(2) << rn / r1 << "x (two independent loops: " << pair / r1
-              << "x)   time outside mj_step (1 env) " << std::setprecision(1) << 100.0 * outside
-              << "%\n" << std::setprecision(0);
+    std::cout << "  " << std::setw(6) << terrain << ": 1 env 1 core " << std::setw(5) << r1 << "   " << envs
+              << " envs 2 threads " << std::setw(5) << rn << "   scaling " << std::setprecision(2) << rn / r1
+              << "x (two independent loops: " << pair / r1 << "x)   time outside mj_step (1 env) "
+              << std::setprecision(1) << 100.0 * outside << "%\n"
+              << std::setprecision(0);
   }
   return 0;
 }

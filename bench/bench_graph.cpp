@@ -98,8 +98,7 @@ int main(int argc, char** argv) {
       jit = std::max(jit, s.tick_jitter_us);
       late = std::max(late, s.tick_late_max_us);
     }
-    std::cout << "bench_graph realtime (" << transport << "), " << c.stats.size() << " windows, "
-              << w << " s\n"
+    std::cout << "bench_graph realtime (" << transport << "), " << c.stats.size() << " windows, " << w << " s\n"
               << "  PD loop      " << phys / std::max(w, 1e-9) << " Hz (configured 2000)\n"
               << "  state stream " << ctrl / std::max(w, 1e-9) << " Hz (configured 33.3)\n"
               << "  tick period jitter (std, worst window) " << jit << " us\n"
@@ -157,14 +156,13 @@ int main(int argc, char** argv) {
   }
   const double inproc_rate = steps / std::chrono::duration<double>(Clock::now() - t0).count();
 
-  std::cout << "bench_graph lockstep (" << transport << "), " << steps << " control steps after "
-            << warmup << " warm-up\n"
+  std::cout << "bench_graph lockstep (" << transport << "), " << steps << " control steps after " << warmup
+            << " warm-up\n"
             << "  graph (sim_bridge + policy)  " << graph_rate << " control steps/s\n"
             << "  in-process (no ROS)          " << inproc_rate << " control steps/s\n"
-            << std::setprecision(3) << "  ratio graph / in-process     " << graph_rate / inproc_rate
-            << "\n"
-            << std::setprecision(1) << "  round trip state -> PD target: median " << rt_median
-            << " us, p99 " << rt_p99 << " us (worst 1 s window; " << samples << " samples)\n"
+            << std::setprecision(3) << "  ratio graph / in-process     " << graph_rate / inproc_rate << "\n"
+            << std::setprecision(1) << "  round trip state -> PD target: median " << rt_median << " us, p99 " << rt_p99
+            << " us (worst 1 s window; " << samples << " samples)\n"
             << "  missed steps " << missed << "\n";
   ros::shutdown();
   return 0;

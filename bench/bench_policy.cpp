@@ -52,9 +52,12 @@ int main(int argc, char** argv) {
   std::string path = "config/policies/expert_mlp.yaml";
   int steps = 400, repeats = 200;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::stoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::stoi(argv[++i]);
-    else if (argv[i][0] != '-') path = argv[i];
+    if (!std::strcmp(argv[i], "--steps") && i + 1 < argc)
+      steps = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+      repeats = std::stoi(argv[++i]);
+    else if (argv[i][0] != '-')
+      path = argv[i];
     else {
       std::cerr << "usage: bench_policy [policy_mlp.yaml] [--steps N] [--repeats R]\n";
       return 1;
@@ -88,11 +91,10 @@ int main(int argc, char** argv) {
     }
   }
   const double old_med = quantile(t_old, 0.5), new_med = quantile(t_new, 0.5);
-  std::cout << "bench_policy: " << file << " (" << net->describe() << "), " << obs.size()
-            << " recorded observations x " << repeats << " = " << t_new.size() << " calls each\n"
-            << std::fixed << std::setprecision(2)
-            << "  double (evaluateDouble, reference): median " << old_med << " us, p99 " << quantile(t_old, 0.99)
-            << " us\n"
+  std::cout << "bench_policy: " << file << " (" << net->describe() << "), " << obs.size() << " recorded observations x "
+            << repeats << " = " << t_new.size() << " calls each\n"
+            << std::fixed << std::setprecision(2) << "  double (evaluateDouble, reference): median " << old_med
+            << " us, p99 " << quantile(t_old, 0.99) << " us\n"
             << "  float32 (evaluate, deployed):       median " << new_med << " us, p99 " << quantile(t_new, 0.99)
             << " us\n"
             << "  ratio (median double / float32): " << old_med / new_med << "x\n"

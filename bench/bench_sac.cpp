@@ -210,7 +210,8 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
   signal(SIGPIPE, SIG_IGN);
 
   std::vector<std::string> pythons;
-  if (!python_flag.empty()) pythons.push_back(python_flag);
+  if (!python_flag.empty())
+    pythons.push_back(python_flag);
   else {
     if (std::filesystem::exists("/usr/bin/python3")) pythons.push_back("/usr/bin/python3");
     pythons.push_back("python3");
@@ -228,8 +229,10 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
             << ", MLPs 256x256 relu, " << rounds << " rounds x " << per_round
             << " updates per side and configuration, sides alternating; medians per update; both processes "
             << "with glibc's mmap and trim thresholds at " << (kMallocThreshold >> 20) << " MiB\n";
-  if (have_ref) std::cout << "  reference: " << ref.python() << ", torch " << ref.version() << "\n";
-  else std::cout << "  PyTorch reference skipped: " << ref.why() << "\n";
+  if (have_ref)
+    std::cout << "  reference: " << ref.python() << ", torch " << ref.version() << "\n";
+  else
+    std::cout << "  PyTorch reference skipped: " << ref.why() << "\n";
 
   rl::ReplayBuffer buffer(20000, obs, act);
   fillRandom(buffer, 20000, obs, act);
@@ -291,20 +294,22 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
     const double cpp = median(c.cpp), py = median(c.py);
     std::ostringstream line;
     line << std::fixed << std::setw(7) << c.batch << std::setw(9) << c.threads << std::setprecision(1) << std::setw(15)
-         << gflops << std::setprecision(2) << std::setw(10) << bound << std::setw(9) << cpp << " ("
-         << std::setw(6) << mean(c.cpp) << ")";
+         << gflops << std::setprecision(2) << std::setw(10) << bound << std::setw(9) << cpp << " (" << std::setw(6)
+         << mean(c.cpp) << ")";
     if (!c.py.empty()) {
       line << std::setw(11) << py << " (" << std::setw(6) << mean(c.py) << ")" << std::setw(13) << cpp / py;
     } else {
       line << std::setw(20) << "-" << std::setw(13) << "-";
     }
     line << std::setprecision(0) << std::setw(12) << 100.0 * bound / cpp << "%";
-    if (!c.py.empty()) line << std::setw(16) << 100.0 * bound / py << "%";
-    else line << std::setw(17) << "-";
+    if (!c.py.empty())
+      line << std::setw(16) << 100.0 * bound / py << "%";
+    else
+      line << std::setw(17) << "-";
     std::cout << line.str() << "\n";
   }
-  std::cout << "  bound = the update's " << std::setprecision(2) << std::fixed
-            << sacUpdateFlops(512, obs, act) / 1e9 << " GFLOP (batch 512; half at 256) at the sgemm rate "
+  std::cout << "  bound = the update's " << std::setprecision(2) << std::fixed << sacUpdateFlops(512, obs, act) / 1e9
+            << " GFLOP (batch 512; half at 256) at the sgemm rate "
             << "of batch x 256 x 256 with that thread count (median of the rounds); % sgemm = bound / measured\n";
 }
 
@@ -317,12 +322,18 @@ int main(int argc, char** argv) {
   bool figures = true, reference = true;
   std::string python;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--updates") && i + 1 < argc) updates = std::stoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::stoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = std::max(1, std::stoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--python") && i + 1 < argc) python = argv[++i];
-    else if (!std::strcmp(argv[i], "--reference")) figures = false;
-    else if (!std::strcmp(argv[i], "--no-reference")) reference = false;
+    if (!std::strcmp(argv[i], "--updates") && i + 1 < argc)
+      updates = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
+      rounds = std::max(1, std::stoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--python") && i + 1 < argc)
+      python = argv[++i];
+    else if (!std::strcmp(argv[i], "--reference"))
+      figures = false;
+    else if (!std::strcmp(argv[i], "--no-reference"))
+      reference = false;
     else {
       std::cerr << kUsage;
       return std::strcmp(argv[i], "--help") && std::strcmp(argv[i], "-h") ? 1 : 0;
@@ -334,8 +345,9 @@ int main(int argc, char** argv) {
   }
   at::set_num_threads(threads);
   const int obs = env::kObsDim, act = env::kActDim, batch = 512;
-  std::cout << "bench_sac: obs " << obs << ", act " << act << ", MLPs 256x256, batch " << batch << ", "
-            << threads << " torch thread(s)\n" << std::fixed;
+  std::cout << "bench_sac: obs " << obs << ", act " << act << ", MLPs 256x256, batch " << batch << ", " << threads
+            << " torch thread(s)\n"
+            << std::fixed;
 
   // sgemm throughput of the shape that dominates an update
   {
@@ -354,8 +366,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < updates; ++i) sac.update(buffer);
     const double ms = seconds(t1) / updates * 1e3;
     const double flops = sacUpdateFlops(batch, obs, act);
-    std::cout << "  SAC update: " << std::setprecision(2) << ms << " ms, " << std::setprecision(2)
-              << flops / 1e9 << " GFLOP -> " << std::setprecision(1) << flops / (ms * 1e-3) / 1e9
+    std::cout << "  SAC update: " << std::setprecision(2) << ms << " ms, " << std::setprecision(2) << flops / 1e9
+              << " GFLOP -> " << std::setprecision(1) << flops / (ms * 1e-3) / 1e9
               << " GFLOP/s = " << 100.0 * flops / (ms * 1e-3) / 1e9 / gflops << "% of sgemm\n";
 
     // IPMD on the same batch: r_theta (256x256 on (s, a)) in the TD target and a reward step

@@ -112,8 +112,10 @@ double tickMicros(sim::CassieSim& s, bool every_tick, double seconds) {
     r.on_gantry = false;
     s.reset(r);
     for (int i = 0; i < 1000; ++i) {
-      if (every_tick) s.stepPhysics(1);
-      else robot.write();
+      if (every_tick)
+        s.stepPhysics(1);
+      else
+        robot.write();
       if ((i + 1) % period == 0) (void)robot.sensors();
     }
     ticks += 1000;
@@ -138,15 +140,17 @@ int main(int argc, char** argv) {
   std::string menagerie;
   double seconds = 3.0;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--menagerie") && i + 1 < argc) menagerie = argv[++i];
-    else if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::stod(argv[++i]);
+    if (!std::strcmp(argv[i], "--menagerie") && i + 1 < argc)
+      menagerie = argv[++i];
+    else if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc)
+      seconds = std::stod(argv[++i]);
     else {
       std::cerr << "usage: bench_sim [--menagerie PATH/scene.xml] [--seconds S]\n";
       return 1;
     }
   }
-  std::cout << "bench_sim: physics steps/s on one core (dt 0.5 ms), " << seconds
-            << " s per figure, episodes of " << kEpisodeSeconds << " s from standing\n";
+  std::cout << "bench_sim: physics steps/s on one core (dt 0.5 ms), " << seconds << " s per figure, episodes of "
+            << kEpisodeSeconds << " s from standing\n";
   std::cout << std::fixed << std::setprecision(0);
 
   sim::SimConfig cfg = sim::loadSimConfig(sim::resolvePath("config/sim.yaml"));
@@ -158,9 +162,9 @@ int main(int argc, char** argv) {
     PdLoop pd = makePd(s.model(), s.data(), motorJoints("_"));
     const double bare = bareRate(s.model(), stand, pd, seconds);
     const double full = cassieSimRate(s, seconds);
-    std::cout << "  cassie_irl " << std::setw(8) << terrain << ": bare mj_step+PD " << std::setw(7)
-              << bare << "   CassieSim loop " << std::setw(7) << full << "   overhead "
-              << std::setprecision(1) << 100.0 * (bare / full - 1.0) << "%\n"
+    std::cout << "  cassie_irl " << std::setw(8) << terrain << ": bare mj_step+PD " << std::setw(7) << bare
+              << "   CassieSim loop " << std::setw(7) << full << "   overhead " << std::setprecision(1)
+              << 100.0 * (bare / full - 1.0) << "%\n"
               << std::setprecision(0);
   }
   {
@@ -174,8 +178,8 @@ int main(int argc, char** argv) {
     std::sort(every.begin(), every.end());
     std::sort(once.begin(), once.end());
     std::cout << std::setprecision(1) << "  realtime tick (flat, median of 5 alternating rounds): sensors every tick "
-              << every[2] << " us, once per period " << once[2] << " us: " << std::setprecision(2)
-              << every[2] / once[2] << "x\n"
+              << every[2] << " us, once per period " << once[2] << " us: " << std::setprecision(2) << every[2] / once[2]
+              << "x\n"
               << std::setprecision(0);
   }
   if (!menagerie.empty()) {

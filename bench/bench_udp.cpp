@@ -61,8 +61,8 @@ Stats roundTrips(hw::UdpSocket& client, const hw::Endpoint& to, int n) {
 }
 
 void print(const char* name, const Stats& s) {
-  std::cout << name << ": median " << s.median_us << " us, p99 " << s.p99_us << " us, max " << s.max_us
-            << " us, lost " << s.lost << "\n";
+  std::cout << name << ": median " << s.median_us << " us, p99 " << s.p99_us << " us, max " << s.max_us << " us, lost "
+            << s.lost << "\n";
 }
 
 }  // namespace

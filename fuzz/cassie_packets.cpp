@@ -31,11 +31,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     PacketHeader header;
     CassieOut out;
     if (readDatagram(bytes.data(), bytes.size(), header, out)) {
-      if (bytes.size() != kCassieOutDatagramBytes) fuzz::finding("cassie_packets", "a datagram of the wrong length read");
+      if (bytes.size() != kCassieOutDatagramBytes)
+        fuzz::finding("cassie_packets", "a datagram of the wrong length read");
       RobotMeasurement m;
       if (toRobotMeasurement(out, calibration, m)) {
         for (std::size_t j = 0; j < model::kNumJoints; ++j) {
-          if (!std::isfinite(m.q[j]) || !std::isfinite(m.qd[j])) fuzz::finding("cassie_packets", "a non-finite joint called finite");
+          if (!std::isfinite(m.q[j]) || !std::isfinite(m.qd[j]))
+            fuzz::finding("cassie_packets", "a non-finite joint called finite");
         }
         for (double v : m.imu_gyro) {
           if (!std::isfinite(v)) fuzz::finding("cassie_packets", "a non-finite gyro called finite");
@@ -49,7 +51,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       writeDatagram(header, out, again);
       CassieOut back;
       PacketHeader h2;
-      if (!readDatagram(again.data(), again.size(), h2, back)) fuzz::finding("cassie_packets", "a written datagram unreadable");
+      if (!readDatagram(again.data(), again.size(), h2, back))
+        fuzz::finding("cassie_packets", "a written datagram unreadable");
     }
     // the simulated robot's side
     in_filter.offer(bytes.data(), bytes.size());

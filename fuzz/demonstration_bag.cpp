@@ -26,8 +26,9 @@ void writeBag(FuzzedDataProvider& in, const std::string& path) {
     const bool wrong_topic = in.ConsumeIntegralInRange<int>(0, 15) == 0;
     const std::string topic = state != wrong_topic ? kConfig.state_topic : kConfig.target_topic;
     const std::uint64_t episode = in.ConsumeIntegralInRange<std::uint64_t>(0, 1);
-    const std::uint64_t step = in.ConsumeIntegralInRange<int>(0, 31) == 0 ? in.ConsumeIntegral<std::uint64_t>()
-                                                                         : in.ConsumeIntegralInRange<std::uint64_t>(0, 4);
+    const std::uint64_t step = in.ConsumeIntegralInRange<int>(0, 31) == 0
+                                   ? in.ConsumeIntegral<std::uint64_t>()
+                                   : in.ConsumeIntegralInRange<std::uint64_t>(0, 4);
     if (state) {
       CassieState m;
       fuzz::fillState(in, m);
@@ -66,7 +67,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
       PDTarget t;
       t.episode = 0, t.step = k, t.mode = PDTarget::MODE_CONTROL;
       t.position.assign(model::kNumMotors, 0.0), t.velocity.assign(model::kNumMotors, 0.0);
-      t.kp.assign(model::kNumMotors, 100.0), t.kd.assign(model::kNumMotors, 5.0), t.torque.assign(model::kNumMotors, 0.0);
+      t.kp.assign(model::kNumMotors, 100.0), t.kd.assign(model::kNumMotors, 5.0),
+          t.torque.assign(model::kNumMotors, 0.0);
       bag.write(kConfig.target_topic, ros::Time(1.03 + 0.06 * k), t);
     }
     bag.close();
@@ -88,7 +90,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::expectDocumentedErrors("demonstration_bag", [&] {
     graph::DemonstrationStats stats;
     const rl::ReplayBuffer b = graph::readDemonstrations(file.path(), kConfig, &stats);
-    if (b.size() != stats.transitions || b.size() < 1) fuzz::finding("demonstration_bag", "the stats disagree with the buffer");
+    if (b.size() != stats.transitions || b.size() < 1)
+      fuzz::finding("demonstration_bag", "the stats disagree with the buffer");
   });
   return 0;
 }

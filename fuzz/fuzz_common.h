@@ -95,7 +95,16 @@ inline double awkwardDouble(FuzzedDataProvider& in) {
                                     std::numeric_limits<double>::max(),
                                     std::numeric_limits<double>::lowest(),
                                     std::numeric_limits<double>::denorm_min(),
-                                    1e300, -1e300, 3.5e38, -3.5e38, 1e9, -1e9, 0.0, -0.0, 1.0, -1.0};
+                                    1e300,
+                                    -1e300,
+                                    3.5e38,
+                                    -3.5e38,
+                                    1e9,
+                                    -1e9,
+                                    0.0,
+                                    -0.0,
+                                    1.0,
+                                    -1.0};
   switch (in.ConsumeIntegralInRange<int>(0, awkwardOdds() - 1)) {
     case 0:
       return in.PickValueInArray(kSpecial);

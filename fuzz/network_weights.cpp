@@ -33,8 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)c->act(sim::SensorSnapshot{});
   });
   fuzz::expectDocumentedErrors("network_weights reward", [&] {
-    const rl::RewardModel m = rl::RewardModel::fromText(msg.yaml, "weights on /fuzz version " + std::to_string(msg.version),
-                                                        env::kObsDim, env::kActDim);
+    const rl::RewardModel m = rl::RewardModel::fromText(
+        msg.yaml, "weights on /fuzz version " + std::to_string(msg.version), env::kObsDim, env::kActDim);
     const std::vector<double> obs(env::kObsDim, 0.0), act(env::kActDim, 0.0);
     (void)m.evaluate(obs.data(), act.data());
   });

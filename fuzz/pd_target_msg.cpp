@@ -38,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fuzz::finding("pd_target_msg", "a non-finite or negative-gain target accepted");
     }
     std::string why;
-    if (!sim::checkMotorCommand(t, kLimits, &why) && why.empty()) fuzz::finding("pd_target_msg", "limits refused without a reason");
+    if (!sim::checkMotorCommand(t, kLimits, &why) && why.empty())
+      fuzz::finding("pd_target_msg", "limits refused without a reason");
   });
   return 0;
 }

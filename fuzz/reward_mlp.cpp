@@ -19,7 +19,8 @@ void evaluateOnce(const rl::RewardModel& m) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static fuzz::InputFile file("reward_mlp.yaml");
   const std::string text(reinterpret_cast<const char*>(data), size);
-  fuzz::expectDocumentedErrors("reward_mlp any sizes", [&] { evaluateOnce(rl::RewardModel::fromText(text, "fuzz input")); });
+  fuzz::expectDocumentedErrors("reward_mlp any sizes",
+                               [&] { evaluateOnce(rl::RewardModel::fromText(text, "fuzz input")); });
   fuzz::expectDocumentedErrors("reward_mlp imitation sizes", [&] {
     const rl::RewardModel m = rl::RewardModel::fromFile(file.write(data, size), env::kObsDim, env::kActDim);
     if (m.obsDim() != env::kObsDim || m.actDim() != env::kActDim)

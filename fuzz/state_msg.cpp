@@ -24,8 +24,8 @@ bool finite(const sim::SensorSnapshot& s) {
   bool ok = std::isfinite(s.time) && allFinite(s.q) && allFinite(s.qd) && allFinite(s.motor_torque) &&
             allFinite(s.foot_touch) && allFinite(s.imu_orientation) && allFinite(s.imu_gyro) &&
             allFinite(s.imu_accelerometer) && allFinite(s.pelvis_position) && allFinite(s.pelvis_orientation) &&
-            allFinite(s.pelvis_linear_velocity) && allFinite(s.pelvis_angular_velocity) &&
-            allFinite(s.com_position) && allFinite(s.com_velocity) && allFinite(s.angular_momentum);
+            allFinite(s.pelvis_linear_velocity) && allFinite(s.pelvis_angular_velocity) && allFinite(s.com_position) &&
+            allFinite(s.com_velocity) && allFinite(s.angular_momentum);
   for (const auto& l : s.foot_wrench) ok = ok && allFinite(l);
   for (const auto& l : s.foot_position) ok = ok && allFinite(l);
   return ok;

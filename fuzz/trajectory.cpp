@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (t.size() < 1 || !(t.control_dt > 0) || !std::isfinite(t.period()))
       fuzz::finding("trajectory", "a trajectory without samples or with a bad control_dt accepted");
     for (const auto& s : t.samples) {
-      if (s.qpos.size() != t.nq || s.qvel.size() != t.nv) fuzz::finding("trajectory", "a sample of the wrong size accepted");
+      if (s.qpos.size() != t.nq || s.qvel.size() != t.nv)
+        fuzz::finding("trajectory", "a sample of the wrong size accepted");
     }
     t.save(again.path());
     const gait::ReferenceTrajectory back = gait::ReferenceTrajectory::load(again.path());

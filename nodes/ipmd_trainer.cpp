@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
     p.read("bridge_ns", gc.ns);
     p.require(source_kind == "inprocess" || source_kind == "graph", "source", "inprocess or graph");
     ROS_INFO_STREAM("ipmd_trainer parameters:\n" << p.log());
-    p.require(!bag.empty(), "demonstrations", "a bag of expert episodes (record one with launch/demonstrations.launch)");
+    p.require(!bag.empty(), "demonstrations",
+              "a bag of expert episodes (record one with launch/demonstrations.launch)");
 
     rl::ImitationIrlConfig c = rl::loadImitationIrlConfig(sim::resolvePath(tp.config));
     graph::applyTrainerParams(tp, c.learner, "results/ipmd_graph");
@@ -70,7 +71,8 @@ int main(int argc, char** argv) {
       gc.start_phase = reader.start_phase;
       graph_source = std::make_unique<graph::GraphSource>(nh, gc);
     }
-    const rl::ImitationIrlResult r = rl::trainImitationIrl(c, demos, commandLine(argc, argv), publish, graph_source.get());
+    const rl::ImitationIrlResult r =
+        rl::trainImitationIrl(c, demos, commandLine(argc, argv), publish, graph_source.get());
     ROS_INFO_STREAM("ipmd_trainer: done, " << r.train.steps << " samples; IRL agent on the true r_I: return "
                                            << r.final_eval.mean_return << ", length " << r.final_eval.mean_length);
     spinner.stop();

@@ -12,9 +12,10 @@
 #include "cassie_irl/ros/demonstrations.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Checks a demonstration bag, prints what it holds, and optionally saves its transitions for "
-               "train_ipmd (train_ipmd --demos FILE).",
-               "read_demonstrations"};
+  CLI::App app{
+      "Checks a demonstration bag, prints what it holds, and optionally saves its transitions for "
+      "train_ipmd (train_ipmd --demos FILE).",
+      "read_demonstrations"};
   app.footer("Exit status: 0 success, 1 usage or configuration error.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   cassie_irl::graph::DemonstrationReaderConfig c;
@@ -32,8 +33,8 @@ int main(int argc, char** argv) {
     const cassie_irl::rl::ReplayBuffer b = cassie_irl::graph::readDemonstrations(bag, c, &s);
     long terminal = 0;
     for (long i = 0; i < b.size(); ++i) terminal += b.terminated(i) > 0;
-    std::cout << bag << ": " << s.transitions << " transitions over " << s.episodes << " episodes ("
-              << s.states << " states, " << s.targets << " PD targets; " << terminal << " end in a fall)\n";
+    std::cout << bag << ": " << s.transitions << " transitions over " << s.episodes << " episodes (" << s.states
+              << " states, " << s.targets << " PD targets; " << terminal << " end in a fall)\n";
     if (!out.empty()) {
       b.save(out);
       std::cout << "wrote " << out << " (for train_ipmd --demos)\n";

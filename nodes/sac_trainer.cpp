@@ -68,8 +68,9 @@ int main(int argc, char** argv) {
       policy_pub.publish(version, static_cast<std::uint64_t>(trained), policy_file);
     };
     ROS_INFO_STREAM("sac_trainer: learning through the graph at " << gc.ns << " -> " << lc.out_dir);
-    const rl::TrainResult r = rl::Learner(source, sac, lc).run(
-        [&](rl::Sac& s) { return rl::evaluatePolicy(s, eval_env, lc.eval_episodes); }, publish);
+    const rl::TrainResult r =
+        rl::Learner(source, sac, lc)
+            .run([&](rl::Sac& s) { return rl::evaluatePolicy(s, eval_env, lc.eval_episodes); }, publish);
     ROS_INFO_STREAM("sac_trainer: done, " << r.steps << " samples, " << r.updates << " updates, "
                                           << r.total_wall_seconds << " s in all");
     spinner.stop();

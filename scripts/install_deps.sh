@@ -12,6 +12,8 @@ packages=(
   iproute2
   # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes
   clang-14 libclang-rt-14-dev
+  # the house style (.clang-format; scripts/check_format.sh in .ci/run)
+  clang-format
   # ROS 1 (Debian's ros_comm 1.15 packages live under /usr; nothing to source system-wide)
   catkin libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
   libnav-msgs-dev libros-rosgraph-msgs-dev ros-std-msgs ros-sensor-msgs ros-geometry-msgs

@@ -16,7 +16,7 @@ namespace cassie_irl::test {
 
 struct FixtureEpisode {
   std::vector<sim::SensorSnapshot> states;  // steps + 1 readings (0: the reset state)
-  std::vector<sim::MotorCommand> targets;       // steps PD targets, answering states[k]
+  std::vector<sim::MotorCommand> targets;   // steps PD targets, answering states[k]
   std::vector<env::Action> delta_a;         // the residual of each target (rad)
 };
 

@@ -107,8 +107,8 @@ TEST(Regulariser, CodeFormUsesSquaredNormsIdentityOrientationAndMotorVelocities)
   EXPECT_NEAR(regulariserReward(s, ref, Eigen::Vector3d::Zero(), ix, {RegulariserForm::kCode}).velocity,
               std::exp(-0.25), 1e-12);
   s.pelvis_orientation = {std::cos(0.15), 0, std::sin(0.15), 0};  // pitch 0.3 rad: e^{-0.09}
-  EXPECT_NEAR(regulariserReward(s, ref, Eigen::Vector3d::Zero(), ix, {RegulariserForm::kCode}).pitch,
-              std::exp(-0.09), 1e-12);
+  EXPECT_NEAR(regulariserReward(s, ref, Eigen::Vector3d::Zero(), ix, {RegulariserForm::kCode}).pitch, std::exp(-0.09),
+              1e-12);
 }
 
 TEST(RewardSum, IsTheWeightedSumOfItsTermsAndScalesTheLearnedReward) {
@@ -128,8 +128,7 @@ TEST(RewardSum, IsTheWeightedSumOfItsTermsAndScalesTheLearnedReward) {
   EXPECT_NEAR(b.total, 0.5 * 0.7 + 2.0 * b.hand + 0.25 * b.regulariser + 0.02 * b.learned, 1e-12);
   EXPECT_GT(b.regulariser, 0.0);
   EXPECT_LE(b.regulariser, 3.0);
-  EXPECT_EQ(sum.describe(),
-            "0.5*r_I + 2*r_h + 0.02*r_theta(test/data/reward_small_a.yaml) + 0.25*r_v(paper)");
+  EXPECT_EQ(sum.describe(), "0.5*r_I + 2*r_h + 0.02*r_theta(test/data/reward_small_a.yaml) + 0.25*r_v(paper)");
 }
 
 TEST(RewardSum, TheEnvironmentRewardsTheConfiguredSum) {
@@ -149,7 +148,7 @@ TEST(RewardSum, TheEnvironmentRewardsTheConfiguredSum) {
   EXPECT_NEAR(b.hand, handReward(e.sim().sensors(), act, kActDim, c.reward_terms.hand), 1e-12);
   EXPECT_NEAR(r.reward, b.hand + 0.5 * b.regulariser, 1e-12);
   EXPECT_NEAR(b.imitation, e.lastTerms().total, 1e-12);  // logged, weight 0
-  EXPECT_TRUE(std::isnan(b.learned));                     // no learned reward configured
+  EXPECT_TRUE(std::isnan(b.learned));                    // no learned reward configured
   // the stage-one config is r_I alone, exactly as before
   ImitationEnv stage_one(loadImitationEnvConfig("config/imitation.yaml"));
   stage_one.reset(obs);
@@ -162,8 +161,7 @@ TEST(RewardTermsConfig, RefusesBadTermsByName) {
     try {
       RewardTermsConfig c = termsFrom(yaml);
       ImitationEnv e(adaptationConfig());
-      RewardSum(c, std::make_shared<const gait::ReferenceTrajectory>(e.reference()), e.sim().index(), kObsDim,
-                kActDim);
+      RewardSum(c, std::make_shared<const gait::ReferenceTrajectory>(e.reference()), e.sim().index(), kObsDim, kActDim);
     } catch (const ConfigError& err) {
       return std::string(err.what());
     }
@@ -178,15 +176,16 @@ TEST(RewardTermsConfig, RefusesBadTermsByName) {
   EXPECT_NE(message("reward_terms: {learned: {weight: 0.1, file: config/rewards/missing.yaml}}").find("missing.yaml"),
             std::string::npos);
   // a reward of another input size: a policy file (69 -> 10) is not a reward on (69, 10)
-  const std::string other = writeTemp("reward_other_size.yaml",
-                                      "format: cassie_irl_mlp_v1\nkind: reward\ninput: state_action\nobs_dim: 41\n"
-                                      "act_dim: 10\nlayers:\n  - weights: [[" +
-                                          [] {
-                                            std::string w;
-                                            for (int i = 0; i < 51; ++i) w += std::string(i ? ", " : "") + "0.1";
-                                            return w;
-                                          }() +
-                                          "]]\n    bias: [0]\n    activation: linear\n");
+  const std::string other = writeTemp(
+      "reward_other_size.yaml",
+      "format: cassie_irl_mlp_v1\nkind: reward\ninput: state_action\nobs_dim: 41\n"
+      "act_dim: 10\nlayers:\n  - weights: [[" +
+          [] {
+            std::string w;
+            for (int i = 0; i < 51; ++i) w += std::string(i ? ", " : "") + "0.1";
+            return w;
+          }() +
+          "]]\n    bias: [0]\n    activation: linear\n");
   const std::string m = message("reward_terms: {learned: {weight: 0.1, file: " + other + "}}");
   EXPECT_NE(m.find(other), std::string::npos) << m;
   EXPECT_NE(m.find("69"), std::string::npos) << m;
@@ -204,7 +203,7 @@ TEST(TerrainMaps, TheMapCoversTheLongestEpisodeAhead) {
   EXPECT_GE(f.half_y, 5.0);
   EXPECT_NEAR(f.maxHeight(), e.config().sim.terrain_config.gravel_cap, 1e-3);
   EXPECT_EQ(f.heightAt(0.0, 0.0), 0.0);  // the spawn disc
-  double far_ahead = 0.0;  // stones 25-27 m ahead
+  double far_ahead = 0.0;                // stones 25-27 m ahead
   for (double x = 25.0; x <= 27.0; x += 0.05) {
     for (double y = -1.0; y <= 1.0; y += 0.05) far_ahead = std::max(far_ahead, f.heightAt(x, y));
   }
@@ -288,8 +287,8 @@ TEST(KinematicHeight, EqualsTheTrueHeightOnFlatGroundAndStaysBoundedOnGravel) {
         const sim::SensorSnapshot& s = e.sim().sensors();
         EXPECT_EQ(obs(35), height(s));  // the observation's height term
         if (std::max(s.foot_wrench[0][2], s.foot_wrench[1][2]) >= kStanceForce) {
-          const double truth = s.pelvis_position[2] - e.sim().heightfield().heightAt(s.pelvis_position[0],
-                                                                                    s.pelvis_position[1]);
+          const double truth =
+              s.pelvis_position[2] - e.sim().heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
           worst = std::max(worst, std::abs(height(s) - truth));
           ++compared;
         }
@@ -297,8 +296,10 @@ TEST(KinematicHeight, EqualsTheTrueHeightOnFlatGroundAndStaysBoundedOnGravel) {
       }
     }
     EXPECT_GT(compared, 100) << terrain;
-    if (terrain == "flat") EXPECT_LT(worst, 0.01) << "worst " << worst << " m on flat ground";
-    else EXPECT_LT(worst, c.sim.terrain_config.gravel_cap + 0.01) << "worst " << worst << " m on gravel";
+    if (terrain == "flat")
+      EXPECT_LT(worst, 0.01) << "worst " << worst << " m on flat ground";
+    else
+      EXPECT_LT(worst, c.sim.terrain_config.gravel_cap + 0.01) << "worst " << worst << " m on gravel";
     std::cout << "[kinematic height] " << terrain << ": worst |h_kin - h_true| " << worst << " m over " << compared
               << " stance steps\n";
   }

@@ -331,8 +331,7 @@ TEST(GaitEvents, HysteresisIgnoresRingingAroundAThreshold) {
   // debouncing: a one-sample spike is not a touchdown when two samples are required, and a
   // confirmed event is dated to its first sample
   c.min_samples = 2;
-  const std::vector<GaitEvent> e2 =
-      detectGaitEvents({{0, 0}, {80, 0}, {0, 0}, {80, 0}, {90, 0}, {100, 0}}, c);
+  const std::vector<GaitEvent> e2 = detectGaitEvents({{0, 0}, {80, 0}, {0, 0}, {80, 0}, {90, 0}, {100, 0}}, c);
   ASSERT_EQ(e2.size(), 1u);
   EXPECT_EQ(e2[0].sample, 3);
 }
@@ -380,8 +379,8 @@ TEST(GaitEvents, MatchTheContactScheduleOfTheReferenceGait) {
   for (std::size_t i = 1; i < stance.size(); ++i) {
     for (int l = 0; l < 2; ++l) {
       if (stance[i][l] != stance[i - 1][l]) {
-        expected.push_back({static_cast<std::int64_t>(i), l,
-                            stance[i][l] ? GaitEventType::kTouchdown : GaitEventType::kLiftoff});
+        expected.push_back(
+            {static_cast<std::int64_t>(i), l, stance[i][l] ? GaitEventType::kTouchdown : GaitEventType::kLiftoff});
       }
     }
   }

@@ -27,7 +27,8 @@ namespace {
 // every field of a packet struct, in declaration order, with its wire size: lets one test fill
 // each field with a random value and compare each one, and check that the list covers the 697
 // bytes (a field the codec forgot, or the test forgot, shows up)
-using FieldPtr = std::variant<double*, std::int32_t*, std::uint32_t*, std::uint16_t*, std::int16_t*, std::uint8_t*, bool*>;
+using FieldPtr =
+    std::variant<double*, std::int32_t*, std::uint32_t*, std::uint16_t*, std::int16_t*, std::uint8_t*, bool*>;
 struct Field {
   std::string name;
   FieldPtr ptr;
@@ -217,14 +218,14 @@ TEST(CassiePacketsTest, FieldsLieAtThePublishedByteOffsets) {
   EXPECT_EQ(dg[0], 9);
   EXPECT_EQ(dg[1], 8);
   const std::uint8_t* p = dg.data() + kHeaderBytes;
-  EXPECT_EQ(floatAt(p + 306), 0.70710677f);  // vectorNav.orientation[0] (w)
-  EXPECT_EQ(floatAt(p + 282), -1.25f);       // vectorNav.angularVelocity[0]
+  EXPECT_EQ(floatAt(p + 306), 0.70710677f);   // vectorNav.orientation[0] (w)
+  EXPECT_EQ(floatAt(p + 282), -1.25f);        // vectorNav.angularVelocity[0]
   EXPECT_EQ(floatAt(p + 294 + 8), 9.80665f);  // vectorNav.linearAcceleration[2]
   EXPECT_EQ(floatAt(p + 121), 0.5f);          // battery.stateOfCharge, after dataGood
   EXPECT_EQ(floatAt(p + 195 + 8 * 4), 1.0f);  // radio.channel[8]
   EXPECT_EQ(p[332], 0x37);                    // leftLeg.hipRollDrive.statusWord, little-endian
   EXPECT_EQ(p[333], 0x06);
-  EXPECT_EQ(floatAt(p + 334), 0.123f);        // leftLeg.hipRollDrive.position
+  EXPECT_EQ(floatAt(p + 334), 0.123f);             // leftLeg.hipRollDrive.position
   EXPECT_EQ(floatAt(p + 510 + 150 + 8), 1.4267f);  // rightLeg.tarsusJoint.position
   EXPECT_EQ(floatAt(p + 510 + 150 + 20), -3.5f);   // rightLeg.footJoint.velocity (at 680)
   EXPECT_EQ(p[688], 1);                            // isCalibrated
@@ -238,9 +239,9 @@ TEST(CassiePacketsTest, FieldsLieAtThePublishedByteOffsets) {
   CassieUserInDatagram du{};
   writeDatagram(PacketHeader{1, 2}, in, du);
   ASSERT_EQ(du.size(), 60u);
-  EXPECT_EQ(floatAt(du.data() + 2), 1.5f);           // torque[0]: left hip roll
-  EXPECT_EQ(floatAt(du.data() + 2 + 36), -45.0f);    // torque[9]: right foot
-  EXPECT_EQ(du[2 + 40], 0x34);                       // telemetry[0]
+  EXPECT_EQ(floatAt(du.data() + 2), 1.5f);         // torque[0]: left hip roll
+  EXPECT_EQ(floatAt(du.data() + 2 + 36), -45.0f);  // torque[9]: right foot
+  EXPECT_EQ(du[2 + 40], 0x34);                     // telemetry[0]
   EXPECT_EQ(du[2 + 41], 0x12);
 }
 
@@ -425,7 +426,7 @@ TEST(CassieOutMappingTest, CalibrationOffsetAndSignAreAppliedAndInverted) {
   for (std::size_t k = 0; k < tau.size(); ++k) tau[k] = 1.0 + k;
   CassieUserIn in;
   torquesToUserIn(tau, cal, in);
-  EXPECT_EQ(in.torque[3], -4.0);  // left knee reversed
+  EXPECT_EQ(in.torque[3], -4.0);   // left knee reversed
   EXPECT_EQ(in.torque[9], -10.0);  // right foot reversed
   EXPECT_EQ(in.torque[0], 1.0);
   const MotorArray back = torquesFromUserIn(in, cal);
@@ -451,7 +452,8 @@ TEST(CassieOutMappingTest, NonFiniteStateIsReported) {
 TEST(CassieOutMappingTest, CalibrationFileIsReadAndCheckedByName) {
   const Calibration identity = loadCalibration(sim::resolvePackagePath("config/hardware/calibration.yaml"));
   EXPECT_TRUE(identity.isIdentity());
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("cassie_cal_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("cassie_cal_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   auto write = [&](const std::string& text) {
     const std::string path = (dir / "cal.yaml").string();

@@ -43,13 +43,17 @@ class CassieSimTest : public ::testing::Test {
   }
   static double maxMotorError(const SensorSnapshot& s, const MotorCommand& t) {
     double e = 0.0;
-    for (std::size_t k = 0; k < model::kNumMotors; ++k) e = std::max(e, std::abs(s.q[model::kMotorToJoint[k]] - t.q[k]));
+    for (std::size_t k = 0; k < model::kNumMotors; ++k)
+      e = std::max(e, std::abs(s.q[model::kMotorToJoint[k]] - t.q[k]));
     return e;
   }
   static bool finite(const SensorSnapshot& s) {
-    for (double v : s.q) if (!std::isfinite(v)) return false;
-    for (double v : s.qd) if (!std::isfinite(v)) return false;
-    for (double v : s.com_position) if (!std::isfinite(v)) return false;
+    for (double v : s.q)
+      if (!std::isfinite(v)) return false;
+    for (double v : s.qd)
+      if (!std::isfinite(v)) return false;
+    for (double v : s.com_position)
+      if (!std::isfinite(v)) return false;
     return true;
   }
 

@@ -12,7 +12,6 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
-#include "config_error_message.h"
 #include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
@@ -20,6 +19,7 @@
 #include "cassie_irl/gait/gait_generator.h"
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/sim/sim_config.h"
+#include "config_error_message.h"
 
 using namespace cassie_irl;
 using testing_util::contains;
@@ -122,7 +122,8 @@ TEST(SimConfigValidation, NoiseTerrainAndStandingValuesOutOfRangeAreRefusedWithF
 }
 
 TEST(SimConfigValidation, AMisspeltKeyIsRefusedWithTheIntendedKeyAndTheValidOnes) {
-  const std::string path = writeTemp("sim_typo.yaml", withLine("config/sim.yaml", "speed_limit: true", "speed_limt: false"));
+  const std::string path =
+      writeTemp("sim_typo.yaml", withLine("config/sim.yaml", "speed_limit: true", "speed_limt: false"));
   const std::string m = messageOf([&] { sim::loadSimConfig(path); });
   EXPECT_TRUE(contains(m, path)) << m;
   EXPECT_TRUE(contains(m, "unknown key 'motor.speed_limt'")) << m;
@@ -136,8 +137,8 @@ TEST(SimConfigValidation, AMisspeltKeyIsRefusedWithTheIntendedKeyAndTheValidOnes
 
 TEST(PolicyFileValidation, AMisspeltOrMissingActivationIsRefusedNotTakenAsLinear) {
   const std::string typo = writeTemp("policy_activaton.yaml", policyText("    bias: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n"
-                                                                        "    activaton: tanh\n",
-                                                                        "action_scale: 0.25\n"));
+                                                                         "    activaton: tanh\n",
+                                                                         "action_scale: 0.25\n"));
   const std::string m = messageOf([&] { control::loadPolicyNetwork(typo); });
   EXPECT_TRUE(contains(m, typo)) << m;
   EXPECT_TRUE(contains(m, "layers[0].activaton")) << m;
@@ -149,7 +150,8 @@ TEST(PolicyFileValidation, AMisspeltOrMissingActivationIsRefusedNotTakenAsLinear
 }
 
 TEST(PolicyFileValidation, AMissingBiasNamesTheFileAndTheLayer) {
-  const std::string path = writeTemp("policy_nobias.yaml", policyText("    activation: tanh\n", "action_scale: 0.25\n"));
+  const std::string path =
+      writeTemp("policy_nobias.yaml", policyText("    activation: tanh\n", "action_scale: 0.25\n"));
   for (const std::string& m : {messageOf([&] { control::loadPolicyNetwork(path); }),
                                messageOf([&] { control::loadImitationPolicyFile(path, 69, 10); })}) {
     EXPECT_TRUE(contains(m, path)) << m;
@@ -175,8 +177,9 @@ TEST(PolicyFileValidation, ATopLevelKeyThatLooksLikeAMisspeltReadKeyIsRefusedOth
   const std::string typo = writeTemp("policy_means.yaml", policyText(layer, "action_scale: 0.25\ninput_means: [0]\n"));
   const std::string m = messageOf([&] { control::loadPolicyNetwork(typo); });
   EXPECT_TRUE(contains(m, typo) && contains(m, "'input_means'") && contains(m, "'input_mean'")) << m;
-  const std::string meta = writeTemp("policy_meta.yaml", policyText(layer, "action_scale: 0.25\ntrained_by: a test\n"
-                                                                           "notes: free text\n"));
+  const std::string meta = writeTemp("policy_meta.yaml", policyText(layer,
+                                                                    "action_scale: 0.25\ntrained_by: a test\n"
+                                                                    "notes: free text\n"));
   EXPECT_EQ(messageOf([&] { control::loadPolicyNetwork(meta); }), "accepted");
 }
 
@@ -203,10 +206,12 @@ TEST(ImitationEnvConfigValidation, BadValuesAndMisspeltKeysAreRefusedWithFileAnd
 }
 
 TEST(GaitParamsValidation, AMisspeltKeyAndANonFiniteValueAreRefusedWithTheFile) {
-  const std::string typo = writeTemp("gait_typo.yaml", withLine("config/gait/walk.yaml", "stride: 0.64", "strid: 0.64"));
+  const std::string typo =
+      writeTemp("gait_typo.yaml", withLine("config/gait/walk.yaml", "stride: 0.64", "strid: 0.64"));
   const std::string m = messageOf([&] { gait::loadGaitParams(typo); });
   EXPECT_TRUE(contains(m, typo) && contains(m, "unknown key 'strid'") && contains(m, "did you mean 'stride'")) << m;
-  const std::string inf = writeTemp("gait_inf.yaml", withLine("config/gait/walk.yaml", "control_dt: 0.03", "control_dt: .inf"));
+  const std::string inf =
+      writeTemp("gait_inf.yaml", withLine("config/gait/walk.yaml", "control_dt: 0.03", "control_dt: .inf"));
   const std::string i = messageOf([&] { gait::loadGaitParams(inf); });
   EXPECT_TRUE(contains(i, inf) && contains(i, "control_dt")) << i;
 }
@@ -271,12 +276,11 @@ TEST(ShippedConfigs, EveryFileLoadsThroughItsLoader) {
   // (test_config_validation_learn.cpp), or not a loader's input: ROS parameter files (rosparam
   // load; their nodes read them key by key), the cassie_run app's file, and results
   const std::set<std::string> elsewhere = {
-      "config/sac_imitation.yaml",          "config/sac_pendulum.yaml",          "config/ipmd_cassie.yaml",
-      "config/adaptation/sac_adaptation.yaml", "config/policy.yaml",            "config/sim_bridge.yaml",
-      "config/reward_net.yaml",             "config/feature_attribution.yaml",   "config/cassie_run.yaml",
-      "config/rewards/reward_rank.yaml",    "config/policies/expert_eval.yaml",  "config/policies/irl_eval.yaml",
-      "config/policies/expert_provenance.yaml", "config/policies/irl_provenance.yaml",
-      "config/policies/expert_metrics.csv", "config/policies/irl_metrics.csv",
+      "config/sac_imitation.yaml", "config/sac_pendulum.yaml", "config/ipmd_cassie.yaml",
+      "config/adaptation/sac_adaptation.yaml", "config/policy.yaml", "config/sim_bridge.yaml", "config/reward_net.yaml",
+      "config/feature_attribution.yaml", "config/cassie_run.yaml", "config/rewards/reward_rank.yaml",
+      "config/policies/expert_eval.yaml", "config/policies/irl_eval.yaml", "config/policies/expert_provenance.yaml",
+      "config/policies/irl_provenance.yaml", "config/policies/expert_metrics.csv", "config/policies/irl_metrics.csv",
       "config/policies/expert_dr_eval.yaml", "config/policies/expert_dr_provenance.yaml",
       "config/policies/expert_dr_metrics.csv",
       // a name map of a model the project does not ship: test_model_adapter checks its keys

@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "cassie_irl/common/errors.h"
-#include "config_error_message.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/rl/ipmd.h"
 #include "cassie_irl/rl/learner.h"
 #include "cassie_irl/rl/sac.h"
+#include "config_error_message.h"
 
 using namespace cassie_irl;
 using testing_util::contains;
@@ -66,7 +66,8 @@ TEST(LearnConfigValidation, OutOfRangeValuesAreRefusedWithFileKeyAndRange) {
 TEST(LearnConfigValidation, AMisspeltKeyIsRefusedInTheSectionItsLoaderOwns) {
   const std::string sac = ipmdWith("lr_alpha: 3.0e-4", "lr_alhpa: 3.0e-4");
   const std::string m = messageOf([&] { rl::loadSacConfig(sac); });
-  EXPECT_TRUE(contains(m, sac) && contains(m, "unknown key 'sac.lr_alhpa'") && contains(m, "did you mean 'sac.lr_alpha'"))
+  EXPECT_TRUE(contains(m, sac) && contains(m, "unknown key 'sac.lr_alhpa'") &&
+              contains(m, "did you mean 'sac.lr_alpha'"))
       << m;
   // the other sections' loaders do not own sac:
   EXPECT_EQ(messageOf([&] { rl::loadIpmdConfig(sac); }), "accepted");

@@ -7,9 +7,9 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/controller_factory.h"
-#include "cassie_irl/control/standing_controller.h"
 #include "cassie_irl/control/fixed_target_controller.h"
 #include "cassie_irl/control/policy_network.h"
+#include "cassie_irl/control/standing_controller.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
@@ -195,8 +195,8 @@ TEST(ShippedExpert, MeetsTheBarOnFlatGround) {
     steps += n;
     speed += (env.sim().sensors().com_position[0] - x0) / (n * dt) / 10;
   }
-  std::cout << "[expert] falls " << falls << ", mean r_I " << reward / steps << ", speed " << speed << " m/s (reference "
-            << ref_speed << ")\n";
+  std::cout << "[expert] falls " << falls << ", mean r_I " << reward / steps << ", speed " << speed
+            << " m/s (reference " << ref_speed << ")\n";
   EXPECT_EQ(falls, 0);
   EXPECT_EQ(steps, 4000);
   EXPECT_GE(reward / steps, 0.75 * ec.reward.maximum());

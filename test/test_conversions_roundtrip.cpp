@@ -184,7 +184,8 @@ TEST(Conversions, ResetOptionsRoundTripThroughTheRequest) {
   o.y = -2.25;
   o.yaw = 0.75;
   o.on_gantry = true;
-  for (const std::optional<bool> gantry : {std::optional<bool>(true), std::optional<bool>(false), std::optional<bool>()}) {
+  for (const std::optional<bool> gantry :
+       {std::optional<bool>(true), std::optional<bool>(false), std::optional<bool>()}) {
     o.on_gantry = gantry;
     ResetEpisode::Request req;
     createResetEpisodeRequest(o, req);
@@ -193,8 +194,9 @@ TEST(Conversions, ResetOptionsRoundTripThroughTheRequest) {
     EXPECT_EQ(req.x, 1.5);
     EXPECT_EQ(req.y, -2.25);
     EXPECT_EQ(req.yaw, 0.75);
-    EXPECT_EQ(req.gantry, !gantry ? ResetEpisode::Request::GANTRY_DEFAULT
-                                  : (*gantry ? ResetEpisode::Request::GANTRY_HOLD : ResetEpisode::Request::GANTRY_FREE));
+    EXPECT_EQ(req.gantry, !gantry
+                              ? ResetEpisode::Request::GANTRY_DEFAULT
+                              : (*gantry ? ResetEpisode::Request::GANTRY_HOLD : ResetEpisode::Request::GANTRY_FREE));
     sim::ResetOptions back;
     std::string error;
     ASSERT_TRUE(readResetEpisodeRequest(req, 10.0, 10.0, back, &error)) << error;
@@ -321,7 +323,8 @@ TEST(Conversions, NetworkWeightsCarryKindVersionStepsAndText) {
 TEST(Conversions, FeatureAttributionLayoutIsTheFeatureSetsAndTheSources) {
   const analysis::FeatureSet features;
   FeatureAttribution msg;
-  createFeatureAttributionLayout(features, "reward.yaml", 4, "vdn.pt", "integrated_gradients gausslegendre 50 steps, zero baseline", msg);
+  createFeatureAttributionLayout(features, "reward.yaml", 4, "vdn.pt",
+                                 "integrated_gradients gausslegendre 50 steps, zero baseline", msg);
   EXPECT_EQ(msg.header.frame_id, kWorldFrame);
   EXPECT_EQ(msg.reward_source, "reward.yaml");
   EXPECT_EQ(msg.reward_version, 4u);
@@ -383,9 +386,9 @@ TEST(Conversions, FeatureAttributionStepKeepsTheLayoutAndFillsEveryStepField) {
 
   for (const bool with_events : {true, false}) {
     FeatureAttribution msg = layout;
-    createFeatureAttributionMsg(s, x, a, dec, with_events ? std::vector<analysis::GaitEvent>{left, right}
-                                                          : std::vector<analysis::GaitEvent>{},
-                                msg);
+    createFeatureAttributionMsg(
+        s, x, a, dec, with_events ? std::vector<analysis::GaitEvent>{left, right} : std::vector<analysis::GaitEvent>{},
+        msg);
     EXPECT_EQ(msg.header.stamp, s.stamp);
     EXPECT_EQ(msg.header.frame_id, kWorldFrame);
     EXPECT_EQ(msg.episode, 2u);
@@ -502,11 +505,12 @@ TEST(Conversions, DiagnosticsSayWhatIsWrongFirstAndCarryTheFigures) {
     std::uint8_t level;
     std::string message;
   };
-  for (const Case& c : {Case{true, false, true, diagnostic_msgs::DiagnosticStatus::ERROR, "the robot is silent: no torque sent"},
-                        Case{false, false, true, diagnostic_msgs::DiagnosticStatus::ERROR,
-                             "motors disabled (radio SA switch / STO): zero torque"},
-                        Case{false, true, true, diagnostic_msgs::DiagnosticStatus::WARN, "no valid PD target: damping"},
-                        Case{false, true, false, diagnostic_msgs::DiagnosticStatus::OK, "hardware"}}) {
+  for (const Case& c :
+       {Case{true, false, true, diagnostic_msgs::DiagnosticStatus::ERROR, "the robot is silent: no torque sent"},
+        Case{false, false, true, diagnostic_msgs::DiagnosticStatus::ERROR,
+             "motors disabled (radio SA switch / STO): zero torque"},
+        Case{false, true, true, diagnostic_msgs::DiagnosticStatus::WARN, "no valid PD target: damping"},
+        Case{false, true, false, diagnostic_msgs::DiagnosticStatus::OK, "hardware"}}) {
     f.silent = c.silent;
     f.motors_enabled = c.enabled;
     f.damping = c.damping;
@@ -520,10 +524,9 @@ TEST(Conversions, DiagnosticsSayWhatIsWrongFirstAndCarryTheFigures) {
     EXPECT_EQ(st.level, c.level) << c.message;
     EXPECT_EQ(st.message, c.message);
     const std::vector<std::pair<std::string, std::string>> want = {
-        {"control_rate_hz", "33"},     {"physics_rate_hz", "0"},  {"tick_jitter_us", "0"},
-        {"tick_work_p99_us", "0"},     {"watchdog_trips", "2"},   {"rejected_targets", "0"},
-        {"foreign_targets", "0"},      {"robot_silent", "0"},     {"faulty_readings", "0"},
-        {"motors_disabled_ticks", "0"}, {"estimator", "ok"},      {"battery_v", "48.5"}};
+        {"control_rate_hz", "33"}, {"physics_rate_hz", "0"},       {"tick_jitter_us", "0"},  {"tick_work_p99_us", "0"},
+        {"watchdog_trips", "2"},   {"rejected_targets", "0"},      {"foreign_targets", "0"}, {"robot_silent", "0"},
+        {"faulty_readings", "0"},  {"motors_disabled_ticks", "0"}, {"estimator", "ok"},      {"battery_v", "48.5"}};
     ASSERT_EQ(st.values.size(), want.size());
     for (std::size_t i = 0; i < want.size(); ++i) {
       EXPECT_EQ(st.values[i].key, want[i].first);

@@ -24,8 +24,8 @@ struct Recorded {
 
 // runs the imitation MDP from phase 0 with small random residuals and writes what the graph
 // would record: a state per step and the PD target answering it
-Recorded recordEpisode(int steps, std::uint64_t episode, rosbag::Bag& bag,
-                       bool drop_one_state = false, bool short_target = false, bool huge_velocity = false) {
+Recorded recordEpisode(int steps, std::uint64_t episode, rosbag::Bag& bag, bool drop_one_state = false,
+                       bool short_target = false, bool huge_velocity = false) {
   env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
   c.random_phase = false;
   env::ImitationEnv e(c);
@@ -79,7 +79,8 @@ TEST(Demonstrations, ReaderReproducesTheMdpTransitions) {
   ASSERT_EQ(demo.size(), 14);
   // transitions come in (episode, step) order
   for (int k = 0; k < 8; ++k) {
-    for (int i = 0; i < env::kObsDim; ++i) EXPECT_NEAR(demo.obs(k)[i], r0.obs[k][i], 1e-5) << "step " << k << " obs " << i;
+    for (int i = 0; i < env::kObsDim; ++i)
+      EXPECT_NEAR(demo.obs(k)[i], r0.obs[k][i], 1e-5) << "step " << k << " obs " << i;
     for (int m = 0; m < env::kActDim; ++m) EXPECT_NEAR(demo.action(k)[m], r0.actions[k][m], 1e-5);
     if (k + 1 < 8) {
       for (int i = 0; i < env::kObsDim; ++i) EXPECT_NEAR(demo.nextObs(k)[i], r0.obs[k + 1][i], 1e-5);

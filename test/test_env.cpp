@@ -6,10 +6,10 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/vec_env.h"
 #include "cassie_irl/gait/cassie_ik.h"
 #include "cassie_irl/gait/reference_start.h"
 #include "cassie_irl/sim/sim_config.h"
-#include "cassie_irl/env/vec_env.h"
 
 using namespace cassie_irl;
 using namespace cassie_irl::env;
@@ -129,8 +129,8 @@ TEST(ImitationEnv, PlayingTheReferenceTargetsIsTheBaselineToBeat) {
     r = e.step(Action{}, obs.data());
     total += r.reward;
   } while (!r.terminated && !r.truncated);
-  std::cout << "[ baseline ] reference targets with delta-a = 0 survive " << e.steps()
-            << " control steps (return " << total << ")\n";
+  std::cout << "[ baseline ] reference targets with delta-a = 0 survive " << e.steps() << " control steps (return "
+            << total << ")\n";
   // the README's figure (38 steps, return 26.1, since the kinematic pelvis height of the
   // adaptation work; 18 steps before): deterministic on flat ground, so a change in the physics,
   // the reference or the termination shows here; the tolerance covers other MuJoCo builds
@@ -215,7 +215,8 @@ TEST(VecEnv, MatchesSteppingEachEnvironmentAlone) {
   std::normal_distribution<double> noise(0.0, 0.05);
   for (int t = 0; t < steps; ++t) {
     for (int i = 0; i < n; ++i) {
-      for (int k = 0; k < kObsDim; ++k) ASSERT_EQ(vec.obs()[i * kObsDim + k], solo_obs[i][k]) << "t " << t << " env " << i;
+      for (int k = 0; k < kObsDim; ++k)
+        ASSERT_EQ(vec.obs()[i * kObsDim + k], solo_obs[i][k]) << "t " << t << " env " << i;
     }
     std::vector<double> actions(n * kActDim);
     for (double& a : actions) a = noise(rng);

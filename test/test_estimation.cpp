@@ -95,8 +95,8 @@ struct Errors {
     height_max = std::max(height_max, std::abs(eh));
     height_sum2 += eh * eh;
     yaw_max = std::max(yaw_max, std::abs(std::remainder(yawOf(e.orientation.toRotationMatrix()) -
-                                                             yawOf(quat(t.pelvis_orientation).toRotationMatrix()),
-                                                         2.0 * M_PI)) *
+                                                            yawOf(quat(t.pelvis_orientation).toRotationMatrix()),
+                                                        2.0 * M_PI)) *
                                     180.0 / M_PI);
     for (std::size_t l = 0; l < 2; ++l) {
       agree += (t.foot_wrench[l][2] > env::kStanceForce) == e.contact[l] ? 1 : 0;
@@ -268,8 +268,10 @@ TEST(ContactEkf, NonFiniteInputIsFlaggedNeverPropagatedAndRecovered) {
   // 20 ticks of NaN gyro, then 20 of NaN joint angles, then clean input again
   for (int k = 0; k < 40; ++k) {
     ASSERT_TRUE(w.step(false, [&](EstimatorInput& in) {
-      if (k < 20) in.gyro.x() = nan;
-      else in.q[3] = nan;
+      if (k < 20)
+        in.gyro.x() = nan;
+      else
+        in.q[3] = nan;
     }));
     const Estimate& e = w.ekf->estimate();
     EXPECT_FALSE(e.input_valid);
@@ -350,8 +352,8 @@ TEST(ContactEkf, WalkingTenSecondsWithSensorNoiseStaysWithinTheMeasuredBounds) {
   const double drift = (e.position - vec(w.truth().pelvis_position)).head<2>().norm();
   std::cout << "[walking 10 s, noise on] walked " << walked << " m; velocity rms " << err.velRms(0) << " "
             << err.velRms(1) << " " << err.velRms(2) << " m/s; tilt max " << err.tilt_max << " deg; yaw max "
-            << err.yaw_max << " deg; height rms " << err.heightRms() << " max " << err.height_max
-            << " m; drift " << drift << " m; contact agreement " << err.agreement() << " %\n";
+            << err.yaw_max << " deg; height rms " << err.heightRms() << " max " << err.height_max << " m; drift "
+            << drift << " m; contact agreement " << err.agreement() << " %\n";
   EXPECT_GT(walked, 5.0);
   // measured (2-vCPU VM, seed 1): velocity rms 0.013 / 0.026 / 0.012 m/s, tilt max 0.26 deg,
   // yaw max 0.08 deg, height max 0.023 m, drift 0.185 m of 7.33 m, contact agreement 97.5 %

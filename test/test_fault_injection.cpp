@@ -3,19 +3,19 @@
 // (the last two skipped by the script where mount is not allowed). Every case must hold.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
-#include <fstream>
-#include <sys/wait.h>
 #include <tuple>
 #include <utility>
 
 TEST(FaultInjection, TrainingSurvivesKillsFullDisksAndFileSizeLimits) {
-  const std::string command = std::string("scripts/fault_injection.sh --bin ") + CASSIE_IRL_BIN_DIR +
-                              " --kills 3 --seed 1 2>&1";
+  const std::string command =
+      std::string("scripts/fault_injection.sh --bin ") + CASSIE_IRL_BIN_DIR + " --kills 3 --seed 1 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   ASSERT_TRUE(pipe) << command;
   std::string out;

@@ -5,20 +5,20 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cassie_irl/common/errors.h"
-#include "cassie_irl/gait/reference_trajectory.h"
-#include "cassie_irl/sim/sim_config.h"
 #include "cassie_irl/common/yaml_config.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/rl/reward_model.h"
+#include "cassie_irl/sim/sim_config.h"
 
 using namespace cassie_irl;
 
@@ -110,15 +110,16 @@ TEST(FuzzRegressions, RewardFileWithANonNumericSizeIsAConfigError) {
                                  "obs_dim: 2\nact_dim: 1\nversion: -1\n", "obs_dim: 2\nact_dim: 0.5\n"}) {
     const std::string e = configError([&] { rl::RewardModel::fromText(rewardFile(keys), "fuzz input"); });
     EXPECT_NE(e.find("reward file 'fuzz input'"), std::string::npos) << keys << ": " << e;
-    EXPECT_NE(e.find(keys.find("version") != std::string::npos ? "version" : "_dim"), std::string::npos) << keys << ": " << e;
+    EXPECT_NE(e.find(keys.find("version") != std::string::npos ? "version" : "_dim"), std::string::npos)
+        << keys << ": " << e;
   }
 }
 
 // a negative obs_dim whose sum with act_dim matched the network was accepted, and evaluate()
 // then wrote before its input vector
 TEST(FuzzRegressions, RewardFileWithANegativeOrHugeSizeIsRefused) {
-  for (const std::string keys : {"obs_dim: -5\nact_dim: 8\n", "obs_dim: 2147483647\nact_dim: 2147483647\n",
-                                 "obs_dim: 0\nact_dim: 3\n"}) {
+  for (const std::string keys :
+       {"obs_dim: -5\nact_dim: 8\n", "obs_dim: 2147483647\nact_dim: 2147483647\n", "obs_dim: 0\nact_dim: 3\n"}) {
     const std::string e = configError([&] { rl::RewardModel::fromText(rewardFile(keys), "fuzz input"); });
     EXPECT_NE(e.find("outside"), std::string::npos) << keys << ": " << e;
   }
@@ -129,10 +130,9 @@ TEST(FuzzRegressions, ATrainingFileThatIsNotAMappingIsAConfigError) {
   // fuzz/learn_config.cpp: a scalar document (the shipped adaptation config with a newline lost
   // inside a comment) made the SAC, IPMD and learner loaders throw yaml-cpp's BadSubscript
   const std::string path = writeTemp("scalar.yaml", "# a comment\ntch on the adaptation MDP\n");
-  for (const auto& load : std::vector<std::function<void()>>{[&] { rl::loadSacConfig(path); },
-                                                               [&] { rl::loadIpmdConfig(path); },
-                                                               [&] { rl::loadLearnerConfig(path); },
-                                                               [&] { rl::loadImitationIrlConfig(path); }}) {
+  for (const auto& load : std::vector<std::function<void()>>{
+           [&] { rl::loadSacConfig(path); }, [&] { rl::loadIpmdConfig(path); }, [&] { rl::loadLearnerConfig(path); },
+           [&] { rl::loadImitationIrlConfig(path); }}) {
     try {
       load();
       ADD_FAILURE() << "a scalar document was accepted";

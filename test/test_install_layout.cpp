@@ -33,7 +33,8 @@ TEST(InstallLayout, AnInstalledToolReadsThePackageFilesBesideIt) {
   const fs::path env = prefix / "share/cassie_irl/config/imitation.yaml";
   std::stringstream text;
   text << std::ifstream(env).rdbuf();
-  const std::string changed = std::regex_replace(text.str(), std::regex("episode_steps: *[0-9]+"), "episode_steps: 200");
+  const std::string changed =
+      std::regex_replace(text.str(), std::regex("episode_steps: *[0-9]+"), "episode_steps: 200");
   ASSERT_NE(changed, text.str()) << "config/imitation.yaml has no episode_steps key to change";
   std::ofstream(env) << changed;
 
@@ -52,5 +53,6 @@ TEST(InstallLayout, AnInstalledToolReadsThePackageFilesBesideIt) {
   ASSERT_TRUE(WIFEXITED(status)) << out;
   EXPECT_EQ(WEXITSTATUS(status), 0) << out;  // the expert meets its bar on 200 steps too
   EXPECT_NE(out.find("episodes of up to 200 steps"), std::string::npos)
-      << "the installed tool did not read the installed config:\n" << out;
+      << "the installed tool did not read the installed config:\n"
+      << out;
 }

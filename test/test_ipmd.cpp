@@ -9,8 +9,8 @@
 #include <random>
 
 #include "cassie_irl/common/errors.h"
-#include "cassie_irl/env/pendulum.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/pendulum.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/rl/ipmd.h"
 #include "cassie_irl/rl/learner.h"
@@ -19,7 +19,6 @@
 #include "cassie_irl/rl/sac_hooks.h"
 
 using namespace cassie_irl;
-
 
 TEST(Ipmd, TdTargetUnderBothCriteria) {
   const torch::Tensor r = torch::tensor({{1.0f}, {2.0f}}), v = torch::tensor({{10.0f}, {10.0f}});
@@ -44,7 +43,7 @@ TEST(Ipmd, RewardStepPushesExpertUpAndAgentDown) {
   c.reward_net.hidden = {32, 32};
   c.reward_batch = 64;
   c.reward_every = 1;
-  rl::Ipmd before(3, 1, c, expert);   // the initial network (both seeded alike)
+  rl::Ipmd before(3, 1, c, expert);  // the initial network (both seeded alike)
   rl::Ipmd trained(3, 1, c, expert);
   // the agent lives near (-1, 0, 0) with action -0.5
   torch::Tensor ao = torch::zeros({64, 3}), aa = torch::full({64, 1}, -0.5f);
@@ -92,7 +91,8 @@ TEST(Ipmd, SquaredPenaltyBoundsTheRewardScaleWhereTheRmsPenaltyDoesNot) {
     return r;
   };
   const double square = scaleAfter("square"), rms = scaleAfter("rms");
-  std::cout << "[penalty] expert r_theta after 1500 reward steps (lambda 0.5): square " << square << ", rms " << rms << "\n";
+  std::cout << "[penalty] expert r_theta after 1500 reward steps (lambda 0.5): square " << square << ", rms " << rms
+            << "\n";
   EXPECT_NEAR(square, 1.0 / 0.5, 0.5);
   EXPECT_GT(rms, 3.0 * square);
 }
@@ -102,7 +102,8 @@ TEST(Ipmd, MirrorDescentTermIsTheKlToThePreviousPolicy) {
   const torch::Tensor m = torch::tensor({{0.3f, -0.2f}}), l = torch::tensor({{-0.5f, 0.1f}});
   EXPECT_EQ(rl::gaussianKl(m, l, m, l).item<float>(), 0.0f);
   EXPECT_NEAR(rl::gaussianKl(torch::zeros({1, 1}), torch::zeros({1, 1}), torch::ones({1, 1}),
-                             torch::full({1, 1}, std::log(2.0f))).item<float>(),
+                             torch::full({1, 1}, std::log(2.0f)))
+                  .item<float>(),
               std::log(2.0) + 0.25 - 0.5, 1e-6);
   // eta = 0: the SAC step, no KL computed; eta > 0: the policy stays nearer pi_k
   rl::ReplayBuffer buffer(512, 3, 1);

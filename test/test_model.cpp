@@ -120,8 +120,8 @@ TEST(UrdfModel, AgreesWithMjcfOnRandomConfigurations) {
   }
   EXPECT_LT(worst_pos, 1e-3);
   EXPECT_LT(worst_rot, 0.01);
-  std::cout << "[ URDF/MJCF ] worst link frame gap over 100 configurations: " << worst_pos * 1e3
-            << " mm, " << worst_rot << " rad\n";
+  std::cout << "[ URDF/MJCF ] worst link frame gap over 100 configurations: " << worst_pos * 1e3 << " mm, " << worst_rot
+            << " rad\n";
 }
 
 TEST(MujocoModel, LoopsCloseAtTheDesignPose) {
@@ -145,8 +145,9 @@ TEST(MujocoModel, BadFilesGiveClearErrors) {
   std::ofstream(bad) << "<robot name='x'><link name='a'/><joint name='j' type='revolute'></joint>";
   EXPECT_THROW(UrdfModel{bad}, ModelError);
   // a model without Cassie's joints is refused, naming what is missing
-  LoadedModel other = loadMjcfString("<mujoco><worldbody><body name='pelvis'><freejoint/>"
-                                     "<geom size='0.1'/></body></worldbody></mujoco>");
+  LoadedModel other = loadMjcfString(
+      "<mujoco><worldbody><body name='pelvis'><freejoint/>"
+      "<geom size='0.1'/></body></worldbody></mujoco>");
   try {
     CassieIndex::resolve(other.model.get(), false);
     FAIL() << "a model without Cassie's joints must be refused";

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,7 +17,6 @@
 #include <regex>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
@@ -50,9 +50,8 @@ std::string hyphenate(std::string s) {
 class ModelAdapter : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("cassie_irl_adapter_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("cassie_irl_adapter_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     setenv("CASSIE_IRL_MODEL_CACHE", (dir_ / "cache").c_str(), 1);
@@ -69,7 +68,8 @@ class ModelAdapter : public ::testing::Test {
   static std::string foreignText(const std::string& pelvis_pos = "0 0 1.0") {
     std::string x = readText("urdf/cassie.xml");
     static const std::regex kRef(R"re(\b(name|joint|body1|body2|site|objname|body)="([A-Za-z0-9_]+)")re");
-    x = std::regex_replace(x, std::regex(R"re(<site name="(imu|left_foot|right_foot|left_foot_touch|right_foot_touch)"[^>]*/>\s*)re"), "");
+    x = std::regex_replace(
+        x, std::regex(R"re(<site name="(imu|left_foot|right_foot|left_foot_touch|right_foot_touch)"[^>]*/>\s*)re"), "");
     x = std::regex_replace(x, std::regex(R"(<sensor>[\s\S]*</sensor>\s*)"), "");
     std::string out;
     auto begin = std::sregex_iterator(x.begin(), x.end(), kRef);
@@ -120,8 +120,8 @@ class ModelAdapter : public ::testing::Test {
       const std::string body = hyphenate(mj_id2name(m, mjOBJ_BODY, m->site_bodyid[id]));
       const mjtNum* p = m->site_pos + 3 * id;
       const mjtNum* q = m->site_quat + 4 * id;
-      y << "  " << s << ": {body: " << (body == "pelvis" ? "cassie-pelvis" : body) << ", pos: [" << p[0] << ", "
-        << p[1] << ", " << p[2] << "], quat: [" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3] << "]";
+      y << "  " << s << ": {body: " << (body == "pelvis" ? "cassie-pelvis" : body) << ", pos: [" << p[0] << ", " << p[1]
+        << ", " << p[2] << "], quat: [" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3] << "]";
       if (m->site_type[id] == mjGEOM_BOX) {
         const mjtNum* z = m->site_size + 3 * id;
         y << ", type: box, size: [" << z[0] << ", " << z[1] << ", " << z[2] << "]";
@@ -164,7 +164,8 @@ TEST_F(ModelAdapter, RenamedCopyOfTheProjectModelLoadsWithTheSameDynamics) {
     ASSERT_EQ(theirs.stepControl(), sim::StepStatus::kOk);
   }
   double worst = 0.0;
-  for (int i = 0; i < ours.model()->nq; ++i) worst = std::max(worst, std::abs(ours.data()->qpos[i] - theirs.data()->qpos[i]));
+  for (int i = 0; i < ours.model()->nq; ++i)
+    worst = std::max(worst, std::abs(ours.data()->qpos[i] - theirs.data()->qpos[i]));
   EXPECT_LT(worst, 1e-9);
   // the added sensors read what the project's do
   for (int k = 0; k < 3; ++k) {
@@ -173,8 +174,8 @@ TEST_F(ModelAdapter, RenamedCopyOfTheProjectModelLoadsWithTheSameDynamics) {
   }
   EXPECT_NEAR(ours.sensors().foot_touch[0], theirs.sensors().foot_touch[0], 1e-6);
   // the same inputs give the same generated file (the cache is reused, not rewritten)
-  const std::string again = model::adaptCassieModel(path("foreign.xml"), path("map.yaml"),
-                                                    {sim::resolvePackagePath("urdf/scene.xml"), ""});
+  const std::string again =
+      model::adaptCassieModel(path("foreign.xml"), path("map.yaml"), {sim::resolvePackagePath("urdf/scene.xml"), ""});
   EXPECT_EQ(again, theirs.modelFile());
 }
 

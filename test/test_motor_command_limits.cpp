@@ -100,7 +100,8 @@ TEST_F(MotorCommandLimitsTest, RejectsNonFiniteValuesInEveryField) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   const MotorCommand ok = sim_->standingTarget();
   for (double bad : {nan, inf, -inf}) {
-    for (sim::MotorArray MotorCommand::*field : {&MotorCommand::q, &MotorCommand::qd, &MotorCommand::kp, &MotorCommand::kd, &MotorCommand::tau_ff}) {
+    for (sim::MotorArray MotorCommand::*field :
+         {&MotorCommand::q, &MotorCommand::qd, &MotorCommand::kp, &MotorCommand::kd, &MotorCommand::tau_ff}) {
       MotorCommand t = ok;
       (t.*field)[6] = bad;
       const std::string e = rejected(t);

@@ -232,7 +232,8 @@ TEST(Perturbation, ObservationDelayShowsTheStateOfThatLongAgo) {
     truth.releaseGantry();
     const int d = static_cast<int>(std::lround(delay_ms / 0.5)), period = delayed.config().control_steps;
     // the delayed sim's observation after period k is the truth after k * period - d physics steps
-    std::vector<std::vector<double>> truth_q = {std::vector<double>(truth.sensors().q.begin(), truth.sensors().q.end())};
+    std::vector<std::vector<double>> truth_q = {
+        std::vector<double>(truth.sensors().q.begin(), truth.sensors().q.end())};
     for (int step = 0; step < 6 * period; ++step) {
       truth.stepPhysics(1);
       truth_q.emplace_back(truth.sensors().q.begin(), truth.sensors().q.end());
@@ -244,7 +245,8 @@ TEST(Perturbation, ObservationDelayShowsTheStateOfThatLongAgo) {
       for (std::size_t j = 0; j < model::kNumJoints; ++j) {
         // to rounding: the delayed sim reads its sensors inside the period, which leaves the dynamics
         // unchanged to ~1e-15 (not bit for bit), far below one physics step of motion
-        ASSERT_NEAR(delayed.observed().q[j], truth_q[at][j], 1e-9) << delay_ms << " ms, period " << k << ", joint " << j;
+        ASSERT_NEAR(delayed.observed().q[j], truth_q[at][j], 1e-9)
+            << delay_ms << " ms, period " << k << ", joint " << j;
         ASSERT_NEAR(delayed.sensors().q[j], truth_q[k * period][j], 1e-9) << "sensors() stays the truth";
       }
     }
@@ -309,8 +311,8 @@ TEST(Perturbation, APushChangesTheMomentumByItsImpulse) {
 
 TEST(DomainRandomisation, DrawsAreSeededWithinTheirRangesAndLeaveTheEpisodesStarts) {
   env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
-  c.randomisation.ranges = {{"mass_scale", 0.85, 1.15}, {"motor_delay", 3.0, 10.0}, {"friction", 0.5, 1.2},
-                            {"push_impulse", 0.0, 3.0}};
+  c.randomisation.ranges = {
+      {"mass_scale", 0.85, 1.15}, {"motor_delay", 3.0, 10.0}, {"friction", 0.5, 1.2}, {"push_impulse", 0.0, 3.0}};
   env::ImitationEnvConfig plain = env::loadImitationEnvConfig("config/imitation.yaml");
   env::ImitationEnv a(c), b(c), nominal(plain);
   c.seed = 1;
@@ -391,9 +393,9 @@ TEST(Robustness, TheShippedPlanLoadsAndBadPlansAreRefusedByName) {
   EXPECT_GE(plan.sweeps.size(), 15u);
   std::set<std::string> parameters;
   for (const env::RobustnessSweep& s : plan.sweeps) parameters.insert(s.terrain.empty() ? s.parameter : "terrain");
-  for (const char* p : {"mass_scale", "payload_mass", "friction", "motor_strength", "motor_delay", "observation_delay",
-                        "pd_gain_scale", "spring_stiffness", "encoder_noise", "encoder_bias", "imu_noise", "imu_bias",
-                        "push_impulse", "terrain"}) {
+  for (const char* p :
+       {"mass_scale", "payload_mass", "friction", "motor_strength", "motor_delay", "observation_delay", "pd_gain_scale",
+        "spring_stiffness", "encoder_noise", "encoder_bias", "imu_noise", "imu_bias", "push_impulse", "terrain"}) {
     EXPECT_TRUE(parameters.count(p)) << "the plan sweeps " << p;
   }
   const std::string path = ::testing::TempDir() + "/plan.yaml";

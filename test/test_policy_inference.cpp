@@ -23,9 +23,7 @@ std::unique_ptr<control::PolicyNetwork> load(const std::string& path) {
   return control::loadPolicyNetwork(sim::resolvePath(path));
 }
 
-const MlpNetwork& mlp(const std::unique_ptr<control::PolicyNetwork>& p) {
-  return dynamic_cast<const MlpNetwork&>(*p);
-}
+const MlpNetwork& mlp(const std::unique_ptr<control::PolicyNetwork>& p) { return dynamic_cast<const MlpNetwork&>(*p); }
 
 // the largest |evaluate - evaluateDouble| over the inputs
 double worstDifference(const MlpNetwork& net, const std::vector<Eigen::VectorXd>& inputs) {
@@ -126,9 +124,8 @@ TEST(PolicyInference, ShippedPoliciesMatchDoubleOnRandomInputsUpToTheFloatRange)
     const double worst_scaled = worstDifference(mlp(net), head(scaled));
     const double uniform = path == kPolicies[2] ? edge : 1.0;
     const double worst_uniform = worstDifference(mlp(net), uniformInputs(n, uniform, 600, 7));
-    std::cout << "[inference] " << path << ": max difference " << worst_perturbed << " (perturbed), "
-              << worst_scaled << " (scaled to +-" << edge << "), " << worst_uniform << " (uniform +-" << uniform
-              << ")\n";
+    std::cout << "[inference] " << path << ": max difference " << worst_perturbed << " (perturbed), " << worst_scaled
+              << " (scaled to +-" << edge << "), " << worst_uniform << " (uniform +-" << uniform << ")\n";
     EXPECT_LE(worst_perturbed, kTolerance) << path;
     EXPECT_LE(worst_scaled, kTolerance) << path;
     EXPECT_LE(worst_uniform, kTolerance) << path;

@@ -228,7 +228,8 @@ TEST(RewardAnalysis, MeanBaselineAndVdnMixerOnGroupSubset) {
   const std::vector<double> mean = model.featureMean();
   ASSERT_EQ(r.baseline.size(), mean.size());
   for (std::size_t j = 0; j < mean.size(); ++j) EXPECT_DOUBLE_EQ(r.baseline[j], mean[j]);
-  EXPECT_NEAR(r.attributions.baseline_output[0], model.evaluateOne(mean), 1e-6 * (1.0 + std::abs(model.evaluateOne(mean))));
+  EXPECT_NEAR(r.attributions.baseline_output[0], model.evaluateOne(mean),
+              1e-6 * (1.0 + std::abs(model.evaluateOne(mean))));
   EXPECT_GE(r.completeness.within_1pct, 0.95);
 }
 

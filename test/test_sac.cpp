@@ -29,7 +29,8 @@ rl::SacConfig smallSac(std::uint64_t seed) {
 
 std::vector<std::unique_ptr<env::Env>> pendulums(int n, std::uint64_t seed) {
   std::vector<std::unique_ptr<env::Env>> envs;
-  for (int i = 0; i < n; ++i) envs.push_back(std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, seed + i}));
+  for (int i = 0; i < n; ++i)
+    envs.push_back(std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, seed + i}));
   return envs;
 }
 
@@ -57,9 +58,8 @@ TEST(Sac, LearnsPendulumSwingUp) {
   const rl::LearnerConfig lc = pendulumLearner("/tmp/cassie_irl_test_sac", 2000, 0);
   env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
   // the random policy's score on the same evaluation episodes, for reference
-  const rl::TrainResult r = rl::Learner(source, sac, lc).run([&](rl::Sac& s) {
-    return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);
-  });
+  const rl::TrainResult r =
+      rl::Learner(source, sac, lc).run([&](rl::Sac& s) { return rl::evaluatePolicy(s, eval_env, lc.eval_episodes); });
   ASSERT_FALSE(r.evals.empty());
   // a uniformly random policy on the same evaluation episodes
   env::PendulumEnv random_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
@@ -92,9 +92,8 @@ TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
   lc.concurrent = true;
   lc.max_lag = 50;
   env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
-  const rl::TrainResult r = rl::Learner(source, sac, lc).run([&](rl::Sac& s) {
-    return rl::evaluatePolicy(s, eval_env, lc.eval_episodes);
-  });
+  const rl::TrainResult r =
+      rl::Learner(source, sac, lc).run([&](rl::Sac& s) { return rl::evaluatePolicy(s, eval_env, lc.eval_episodes); });
   std::cout << "[ sac ] concurrent: " << r.updates << " updates for " << r.steps << " steps in " << r.wall_seconds
             << " s; eval returns:";
   for (const auto& e : r.evals) std::cout << " " << e.mean_return;

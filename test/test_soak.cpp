@@ -26,8 +26,8 @@ TEST(Soak, TheRealtimeGraphKeepsItsRatesAndItsMemoryForTwoMinutes) {
   EXPECT_GE(s["seconds"].as<double>(), 110.0);
   // every process of the graph ran to the end, and its memory after the warm-up stayed flat (a
   // leak of one allocation per step - 4000 steps - would show as megabytes)
-  for (const char* node : {"/cassie/sim_bridge", "/cassie/policy", "/cassie/reward_net", "/cassie/feature_attribution",
-                           "/record_walk"}) {
+  for (const char* node :
+       {"/cassie/sim_bridge", "/cassie/policy", "/cassie/reward_net", "/cassie/feature_attribution", "/record_walk"}) {
     const YAML::Node n = s["nodes"][node];
     ASSERT_TRUE(n && n["seen"].as<bool>()) << node << " was not running";
     EXPECT_LT(n["growth_mb"].as<double>(), 4.0) << node;

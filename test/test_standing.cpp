@@ -73,11 +73,11 @@ TEST(StandingController, StaysUpForThirtySecondsOnEveryTerrain) {
 
 TEST(StandingController, RecoversFromLateralAndForwardPushes) {
   // 15 N for 0.2 s = 3 N s, at the pelvis, in each horizontal direction
-  for (const Eigen::Vector3d& push : {Eigen::Vector3d(0, 15, 0), Eigen::Vector3d(0, -15, 0),
-                                      Eigen::Vector3d(15, 0, 0), Eigen::Vector3d(-15, 0, 0)}) {
+  for (const Eigen::Vector3d& push :
+       {Eigen::Vector3d(0, 15, 0), Eigen::Vector3d(0, -15, 0), Eigen::Vector3d(15, 0, 0), Eigen::Vector3d(-15, 0, 0)}) {
     const Outcome o = run("flat", 8.0, push, 3.0);
-    std::cout << "[ push ] (" << push.transpose() << ") N for 0.2 s: pelvis within [" << o.min_z << ", "
-              << o.max_z << "] m, CoM " << o.final_com_offset << " m from the feet centre at the end\n";
+    std::cout << "[ push ] (" << push.transpose() << ") N for 0.2 s: pelvis within [" << o.min_z << ", " << o.max_z
+              << "] m, CoM " << o.final_com_offset << " m from the feet centre at the end\n";
     EXPECT_TRUE(o.ok);
     EXPECT_GT(o.min_z, -0.05);
     EXPECT_LT(o.max_z, 0.05);

@@ -261,8 +261,8 @@ std::vector<Message> recordedSequence() {
   };
   for (std::uint64_t k = 0; k <= 6; ++k) {
     st(state(0, k, k == 6));
-    if (k == 2) continue;                    // lost
-    tg(target(0, k));  // k == 6: the answer to the done state
+    if (k == 2) continue;  // lost
+    tg(target(0, k));      // k == 6: the answer to the done state
     if (k == 4) {
       // the safety fallback after the policy's answer: skipped, so it does not replace it
       env::StreamTarget damping = target(0, k);
@@ -351,6 +351,6 @@ TEST(StepPairing, TheBagReaderGivesThePairersStepsOnARecordedSequence) {
   EXPECT_TRUE(read[4].next_done);
   EXPECT_EQ(stats.transitions, 9);
   EXPECT_EQ(stats.episodes, 2);
-  EXPECT_EQ(stats.states, 12);  // 7 + 5, the duplicate once
+  EXPECT_EQ(stats.states, 12);   // 7 + 5, the duplicate once
   EXPECT_EQ(stats.targets, 10);  // 6 (state 2's lost, the damping one skipped) + 4
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -12,7 +13,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -45,14 +45,13 @@ TEST(StudyRunner, ResumesAKilledRunSkipsAFinishedOneAndWritesItsArtefacts) {
                                      "evaluation: {episodes: 2, first_map: 0, extra_terrains: [sine]}\n"
                                      "rewards: {hand: {hand: {weight: 1.0}}}\n"
                                      "runs: [{terrain: gravel, reward: hand, seeds: [1]}]\n";
-  const std::string runner = (root / "scripts/run_study.py").string() + " " + (t / "study.yaml").string() +
-                             " --bin " + CASSIE_IRL_BIN_DIR;
+  const std::string runner =
+      (root / "scripts/run_study.py").string() + " " + (t / "study.yaml").string() + " --bin " + CASSIE_IRL_BIN_DIR;
   const fs::path work = t / "work/gravel-hand-s1", art = t / "art/gravel-hand-s1";
 
   // start it in its own process group and kill the group (runner and train_sac) with SIGKILL
   // once the first checkpoint is on disk
-  ASSERT_EQ(run("setsid " + runner + " > " + (t / "first.log").string() + " 2>&1 & echo $! > " +
-                (t / "pid").string()),
+  ASSERT_EQ(run("setsid " + runner + " > " + (t / "first.log").string() + " 2>&1 & echo $! > " + (t / "pid").string()),
             0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   const fs::path first_checkpoint = work / "checkpoints/000000000800/MANIFEST.yaml";
@@ -117,6 +116,7 @@ TEST(StudyRunner, ResumesAKilledRunSkipsAFinishedOneAndWritesItsArtefacts) {
   const std::string bad = (root / "scripts/run_study.py").string() + " " + (t / "bad.yaml").string() + " --bin " +
                           CASSIE_IRL_BIN_DIR + " > " + (t / "bad.log").string() + " 2>&1";
   EXPECT_NE(run(bad), 0);
-  EXPECT_NE(slurp((t / "bad.log").string()).find("reward 'handy'"), std::string::npos) << slurp((t / "bad.log").string());
+  EXPECT_NE(slurp((t / "bad.log").string()).find("reward 'handy'"), std::string::npos)
+      << slurp((t / "bad.log").string());
   fs::remove_all(t);
 }

@@ -36,8 +36,7 @@ const char* const kScript = "scripts/torch_interop.py";
 constexpr double kTolerance = 1e-5;  // float32 TorchScript against the double Eigen evaluation
 
 bool torchAvailable() {
-  static const bool ok =
-      std::system((std::string(kPython) + " -c 'import torch' > /dev/null 2>&1").c_str()) == 0;
+  static const bool ok = std::system((std::string(kPython) + " -c 'import torch' > /dev/null 2>&1").c_str()) == 0;
   return ok;
 }
 
@@ -63,8 +62,8 @@ std::vector<std::vector<double>> readCsv(const fs::path& path) {
   bool first = true;
   while (std::getline(f, line)) {
     if (line.empty()) continue;
-    if (first && !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-' ||
-                   line[0] == '+' || line[0] == '.')) {
+    if (first &&
+        !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-' || line[0] == '+' || line[0] == '.')) {
       first = false;
       continue;
     }
@@ -86,8 +85,7 @@ class TorchInterop : public ::testing::Test {
                    << "the PyTorch interop is not tested";
     }
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("cassie_irl_torch_interop_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ = fs::temp_directory_path() / ("cassie_irl_torch_interop_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -105,8 +103,8 @@ class TorchInterop : public ::testing::Test {
 
   // exports `yaml` to TorchScript, then compares LibTorch's output with MlpNetwork::evaluate on
   // `samples` seeded random inputs in [-1, 1] (rounded to float, both sides get the same)
-  void compareExport(const std::string& yaml, const std::string& name, int samples,
-                     torch::jit::Module* module_out, std::string* meta_out) {
+  void compareExport(const std::string& yaml, const std::string& name, int samples, torch::jit::Module* module_out,
+                     std::string* meta_out) {
     const fs::path pt = dir_ / (name + ".pt");
     ASSERT_EQ(interop("export " + yaml + " " + pt.string(), name + "_export.log"), 0)
         << readText(dir_ / (name + "_export.log"));
@@ -142,8 +140,8 @@ class TorchInterop : public ::testing::Test {
       net->evaluate(in, out);
       for (int k = 0; k < m; ++k) {
         const double d = std::abs(ya[i][k] - out[k]);
-        EXPECT_LE(d, kTolerance) << yaml << ": sample " << i << ", output " << k << ": torch "
-                                 << ya[i][k] << ", Eigen " << out[k];
+        EXPECT_LE(d, kTolerance) << yaml << ": sample " << i << ", output " << k << ": torch " << ya[i][k] << ", Eigen "
+                                 << out[k];
         worst = std::max(worst, d);
       }
     }
@@ -159,8 +157,7 @@ class TorchInterop : public ::testing::Test {
 TEST_F(TorchInterop, ExportedPolicyMatchesEigen) {
   torch::jit::Module module;
   std::string meta;
-  ASSERT_NO_FATAL_FAILURE(
-      compareExport("config/policies/expert_mlp.yaml", "expert", 50, &module, &meta));
+  ASSERT_NO_FATAL_FAILURE(compareExport("config/policies/expert_mlp.yaml", "expert", 50, &module, &meta));
   ASSERT_TRUE(module.hasattr("action_scale"));
   EXPECT_DOUBLE_EQ(module.attr("action_scale").toDouble(), 0.25);
   EXPECT_EQ(module.attr("input_size").toInt(), 69);
@@ -169,18 +166,16 @@ TEST_F(TorchInterop, ExportedPolicyMatchesEigen) {
   EXPECT_NE(meta.find("action_scale: 0.25"), std::string::npos) << meta;
   EXPECT_NE(meta.find("trained_by:"), std::string::npos) << meta;
   // the script's own check agrees (exit status 0 within 1e-5)
-  EXPECT_EQ(interop("check config/policies/expert_mlp.yaml " + (dir_ / "expert.pt").string() +
-                        " --samples 50",
-                    "check.log"),
-            0)
+  EXPECT_EQ(
+      interop("check config/policies/expert_mlp.yaml " + (dir_ / "expert.pt").string() + " --samples 50", "check.log"),
+      0)
       << readText(dir_ / "check.log");
 }
 
 TEST_F(TorchInterop, ExportedRewardMatchesEigen) {
   torch::jit::Module module;
   std::string meta;
-  ASSERT_NO_FATAL_FAILURE(
-      compareExport("config/rewards/reward_mlp.yaml", "reward", 50, &module, &meta));
+  ASSERT_NO_FATAL_FAILURE(compareExport("config/rewards/reward_mlp.yaml", "reward", 50, &module, &meta));
   ASSERT_TRUE(module.hasattr("kind"));
   EXPECT_EQ(module.attr("kind").toStringRef(), "reward");
   EXPECT_EQ(module.attr("input").toStringRef(), "state_action");
@@ -210,9 +205,7 @@ TEST_F(TorchInterop, ImportedTorchModelMatchesTorch) {
          "    for xi, yi in zip(x.tolist(), y.tolist()):\n"
          "        f.write(','.join(repr(v) for v in xi + yi) + '\\n')\n";
   }
-  ASSERT_EQ(run(std::string(kPython) + " " + snippet.string() + " " + dir_.string(),
-                dir_ / "make_model.log"),
-            0)
+  ASSERT_EQ(run(std::string(kPython) + " " + snippet.string() + " " + dir_.string(), dir_ / "make_model.log"), 0)
       << readText(dir_ / "make_model.log");
   const fs::path yaml = dir_ / "model.yaml";
   ASSERT_EQ(interop("import " + (dir_ / "model_sd.pt").string() + " " + yaml.string() +
@@ -234,13 +227,12 @@ TEST_F(TorchInterop, ImportedTorchModelMatchesTorch) {
     for (int k = 0; k < 10; ++k) {
       const double torch_out = rows[i][static_cast<std::size_t>(69 + k)];
       const double d = std::abs(out[k] - torch_out);
-      EXPECT_LE(d, kTolerance) << "sample " << i << ", output " << k << ": torch " << torch_out
-                               << ", Eigen " << out[k];
+      EXPECT_LE(d, kTolerance) << "sample " << i << ", output " << k << ": torch " << torch_out << ", Eigen " << out[k];
       worst = std::max(worst, d);
     }
   }
-  std::cout << "[ info     ] imported torch MLP: worst |Eigen - torch float32| over " << rows.size()
-            << " inputs " << worst << std::endl;
+  std::cout << "[ info     ] imported torch MLP: worst |Eigen - torch float32| over " << rows.size() << " inputs "
+            << worst << std::endl;
 
   // a deployable policy: action_scale kept, the reference-tracking MDP's sizes
   const auto policy = loadImitationPolicyFile(yaml.string(), 69, 10);
@@ -260,14 +252,11 @@ TEST_F(TorchInterop, ImportRefusesShapesThatDoNotChain) {
          "bad = nn.Sequential(nn.Linear(69, 32), nn.Tanh(), nn.Linear(31, 10))\n"
          "torch.save(bad.state_dict(), sys.argv[1] + '/bad_sd.pt')\n";
   }
-  ASSERT_EQ(run(std::string(kPython) + " " + snippet.string() + " " + dir_.string(),
-                dir_ / "make_bad.log"),
-            0)
+  ASSERT_EQ(run(std::string(kPython) + " " + snippet.string() + " " + dir_.string(), dir_ / "make_bad.log"), 0)
       << readText(dir_ / "make_bad.log");
   const fs::path yaml = dir_ / "bad.yaml";
-  const int status = interop("import " + (dir_ / "bad_sd.pt").string() + " " + yaml.string() +
-                                 " --activations tanh,linear",
-                             "import_bad.log");
+  const int status = interop(
+      "import " + (dir_ / "bad_sd.pt").string() + " " + yaml.string() + " --activations tanh,linear", "import_bad.log");
   const std::string log = readText(dir_ / "import_bad.log");
   EXPECT_NE(status, 0) << log;
   EXPECT_NE(log.find("2.weight"), std::string::npos) << log;
@@ -277,10 +266,9 @@ TEST_F(TorchInterop, ImportRefusesShapesThatDoNotChain) {
 TEST_F(TorchInterop, ProbeOfTheYamlMatchesEigen) {
   // write-probe: numpy float64 outputs of the YAML, which Eigen reproduces to rounding
   const fs::path probe = dir_ / "probe.csv";
-  ASSERT_EQ(interop("write-probe config/rewards/reward_mlp.yaml " + probe.string() +
-                        " --samples 20 --seed 3",
-                    "probe.log"),
-            0)
+  ASSERT_EQ(
+      interop("write-probe config/rewards/reward_mlp.yaml " + probe.string() + " --samples 20 --seed 3", "probe.log"),
+      0)
       << readText(dir_ / "probe.log");
   const std::unique_ptr<PolicyNetwork> net = loadPolicyNetwork("config/rewards/reward_mlp.yaml");
   const auto rows = readCsv(probe);

@@ -85,7 +85,7 @@ TEST(UdpRobotSimTest, LockstepAnswersEachPacketWithOnePhysicsStep) {
     PacketHeader h;
     ASSERT_TRUE(client.receive(out, h)) << "packet " << i;
     EXPECT_EQ(h.sequence, static_cast<std::uint8_t>(i));  // the robot's own count
-    EXPECT_EQ(h.last_received, client.seq);              // our sequence number looped back
+    EXPECT_EQ(h.last_received, client.seq);               // our sequence number looped back
     EXPECT_NEAR(robot.simTime(), i * 5e-4, 1e-9);
     EXPECT_TRUE(out.is_calibrated);
     EXPECT_EQ(out.pelvis.radio.channel[8], 1.0);
@@ -124,7 +124,7 @@ TEST(UdpRobotSimTest, TorqueSentArrivesAtTheMotorsAndMovesTheJoint) {
     return m.q[kLeftKneeJoint] - q0;
   };
   const double up = run(30.0), down = run(-30.0);
-  EXPECT_GT(up, 0.02);      // a positive knee torque turns the knee the positive way
+  EXPECT_GT(up, 0.02);  // a positive knee torque turns the knee the positive way
   EXPECT_LT(down, -0.02);
 }
 

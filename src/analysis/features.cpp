@@ -44,23 +44,22 @@ const std::vector<FeatureGroup>& groupTable() {
   static const std::vector<FeatureGroup> table = [] {
     std::vector<FeatureGroup> t(kNumGroups);
     t[kState] = {"state", "rad", kNumJoints, 0, names(model::kJointNames), "state joint positions"};
-    t[kAction] = {"action", "rad", kNumMotors, 0, names(model::kMotorNames),
-                  "policy residual on the reference motor targets"};
+    t[kAction] = {
+        "action", "rad", kNumMotors, 0, names(model::kMotorNames), "policy residual on the reference motor targets"};
     t[kActionNorm] = {"action_norm", "rad", 1, 0, {"norm"}, "Euclidean norm of the action"};
-    t[kLegRoll] = {"leg_roll", "rad", kNumLegs, 0, kLeftRight,
-                   "hip-to-foot angle in the pelvis y-z plane, positive towards the left"};
-    t[kLegPitch] = {"leg_pitch", "rad", kNumLegs, 0, kLeftRight,
-                    "hip-to-foot angle in the pelvis x-z plane, positive foot behind the hip"};
+    t[kLegRoll] = {"leg_roll", "rad",      kNumLegs,
+                   0,          kLeftRight, "hip-to-foot angle in the pelvis y-z plane, positive towards the left"};
+    t[kLegPitch] = {"leg_pitch", "rad",      kNumLegs,
+                    0,           kLeftRight, "hip-to-foot angle in the pelvis x-z plane, positive foot behind the hip"};
     t[kPelvisPitch] = {"pelvis_pitch", "rad", 1, 0, {"pitch"}, "pelvis pitch, positive nose down"};
     t[kHipYaw] = {"hip_yaw", "rad", kNumLegs, 0, kLeftRight, "hip yaw joints"};
-    t[kFootPitch] = {"foot_pitch", "rad", kNumLegs, 0, kLeftRight,
-                     "toe axis below the horizontal, positive toe down"};
+    t[kFootPitch] = {"foot_pitch", "rad", kNumLegs, 0, kLeftRight, "toe axis below the horizontal, positive toe down"};
     t[kFootForce] = {"foot_force", "N", kNumLegs, 0, kLeftRight, "vertical ground reaction force"};
     t[kComVelocity] = {"com_velocity", "m/s", 3, 0, kHeadingAxes, "CoM velocity, heading frame"};
-    t[kComAngularMomentum] = {"com_angular_momentum", "kg m^2/s", 3, 0, kHeadingAxes,
-                              "angular momentum about the CoM, heading frame"};
-    t[kComToFeetCenter] = {"com_to_feet_center", "m", 3, 0, kHeadingAxes,
-                           "CoM minus the midpoint of the feet, heading frame"};
+    t[kComAngularMomentum] = {
+        "com_angular_momentum", "kg m^2/s", 3, 0, kHeadingAxes, "angular momentum about the CoM, heading frame"};
+    t[kComToFeetCenter] = {
+        "com_to_feet_center", "m", 3, 0, kHeadingAxes, "CoM minus the midpoint of the feet, heading frame"};
     return t;
   }();
   return table;
@@ -146,11 +145,12 @@ std::vector<std::string> FeatureSet::dimensionUnits() const {
 }
 
 LocomotionFeatures FeatureSet::computeAll(const sim::SensorSnapshot& s, const MotorAction& action) {
-  if (!finite(s.q) || !finite(s.pelvis_position) || !finite(s.pelvis_orientation) ||
-      !finite(s.com_position) || !finite(s.com_velocity) || !finite(s.angular_momentum) ||
-      !finite(s.foot_wrench[0]) || !finite(s.foot_wrench[1])) {
-    throw InvalidArgument("features: the robot reading holds a non-finite value (joint positions, "
-                          "pelvis pose, CoM or foot wrench); drop that sample before the analysis");
+  if (!finite(s.q) || !finite(s.pelvis_position) || !finite(s.pelvis_orientation) || !finite(s.com_position) ||
+      !finite(s.com_velocity) || !finite(s.angular_momentum) || !finite(s.foot_wrench[0]) ||
+      !finite(s.foot_wrench[1])) {
+    throw InvalidArgument(
+        "features: the robot reading holds a non-finite value (joint positions, "
+        "pelvis pose, CoM or foot wrench); drop that sample before the analysis");
   }
   if (!finite(action)) {
     throw InvalidArgument("features: the action holds a non-finite value; drop that sample");
@@ -158,8 +158,9 @@ LocomotionFeatures FeatureSet::computeAll(const sim::SensorSnapshot& s, const Mo
   const auto& pq = s.pelvis_orientation;
   const double qn = std::sqrt(pq[0] * pq[0] + pq[1] * pq[1] + pq[2] * pq[2] + pq[3] * pq[3]);
   if (qn < 1e-9) {
-    throw InvalidArgument("features: the pelvis quaternion is zero; a reading needs its "
-                          "orientation (w, x, y, z), e.g. 1 0 0 0 upright");
+    throw InvalidArgument(
+        "features: the pelvis quaternion is zero; a reading needs its "
+        "orientation (w, x, y, z), e.g. 1 0 0 0 upright");
   }
   const double w = pq[0] / qn, x = pq[1] / qn, y = pq[2] / qn, z = pq[3] / qn;
 
@@ -210,21 +211,44 @@ void FeatureSet::flatten(const LocomotionFeatures& f, double* out) const {
   for (std::size_t i = 0; i < groups_.size(); ++i) {
     double* o = out + groups_[i].offset;
     switch (group_ids_[i]) {
-      case kState: std::copy(f.state.begin(), f.state.end(), o); break;
-      case kAction: std::copy(f.action.begin(), f.action.end(), o); break;
-      case kActionNorm: o[0] = f.action_norm; break;
-      case kLegRoll: std::copy(f.leg_roll.begin(), f.leg_roll.end(), o); break;
-      case kLegPitch: std::copy(f.leg_pitch.begin(), f.leg_pitch.end(), o); break;
-      case kPelvisPitch: o[0] = f.pelvis_pitch; break;
-      case kHipYaw: std::copy(f.hip_yaw.begin(), f.hip_yaw.end(), o); break;
-      case kFootPitch: std::copy(f.foot_pitch.begin(), f.foot_pitch.end(), o); break;
-      case kFootForce: std::copy(f.foot_force.begin(), f.foot_force.end(), o); break;
-      case kComVelocity: std::copy(f.com_velocity.begin(), f.com_velocity.end(), o); break;
+      case kState:
+        std::copy(f.state.begin(), f.state.end(), o);
+        break;
+      case kAction:
+        std::copy(f.action.begin(), f.action.end(), o);
+        break;
+      case kActionNorm:
+        o[0] = f.action_norm;
+        break;
+      case kLegRoll:
+        std::copy(f.leg_roll.begin(), f.leg_roll.end(), o);
+        break;
+      case kLegPitch:
+        std::copy(f.leg_pitch.begin(), f.leg_pitch.end(), o);
+        break;
+      case kPelvisPitch:
+        o[0] = f.pelvis_pitch;
+        break;
+      case kHipYaw:
+        std::copy(f.hip_yaw.begin(), f.hip_yaw.end(), o);
+        break;
+      case kFootPitch:
+        std::copy(f.foot_pitch.begin(), f.foot_pitch.end(), o);
+        break;
+      case kFootForce:
+        std::copy(f.foot_force.begin(), f.foot_force.end(), o);
+        break;
+      case kComVelocity:
+        std::copy(f.com_velocity.begin(), f.com_velocity.end(), o);
+        break;
       case kComAngularMomentum:
         std::copy(f.com_angular_momentum.begin(), f.com_angular_momentum.end(), o);
         break;
-      case kComToFeetCenter: std::copy(f.com_to_feet_center.begin(), f.com_to_feet_center.end(), o); break;
-      default: break;
+      case kComToFeetCenter:
+        std::copy(f.com_to_feet_center.begin(), f.com_to_feet_center.end(), o);
+        break;
+      default:
+        break;
     }
   }
 }

@@ -10,22 +10,20 @@ namespace cassie_irl::analysis {
 void GaitEventConfig::validate() const {
   if (!std::isfinite(touchdown_force) || !std::isfinite(liftoff_force) || liftoff_force < 0.0 ||
       liftoff_force >= touchdown_force) {
-    throw ConfigError("gait events: the thresholds must satisfy 0 <= liftoff_force < touchdown_force "
-                      "(got liftoff " + std::to_string(liftoff_force) + " N, touchdown " +
-                      std::to_string(touchdown_force) + " N); e.g. 20 and 50 N for Cassie");
+    throw ConfigError(
+        "gait events: the thresholds must satisfy 0 <= liftoff_force < touchdown_force "
+        "(got liftoff " +
+        std::to_string(liftoff_force) + " N, touchdown " + std::to_string(touchdown_force) +
+        " N); e.g. 20 and 50 N for Cassie");
   }
   if (min_samples < 1) {
     throw ConfigError("gait events: min_samples must be at least 1 (got " + std::to_string(min_samples) + ")");
   }
 }
 
-std::string toString(GaitEventType type) {
-  return type == GaitEventType::kTouchdown ? "touchdown" : "liftoff";
-}
+std::string toString(GaitEventType type) { return type == GaitEventType::kTouchdown ? "touchdown" : "liftoff"; }
 
-GaitEventDetector::GaitEventDetector(const GaitEventConfig& config) : config_(config) {
-  config_.validate();
-}
+GaitEventDetector::GaitEventDetector(const GaitEventConfig& config) : config_(config) { config_.validate(); }
 
 void GaitEventDetector::reset() {
   contact_ = {};

@@ -25,17 +25,23 @@ IgMethod parseIgMethod(const std::string& name) {
   if (name == "riemann_right") return IgMethod::kRiemannRight;
   if (name == "riemann_middle") return IgMethod::kRiemannMiddle;
   if (name == "riemann_trapezoid") return IgMethod::kRiemannTrapezoid;
-  throw ConfigError("unknown integration method '" + name + "'; use gausslegendre, riemann_left, riemann_right, "
+  throw ConfigError("unknown integration method '" + name +
+                    "'; use gausslegendre, riemann_left, riemann_right, "
                     "riemann_middle or riemann_trapezoid");
 }
 
 std::string toString(IgMethod method) {
   switch (method) {
-    case IgMethod::kGaussLegendre: return "gausslegendre";
-    case IgMethod::kRiemannLeft: return "riemann_left";
-    case IgMethod::kRiemannRight: return "riemann_right";
-    case IgMethod::kRiemannMiddle: return "riemann_middle";
-    case IgMethod::kRiemannTrapezoid: return "riemann_trapezoid";
+    case IgMethod::kGaussLegendre:
+      return "gausslegendre";
+    case IgMethod::kRiemannLeft:
+      return "riemann_left";
+    case IgMethod::kRiemannRight:
+      return "riemann_right";
+    case IgMethod::kRiemannMiddle:
+      return "riemann_middle";
+    case IgMethod::kRiemannTrapezoid:
+      return "riemann_trapezoid";
   }
   return "?";
 }
@@ -199,8 +205,8 @@ Attributions integratedGradients(const ValueDecomposition& model, const std::vec
                           " values, the model takes " + std::to_string(model.inputDim()) +
                           " features; give one per feature or leave it empty for zeros");
   }
-  const TensorAttributions t = integratedGradients(
-      [&impl](const torch::Tensor& in) { return impl.forward(in); }, x, torch::Tensor(), config);
+  const TensorAttributions t =
+      integratedGradients([&impl](const torch::Tensor& in) { return impl.forward(in); }, x, torch::Tensor(), config);
   Attributions a;
   a.samples = static_cast<int>(x.size(0));
   a.dim = model.inputDim();
@@ -236,7 +242,8 @@ std::vector<RankedFeature> rank(const std::vector<double>& values, int samples, 
     }
     if (samples > 0) r[j].mean_abs /= samples, r[j].mean /= samples;
   }
-  std::stable_sort(r.begin(), r.end(), [](const RankedFeature& a, const RankedFeature& b) { return a.mean_abs > b.mean_abs; });
+  std::stable_sort(r.begin(), r.end(),
+                   [](const RankedFeature& a, const RankedFeature& b) { return a.mean_abs > b.mean_abs; });
   return r;
 }
 

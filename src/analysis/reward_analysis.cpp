@@ -200,10 +200,9 @@ RewardAnalysis analyseReward(const std::vector<StreamStep>& steps, const env::Im
   }
   if (log) {
     *log << "reward analysis: " << n << " steps in " << r.episodes << " episode(s), " << dim << " features in "
-         << fg.size() << " groups; fitting " << toString(model.config().mixer) << " on " << y_fit.size()
-         << " steps" << (hold ? " (" + std::to_string(hold) + " episode(s), " + std::to_string(y_hold.size()) +
-                                   " steps held out)"
-                              : std::string())
+         << fg.size() << " groups; fitting " << toString(model.config().mixer) << " on " << y_fit.size() << " steps"
+         << (hold ? " (" + std::to_string(hold) + " episode(s), " + std::to_string(y_hold.size()) + " steps held out)"
+                  : std::string())
          << std::endl;
   }
   t0 = Clock::now();
@@ -219,7 +218,8 @@ RewardAnalysis analyseReward(const std::vector<StreamStep>& steps, const env::Im
   if (log) {
     *log << std::setprecision(4) << "reward analysis: fit R^2 " << r.fit.holdout.r2 << " RMSE " << r.fit.holdout.rmse
          << " on the random held-out split";
-    if (r.episode_holdout) *log << ", R^2 " << r.episode_holdout->r2 << " RMSE " << r.episode_holdout->rmse << " on held-out episodes";
+    if (r.episode_holdout)
+      *log << ", R^2 " << r.episode_holdout->r2 << " RMSE " << r.episode_holdout->rmse << " on held-out episodes";
     *log << " (" << r.fit.seconds << " s)" << std::endl;
   }
 
@@ -288,11 +288,13 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
     f << "level,rank,name,unit,mean_abs,mean\n";
     for (std::size_t i = 0; i < a.group_ranking.size(); ++i) {
       const RankedFeature& r = a.group_ranking[i];
-      f << "group," << i + 1 << "," << r.name << "," << groups[r.index].unit << "," << r.mean_abs << "," << r.mean << "\n";
+      f << "group," << i + 1 << "," << r.name << "," << groups[r.index].unit << "," << r.mean_abs << "," << r.mean
+        << "\n";
     }
     for (std::size_t i = 0; i < a.dimension_ranking.size(); ++i) {
       const RankedFeature& r = a.dimension_ranking[i];
-      f << "dimension," << i + 1 << "," << r.name << "," << units[r.index] << "," << r.mean_abs << "," << r.mean << "\n";
+      f << "dimension," << i + 1 << "," << r.name << "," << units[r.index] << "," << r.mean_abs << "," << r.mean
+        << "\n";
     }
     out->commit();
   }
@@ -303,7 +305,8 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
     f << "sample,episode,step,time,leg,event\n";
     for (const AnalysisGaitEvent& e : a.gait_events) {
       const std::string leg = e.leg == 0 ? "left" : "right";
-      f << e.sample << "," << e.episode << "," << e.step << "," << e.time << "," << leg << "," << toString(e.type) << "\n";
+      f << e.sample << "," << e.episode << "," << e.step << "," << e.time << "," << leg << "," << toString(e.type)
+        << "\n";
       ++event_counts[leg + "_" + toString(e.type)];
     }
     out->commit();
@@ -328,8 +331,8 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
     << mean_r << YAML::Key << "std" << YAML::Value << std::sqrt(var_r) << YAML::Key << "min" << YAML::Value
     << *std::min_element(a.r_theta.begin(), a.r_theta.end()) << YAML::Key << "max" << YAML::Value
     << *std::max_element(a.r_theta.begin(), a.r_theta.end()) << YAML::EndMap;
-  y << YAML::Key << "features" << YAML::Value << YAML::BeginMap << YAML::Key << "dim" << YAML::Value << d
-    << YAML::Key << "groups" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  y << YAML::Key << "features" << YAML::Value << YAML::BeginMap << YAML::Key << "dim" << YAML::Value << d << YAML::Key
+    << "groups" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const FeatureGroup& g : groups) y << g.name;
   y << YAML::EndSeq << YAML::EndMap;
   y << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
@@ -356,10 +359,9 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
   y << YAML::Key << "holdout_random_samples" << YAML::Value << a.fit.holdout_samples;
   if (a.episode_holdout) {
     y << YAML::Key << "holdout_episodes" << YAML::Value << YAML::Comment("whole episodes left out of the fit")
-      << YAML::BeginMap << YAML::Key << "episodes" << YAML::Value
-      << a.episodes_held_out << YAML::Key << "samples" << YAML::Value << a.episode_holdout_samples << YAML::Key << "r2"
-      << YAML::Value << a.episode_holdout->r2 << YAML::Key << "rmse" << YAML::Value << a.episode_holdout->rmse
-      << YAML::EndMap;
+      << YAML::BeginMap << YAML::Key << "episodes" << YAML::Value << a.episodes_held_out << YAML::Key << "samples"
+      << YAML::Value << a.episode_holdout_samples << YAML::Key << "r2" << YAML::Value << a.episode_holdout->r2
+      << YAML::Key << "rmse" << YAML::Value << a.episode_holdout->rmse << YAML::EndMap;
   } else {
     y << YAML::Key << "holdout_episodes" << YAML::Value
       << (config.holdout_episodes > 0
@@ -399,11 +401,12 @@ void writeRewardAnalysis(const std::string& dir, const RewardAnalysis& a, const 
   y << YAML::EndMap;
   y << YAML::Key << "seconds" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "read" << YAML::Value
     << p.seconds_read << YAML::Key << "features" << YAML::Value << a.seconds_features << YAML::Key << "fit"
-    << YAML::Value << a.seconds_fit << YAML::Key << "attribution" << YAML::Value << a.seconds_ig << YAML::Key
-    << "total" << YAML::Value << p.seconds_total << YAML::EndMap;
+    << YAML::Value << a.seconds_fit << YAML::Key << "attribution" << YAML::Value << a.seconds_ig << YAML::Key << "total"
+    << YAML::Value << p.seconds_total << YAML::EndMap;
   y << YAML::EndMap;
-  writeFileAtomic(dir + "/summary.yaml", "# reward analysis (analyse_reward; include/cassie_irl/analysis/reward_analysis.h)\n" +
-                                            std::string(y.c_str()) + "\n");
+  writeFileAtomic(dir + "/summary.yaml",
+                  "# reward analysis (analyse_reward; include/cassie_irl/analysis/reward_analysis.h)\n" +
+                      std::string(y.c_str()) + "\n");
 }
 
 }  // namespace cassie_irl::analysis

@@ -113,8 +113,8 @@ std::string activationsOf(const ValueDecompositionConfig& c) {
 
 std::string describeShape(const std::vector<int64_t>& s) {
   if (s.size() < 3) return "?";
-  std::string r = std::string(s[0] == 0 ? "qmix" : "vdn") + " (embed " + std::to_string(s[1]) +
-                  ", hypernet " + std::to_string(s[2]) + ", utility hidden [";
+  std::string r = std::string(s[0] == 0 ? "qmix" : "vdn") + " (embed " + std::to_string(s[1]) + ", hypernet " +
+                  std::to_string(s[2]) + ", utility hidden [";
   for (std::size_t i = 3; i < s.size(); ++i) r += (i > 3 ? ", " : "") + std::to_string(s[i]);
   return r + "])";
 }
@@ -154,11 +154,13 @@ std::string toString(MixerType type) { return type == MixerType::kQmix ? "qmix" 
 void ValueDecompositionConfig::validate() const {
   if (utility_hidden.empty()) throw ConfigError("value decomposition: utility_hidden needs at least one layer width");
   for (int w : utility_hidden) {
-    if (w < 1) throw ConfigError("value decomposition: utility_hidden widths must be >= 1 (got " + std::to_string(w) + ")");
+    if (w < 1)
+      throw ConfigError("value decomposition: utility_hidden widths must be >= 1 (got " + std::to_string(w) + ")");
   }
   for (const std::string* a : {&utility_activation, &hypernet_activation}) {
     if (*a != "elu" && *a != "relu" && *a != "tanh") {
-      throw ConfigError("value decomposition: unknown activation '" + *a + "' (utility_activation / "
+      throw ConfigError("value decomposition: unknown activation '" + *a +
+                        "' (utility_activation / "
                         "hypernet_activation); use elu, relu or tanh");
     }
   }
@@ -166,15 +168,15 @@ void ValueDecompositionConfig::validate() const {
     throw ConfigError("value decomposition: unknown mixing_weights '" + mixing_weights + "'; use abs or softplus");
   }
   if (embed < 1 || hypernet_hidden < 1) {
-    throw ConfigError("value decomposition: embed and hypernet_hidden must be >= 1 (got " +
-                      std::to_string(embed) + ", " + std::to_string(hypernet_hidden) + ")");
+    throw ConfigError("value decomposition: embed and hypernet_hidden must be >= 1 (got " + std::to_string(embed) +
+                      ", " + std::to_string(hypernet_hidden) + ")");
   }
 }
 
 // ------------------------------------------------------------------ grouped utilities
 
-GroupedUtilitiesImpl::GroupedUtilitiesImpl(const std::vector<FeatureGroup>& groups,
-                                           const std::vector<int>& hidden, const std::string& activation)
+GroupedUtilitiesImpl::GroupedUtilitiesImpl(const std::vector<FeatureGroup>& groups, const std::vector<int>& hidden,
+                                           const std::string& activation)
     : groups_(static_cast<int>(groups.size())), activation_(activation) {
   for (const FeatureGroup& g : groups) {
     group_dims_.push_back(g.dim);
@@ -227,7 +229,10 @@ torch::Tensor GroupedUtilitiesImpl::forward(const torch::Tensor& x) {
 // ------------------------------------------------------------------ mixer
 
 MixerImpl::MixerImpl(int input_dim, int groups, const ValueDecompositionConfig& c)
-    : type_(c.mixer), groups_(groups), embed_(c.embed), activation_(c.hypernet_activation),
+    : type_(c.mixer),
+      groups_(groups),
+      embed_(c.embed),
+      activation_(c.hypernet_activation),
       softplus_(c.mixing_weights == "softplus") {
   if (type_ == MixerType::kVdn) {
     vdn_bias_ = register_parameter("vdn_bias", torch::zeros({1}));
@@ -245,7 +250,8 @@ MixerImpl::MixerImpl(int input_dim, int groups, const ValueDecompositionConfig& 
 
 void MixerImpl::initialise(std::mt19937_64& rng) {
   if (type_ == MixerType::kVdn) return;
-  for (torch::nn::Linear* l : {&hyper_w1_a_, &hyper_w1_b_, &hyper_w2_a_, &hyper_w2_b_, &hyper_b1_, &value_a_, &value_b_}) {
+  for (torch::nn::Linear* l :
+       {&hyper_w1_a_, &hyper_w1_b_, &hyper_w2_a_, &hyper_w2_b_, &hyper_b1_, &value_a_, &value_b_}) {
     initLinear(*l, rng);
   }
 }
@@ -283,7 +289,8 @@ ValueDecomposition::Impl::Impl(const std::vector<FeatureGroup>& g, const ValueDe
     if (fg.dim < 1 || fg.offset != input_dim) {
       throw ConfigError("value decomposition: feature group '" + fg.name + "' (offset " + std::to_string(fg.offset) +
                         ", dim " + std::to_string(fg.dim) + ") does not follow the previous group at " +
-                        std::to_string(input_dim) + "; groups must tile the feature vector in order, as "
+                        std::to_string(input_dim) +
+                        "; groups must tile the feature vector in order, as "
                         "FeatureSet::groups() does");
     }
     input_dim += fg.dim;
@@ -394,8 +401,8 @@ FitReport ValueDecomposition::fit(const std::vector<double>& features, const std
       ++batches;
     }
     if (config.log && config.log_every > 0 && ((epoch + 1) % config.log_every == 0 || epoch + 1 == config.epochs)) {
-      *config.log << "value decomposition: epoch " << epoch + 1 << "/" << config.epochs
-                  << ", train MSE (standardised) " << loss_sum / std::max(1, batches) << "\n";
+      *config.log << "value decomposition: epoch " << epoch + 1 << "/" << config.epochs << ", train MSE (standardised) "
+                  << loss_sum / std::max(1, batches) << "\n";
     }
   }
 
@@ -430,8 +437,9 @@ std::vector<double> ValueDecomposition::evaluate(const std::vector<double>& feat
 
 double ValueDecomposition::evaluateOne(const std::vector<double>& x) const {
   if (static_cast<int>(x.size()) != inputDim()) {
-    throw InvalidArgument("ValueDecomposition::evaluateOne: " + std::to_string(x.size()) + " features, the model takes " +
-                          std::to_string(inputDim()) + " (" + describeLayout(impl_->groups) + ")");
+    throw InvalidArgument("ValueDecomposition::evaluateOne: " + std::to_string(x.size()) +
+                          " features, the model takes " + std::to_string(inputDim()) + " (" +
+                          describeLayout(impl_->groups) + ")");
   }
   return evaluate(x)[0];
 }
@@ -557,8 +565,8 @@ void ValueDecomposition::load(const std::string& path) {
     ar.read("net", net);
     s.net->load(net);
   } catch (const std::exception& e) {
-    throw ConfigError("value-decomposition model '" + path + "' has corrupt or missing weights: " +
-                      std::string(e.what()).substr(0, 200));
+    throw ConfigError("value-decomposition model '" + path +
+                      "' has corrupt or missing weights: " + std::string(e.what()).substr(0, 200));
   }
 }
 

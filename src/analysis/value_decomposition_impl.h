@@ -28,8 +28,8 @@ class GroupedUtilitiesImpl : public torch::nn::Module {
  private:
   int groups_ = 0, width_ = 0;
   std::vector<int> group_dims_;
-  torch::Tensor index_;  // (G * d_max) long: which input feeds each padded slot
-  torch::Tensor mask_;   // (1, G, d_max): 1 for a real input, 0 for padding
+  torch::Tensor index_;                          // (G * d_max) long: which input feeds each padded slot
+  torch::Tensor mask_;                           // (1, G, d_max): 1 for a real input, 0 for padding
   std::vector<torch::Tensor> weights_, biases_;  // (G, in, out), (G, 1, out)
   std::string activation_;
 };

@@ -49,17 +49,19 @@ std::vector<std::string> splitList(const std::string& s) {
 
 int main(int argc, char** argv) {
   const auto t_start = Clock::now();
-  CLI::App app{"Offline reward analysis of a bag: every (state, PD target, next state) step of the bag, its "
-               "locomotion features and r_theta; a value-decomposition model (QMIX or VDN over feature groups) fitted "
-               "to r_theta (held-out R^2 and RMSE); Integrated Gradients on every step; rankings and gait events. "
-               "Writes DIR/attributions.csv, ranking.csv, gait_events.csv, summary.yaml and the model (for the "
-               "feature_attribution node); plot with scripts/plot_attribution.py DIR.",
-               "analyse_reward"};
-  app.footer("Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file, a bag "
-             "without the needed messages).");
+  CLI::App app{
+      "Offline reward analysis of a bag: every (state, PD target, next state) step of the bag, its "
+      "locomotion features and r_theta; a value-decomposition model (QMIX or VDN over feature groups) fitted "
+      "to r_theta (held-out R^2 and RMSE); Integrated Gradients on every step; rankings and gait events. "
+      "Writes DIR/attributions.csv, ranking.csv, gait_events.csv, summary.yaml and the model (for the "
+      "feature_attribution node); plot with scripts/plot_attribution.py DIR.",
+      "analyse_reward"};
+  app.footer(
+      "Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file, a bag "
+      "without the needed messages).");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   std::string bag, reward_path, out_dir, vdn_out, trajectory = "config/gait/walk.traj",
-                                                 env_config = "config/imitation.yaml", groups_list;
+                                                  env_config = "config/imitation.yaml", groups_list;
   analysis::ValueDecompositionConfig mc;
   analysis::RewardAnalysisConfig ac;
   graph::DemonstrationReaderConfig rc;
@@ -180,8 +182,9 @@ int main(int argc, char** argv) {
       std::cout << "  " << i + 1 << ". " << std::left << std::setw(32) << r.name << std::right << " " << r.mean_abs
                 << " (mean " << r.mean << ")\n";
     }
-    std::cout << "analyse_reward: wrote " << out_dir << "/{attributions.csv, ranking.csv, gait_events.csv, summary.yaml} and "
-              << vdn_out << " in " << std::setprecision(3) << p.seconds_total << " s; plot with "
+    std::cout << "analyse_reward: wrote " << out_dir
+              << "/{attributions.csv, ranking.csv, gait_events.csv, summary.yaml} and " << vdn_out << " in "
+              << std::setprecision(3) << p.seconds_total << " s; plot with "
               << "scripts/plot_attribution.py " << out_dir << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "[analyse_reward] error: " << e.what() << std::endl;

@@ -11,19 +11,19 @@
 
 #include <array>
 #include <chrono>
-#include <memory>
-#include <vector>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <vector>
 
 #include "cassie_irl/common/cli.h"
+#include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/files.h"
 #include "cassie_irl/common/yaml_config.h"
-#include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/standing_controller.h"
 #include "cassie_irl/sim/cassie_sim.h"
 
@@ -33,8 +33,8 @@ using namespace cassie_irl;
 namespace {
 
 struct Push {
-  double time = 0.0;      // s after release
-  double duration = 0.2;  // s
+  double time = 0.0;              // s after release
+  double duration = 0.2;          // s
   std::array<double, 3> force{};  // N, world frame, at the pelvis
 };
 
@@ -51,8 +51,8 @@ struct RunConfig {
 RunConfig loadRunConfig(const std::string& path) {
   RunConfig c;
   const YAML::Node n = loadYamlFile(path, "run config");
-  checkKeys(n, {"controller", "pushes", "sim_config", "gantry_seconds", "released_seconds", "fall_height",
-                "results_dir"},
+  checkKeys(n,
+            {"controller", "pushes", "sim_config", "gantry_seconds", "released_seconds", "fall_height", "results_dir"},
             path);
   readKey(n, "controller", c.controller, path);
   if (c.controller != "stand" && c.controller != "fixed") {
@@ -65,7 +65,8 @@ RunConfig loadRunConfig(const std::string& path) {
     const YAML::Node p = n["pushes"][i];
     const std::string where = "pushes[" + std::to_string(i) + "].";
     checkKeys(p, {"time", "duration", "force"}, path, where);
-    if (!p["time"] || !p["force"]) throw ConfigError("run config '" + path + "': " + where + "time and force are required");
+    if (!p["time"] || !p["force"])
+      throw ConfigError("run config '" + path + "': " + where + "time and force are required");
     Push push;
     readKey(p, "time", push.time, path, nullptr, where);
     readKey(p, "duration", push.duration, path, nullptr, where);
@@ -101,9 +102,10 @@ std::string timestamp() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The main job for now: Cassie held on the gantry under standing PD targets, then released on the "
-               "configured terrain. Prints a summary and writes a results folder (summary.yaml, trace.csv).",
-               "cassie_run"};
+  CLI::App app{
+      "The main job for now: Cassie held on the gantry under standing PD targets, then released on the "
+      "configured terrain. Prints a summary and writes a results folder (summary.yaml, trace.csv).",
+      "cassie_run"};
   app.footer("Exit status: 0 success, 1 usage or configuration error, 2 the simulation went unstable.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   std::string config_path = "config/cassie_run.yaml", terrain_name, out_name, controller_name;
@@ -138,8 +140,8 @@ int main(int argc, char** argv) {
 
     const auto wall0 = std::chrono::steady_clock::now();
     sim::CassieSim sim(sc);
-    const fs::path dir = out_dir ? fs::path(*out_dir)
-                                 : fs::path(sim::resolvePath(run.results_dir)) / ("run-" + timestamp());
+    const fs::path dir =
+        out_dir ? fs::path(*out_dir) : fs::path(sim::resolvePath(run.results_dir)) / ("run-" + timestamp());
     std::error_code dir_error;
     fs::create_directories(dir, dir_error);
     if (dir_error) throw IoError("cannot create the results folder '" + dir.string() + "': " + dir_error.message());
@@ -192,18 +194,17 @@ int main(int argc, char** argv) {
         min_z = std::min(min_z, s.pelvis_position[2]);
         max_z = std::max(max_z, s.pelvis_position[2]);
       }
-      trace << s.time << "," << s.on_gantry << "," << s.pelvis_position[0] << ","
-            << s.pelvis_position[1] << "," << s.pelvis_position[2] << "," << s.com_position[0]
-            << "," << s.com_position[1] << "," << s.com_position[2] << "," << s.foot_wrench[0][2]
-            << "," << s.foot_wrench[1][2] << "," << err << "\n";
+      trace << s.time << "," << s.on_gantry << "," << s.pelvis_position[0] << "," << s.pelvis_position[1] << ","
+            << s.pelvis_position[2] << "," << s.com_position[0] << "," << s.com_position[1] << "," << s.com_position[2]
+            << "," << s.foot_wrench[0][2] << "," << s.foot_wrench[1][2] << "," << err << "\n";
       if (!s.on_gantry && s.pelvis_position[2] < run.fall_height) {
         fell_at = s.time;
         break;
       }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    const double stayed_up = released_at < 0 ? 0.0
-                             : (fell_at < 0 ? sim.sensors().time - released_at : fell_at - released_at);
+    const double stayed_up =
+        released_at < 0 ? 0.0 : (fell_at < 0 ? sim.sensors().time - released_at : fell_at - released_at);
 
     YAML::Emitter y;
     y << YAML::BeginMap;
@@ -227,10 +228,10 @@ int main(int argc, char** argv) {
     trace_file.commit();
     writeFileAtomic((dir / "summary.yaml").string(), std::string(y.c_str()) + "\n");
 
-    std::cout << "\n== cassie_run: " << sim::terrainName(sim.terrain()) << " terrain (seed "
-              << sc.terrain_seed << ") ==\n"
-              << "  gantry " << run.gantry_seconds << " s: max motor error " << std::fixed
-              << std::setprecision(4) << gantry_max_error << " rad\n"
+    std::cout << "\n== cassie_run: " << sim::terrainName(sim.terrain()) << " terrain (seed " << sc.terrain_seed
+              << ") ==\n"
+              << "  gantry " << run.gantry_seconds << " s: max motor error " << std::fixed << std::setprecision(4)
+              << gantry_max_error << " rad\n"
               << "  released under " << (balance ? "the balancing standing controller" : "fixed standing PD targets")
               << " with " << run.pushes.size() << " pushes: " << (fell_at >= 0 ? "fell after " : "stayed up for ")
               << std::setprecision(2) << stayed_up << " s";

@@ -12,10 +12,10 @@
 // configuration or socket error.
 #include <signal.h>
 
-#include <atomic>
-#include <chrono>
 #include <pthread.h>
 #include <sched.h>
+#include <atomic>
+#include <chrono>
 
 #include <cstring>
 #include <iomanip>
@@ -49,11 +49,12 @@ void writeSummary(const std::string& path, const hw::UdpRobotSim& robot, double 
   o << std::setprecision(9) << "wall_s: " << seconds << "\nsim_s: " << robot.simTime() << "\nticks: " << c.ticks
     << "\npackets_in: " << c.packets_in << "\npackets_out: " << c.packets_out << "\nwrong_length: " << c.wrong_length
     << "\nout_of_order: " << c.out_of_order << "\nresyncs: " << c.resyncs << "\nlost_in: " << c.lost_in
-    << "\nlost_out: " << c.lost_out << "\nheartbeat_trips: " << c.heartbeat_trips << "\nheartbeat_ticks: "
-    << c.heartbeat_ticks << "\nsto_ticks: " << c.sto_ticks << "\nnan_commands: " << c.nan_commands
-    << "\nlate_ticks: " << c.late_ticks << "\nresets: " << c.resets << "\npelvis: [" << c.pelvis_x << ", "
-    << c.pelvis_y << ", " << c.pelvis_z << "]\nmin_pelvis_height: "
-    << (c.min_pelvis_height > 1e8 ? -1.0 : c.min_pelvis_height) << "\nfell_at_s: " << c.fell_at << "\n";
+    << "\nlost_out: " << c.lost_out << "\nheartbeat_trips: " << c.heartbeat_trips
+    << "\nheartbeat_ticks: " << c.heartbeat_ticks << "\nsto_ticks: " << c.sto_ticks
+    << "\nnan_commands: " << c.nan_commands << "\nlate_ticks: " << c.late_ticks << "\nresets: " << c.resets
+    << "\npelvis: [" << c.pelvis_x << ", " << c.pelvis_y << ", " << c.pelvis_z
+    << "]\nmin_pelvis_height: " << (c.min_pelvis_height > 1e8 ? -1.0 : c.min_pelvis_height)
+    << "\nfell_at_s: " << c.fell_at << "\n";
   try {
     writeFileAtomic(path, o.str());
   } catch (const std::exception& e) {
@@ -63,14 +64,14 @@ void writeSummary(const std::string& path, const hw::UdpRobotSim& robot, double 
 
 void printCounters(const hw::UdpRobotSim& robot, double seconds) {
   const hw::UdpRobotSimCounters c = robot.counters();
-  std::cout << std::fixed << std::setprecision(1) << "[cassie_udp_sim] t " << robot.simTime() << " s (wall "
-            << seconds << " s)  in " << c.packets_in << "  out " << c.packets_out << "  ticks " << c.ticks
-            << "  wrong_length " << c.wrong_length << "  out_of_order " << c.out_of_order << "  lost_in "
-            << c.lost_in << "  lost_out " << c.lost_out << "  heartbeat_trips " << c.heartbeat_trips
-            << "  sto_ticks " << c.sto_ticks << "  nan " << c.nan_commands << "  late " << c.late_ticks
-            << "  resets " << c.resets << "  motors " << (robot.motorsEnabled() ? "on" : "STO")
-            << "  peer " << robot.lastSender().toString() << "  pelvis " << c.pelvis_x << " " << c.pelvis_y << " "
-            << c.pelvis_z << "  min height " << (c.min_pelvis_height > 1e8 ? 0.0 : c.min_pelvis_height) << std::endl;
+  std::cout << std::fixed << std::setprecision(1) << "[cassie_udp_sim] t " << robot.simTime() << " s (wall " << seconds
+            << " s)  in " << c.packets_in << "  out " << c.packets_out << "  ticks " << c.ticks << "  wrong_length "
+            << c.wrong_length << "  out_of_order " << c.out_of_order << "  lost_in " << c.lost_in << "  lost_out "
+            << c.lost_out << "  heartbeat_trips " << c.heartbeat_trips << "  sto_ticks " << c.sto_ticks << "  nan "
+            << c.nan_commands << "  late " << c.late_ticks << "  resets " << c.resets << "  motors "
+            << (robot.motorsEnabled() ? "on" : "STO") << "  peer " << robot.lastSender().toString() << "  pelvis "
+            << c.pelvis_x << " " << c.pelvis_y << " " << c.pelvis_z << "  min height "
+            << (c.min_pelvis_height > 1e8 ? 0.0 : c.min_pelvis_height) << std::endl;
 }
 
 }  // namespace
@@ -83,8 +84,9 @@ int main(int argc, char** argv) {
     args.push_back(argv[i]);
   }
 
-  CLI::App app{"The project's CassieSim acting as Cassie behind Agility's UDP packets (cassie_user_in_t torques "
-               "in, cassie_out_t state out): lockstep or realtime, STO, heartbeat, packet loss and delay injection"};
+  CLI::App app{
+      "The project's CassieSim acting as Cassie behind Agility's UDP packets (cassie_user_in_t torques "
+      "in, cassie_out_t state out): lockstep or realtime, STO, heartbeat, packet loss and delay injection"};
   std::string config_path = "config/udp_sim.yaml";
   std::string bind, mode, sim_config, start;
   int port = -1, delay_ticks = -1;
@@ -101,7 +103,8 @@ int main(int argc, char** argv) {
   app.add_option("--delay-ticks", delay_ticks, "injected delay in 0.5 ms ticks, each direction")
       ->check(CLI::Range(0, 2000));
   app.add_option("--sim-config", sim_config, "CassieSim config (hence the model) to simulate");
-  app.add_option("--start", start, "gantry, ground or reference")->check(CLI::IsMember({"gantry", "ground", "reference"}));
+  app.add_option("--start", start, "gantry, ground or reference")
+      ->check(CLI::IsMember({"gantry", "ground", "reference"}));
   app.add_option("--release-after", release_after, "release the gantry after this many simulated seconds (0: never)")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--reference-phase", reference_phase, "start reference: the reference sample to start on")
@@ -115,8 +118,9 @@ int main(int argc, char** argv) {
   app.add_option("--summary", summary,
                  "write the counters and the simulator's ground truth (pelvis, lowest height) to this YAML file "
                  "every print period and at exit");
-  app.add_flag("--realtime-priority", realtime_priority,
-               "run the robot's loop with SCHED_FIFO priority 80 (needs CAP_SYS_NICE; warned and ignored when refused)");
+  app.add_flag(
+      "--realtime-priority", realtime_priority,
+      "run the robot's loop with SCHED_FIFO priority 80 (needs CAP_SYS_NICE; warned and ignored when refused)");
   app.add_flag("--sto-off", sto_off,
                "start with Safe Torque Off engaged (SA switch off, radio channel 8 = -1): zero torque until "
                "SIGUSR1 enables the motors");

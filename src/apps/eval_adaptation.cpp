@@ -20,8 +20,8 @@
 
 #include "cassie_irl/analysis/locomotion_metrics.h"
 #include "cassie_irl/common/cli.h"
-#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
@@ -39,8 +39,9 @@ void emitInterval(YAML::Emitter& y, const std::string& key, const std::vector<do
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Evaluates a policy on held-out terrain maps (stage four): falls, sagittal speed, travel, lateral "
-               "drift, lateral velocity std, flight fraction, every reward term."};
+  CLI::App app{
+      "Evaluates a policy on held-out terrain maps (stage four): falls, sagittal speed, travel, lateral "
+      "drift, lateral velocity std, flight fraction, every reward term."};
   std::string policy_path, env_path = "config/adaptation/base.yaml", terrain, trace_path, out_path;
   int episodes = 10, trace_episodes = 1;
   std::uint64_t first_map = 0, seed = 30000;
@@ -49,10 +50,14 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--env", env_path, "env config (terrain, reward terms, episode length)")->capture_default_str();
   app.add_option("--terrain", terrain, "terrain to evaluate on (overrides the env config's; not 'mixed')");
-  app.add_option("--episodes", episodes, "episodes, each on its own held-out map")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--first-map", first_map, "index of the first evaluation map (episode e: map first + e)")->capture_default_str();
+  app.add_option("--episodes", episodes, "episodes, each on its own held-out map")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--first-map", first_map, "index of the first evaluation map (episode e: map first + e)")
+      ->capture_default_str();
   app.add_option("--seed", seed, "seed of the start phases")->capture_default_str();
-  app.add_option("--flight-force", flight_force, "N: a foot below this vertical force is off the ground")->capture_default_str();
+  app.add_option("--flight-force", flight_force, "N: a foot below this vertical force is off the ground")
+      ->capture_default_str();
   app.add_option("--trace", trace_path, "CSV of every step of the first --trace-episodes episodes");
   app.add_option("--trace-episodes", trace_episodes, "episodes written to the trace")->capture_default_str();
   app.add_option("--out", out_path, "YAML with the per-episode metrics and their summary");
@@ -146,11 +151,10 @@ int main(int argc, char** argv) {
       returns.push_back(ret);
       term_means.push_back(terms);
       std::cout << std::fixed << std::setprecision(3) << "episode " << e << " (map " << first_map + e << ", phase "
-                << phases.back() << "): "
-                << m.length << " steps" << (m.fell ? ", fell" : "") << ", speed " << m.mean_speed << " m/s (walking "
-                << m.mean_speed_walking << "), travel " << m.travel << " m, drift " << m.drift_final << " (max "
-                << m.drift_max << ") m, lateral v std " << m.lateral_velocity_std << " m/s, flight "
-                << m.flight_fraction << ", return " << ret << "\n";
+                << phases.back() << "): " << m.length << " steps" << (m.fell ? ", fell" : "") << ", speed "
+                << m.mean_speed << " m/s (walking " << m.mean_speed_walking << "), travel " << m.travel << " m, drift "
+                << m.drift_final << " (max " << m.drift_max << ") m, lateral v std " << m.lateral_velocity_std
+                << " m/s, flight " << m.flight_fraction << ", return " << ret << "\n";
     }
     if (trace_file) trace_file->commit();
 
@@ -193,11 +197,11 @@ int main(int argc, char** argv) {
       for (std::size_t e = 0; e < metrics.size(); ++e) {
         const auto& m = metrics[e];
         y << YAML::Flow << YAML::BeginMap << YAML::Key << "map_index" << YAML::Value << first_map + e << YAML::Key
-          << "map" << YAML::Value << maps[e] << YAML::Key << "phase" << YAML::Value << phases[e] << YAML::Key << "length"
-          << YAML::Value << m.length << YAML::Key << "fell" << YAML::Value << m.fell << YAML::Key << "mean_speed"
-          << YAML::Value << m.mean_speed << YAML::Key << "mean_speed_walking" << YAML::Value << m.mean_speed_walking
-          << YAML::Key << "travel" << YAML::Value << m.travel << YAML::Key << "drift_final" << YAML::Value
-          << m.drift_final << YAML::Key << "drift_max" << YAML::Value << m.drift_max << YAML::Key
+          << "map" << YAML::Value << maps[e] << YAML::Key << "phase" << YAML::Value << phases[e] << YAML::Key
+          << "length" << YAML::Value << m.length << YAML::Key << "fell" << YAML::Value << m.fell << YAML::Key
+          << "mean_speed" << YAML::Value << m.mean_speed << YAML::Key << "mean_speed_walking" << YAML::Value
+          << m.mean_speed_walking << YAML::Key << "travel" << YAML::Value << m.travel << YAML::Key << "drift_final"
+          << YAML::Value << m.drift_final << YAML::Key << "drift_max" << YAML::Value << m.drift_max << YAML::Key
           << "lateral_velocity_std" << YAML::Value << m.lateral_velocity_std << YAML::Key << "flight_fraction"
           << YAML::Value << m.flight_fraction << YAML::Key << "return" << YAML::Value << returns[e] << YAML::Key
           << "r_imitation" << YAML::Value << term_means[e][0] << YAML::Key << "r_hand" << YAML::Value

@@ -51,9 +51,10 @@ Eigen::Vector3d vec(const sim::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Runs the shipped expert walking with the contact-aided invariant EKF fed at 2 kHz with the "
-               "simulated IMU and encoders, and prints its errors against the simulator's ground truth.",
-               "eval_estimator"};
+  CLI::App app{
+      "Runs the shipped expert walking with the contact-aided invariant EKF fed at 2 kHz with the "
+      "simulated IMU and encoders, and prints its errors against the simulator's ground truth.",
+      "eval_estimator"};
   app.footer("Exit status: 0 done, 1 usage or configuration error, 2 the robot fell or the filter was unhealthy.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   double seconds = 60.0;
@@ -122,7 +123,8 @@ int main(int argc, char** argv) {
       const estimation::Estimate& e = ekf.update(estimation::inputFromSnapshot(truth, dt));
       if (!e.healthy) ++unhealthy;
       const Eigen::Quaterniond qt = quat(truth.pelvis_orientation);
-      const Eigen::Vector3d zt = qt.toRotationMatrix().transpose().col(2), ze = e.orientation.toRotationMatrix().transpose().col(2);
+      const Eigen::Vector3d zt = qt.toRotationMatrix().transpose().col(2),
+                            ze = e.orientation.toRotationMatrix().transpose().col(2);
       const double tilt_deg = std::acos(std::clamp(zt.dot(ze), -1.0, 1.0)) * 180.0 / M_PI;
       const double yaw_deg = std::remainder(yawOf(e.orientation) - yawOf(qt), 2.0 * M_PI) * 180.0 / M_PI;
       const Eigen::Vector3d ev = e.linear_velocity - vec(truth.pelvis_linear_velocity);
@@ -144,8 +146,7 @@ int main(int argc, char** argv) {
               << truth.pelvis_linear_velocity[1] << "," << truth.pelvis_linear_velocity[2] << "," << ep.x() << ","
               << ep.y() << "," << ep.z() << "," << ev.x() << "," << ev.y() << "," << ev.z() << "," << tilt_deg << ","
               << yaw_deg << "," << truth.foot_wrench[0][2] << "," << truth.foot_wrench[1][2] << ","
-              << e.contact_force[0] << "," << e.contact_force[1] << "," << e.contact[0] << "," << e.contact[1]
-              << "\n";
+              << e.contact_force[0] << "," << e.contact_force[1] << "," << e.contact[0] << "," << e.contact[1] << "\n";
       }
       if (truth.pelvis_position[2] < ec.min_height) {
         fell = true;
@@ -173,13 +174,13 @@ int main(int argc, char** argv) {
               << "  unhealthy ticks: " << unhealthy << "\n";
     if (!out_path.empty()) {
       std::ofstream out(out_path);
-      out << std::setprecision(6) << "seconds: " << k * dt << "\nnoise: " << noise << "\nclosed_loop: "
-          << (closed_loop ? "true" : "false") << "\nfell: " << (fell ? "true" : "false") << "\nwalked_m: " << walked
-          << "\ntilt_rms_deg: " << tilt.rms() << "\ntilt_max_deg: " << tilt.max << "\nyaw_rms_deg: " << yaw.rms()
-          << "\nyaw_max_deg: " << yaw.max << "\nvelocity_rms_mps: [" << vx.rms() << ", " << vy.rms() << ", "
-          << vz.rms() << "]\nheight_rms_m: " << height.rms() << "\nheight_max_m: " << height.max
-          << "\ndrift_m: " << drift << "\ndrift_10s_m: " << drift_10 << "\ncontact_agreement_pct: " << agreement
-          << "\nunhealthy_ticks: " << unhealthy << "\n";
+      out << std::setprecision(6) << "seconds: " << k * dt << "\nnoise: " << noise
+          << "\nclosed_loop: " << (closed_loop ? "true" : "false") << "\nfell: " << (fell ? "true" : "false")
+          << "\nwalked_m: " << walked << "\ntilt_rms_deg: " << tilt.rms() << "\ntilt_max_deg: " << tilt.max
+          << "\nyaw_rms_deg: " << yaw.rms() << "\nyaw_max_deg: " << yaw.max << "\nvelocity_rms_mps: [" << vx.rms()
+          << ", " << vy.rms() << ", " << vz.rms() << "]\nheight_rms_m: " << height.rms()
+          << "\nheight_max_m: " << height.max << "\ndrift_m: " << drift << "\ndrift_10s_m: " << drift_10
+          << "\ncontact_agreement_pct: " << agreement << "\nunhealthy_ticks: " << unhealthy << "\n";
     }
     return fell || unhealthy > 0 ? 2 : 0;
   } catch (const std::exception& ex) {

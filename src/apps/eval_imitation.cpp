@@ -20,12 +20,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <optional>
 #include <numeric>
+#include <optional>
 
 #include "cassie_irl/common/cli.h"
-#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/env/rollout.h"
@@ -34,16 +34,19 @@ using namespace cassie_irl;
 
 namespace {
 
-double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Evaluates a deterministic imitation policy (a cassie_irl_mlp_v1 file with action_scale, as train_sac "
-               "exports it) on the stage-1 imitation MDP and checks it against the expert's bar: every episode runs "
-               "its full length without a fall, mean per-step r_I >= 0.75 x (c1+c2+c3), forward CoM speed within "
-               "20 % of the reference gait's.",
-               "eval_imitation"};
+  CLI::App app{
+      "Evaluates a deterministic imitation policy (a cassie_irl_mlp_v1 file with action_scale, as train_sac "
+      "exports it) on the stage-1 imitation MDP and checks it against the expert's bar: every episode runs "
+      "its full length without a fall, mean per-step r_I >= 0.75 x (c1+c2+c3), forward CoM speed within "
+      "20 % of the reference gait's.",
+      "eval_imitation"};
   app.footer("Exit status: 0 the bar is met, 1 usage or configuration error, 2 the bar is missed.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   std::string policy_path, env_path = "config/imitation.yaml", trace_path, out_path;
@@ -60,8 +63,9 @@ int main(int argc, char** argv) {
   app.add_option("--sim-model", sim_model,
                  "a Cassie robot MJCF to evaluate on instead of the sim config's model (with --model-map: a model "
                  "the project did not write)");
-  app.add_option("--model-map", model_map,
-                 "name map of --sim-model's model (model/model_adapter.h; e.g. config/models/menagerie_cassie_map.yaml)");
+  app.add_option(
+      "--model-map", model_map,
+      "name map of --sim-model's model (model/model_adapter.h; e.g. config/models/menagerie_cassie_map.yaml)");
   if (const auto status = parseCommandLine(app, argc, argv, "eval_imitation")) return *status;
   try {
     if (episodes < 1) throw ConfigError("--episodes must be >= 1");
@@ -109,10 +113,10 @@ int main(int argc, char** argv) {
               << "," << s.com_position[0] << "," << s.com_velocity[0] << "\n";
       });
       eps.push_back(ep);
-      std::cout << std::fixed << std::setprecision(3) << "episode " << e << ": " << ep.length << " steps, "
-                << ep.ended << ", return " << ep.r_i << ", mean r_I " << ep.meanReward() << " (joint "
-                << ep.joint / ep.length << ", com " << ep.com / ep.length << ", orient " << ep.orient / ep.length
-                << "), speed " << ep.speed << " m/s\n";
+      std::cout << std::fixed << std::setprecision(3) << "episode " << e << ": " << ep.length << " steps, " << ep.ended
+                << ", return " << ep.r_i << ", mean r_I " << ep.meanReward() << " (joint " << ep.joint / ep.length
+                << ", com " << ep.com / ep.length << ", orient " << ep.orient / ep.length << "), speed " << ep.speed
+                << " m/s\n";
     }
 
     std::vector<double> rets, per_step, speeds, lengths;
@@ -132,22 +136,22 @@ int main(int argc, char** argv) {
               << ec.episode_steps << " steps: falls " << falls << (ok_falls ? " (ok)" : " (bar: 0)")
               << "; mean per-step r_I " << mean_r << " of " << r_max << " (bar " << 0.75 * r_max
               << (ok_reward ? ", ok)" : ", missed)") << "; mean episodic r_I " << mean(rets) << "; forward speed "
-              << mean_speed << " m/s vs reference " << ref_speed << " (bar +-20 %"
-              << (ok_speed ? ", ok)" : ", missed)") << "; mean length " << mean(lengths) << "\n";
+              << mean_speed << " m/s vs reference " << ref_speed << " (bar +-20 %" << (ok_speed ? ", ok)" : ", missed)")
+              << "; mean length " << mean(lengths) << "\n";
     const bool pass = ok_falls && ok_reward && ok_speed;
     if (trace_file) trace_file->commit();
-    std::cout << "[eval_imitation] verdict: " << (pass ? "meets the expert bar" : "does NOT meet the expert bar") << "\n";
+    std::cout << "[eval_imitation] verdict: " << (pass ? "meets the expert bar" : "does NOT meet the expert bar")
+              << "\n";
     if (!out_path.empty()) {
       YAML::Emitter y;
-      y << YAML::BeginMap << YAML::Key << "policy" << YAML::Value << policy_path << YAML::Key << "env"
-        << YAML::Value << env_path << YAML::Key << "model" << YAML::Value << ec.sim.model_path << YAML::Key
-        << "model_map" << YAML::Value << ec.sim.model_map << YAML::Key << "episodes" << YAML::Value << episodes << YAML::Key << "seed"
+      y << YAML::BeginMap << YAML::Key << "policy" << YAML::Value << policy_path << YAML::Key << "env" << YAML::Value
+        << env_path << YAML::Key << "model" << YAML::Value << ec.sim.model_path << YAML::Key << "model_map"
+        << YAML::Value << ec.sim.model_map << YAML::Key << "episodes" << YAML::Value << episodes << YAML::Key << "seed"
         << YAML::Value << seed << YAML::Key << "falls" << YAML::Value << falls << YAML::Key << "mean_length"
-        << YAML::Value << mean(lengths) << YAML::Key << "mean_episodic_return" << YAML::Value << mean(rets)
-        << YAML::Key << "mean_step_reward" << YAML::Value << mean_r << YAML::Key << "reward_bar" << YAML::Value
-        << 0.75 * r_max << YAML::Key << "forward_speed" << YAML::Value << mean_speed << YAML::Key
-        << "reference_speed" << YAML::Value << ref_speed << YAML::Key << "meets_bar" << YAML::Value << pass
-        << YAML::EndMap;
+        << YAML::Value << mean(lengths) << YAML::Key << "mean_episodic_return" << YAML::Value << mean(rets) << YAML::Key
+        << "mean_step_reward" << YAML::Value << mean_r << YAML::Key << "reward_bar" << YAML::Value << 0.75 * r_max
+        << YAML::Key << "forward_speed" << YAML::Value << mean_speed << YAML::Key << "reference_speed" << YAML::Value
+        << ref_speed << YAML::Key << "meets_bar" << YAML::Value << pass << YAML::EndMap;
       writeFileAtomic(out_path, std::string(y.c_str()) + "\n");
     }
     return pass ? 0 : 2;

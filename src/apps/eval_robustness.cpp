@@ -109,10 +109,11 @@ std::string levelKey(const env::ImitationEnvConfig& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Robustness sweep of a deterministic imitation policy: fall rate, episode length, per-step r_I, speed "
-               "and lateral drift under each named perturbation of a plan at each of its levels, the envelope "
-               "without falls, and the plan's aim.",
-               "eval_robustness"};
+  CLI::App app{
+      "Robustness sweep of a deterministic imitation policy: fall rate, episode length, per-step r_I, speed "
+      "and lateral drift under each named perturbation of a plan at each of its levels, the envelope "
+      "without falls, and the plan's aim.",
+      "eval_robustness"};
   app.footer("Exit status: 0 done and the aim met (or none), 1 usage or configuration error, 2 the aim is missed.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   std::string policy_path, env_path = "config/imitation.yaml", plan_path = "config/robustness/sweep.yaml", out_dir;
@@ -195,8 +196,10 @@ int main(int argc, char** argv) {
     std::vector<std::size_t> todo;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       const auto hit = cache.find(jobs[i].key);
-      if (hit != cache.end() && static_cast<int>(hit->second.size()) == plan.episodes) outcome[i] = hit->second;
-      else todo.push_back(i);
+      if (hit != cache.end() && static_cast<int>(hit->second.size()) == plan.episodes)
+        outcome[i] = hit->second;
+      else
+        todo.push_back(i);
     }
     if (todo.size() < jobs.size()) {
       std::cout << "[eval_robustness] " << jobs.size() - todo.size() << " levels from " << cache_path
@@ -249,8 +252,8 @@ int main(int argc, char** argv) {
 
     std::vector<env::RobustnessResult> results;
     for (std::size_t i = 0; i < level_job.size(); ++i) {
-      results.push_back(env::summariseLevel(plan.sweeps[level_job[i].first].name, level_value[i],
-                                            outcome[level_job[i].second]));
+      results.push_back(
+          env::summariseLevel(plan.sweeps[level_job[i].first].name, level_value[i], outcome[level_job[i].second]));
     }
 
     std::ostringstream csv;
@@ -267,7 +270,8 @@ int main(int argc, char** argv) {
     std::cout << std::fixed;
     for (const env::RobustnessSweep& s : plan.sweeps) {
       const std::string what = s.terrain.empty() ? s.parameter : "terrain " + s.terrain;
-      std::cout << "\n" << s.name << " (" << what << ", " << s.unit() << ")\n"
+      std::cout << "\n"
+                << s.name << " (" << what << ", " << s.unit() << ")\n"
                 << "  level      falls  length  r_I/step  speed  drift\n";
       y << YAML::BeginMap << YAML::Key << "name" << YAML::Value << s.name << YAML::Key
         << (s.terrain.empty() ? "parameter" : "terrain") << YAML::Value << (s.terrain.empty() ? s.parameter : s.terrain)
@@ -280,8 +284,8 @@ int main(int argc, char** argv) {
         if (r.sweep != s.name) continue;
         std::cout << "  " << std::setw(9) << std::setprecision(3) << r.level << "  " << std::setw(2) << r.falls << "/"
                   << r.episodes << "  " << std::setw(6) << std::setprecision(1) << r.mean_length << "  "
-                  << std::setprecision(3) << std::setw(8) << r.mean_step_r_i << "  " << std::setw(5) << r.speed
-                  << "  " << std::setw(5) << r.lateral_drift << "\n";
+                  << std::setprecision(3) << std::setw(8) << r.mean_step_r_i << "  " << std::setw(5) << r.speed << "  "
+                  << std::setw(5) << r.lateral_drift << "\n";
         csv << s.name << "," << what << "," << s.unit() << "," << r.level << "," << r.episodes << "," << r.falls << ","
             << r.fallRate() << "," << r.mean_length << "," << r.mean_step_r_i << "," << r.speed << ","
             << r.lateral_drift << "\n";
@@ -329,7 +333,10 @@ int main(int argc, char** argv) {
     writeFileAtomic(out_dir + "/robustness.csv", csv.str());
     writeFileAtomic(out_dir + "/robustness.yaml", std::string(y.c_str()) + "\n");
     std::cout << "\n[eval_robustness] " << std::setprecision(0) << wall << " s; wrote " << out_dir
-              << "/robustness.csv and robustness.yaml" << (plan.aim.empty() ? "" : aim_met ? "; aim met" : "; aim MISSED")
+              << "/robustness.csv and robustness.yaml"
+              << (plan.aim.empty() ? ""
+                  : aim_met        ? "; aim met"
+                                   : "; aim MISSED")
               << "\n";
     return aim_met ? 0 : 2;
   } catch (const std::exception& e) {

@@ -21,20 +21,20 @@ using namespace cassie_irl;
 
 int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
-  std::vector<rl::PendulumIrlSetting> settings = {
-      {"average, lr 3e-5, reward every 10", true, 3e-5, false, 10},
-      {"discounted 0.99, lr 3e-5, every 10", false, 3e-5, false, 10},
-      {"average, lr 3e-4, reward every 10", true, 3e-4, false, 10},
-      {"average, state-only, lr 3e-5, every 10", true, 3e-5, true, 10},
-      {"average, lr 3e-5, reward every update", true, 3e-5, false, 1},
-      {"discounted, lr 3e-5, every update", false, 3e-5, false, 1}};
-  CLI::App app{"Ground-truth validation of IPMD on the pendulum (its true reward known), several settings in one run "
-               "(rl/pendulum_irl.h): average-reward vs the discounted (gamma 0.99) MaxEnt-IRL criterion, reward "
-               "learning rates, reward update frequency, a state-only reward. Per setting: the IRL agent's true "
-               "return (mean of its last three evaluations) as a share of the way from random to expert, and the "
-               "Pearson correlation of r_theta with the true reward over expert + agent state-actions and over "
-               "state-actions drawn uniformly from the task's box.",
-               "ipmd_pendulum"};
+  std::vector<rl::PendulumIrlSetting> settings = {{"average, lr 3e-5, reward every 10", true, 3e-5, false, 10},
+                                                  {"discounted 0.99, lr 3e-5, every 10", false, 3e-5, false, 10},
+                                                  {"average, lr 3e-4, reward every 10", true, 3e-4, false, 10},
+                                                  {"average, state-only, lr 3e-5, every 10", true, 3e-5, true, 10},
+                                                  {"average, lr 3e-5, reward every update", true, 3e-5, false, 1},
+                                                  {"discounted, lr 3e-5, every update", false, 3e-5, false, 1}};
+  CLI::App app{
+      "Ground-truth validation of IPMD on the pendulum (its true reward known), several settings in one run "
+      "(rl/pendulum_irl.h): average-reward vs the discounted (gamma 0.99) MaxEnt-IRL criterion, reward "
+      "learning rates, reward update frequency, a state-only reward. Per setting: the IRL agent's true "
+      "return (mean of its last three evaluations) as a share of the way from random to expert, and the "
+      "Pearson correlation of r_theta with the true reward over expert + agent state-actions and over "
+      "state-actions drawn uniformly from the task's box.",
+      "ipmd_pendulum"};
   app.footer("Exit status: 0 success, 1 usage or configuration error.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   long steps = 30000, expert_steps = 12000;
@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
     std::cout << std::fixed << std::setprecision(1) << "ipmd_pendulum: expert (SAC, " << expert_steps << " steps) "
               << expert.expert_return << ", random " << expert.random_return << " on the same 10 episodes; "
               << expert.demonstrations->size() << " demonstration transitions; IPMD " << steps << " steps per setting\n"
-              << "  setting                               | IRL return | of the way | Pearson expert+agent | Pearson box | wall s | evaluations\n";
+              << "  setting                               | IRL return | of the way | Pearson expert+agent | Pearson "
+                 "box | wall s | evaluations\n";
     if (only >= 0) settings = {settings.at(only)};
     for (const rl::PendulumIrlSetting& s : settings) {
       const rl::PendulumIrlResult r = rl::runPendulumIrl(expert, s, steps, seed);

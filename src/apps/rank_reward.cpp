@@ -18,8 +18,8 @@
 #include <random>
 
 #include "cassie_irl/common/cli.h"
-#include "cassie_irl/common/files.h"
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/files.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/reward_model.h"
@@ -38,13 +38,15 @@ struct Score {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Does a learned reward rank the expert above worse behaviour? Runs the imitation MDP with three kinds "
-               "of agent and reports the mean r_theta per transition (and the true r_I) of each: expert (the given "
-               "policy, deterministic), random (uniform actions in [-1, 1]), falling (delta-a = 0, the reference "
-               "played open loop; falls within ~35 steps).",
-               "rank_reward"};
-  app.footer("Exit status: 0 the expert's mean r_theta is above both others, 1 usage or configuration error, 2 it "
-             "is not.");
+  CLI::App app{
+      "Does a learned reward rank the expert above worse behaviour? Runs the imitation MDP with three kinds "
+      "of agent and reports the mean r_theta per transition (and the true r_I) of each: expert (the given "
+      "policy, deterministic), random (uniform actions in [-1, 1]), falling (delta-a = 0, the reference "
+      "played open loop; falls within ~35 steps).",
+      "rank_reward"};
+  app.footer(
+      "Exit status: 0 the expert's mean r_theta is above both others, 1 usage or configuration error, 2 it "
+      "is not.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   std::string reward_path, policy_path, env_path = "config/imitation.yaml", out_path;
   int episodes = 10;
@@ -102,9 +104,9 @@ int main(int argc, char** argv) {
       s.r_theta /= s.transitions;
       s.r_i /= s.transitions;
       s.length /= episodes;
-      std::cout << std::fixed << std::setprecision(4) << "  " << std::setw(8) << kind << ": mean r_theta "
-                << s.r_theta << " per transition, mean r_I " << s.r_i << ", " << s.length << " steps per episode ("
-                << s.transitions << " transitions)\n";
+      std::cout << std::fixed << std::setprecision(4) << "  " << std::setw(8) << kind << ": mean r_theta " << s.r_theta
+                << " per transition, mean r_I " << s.r_i << ", " << s.length << " steps per episode (" << s.transitions
+                << " transitions)\n";
       return s;
     };
     std::cout << "[rank_reward] " << reward_path << " (version " << reward.version() << "), " << episodes
@@ -117,11 +119,11 @@ int main(int argc, char** argv) {
       YAML::Emitter y;
       y << YAML::BeginMap << YAML::Key << "reward" << YAML::Value << reward_path << YAML::Key << "expert_policy"
         << YAML::Value << policy_path << YAML::Key << "episodes" << YAML::Value << episodes;
-      for (const auto& [name, sc] : {std::make_pair("expert", expert), std::make_pair("random", random),
-                                     std::make_pair("falling", falling)}) {
+      for (const auto& [name, sc] :
+           {std::make_pair("expert", expert), std::make_pair("random", random), std::make_pair("falling", falling)}) {
         y << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mean_r_theta"
-          << YAML::Value << sc.r_theta << YAML::Key << "mean_r_I" << YAML::Value << sc.r_i << YAML::Key
-          << "mean_length" << YAML::Value << sc.length << YAML::EndMap;
+          << YAML::Value << sc.r_theta << YAML::Key << "mean_r_I" << YAML::Value << sc.r_i << YAML::Key << "mean_length"
+          << YAML::Value << sc.length << YAML::EndMap;
       }
       y << YAML::Key << "expert_ranked_first" << YAML::Value << ranks << YAML::EndMap;
       writeFileAtomic(out_path, std::string(y.c_str()) + "\n");

@@ -33,11 +33,13 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { interrupted = true; });
   std::signal(SIGTERM, [](int) { interrupted = true; });
   reportFileSizeLimitAsError();
-  CLI::App app{"Stage two on Cassie without ROS: IPMD from demonstration transitions saved by `read_demonstrations "
-               "BAG --out FILE` (the ipmd_trainer node reads the bag itself).",
-               "train_ipmd"};
-  app.footer("Exit status: 0 success, 1 usage, configuration or write error (a full disk: the checkpoints are kept). "
-             "Ctrl-C or SIGTERM ends the run with a checkpoint (rerun the same command to resume) and exits 0.");
+  CLI::App app{
+      "Stage two on Cassie without ROS: IPMD from demonstration transitions saved by `read_demonstrations "
+      "BAG --out FILE` (the ipmd_trainer node reads the bag itself).",
+      "train_ipmd"};
+  app.footer(
+      "Exit status: 0 success, 1 usage, configuration or write error (a full disk: the checkpoints are kept). "
+      "Ctrl-C or SIGTERM ends the run with a checkpoint (rerun the same command to resume) and exits 0.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   std::string config_path, demos, out_dir;
   long steps = 0;
@@ -47,8 +49,9 @@ int main(int argc, char** argv) {
                  "required: demonstration transitions (write them with read_demonstrations BAG --out FILE)");
   CLI::Option* out_opt = app.add_option("--out", out_dir, "out folder (default: the config's learner out_dir)");
   CLI::Option* steps_opt =
-      app.add_option("--steps", steps, "environment transitions in all, resumed ones included (default: the config's "
-                                       "learner total_steps)");
+      app.add_option("--steps", steps,
+                     "environment transitions in all, resumed ones included (default: the config's "
+                     "learner total_steps)");
   app.add_flag("--restart,--no-resume", restart,
                "start afresh: remove the out folder's run (metrics, checkpoints) first; without it a run there is "
                "resumed");
@@ -59,12 +62,14 @@ int main(int argc, char** argv) {
     if (steps_opt->count()) c.learner.total_steps = steps;
     if (restart) c.learner.restart = true;
     c.learner.stop_requested = [] { return interrupted.load(); };
-    if (demos.empty()) throw ConfigError("--demos FILE is required (write one with read_demonstrations BAG --out FILE)");
+    if (demos.empty())
+      throw ConfigError("--demos FILE is required (write one with read_demonstrations BAG --out FILE)");
     const rl::ReplayBuffer buffer = rl::ReplayBuffer::fromFile(demos);
-    const rl::ImitationIrlResult r = rl::trainImitationIrl(c, buffer, commandLine(argc, argv), [](const rl::IrlCheckpoint& k) {
-      std::cerr << "\n[train_ipmd] weights version " << k.version << " at " << k.steps << " samples: " << k.reward_file
-                << ", " << k.policy_file << "\n";
-    });
+    const rl::ImitationIrlResult r =
+        rl::trainImitationIrl(c, buffer, commandLine(argc, argv), [](const rl::IrlCheckpoint& k) {
+          std::cerr << "\n[train_ipmd] weights version " << k.version << " at " << k.steps
+                    << " samples: " << k.reward_file << ", " << k.policy_file << "\n";
+        });
     std::cout << "[train_ipmd] done: " << r.train.steps << " samples, " << r.train.total_wall_seconds
               << " s in all; IRL agent on the true r_I (10 episodes): return " << r.final_eval.mean_return << " +- "
               << r.final_eval.std_return << ", length " << r.final_eval.mean_length << "\n";

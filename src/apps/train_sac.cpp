@@ -15,9 +15,9 @@
 // A full disk or a file-size limit stops it with the path and exit status 1, the checkpoints kept.
 #include <malloc.h>
 
+#include <yaml-cpp/yaml.h>
 #include <atomic>
 #include <csignal>
-#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -40,7 +40,6 @@ namespace {
 std::atomic<bool> interrupted{false};  // Ctrl-C: end the run with a checkpoint
 }  // namespace
 
-
 int main(int argc, char** argv) {
   // glibc returns big blocks to the OS between updates otherwise (measured 2x slower steps)
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
@@ -48,14 +47,16 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { interrupted = true; });
   std::signal(SIGTERM, [](int) { interrupted = true; });
   reportFileSizeLimitAsError();
-  CLI::App app{"Trains a SAC agent on the pendulum or on the stage-1 Cassie imitation MDP, in process. The config "
-               "names the task (env: pendulum | imitation), the number of environments and worker threads, and holds "
-               "`sac:` and `learner:` sections. The out folder gets metrics.csv, checkpoints/<step>/ for resuming (the "
-               "newest two generations), policy.pt, policy_mlp.yaml and provenance.yaml (config, command, commit, "
-               "samples, seed, wall time, final evaluation). A folder holding a run is resumed, never overwritten.",
-               "train_sac"};
-  app.footer("Exit status: 0 success, 1 usage, configuration or write error (a full disk: the checkpoints are kept). "
-             "Ctrl-C or SIGTERM ends the run with a checkpoint (rerun the same command to resume) and exits 0.");
+  CLI::App app{
+      "Trains a SAC agent on the pendulum or on the stage-1 Cassie imitation MDP, in process. The config "
+      "names the task (env: pendulum | imitation), the number of environments and worker threads, and holds "
+      "`sac:` and `learner:` sections. The out folder gets metrics.csv, checkpoints/<step>/ for resuming (the "
+      "newest two generations), policy.pt, policy_mlp.yaml and provenance.yaml (config, command, commit, "
+      "samples, seed, wall time, final evaluation). A folder holding a run is resumed, never overwritten.",
+      "train_sac"};
+  app.footer(
+      "Exit status: 0 success, 1 usage, configuration or write error (a full disk: the checkpoints are kept). "
+      "Ctrl-C or SIGTERM ends the run with a checkpoint (rerun the same command to resume) and exits 0.");
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated option: the last wins
   std::string config_path, out_dir, env_config_override;
   long steps = 0;
@@ -63,19 +64,22 @@ int main(int argc, char** argv) {
   bool restart = false;
   app.add_option("config", config_path, "training config (config/sac_imitation.yaml, config/sac_pendulum.yaml)")
       ->required();
-  CLI::Option* out_opt = app.add_option("--out", out_dir, "out folder (default: the config's learner out_dir, else "
-                                                          "results/sac)");
+  CLI::Option* out_opt = app.add_option("--out", out_dir,
+                                        "out folder (default: the config's learner out_dir, else "
+                                        "results/sac)");
   CLI::Option* steps_opt =
-      app.add_option("--steps", steps, "environment transitions in all, resumed ones included (default: the config's "
-                                       "learner total_steps)");
+      app.add_option("--steps", steps,
+                     "environment transitions in all, resumed ones included (default: the config's "
+                     "learner total_steps)");
   app.add_flag("--restart,--no-resume", restart,
                "start afresh: remove the out folder's run (metrics, checkpoints) first; without it a run there is "
                "resumed");
   app.add_option("--env,--env-config", env_config_override,
                  "imitation env config, replacing the config's env_config (default: the config's, else "
                  "config/imitation.yaml)");
-  CLI::Option* seed_opt = app.add_option("--seed", seed, "the learner's and SAC's seed; environment i gets seed + i "
-                                                         "(default: the config's)");
+  CLI::Option* seed_opt = app.add_option("--seed", seed,
+                                         "the learner's and SAC's seed; environment i gets seed + i "
+                                         "(default: the config's)");
   if (const auto status = parseCommandLine(app, argc, argv, "train_sac")) return *status;
   try {
     const std::string command = commandLine(argc, argv);
@@ -102,7 +106,9 @@ int main(int argc, char** argv) {
     std::unique_ptr<env::Env> eval_env;
     std::string reward_description = task;
     if (task == "pendulum") {
-      for (int i = 0; i < num_envs; ++i) envs.push_back(std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, lc.seed + i}));
+      for (int i = 0; i < num_envs; ++i)
+        envs.push_back(
+            std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, lc.seed + i}));
       eval_env = std::make_unique<env::PendulumEnv>(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 10000 + lc.seed});
     } else if (task == "imitation") {
       std::string env_cfg = "config/imitation.yaml";
@@ -118,7 +124,7 @@ int main(int argc, char** argv) {
       }
       env::ImitationEnvConfig c = ec;
       c.seed = 10000 + lc.seed;
-      c.evaluation_maps = true;  // held-out maps: never one of the training stream's
+      c.evaluation_maps = true;    // held-out maps: never one of the training stream's
       c.first_eval_map = 1000000;  // and not eval_adaptation's first maps either
       auto e = std::make_unique<env::ImitationEnv>(c, reference);
       reward_description = e->rewardSum().describe();
@@ -129,8 +135,8 @@ int main(int argc, char** argv) {
     env::VecEnv vec(std::move(envs), threads);
     rl::VecEnvSource source(vec);
     rl::Sac sac(source.obsDim(), source.actDim(), sc);
-    std::cout << "[train_sac] " << task << ": " << num_envs << " envs on " << threads << " threads, "
-              << lc.total_steps << " steps -> " << lc.out_dir << "\n";
+    std::cout << "[train_sac] " << task << ": " << num_envs << " envs on " << threads << " threads, " << lc.total_steps
+              << " steps -> " << lc.out_dir << "\n";
     const rl::TrainResult r = rl::Learner(source, sac, lc).run([&](rl::Sac& s) {
       return rl::evaluatePolicy(s, *eval_env, lc.eval_episodes);
     });

@@ -62,8 +62,8 @@ CheckpointStore::Generation CheckpointStore::write(long step,
     for (const std::string& f : files) {
       std::uint64_t size = 0;
       const std::uint32_t crc = crc32OfFile(tmp + "/" + f, &size);
-      y << YAML::Key << f << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "size" << YAML::Value
-        << size << YAML::Key << "crc32" << YAML::Value << crc << YAML::EndMap;
+      y << YAML::Key << f << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "size" << YAML::Value << size
+        << YAML::Key << "crc32" << YAML::Value << crc << YAML::EndMap;
     }
     y << YAML::EndMap << YAML::EndMap;
     writeFileAtomic(tmp + "/" + kManifest, std::string(y.c_str()) + "\n");

@@ -15,10 +15,14 @@ namespace {
 
 std::string cause(int err) {
   std::string s = std::strerror(err);
-  if (err == ENOSPC) s += " (the disk is full: free space or choose another folder)";
-  else if (err == EFBIG) s += " (a file-size limit, ulimit -f, stops it: raise the limit)";
-  else if (err == EACCES || err == EROFS || err == EPERM) s += " (the folder is not writable: choose another)";
-  else if (err == ENOENT) s += " (the folder does not exist: create it first)";
+  if (err == ENOSPC)
+    s += " (the disk is full: free space or choose another folder)";
+  else if (err == EFBIG)
+    s += " (a file-size limit, ulimit -f, stops it: raise the limit)";
+  else if (err == EACCES || err == EROFS || err == EPERM)
+    s += " (the folder is not writable: choose another)";
+  else if (err == ENOENT)
+    s += " (the folder does not exist: create it first)";
   return s;
 }
 

@@ -84,22 +84,22 @@ int nonZeros(const T* x, int n, int* idx, T* val) {
 
 }  // namespace
 
-MlpNetwork::MlpNetwork(std::vector<Layer> layers, Eigen::VectorXd input_mean,
-                       Eigen::VectorXd input_std, Precision precision)
-    : layers_(std::move(layers)), input_mean_(std::move(input_mean)),
-      input_std_(std::move(input_std)), precision_(precision) {
+MlpNetwork::MlpNetwork(std::vector<Layer> layers, Eigen::VectorXd input_mean, Eigen::VectorXd input_std,
+                       Precision precision)
+    : layers_(std::move(layers)),
+      input_mean_(std::move(input_mean)),
+      input_std_(std::move(input_std)),
+      precision_(precision) {
   if (layers_.empty()) throw InvalidArgument("an MLP needs at least one layer");
   for (std::size_t i = 0; i < layers_.size(); ++i) {
     const Layer& l = layers_[i];
     if (l.bias.size() != l.weights.rows()) {
-      throw InvalidArgument("layer " + std::to_string(i) + ": bias has " +
-                            std::to_string(l.bias.size()) + " entries, weights have " +
-                            std::to_string(l.weights.rows()) + " rows");
+      throw InvalidArgument("layer " + std::to_string(i) + ": bias has " + std::to_string(l.bias.size()) +
+                            " entries, weights have " + std::to_string(l.weights.rows()) + " rows");
     }
     if (i > 0 && l.weights.cols() != layers_[i - 1].weights.rows()) {
-      throw InvalidArgument("layer " + std::to_string(i) + " takes " +
-                            std::to_string(l.weights.cols()) + " inputs but layer " +
-                            std::to_string(i - 1) + " gives " +
+      throw InvalidArgument("layer " + std::to_string(i) + " takes " + std::to_string(l.weights.cols()) +
+                            " inputs but layer " + std::to_string(i - 1) + " gives " +
                             std::to_string(layers_[i - 1].weights.rows()));
     }
     if (!l.weights.allFinite() || !l.bias.allFinite()) {
@@ -185,9 +185,14 @@ void MlpNetwork::evaluateDouble(const Eigen::VectorXd& in, Eigen::VectorXd& out)
     }
     y += l.bias;
     switch (l.activation) {
-      case Activation::kTanh: y = y.array().tanh().matrix(); break;
-      case Activation::kRelu: y = y.cwiseMax(0.0); break;
-      case Activation::kLinear: break;
+      case Activation::kTanh:
+        y = y.array().tanh().matrix();
+        break;
+      case Activation::kRelu:
+        y = y.cwiseMax(0.0);
+        break;
+      case Activation::kLinear:
+        break;
     }
     x = &y;
   }
@@ -223,9 +228,15 @@ void MlpNetwork::evaluateFloat(const Eigen::VectorXd& in, Eigen::VectorXd& out) 
     const double* b = first_bias_.data() + r0;
     double* y = first_out_.data() + r0;
     switch (h) {
-      case 16: mixedPanel<16>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y); break;
-      case 8: mixedPanel<8>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y); break;
-      default: mixedPanel<4>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y); break;
+      case 16:
+        mixedPanel<16>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y);
+        break;
+      case 8:
+        mixedPanel<8>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y);
+        break;
+      default:
+        mixedPanel<4>(w, nz_index_.data(), nz_value_d_.data(), nnz, b, y);
+        break;
     }
     r0 += h;
   }
@@ -262,10 +273,18 @@ void MlpNetwork::evaluateFloat(const Eigen::VectorXd& in, Eigen::VectorXd& out) 
       const float* w = l.weights.data() + static_cast<std::size_t>(r0) * l.cols;
       const float* b = l.bias.data() + r0;
       switch (h) {
-        case 32: floatPanel<32>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0); break;
-        case 16: floatPanel<16>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0); break;
-        case 8: floatPanel<8>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0); break;
-        default: floatPanel<4>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0); break;
+        case 32:
+          floatPanel<32>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0);
+          break;
+        case 16:
+          floatPanel<16>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0);
+          break;
+        case 8:
+          floatPanel<8>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0);
+          break;
+        default:
+          floatPanel<4>(w, nz_index_.data(), nz_value_f_.data(), nnz, b, y + r0);
+          break;
       }
       r0 += h;
     }
@@ -295,8 +314,7 @@ Eigen::VectorXd readVector(const YAML::Node& n, const std::string& file, const s
     try {
       v[static_cast<Eigen::Index>(i)] = n[i].as<double>();
     } catch (const YAML::Exception&) {
-      throw ConfigError("policy file '" + file + "': " + what + "[" + std::to_string(i) +
-                        "] is not a number");
+      throw ConfigError("policy file '" + file + "': " + what + "[" + std::to_string(i) + "] is not a number");
     }
   }
   return v;
@@ -320,15 +338,15 @@ std::unique_ptr<PolicyNetwork> readNetwork(const YAML::Node& root, const std::st
 }  // namespace
 
 // the top-level keys the loaders read; every other top-level key is metadata (trained_by, ...)
-const std::vector<std::string> kReadTopKeys = {"format", "layers",  "input_mean", "input_std", "action_scale",
-                                               "kind",   "input",   "obs_dim",    "act_dim",   "version",
-                                               "observation"};
+const std::vector<std::string> kReadTopKeys = {"format", "layers",  "input_mean", "input_std", "action_scale", "kind",
+                                               "input",  "obs_dim", "act_dim",    "version",   "observation"};
 
 std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw ConfigError("policy file '" + path +
                       "' does not exist; set the policy node's ~policy_file parameter to a "
-                      "cassie_irl_mlp_v1 YAML file (see config/policies/; " + sim::pathLookupRule() + ")");
+                      "cassie_irl_mlp_v1 YAML file (see config/policies/; " +
+                      sim::pathLookupRule() + ")");
   }
   if (std::filesystem::is_directory(path)) {
     throw ConfigError("policy file '" + path + "' is a directory; give the path of a cassie_irl_mlp_v1 YAML file");

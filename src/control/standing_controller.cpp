@@ -86,12 +86,13 @@ sim::MotorCommand StandingController::compute(const sim::SensorSnapshot& s) {
   const double z = s.pelvis_position[2] - ground;
   const double ez = c.pelvis_height - z;
   height_integral_ = std::clamp(height_integral_ + ez * dt, -c.integral_limit, c.integral_limit);
-  const double z_cmd = c.pelvis_height + c.height_kp * ez + c.height_ki * height_integral_ -
-                       c.height_kd * s.pelvis_linear_velocity[2];
+  const double z_cmd =
+      c.pelvis_height + c.height_kp * ez + c.height_ki * height_integral_ - c.height_kd * s.pelvis_linear_velocity[2];
 
   // CoM over the centre of the feet (in the heading frame)
   const Eigen::Rotation2Dd heading(yaw);
-  const Eigen::Vector2d com_rel = heading.inverse() * (Eigen::Vector2d(s.com_position[0], s.com_position[1]) - centre.head<2>());
+  const Eigen::Vector2d com_rel =
+      heading.inverse() * (Eigen::Vector2d(s.com_position[0], s.com_position[1]) - centre.head<2>());
   const Eigen::Vector2d com_vel = heading.inverse() * Eigen::Vector2d(s.com_velocity[0], s.com_velocity[1]);
   const Eigen::Vector2d e_com = Eigen::Vector2d(c.com_x_offset, 0.0) - com_rel;
   com_integral_ = (com_integral_ + e_com * dt).cwiseMax(-c.integral_limit).cwiseMin(c.integral_limit);

@@ -37,8 +37,7 @@ std::mt19937_64 randomisationStream(std::uint64_t seed) {
 }  // namespace
 
 ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::ReferenceSample& ref,
-                               const model::CassieIndex& ix, double x_offset,
-                               const ImitationRewardConfig& c) {
+                               const model::CassieIndex& ix, double x_offset, const ImitationRewardConfig& c) {
   double e_joint = 0.0;
   for (std::size_t m = 0; m < kNumMotors; ++m) {
     const double dq = s.q[model::kMotorToJoint[m]] - ref.qpos(ix.motor_qpos[m]);
@@ -57,8 +56,8 @@ ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::Referen
   return t;
 }
 
-void buildImitationObservation(const sim::SensorSnapshot& s, double pelvis_height,
-                               const gait::ReferenceSample& next, const model::CassieIndex& ix, double* out) {
+void buildImitationObservation(const sim::SensorSnapshot& s, double pelvis_height, const gait::ReferenceSample& next,
+                               const model::CassieIndex& ix, double* out) {
   int k = 0;
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.q[j];
   for (std::size_t j = 0; j < kNumJoints; ++j) out[k++] = s.qd[j];
@@ -75,7 +74,11 @@ void buildImitationObservation(const sim::SensorSnapshot& s, double pelvis_heigh
 ImitationStreamView::ImitationStreamView(std::shared_ptr<const gait::ReferenceTrajectory> reference,
                                          const model::CassieIndex& index, double action_scale, int start_phase,
                                          const ImitationRewardConfig& reward)
-    : reference_(std::move(reference)), index_(index), action_scale_(action_scale), start_phase_(start_phase), reward_(reward) {
+    : reference_(std::move(reference)),
+      index_(index),
+      action_scale_(action_scale),
+      start_phase_(start_phase),
+      reward_(reward) {
   if (!reference_ || reference_->size() == 0) throw InvalidArgument("ImitationStreamView needs a reference trajectory");
   if (!(action_scale > 0)) throw InvalidArgument("ImitationStreamView: action_scale must be > 0");
   if (start_phase < 0 || start_phase >= reference_->size()) {
@@ -111,9 +114,9 @@ ImitationTerms ImitationStreamView::reward(const sim::SensorSnapshot& next_state
 ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream* log) {
   const YAML::Node n = loadYamlFile(path, "imitation env config");
   // the keys this loader owns, checked before any is read (reward_terms' own keys: rewards.cpp)
-  checkKeys(n, {"sim_config", "trajectory", "episode_steps", "min_height", "min_reward", "random_phase",
-                "action_scale", "seed", "reward", "reward_terms", "terrain", "terrain_maps", "terrain_mix",
-                "randomisation"},
+  checkKeys(n,
+            {"sim_config", "trajectory", "episode_steps", "min_height", "min_reward", "random_phase", "action_scale",
+             "seed", "reward", "reward_terms", "terrain", "terrain_maps", "terrain_mix", "randomisation"},
             path);
   checkKeys(n["reward"], {"c_joint", "c_com", "c_orient", "joint_scale", "joint_weights", "com_scale", "orient_scale"},
             path, "reward.");
@@ -142,7 +145,8 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
     try {
       c.reward.joint_weights = r["joint_weights"].as<std::array<double, 5>>();
     } catch (const YAML::Exception&) {
-      throw ConfigError("config '" + path + "': reward.joint_weights must be a list of 5 numbers (per leg: hip roll, "
+      throw ConfigError("config '" + path +
+                        "': reward.joint_weights must be a list of 5 numbers (per leg: hip roll, "
                         "hip yaw, hip pitch, knee, foot)");
     }
   }
@@ -163,9 +167,12 @@ ImitationEnvConfig loadImitationEnvConfig(const std::string& path, std::ostream*
   read(n, "terrain", c.terrain);
   std::string maps = "per_episode";
   read(n, "terrain_maps", maps);
-  if (maps == "per_episode") c.terrain_maps = TerrainMaps::kPerEpisode;
-  else if (maps == "static") c.terrain_maps = TerrainMaps::kStatic;
-  else throw ConfigError("config '" + path + "': terrain_maps must be per_episode or static, got '" + maps + "'");
+  if (maps == "per_episode")
+    c.terrain_maps = TerrainMaps::kPerEpisode;
+  else if (maps == "static")
+    c.terrain_maps = TerrainMaps::kStatic;
+  else
+    throw ConfigError("config '" + path + "': terrain_maps must be per_episode or static, got '" + maps + "'");
   if (n["terrain_mix"]) {
     try {
       c.terrain_mix = n["terrain_mix"].as<std::vector<std::string>>();
@@ -218,8 +225,7 @@ sim::Perturbation DomainRandomisation::draw(const sim::Perturbation& base, std::
   return p;
 }
 
-ImitationEnv::ImitationEnv(const ImitationEnvConfig& config,
-                           std::shared_ptr<const gait::ReferenceTrajectory> reference)
+ImitationEnv::ImitationEnv(const ImitationEnvConfig& config, std::shared_ptr<const gait::ReferenceTrajectory> reference)
     : config_(config),
       reference_(reference ? std::move(reference)
                            : std::make_shared<const gait::ReferenceTrajectory>(
@@ -262,8 +268,10 @@ void ImitationEnv::drawMap() {
     name = config_.terrain_mix[std::uniform_int_distribution<std::size_t>(0, config_.terrain_mix.size() - 1)(rng_)];
   }
   std::uint64_t seed = config_.sim.terrain_seed;
-  if (config_.evaluation_maps) seed = sim::evaluationMapSeed(config_.first_eval_map + episodes_);
-  else if (config_.terrain_maps == TerrainMaps::kPerEpisode) seed = sim::trainingMapSeed(config_.seed, episodes_);
+  if (config_.evaluation_maps)
+    seed = sim::evaluationMapSeed(config_.first_eval_map + episodes_);
+  else if (config_.terrain_maps == TerrainMaps::kPerEpisode)
+    seed = sim::trainingMapSeed(config_.seed, episodes_);
   if (name != map_terrain_ || seed != map_seed_ || episodes_ == 0) {
     if (name != "flat" || map_terrain_ != "flat") sim_.setTerrain(name, seed);
   }
@@ -280,7 +288,8 @@ void ImitationEnv::reset(double* obs) {
   steps_ = 0;
   pushed_at_ = -1;
   if (config_.randomisation.enabled()) {
-    sim_.setPerturbation(config_.randomisation.draw(config_.sim.perturbation, randomisation_rng_), randomisation_rng_());
+    sim_.setPerturbation(config_.randomisation.draw(config_.sim.perturbation, randomisation_rng_),
+                         randomisation_rng_());
   }
   const gait::ReferenceSample& s = reference_->samples[phase_];
   gait::placeOnReference(sim_, s);

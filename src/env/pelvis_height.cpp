@@ -49,8 +49,10 @@ double PelvisHeight::operator()(const sim::SensorSnapshot& s) const noexcept {
   }
   const double fl = s.foot_wrench[0][2], fr = s.foot_wrench[1][2];
   int stance;
-  if (std::max(fl, fr) >= kStanceForce) stance = fl >= fr ? 0 : 1;
-  else stance = lowest_[0] <= lowest_[1] ? 0 : 1;
+  if (std::max(fl, fr) >= kStanceForce)
+    stance = fl >= fr ? 0 : 1;
+  else
+    stance = lowest_[0] <= lowest_[1] ? 0 : 1;
   const double h = -lowest_[stance];
   return std::isfinite(h) ? h : 0.0;
 }

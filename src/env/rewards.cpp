@@ -114,7 +114,8 @@ RewardTermsConfig loadRewardTermsConfig(const YAML::Node& node, const std::strin
     checkKeys(l, {"weight", "file"}, file, "reward_terms.learned.");
     readKey(l, "file", c.learned_file, file, log, "reward_terms.learned.");
     if (c.learned_file.empty()) {
-      throw ConfigError("config '" + file + "': reward_terms.learned needs a file (a cassie_irl_mlp_v1 reward, e.g. "
+      throw ConfigError("config '" + file +
+                        "': reward_terms.learned needs a file (a cassie_irl_mlp_v1 reward, e.g. "
                         "config/rewards/reward_mlp.yaml)");
     }
   }
@@ -123,9 +124,13 @@ RewardTermsConfig loadRewardTermsConfig(const YAML::Node& node, const std::strin
     checkKeys(v, {"weight", "form"}, file, "reward_terms.regulariser.");
     std::string form = "paper";
     readKey(v, "form", form, file, log, "reward_terms.regulariser.");
-    if (form == "paper") c.regulariser.form = RegulariserForm::kPaper;
-    else if (form == "code") c.regulariser.form = RegulariserForm::kCode;
-    else throw ConfigError("config '" + file + "': reward_terms.regulariser.form must be paper or code, got '" + form + "'");
+    if (form == "paper")
+      c.regulariser.form = RegulariserForm::kPaper;
+    else if (form == "code")
+      c.regulariser.form = RegulariserForm::kCode;
+    else
+      throw ConfigError("config '" + file + "': reward_terms.regulariser.form must be paper or code, got '" + form +
+                        "'");
   }
   return c;
 }

@@ -18,11 +18,16 @@ double mean(const std::vector<double>& v) {
 
 double& terrainCap(sim::TerrainConfig& c, sim::TerrainType t) {
   switch (t) {
-    case sim::TerrainType::kRandom: return c.random_cap;
-    case sim::TerrainType::kGradual: return c.gradual_cap;
-    case sim::TerrainType::kGravel: return c.gravel_cap;
-    case sim::TerrainType::kSine: return c.sine_cap;
-    case sim::TerrainType::kFlat: break;
+    case sim::TerrainType::kRandom:
+      return c.random_cap;
+    case sim::TerrainType::kGradual:
+      return c.gradual_cap;
+    case sim::TerrainType::kGravel:
+      return c.gravel_cap;
+    case sim::TerrainType::kSine:
+      return c.sine_cap;
+    case sim::TerrainType::kFlat:
+      break;
   }
   throw ConfigError("a terrain sweep needs a rough terrain (random, gradual, gravel, sine), not flat");
 }
@@ -55,7 +60,8 @@ RobustnessPlan loadRobustnessPlan(const std::string& path) {
     readKey(s, "levels", sweep.levels, path, nullptr, where);
     if (sweep.name.empty()) throw ConfigError("config '" + path + "': " + where + "name is missing");
     for (const RobustnessSweep& other : plan.sweeps) {
-      if (other.name == sweep.name) throw ConfigError("config '" + path + "': two sweeps are named '" + sweep.name + "'");
+      if (other.name == sweep.name)
+        throw ConfigError("config '" + path + "': two sweeps are named '" + sweep.name + "'");
     }
     const std::string what = "config '" + path + "' sweep '" + sweep.name + "'";
     if (sweep.parameter.empty() == sweep.terrain.empty()) {
@@ -88,7 +94,8 @@ RobustnessPlan loadRobustnessPlan(const std::string& path) {
       readKey(aim[i], "hi", a.hi, path, nullptr, where);
       const bool known = std::any_of(plan.sweeps.begin(), plan.sweeps.end(),
                                      [&](const RobustnessSweep& s) { return s.name == a.sweep; });
-      if (!known) throw ConfigError("config '" + path + "': " + where + "sweep '" + a.sweep + "' is not a sweep of the plan");
+      if (!known)
+        throw ConfigError("config '" + path + "': " + where + "sweep '" + a.sweep + "' is not a sweep of the plan");
       if (!(a.lo <= a.hi)) throw ConfigError("config '" + path + "': " + where + " needs lo <= hi");
       plan.aim.push_back(a);
     }
@@ -143,8 +150,10 @@ std::optional<double> nominalLevel(const RobustnessSweep& sweep, double motor_de
   // a terrain sweep starts from its lowest cap (the flat ground is the other sweeps' nominal level)
   if (!sweep.terrain.empty()) return *std::min_element(sweep.levels.begin(), sweep.levels.end());
   double nominal = 0.0;
-  if (sweep.parameter == "motor_delay") nominal = motor_delay_ms;
-  else if (!sweep.parameter.empty()) nominal = sim::Perturbation{}.*sim::perturbationParameter(sweep.parameter).field;
+  if (sweep.parameter == "motor_delay")
+    nominal = motor_delay_ms;
+  else if (!sweep.parameter.empty())
+    nominal = sim::Perturbation{}.*sim::perturbationParameter(sweep.parameter).field;
   for (double l : sweep.levels) {
     if (std::abs(l - nominal) < 1e-9) return l;
   }

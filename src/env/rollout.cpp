@@ -27,9 +27,12 @@ EpisodeSummary runEpisode(ImitationEnv& env, const control::PolicyNetwork& netwo
       const sim::SensorSnapshot& s = env.sim().sensors();
       const double ground = env.sim().heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]);
       ep.fell = true;
-      if (s.pelvis_position[2] - ground < env.config().min_height) ep.ended = "fell (pelvis low)";
-      else if (t.total < env.config().min_reward) ep.ended = "r_I below min_reward";
-      else ep.ended = "simulation unstable";
+      if (s.pelvis_position[2] - ground < env.config().min_height)
+        ep.ended = "fell (pelvis low)";
+      else if (t.total < env.config().min_reward)
+        ep.ended = "r_I below min_reward";
+      else
+        ep.ended = "simulation unstable";
       break;
     }
     if (r.truncated) break;

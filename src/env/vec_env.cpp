@@ -7,9 +7,7 @@
 
 namespace cassie_irl::env {
 
-VecEnv::VecEnv(std::vector<std::unique_ptr<Env>> envs, int threads) : envs_(std::move(envs)) {
-  init(threads);
-}
+VecEnv::VecEnv(std::vector<std::unique_ptr<Env>> envs, int threads) : envs_(std::move(envs)) { init(threads); }
 
 VecEnv::VecEnv(const ImitationEnvConfig& config, int num_envs, int threads) {
   if (num_envs < 1) throw InvalidArgument("VecEnv needs at least one environment");

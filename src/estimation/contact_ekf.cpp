@@ -269,8 +269,10 @@ void ContactEkf::marginalize(std::size_t l) noexcept {
 void ContactEkf::updateContacts(const EstimatorInput& in) noexcept {
   for (std::size_t l = 0; l < 2; ++l) {
     const bool c = detector_.update(l, in.q[7 * l + 4], kin_.heelSpringDeflection(l));
-    if (c && !x_.active[l]) augment(l);
-    else if (!c && x_.active[l]) marginalize(l);
+    if (c && !x_.active[l])
+      augment(l);
+    else if (!c && x_.active[l])
+      marginalize(l);
   }
 }
 
@@ -302,8 +304,9 @@ void ContactEkf::correct(const EstimatorInput& in) noexcept {
   }
   const Eigen::Matrix<double, kDim, Eigen::Dynamic, 0, kDim, kMaxRows> PHt = P_ * H.transpose();
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows> S = H * PHt + N;
-  const Eigen::Matrix<double, kDim, Eigen::Dynamic, 0, kDim, kMaxRows> K = PHt * S.llt().solve(
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>::Identity(rows, rows));
+  const Eigen::Matrix<double, kDim, Eigen::Dynamic, 0, kDim, kMaxRows> K =
+      PHt *
+      S.llt().solve(Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>::Identity(rows, rows));
   const Eigen::Matrix<double, kDim, 1> delta = K * z;
 
   // X <- exp(delta) X on SE_{2+K}(3); the biases add

@@ -1,7 +1,7 @@
 #include "cassie_irl/estimation/leg_kinematics.h"
 
-#include <algorithm>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "cassie_irl/common/errors.h"

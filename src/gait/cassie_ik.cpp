@@ -28,8 +28,8 @@ CassieIk::CassieIk(const std::string& model_path) {
   index_ = model::CassieIndex::resolve(m, false);
   for (int leg = 0; leg < 2; ++leg) {
     const std::string s = kSides[leg];
-    for (const char* j : {"hip_roll", "hip_yaw", "hip_pitch", "achilles_rod", "knee", "tarsus",
-                          "foot_crank", "plantar_rod", "foot"}) {
+    for (const char* j :
+         {"hip_roll", "hip_yaw", "hip_pitch", "achilles_rod", "knee", "tarsus", "foot_crank", "plantar_rod", "foot"}) {
       const int id = model::requireId(m, mjOBJ_JOINT, s + "_" + j);
       const int n = m->jnt_type[id] == mjJNT_BALL ? 3 : 1;
       for (int k = 0; k < n; ++k) ik_dofs_.push_back(m->jnt_dofadr[id] + k);
@@ -42,15 +42,14 @@ CassieIk::CassieIk(const std::string& model_path) {
 }
 
 Eigen::VectorXd CassieIk::standingQpos() const {
-  const std::vector<double> q = model::standingQpos(model_.get(), index_,
-                                                    {0.0, 0.0, 0.4973, -1.1997, -1.5968}, 0.0);
+  const std::vector<double> q = model::standingQpos(model_.get(), index_, {0.0, 0.0, 0.4973, -1.1997, -1.5968}, 0.0);
   return Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
 }
 
 void CassieIk::setQpos(const Eigen::VectorXd& qpos) const {
   if (qpos.size() != model_->nq) {
-    throw InvalidArgument("IK qpos has " + std::to_string(qpos.size()) + " entries; the model has nq = " +
-                          std::to_string(model_->nq));
+    throw InvalidArgument("IK qpos has " + std::to_string(qpos.size()) +
+                          " entries; the model has nq = " + std::to_string(model_->nq));
   }
   std::copy(qpos.data(), qpos.data() + qpos.size(), data_->qpos);
   mj_kinematics(model_.get(), data_.get());
@@ -160,11 +159,11 @@ IkResult CassieIk::solve(const IkTarget& target, Eigen::VectorXd& qpos, const Ik
   for (int leg = 0; leg < 2; ++leg) {
     const int row = leg * kRowsPerLeg;
     result.foot_position_error = std::max(result.foot_position_error, r.segment<3>(row).norm());
-    result.foot_orientation_error = std::max(
-        {result.foot_orientation_error, std::asin(std::min(1.0, std::abs(r(row + 3)))),
-         std::asin(std::min(1.0, std::abs(r(row + 4))))});
-    result.loop_violation = std::max({result.loop_violation, r.segment<3>(row + 5).norm(),
-                                      r.segment<3>(row + 8).norm()});
+    result.foot_orientation_error =
+        std::max({result.foot_orientation_error, std::asin(std::min(1.0, std::abs(r(row + 3)))),
+                  std::asin(std::min(1.0, std::abs(r(row + 4))))});
+    result.loop_violation =
+        std::max({result.loop_violation, r.segment<3>(row + 5).norm(), r.segment<3>(row + 8).norm()});
   }
   for (int j = 0; j < m->njnt; ++j) {
     if (!m->jnt_limited[j] || m->jnt_type[j] != mjJNT_HINGE) continue;
@@ -175,8 +174,7 @@ IkResult CassieIk::solve(const IkTarget& target, Eigen::VectorXd& qpos, const Ik
 }
 
 Eigen::VectorXd CassieIk::velocity(const IkTarget& target, const Eigen::VectorXd& qpos,
-                                   const Eigen::Vector3d& pelvis_linear,
-                                   const Eigen::Vector3d& pelvis_angular,
+                                   const Eigen::Vector3d& pelvis_linear, const Eigen::Vector3d& pelvis_angular,
                                    const std::array<Eigen::Vector3d, 2>& foot_velocity) const {
   const mjModel* m = model_.get();
   const Eigen::MatrixXd J = jacobian(target, qpos);

@@ -32,8 +32,9 @@ void GaitParams::validate() const {
 
 GaitParams loadGaitParams(const std::string& path, std::ostream* log) {
   const YAML::Node n = loadYamlFile(path, "gait parameters");
-  checkKeys(n, {"samples_per_cycle", "control_dt", "stride", "step_height", "pelvis_height", "lateral_sway",
-                "foot_spacing", "swing_fraction", "foot_x_offset", "pd_feedforward"},
+  checkKeys(n,
+            {"samples_per_cycle", "control_dt", "stride", "step_height", "pelvis_height", "lateral_sway",
+             "foot_spacing", "swing_fraction", "foot_x_offset", "pd_feedforward"},
             path);
   GaitParams p;
   auto read = [&](const char* key, auto& value) { readKey(n, key, value, path, log); };

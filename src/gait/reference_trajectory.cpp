@@ -103,8 +103,8 @@ void ReferenceTrajectory::matchModel(const mjModel* m, const std::string& model_
     // a v1/v2 file and no urdf/cassie.xml to read its layout from: the sizes are all there is
     if (nq != m->nq || nv != m->nv) {
       throw ConfigError(what + " has nq = " + std::to_string(nq) + ", nv = " + std::to_string(nv) +
-                        " but the simulation model has nq = " + std::to_string(m->nq) + ", nv = " +
-                        std::to_string(m->nv) + "; regenerate it with make_gait for this model");
+                        " but the simulation model has nq = " + std::to_string(m->nq) +
+                        ", nv = " + std::to_string(m->nv) + "; regenerate it with make_gait for this model");
     }
     return;
   }
@@ -113,8 +113,8 @@ void ReferenceTrajectory::matchModel(const mjModel* m, const std::string& model_
     if (joints.empty()) joints = theirs;
     return;
   }
-  const std::string file_layout = joints.empty() ? "the project's urdf/cassie.xml (the file names no joints)"
-                                                 : "the model it was made for";
+  const std::string file_layout =
+      joints.empty() ? "the project's urdf/cassie.xml (the file names no joints)" : "the model it was made for";
   auto refuse = [&](const std::string& why) {
     throw ConfigError(what + " does not fit the model '" + model_file + "': " + why +
                       ". The trajectory's qpos/qvel follow the joints of " + file_layout +
@@ -137,8 +137,8 @@ void ReferenceTrajectory::matchModel(const mjModel* m, const std::string& model_
     if (!model_names.count(j.name)) refuse("the trajectory's joint " + describe(j) + " is not in the model");
   }
   if (nq != m->nq || nv != m->nv) {
-    refuse("nq/nv " + std::to_string(nq) + "/" + std::to_string(nv) + " against the model's " +
-           std::to_string(m->nq) + "/" + std::to_string(m->nv));
+    refuse("nq/nv " + std::to_string(nq) + "/" + std::to_string(nv) + " against the model's " + std::to_string(m->nq) +
+           "/" + std::to_string(m->nv));
   }
   // every joint maps: the same motion in the model's order
   for (ReferenceSample& s : samples) {
@@ -163,7 +163,7 @@ std::shared_ptr<const ReferenceTrajectory> referenceForModel(std::shared_ptr<con
 }
 
 sim::MotorCommand referenceCommand(const ReferenceSample& s, const double* delta_q, const sim::MotorArray* lower,
-                               const sim::MotorArray* upper) {
+                                   const sim::MotorArray* upper) {
   sim::MotorArray q{};
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     q[k] = s.motor_target[k] + (delta_q ? delta_q[k] : 0.0);
@@ -175,8 +175,7 @@ sim::MotorCommand referenceCommand(const ReferenceSample& s, const double* delta
   return t;
 }
 
-ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik,
-                                   ReferenceReport* report) {
+ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik, ReferenceReport* report) {
   const GaitGenerator gen(params);
   ReferenceTrajectory traj;
   const mjModel* m = ik.model();
@@ -247,8 +246,7 @@ void ReferenceTrajectory::save(const std::string& path) const {
     for (int i = 0; i < nq; ++i) f << "," << s.qpos(i);
     for (int i = 0; i < nv; ++i) f << "," << s.qvel(i);
     for (double v : s.motor_target) f << "," << v;
-    f << "," << s.com.x() << "," << s.com.y() << "," << s.com.z() << "," << s.stance[0] << ","
-      << s.stance[1];
+    f << "," << s.com.x() << "," << s.com.y() << "," << s.com.z() << "," << s.stance[0] << "," << s.stance[1];
     for (double v : s.motor_velocity) f << "," << v;
     for (double v : s.motor_torque) f << "," << v;
     f << "\n";
@@ -259,9 +257,11 @@ void ReferenceTrajectory::save(const std::string& path) const {
 ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
   std::ifstream f(path);
   if (!f) {
-    throw ConfigError("reference trajectory '" + path + "' does not exist or cannot be read; "
+    throw ConfigError("reference trajectory '" + path +
+                      "' does not exist or cannot be read; "
                       "make one with make_gait (see the README) or point the config at "
-                      "config/gait/walk.traj (" + sim::pathLookupRule() + ")");
+                      "config/gait/walk.traj (" +
+                      sim::pathLookupRule() + ")");
   }
   auto fail = [&](int line, const std::string& what) {
     throw ConfigError("reference trajectory '" + path + "', line " + std::to_string(line) + ": " + what);
@@ -319,7 +319,8 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
         fail(header_lines, std::string("the header's ") + k + ": '" + meta[k] + "' is not a number");
       }
       if constexpr (std::is_same_v<T, bool>) {
-        if (d != 0.0 && d != 1.0) fail(header_lines, std::string("the header's ") + k + ": '" + meta[k] + "' is not 0 or 1");
+        if (d != 0.0 && d != 1.0)
+          fail(header_lines, std::string("the header's ") + k + ": '" + meta[k] + "' is not 0 or 1");
       } else if constexpr (std::is_integral_v<T>) {
         if (!(d >= 1 && d <= 1e6) || d != std::floor(d)) {
           fail(header_lines, std::string("the header's ") + k + ": '" + meta[k] + "' is not a count in [1, 1e6]");
@@ -404,9 +405,11 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
       fail(header_lines, "the header's samples: '" + meta["samples"] + "' is not a count");
     }
     if (declared != t.size()) {
-      fail(lineno, "holds " + std::to_string(t.size()) + " sample rows but its header says samples: " +
-                       std::to_string(declared) + " (the file was cut short or edited); regenerate it with make_gait "
-                       "or restore it (e.g. git checkout " + path + ")");
+      fail(lineno, "holds " + std::to_string(t.size()) +
+                       " sample rows but its header says samples: " + std::to_string(declared) +
+                       " (the file was cut short or edited); regenerate it with make_gait "
+                       "or restore it (e.g. git checkout " +
+                       path + ")");
     }
   } else if (!v1) {
     fail(header_lines, "the header lacks samples: (the row count); regenerate the file with make_gait");
@@ -417,8 +420,8 @@ ReferenceTrajectory ReferenceTrajectory::load(const std::string& path) {
     std::vector<int> qcover(t.nq, 0), vcover(t.nv, 0);
     for (const JointAddress& j : joints) {
       if (j.qpos + qposWidth(j.type) > t.nq || j.dof + dofWidth(j.type) > t.nv) {
-        fail(header_lines, "joint '" + j.name + "' lies beyond nq " + std::to_string(t.nq) + " / nv " +
-                               std::to_string(t.nv));
+        fail(header_lines,
+             "joint '" + j.name + "' lies beyond nq " + std::to_string(t.nq) + " / nv " + std::to_string(t.nv));
       }
       for (int i = 0; i < qposWidth(j.type); ++i) ++qcover[j.qpos + i];
       for (int i = 0; i < dofWidth(j.type); ++i) ++vcover[j.dof + i];

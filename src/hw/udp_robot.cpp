@@ -110,7 +110,8 @@ ReadStatus UdpRobot::read(double timeout_s) noexcept {
     // the robot's time since the previous reading: its sequence numbers count its 2 kHz ticks
     // (a lost datagram is a tick the IMU integration spans), not this computer's wall clock
     int ticks = 1;
-    if (had_last && have_reading_) ticks = std::clamp(static_cast<int>(static_cast<std::uint8_t>(header_.sequence - last)), 1, 40);
+    if (had_last && have_reading_)
+      ticks = std::clamp(static_cast<int>(static_cast<std::uint8_t>(header_.sequence - last)), 1, 40);
     status = takeReading(ticks * config_.tick_period);
   }
   {

@@ -46,7 +46,8 @@ std::uint16_t checkedPort(int port) {
 RobotSimMode parseRobotSimMode(const std::string& name) {
   if (name == "lockstep") return RobotSimMode::kLockstep;
   if (name == "realtime") return RobotSimMode::kRealtime;
-  throw ConfigError("mode '" + name + "' is not a mode of the simulated robot; use lockstep (one 0.5 ms step per "
+  throw ConfigError("mode '" + name +
+                    "' is not a mode of the simulated robot; use lockstep (one 0.5 ms step per "
                     "received packet) or realtime (2 kHz on the wall clock)");
 }
 
@@ -54,7 +55,8 @@ RobotSimStart parseRobotSimStart(const std::string& name) {
   if (name == "gantry") return RobotSimStart::kGantry;
   if (name == "ground") return RobotSimStart::kGround;
   if (name == "reference") return RobotSimStart::kReference;
-  throw ConfigError("start '" + name + "' is not a start of the simulated robot; use gantry (held by the pelvis), "
+  throw ConfigError("start '" + name +
+                    "' is not a start of the simulated robot; use gantry (held by the pelvis), "
                     "ground (standing on its feet) or reference (a sample of reference_trajectory)");
 }
 
@@ -76,8 +78,8 @@ UdpRobotSimConfig loadUdpRobotSimConfig(const std::string& path, std::ostream* l
   const YAML::Node n = loadYamlFile(path, "simulated robot (cassie_udp_sim) config");
   checkKeys(n,
             {"bind_address", "port", "mode", "sim_config", "start", "reference_trajectory", "reference_phase",
-             "gantry_release_after", "wait_for_driver", "motors_enabled", "heartbeat_ticks", "loss", "loss_seed", "delay_ticks",
-             "calibration", "print_period"},
+             "gantry_release_after", "wait_for_driver", "motors_enabled", "heartbeat_ticks", "loss", "loss_seed",
+             "delay_ticks", "calibration", "print_period"},
             path);
   std::string mode = toString(c.mode), start = toString(c.start);
   readKey(n, "bind_address", c.bind_address, path, log);
@@ -128,8 +130,9 @@ UdpRobotSim::UdpRobotSim(const UdpRobotSimConfig& config, std::ostream* log)
   sim::SimConfig sim_config = sim::loadSimConfig(sim_path, log);
   if (!config_.model.empty()) {
     if (config_.model_map.empty()) {
-      throw ConfigError("UdpRobotSim: model '" + config_.model +
-                        "' needs model_map, the name map of that Cassie MJCF (e.g. config/models/menagerie_cassie_map.yaml)");
+      throw ConfigError(
+          "UdpRobotSim: model '" + config_.model +
+          "' needs model_map, the name map of that Cassie MJCF (e.g. config/models/menagerie_cassie_map.yaml)");
     }
     sim_config.model_path = sim::resolvePath(config_.model);
     sim_config.model_map = sim::resolvePath(config_.model_map);
@@ -146,8 +149,8 @@ UdpRobotSim::UdpRobotSim(const UdpRobotSimConfig& config, std::ostream* log)
     if (config_.reference_phase >= reference_->size()) {
       throw ConfigError("reference_phase " + std::to_string(config_.reference_phase) + " is past the " +
                         std::to_string(reference_->size()) + " samples of reference_trajectory '" +
-                        config_.reference_trajectory + "': pick a phase in [0, " +
-                        std::to_string(reference_->size()) + ")");
+                        config_.reference_trajectory + "': pick a phase in [0, " + std::to_string(reference_->size()) +
+                        ")");
     }
   }
   if (!config_.calibration.empty()) {
@@ -203,7 +206,8 @@ bool UdpRobotSim::receiveAll(int timeout_ms) noexcept {
     if (r.status != RecvStatus::kOk) {
       // nothing (more) queued: done once something was taken or the wait is over
       if (got || timeout_ms <= 0 || r.status == RecvStatus::kError) break;
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) break;
       wait = static_cast<int>(left.count());
       continue;

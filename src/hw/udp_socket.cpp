@@ -81,9 +81,7 @@ UdpSocket::~UdpSocket() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-UdpSocket::UdpSocket(UdpSocket&& other) noexcept : fd_(other.fd_), last_sender_(other.last_sender_) {
-  other.fd_ = -1;
-}
+UdpSocket::UdpSocket(UdpSocket&& other) noexcept : fd_(other.fd_), last_sender_(other.last_sender_) { other.fd_ = -1; }
 
 UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
   if (this != &other) {

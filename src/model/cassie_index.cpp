@@ -9,8 +9,7 @@
 
 namespace cassie_irl::model {
 
-const std::array<const char*, 5> kSiteNames = {"imu", "left_foot", "right_foot", "left_foot_touch",
-                                               "right_foot_touch"};
+const std::array<const char*, 5> kSiteNames = {"imu", "left_foot", "right_foot", "left_foot_touch", "right_foot_touch"};
 const std::array<SensorSpec, 8> kSensors = {{
     {"imu_orientation", mjSENS_FRAMEQUAT, "framequat", "objname", "imu"},
     {"imu_gyro", mjSENS_GYRO, "gyro", "site", "imu"},
@@ -21,9 +20,9 @@ const std::array<SensorSpec, 8> kSensors = {{
     {"com_velocity", mjSENS_SUBTREELINVEL, "subtreelinvel", "body", "pelvis"},
     {"com_angular_momentum", mjSENS_SUBTREEANGMOM, "subtreeangmom", "body", "pelvis"},
 }};
-const std::array<const char*, 8> kClosedChainJoints = {
-    "left_achilles_rod",  "left_heel_spring",  "left_foot_crank",  "left_plantar_rod",
-    "right_achilles_rod", "right_heel_spring", "right_foot_crank", "right_plantar_rod"};
+const std::array<const char*, 8> kClosedChainJoints = {"left_achilles_rod", "left_heel_spring",   "left_foot_crank",
+                                                       "left_plantar_rod",  "right_achilles_rod", "right_heel_spring",
+                                                       "right_foot_crank",  "right_plantar_rod"};
 const std::array<const char*, 4> kLoopConstraints = {"left_achilles_rod_loop", "left_plantar_rod_loop",
                                                      "right_achilles_rod_loop", "right_plantar_rod_loop"};
 const std::array<const char*, 2> kFootGeoms = {"left_foot_collision", "right_foot_collision"};
@@ -69,16 +68,18 @@ class Lookup {
       }
     }
     if (!problems_.empty()) out += std::string(total_ > 0 ? "; and " : " does not fit: ") + problems_;
-    out += ". The names of joints, motors (actuators) and links are defined in include/cassie_irl/model/"
-           "cassie_layout.h; those of sites, sensors, the closed-chain joints, loop constraints and foot geoms in "
-           "src/model/cassie_index.cpp. ";
+    out +=
+        ". The names of joints, motors (actuators) and links are defined in include/cassie_irl/model/"
+        "cassie_layout.h; those of sites, sensors, the closed-chain joints, loop constraints and foot geoms in "
+        "src/model/cassie_index.cpp. ";
     if (!model_map.empty()) {
       out += "This model was adapted with the name map '" + model_map +
              "': map each missing name to the model's own element (or give a new site's body and offset) there";
     } else {
-      out += "Use the project's urdf/scene.xml (urdf/cassie.xml for the bare robot), or, for a Cassie model of "
-             "your own, set model_map in the sim config to a name map that renames and adds these elements "
-             "(config/models/menagerie_cassie_map.yaml is an example; model/model_adapter.h documents the format)";
+      out +=
+          "Use the project's urdf/scene.xml (urdf/cassie.xml for the bare robot), or, for a Cassie model of "
+          "your own, set model_map in the sim config to a name map that renames and adds these elements "
+          "(config/models/menagerie_cassie_map.yaml is an example; model/model_adapter.h documents the format)";
     }
     return out;
   }
@@ -134,8 +135,8 @@ CassieIndex CassieIndex::resolve(const mjModel* m, bool require_scene, const std
     ix.motor_actuator[k] = look.id(mjOBJ_ACTUATOR, std::string(kMotorNames[k]));
     if (ix.motor_actuator[k] < 0) continue;
     const int jid = m->actuator_trnid[2 * ix.motor_actuator[k]];
-    const char* driven = m->actuator_trntype[ix.motor_actuator[k]] == mjTRN_JOINT ? mj_id2name(m, mjOBJ_JOINT, jid)
-                                                                                   : nullptr;
+    const char* driven =
+        m->actuator_trntype[ix.motor_actuator[k]] == mjTRN_JOINT ? mj_id2name(m, mjOBJ_JOINT, jid) : nullptr;
     if (!driven || driven != std::string(kJointNames[kMotorToJoint[k]])) {
       look.problem("actuator '" + std::string(kMotorNames[k]) + "' must drive joint '" +
                    std::string(kJointNames[kMotorToJoint[k]]) + "'");
@@ -147,7 +148,8 @@ CassieIndex CassieIndex::resolve(const mjModel* m, bool require_scene, const std
     look.problem("it has " + std::to_string(m->nu) + " actuators, Cassie " + std::to_string(kNumMotors) + " motors");
   }
   for (std::size_t j = 0; j < kNumJoints; ++j) look.id(mjOBJ_BODY, std::string(kJointLinks[j]));
-  for (std::size_t l = 0; l < kNumLegs; ++l) ix.foot_body[l] = mj_name2id(m, mjOBJ_BODY, std::string(kFootLinks[l]).c_str());
+  for (std::size_t l = 0; l < kNumLegs; ++l)
+    ix.foot_body[l] = mj_name2id(m, mjOBJ_BODY, std::string(kFootLinks[l]).c_str());
   for (std::size_t l = 0; l < kNumLegs; ++l) ix.foot_site[l] = look.id(mjOBJ_SITE, std::string(kFootSites[l]));
   ix.imu_site = look.id(mjOBJ_SITE, "imu");
   look.id(mjOBJ_SITE, "left_foot_touch");
@@ -174,7 +176,8 @@ CassieIndex CassieIndex::resolve(const mjModel* m, bool require_scene, const std
   ix.gantry_eq = scene(mjOBJ_EQUALITY, "gantry");
   const int gantry_body = scene(mjOBJ_BODY, "gantry");
   ix.gantry_mocap = gantry_body >= 0 ? m->body_mocapid[gantry_body] : -1;
-  if (require_scene && gantry_body >= 0 && ix.gantry_mocap < 0) look.problem("body 'gantry' of the scene must be a mocap body");
+  if (require_scene && gantry_body >= 0 && ix.gantry_mocap < 0)
+    look.problem("body 'gantry' of the scene must be a mocap body");
   if (!look.ok()) throw ModelError(look.describe(file, model_map));
   return ix;
 }

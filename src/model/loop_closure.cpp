@@ -18,8 +18,8 @@ void connectAnchors(const mjModel* m, const mjData* d, int eq, mjtNum p1[3], mjt
   mju_addTo3(p2, d->xpos + 3 * b2);
 }
 
-void connectJacobian(const mjModel* m, const mjData* d, int eq, const mjtNum p1[3], const mjtNum p2[3],
-                     mjtNum* jac, mjtNum* scratch) {
+void connectJacobian(const mjModel* m, const mjData* d, int eq, const mjtNum p1[3], const mjtNum p2[3], mjtNum* jac,
+                     mjtNum* scratch) {
   mj_jac(m, d, jac, nullptr, p1, m->eq_obj1id[eq]);
   mj_jac(m, d, scratch, nullptr, p2, m->eq_obj2id[eq]);
   for (int i = 0; i < 3 * m->nv; ++i) jac[i] -= scratch[i];
@@ -37,8 +37,8 @@ double connectViolation(const mjModel* m, mjData* d) {
   return worst;
 }
 
-LoopClosureResult closeLoops(const mjModel* m, mjData* d, const std::vector<int>& free_dofs,
-                             double tol, int max_iterations) {
+LoopClosureResult closeLoops(const mjModel* m, mjData* d, const std::vector<int>& free_dofs, double tol,
+                             int max_iterations) {
   std::vector<int> eqs;
   for (int i = 0; i < m->neq; ++i) {
     if (m->eq_type[i] == mjEQ_CONNECT && m->eq_active[i]) eqs.push_back(i);

@@ -36,13 +36,20 @@ enum class Kind { kBody, kJoint, kGeom, kSite, kActuator, kSensor, kEquality };
 
 const char* label(Kind k) {
   switch (k) {
-    case Kind::kBody: return "body";
-    case Kind::kJoint: return "joint";
-    case Kind::kGeom: return "geom";
-    case Kind::kSite: return "site";
-    case Kind::kActuator: return "actuator";
-    case Kind::kSensor: return "sensor";
-    case Kind::kEquality: return "equality constraint";
+    case Kind::kBody:
+      return "body";
+    case Kind::kJoint:
+      return "joint";
+    case Kind::kGeom:
+      return "geom";
+    case Kind::kSite:
+      return "site";
+    case Kind::kActuator:
+      return "actuator";
+    case Kind::kSensor:
+      return "sensor";
+    case Kind::kEquality:
+      return "equality constraint";
   }
   return "?";
 }
@@ -66,10 +73,14 @@ std::map<Kind, std::vector<XMLElement*>> collect(XMLElement* root) {
     for (XMLElement* c : children) {
       const std::string tag = c->Name();
       if (parent == "body" || parent == "worldbody") {
-        if (tag == "body") out[Kind::kBody].push_back(c);
-        else if (tag == "joint" || tag == "freejoint") out[Kind::kJoint].push_back(c);
-        else if (tag == "geom") out[Kind::kGeom].push_back(c);
-        else if (tag == "site") out[Kind::kSite].push_back(c);
+        if (tag == "body")
+          out[Kind::kBody].push_back(c);
+        else if (tag == "joint" || tag == "freejoint")
+          out[Kind::kJoint].push_back(c);
+        else if (tag == "geom")
+          out[Kind::kGeom].push_back(c);
+        else if (tag == "site")
+          out[Kind::kSite].push_back(c);
       } else if (parent == "actuator") {
         out[Kind::kActuator].push_back(c);
       } else if (parent == "sensor") {
@@ -170,12 +181,12 @@ void inlineIncludes(XMLDocument& doc, XMLElement* e, const fs::path& dir, int de
 // reference attributes and the kind of object they name (objname / refname depend on objtype)
 std::optional<Kind> refKind(const std::string& attr) {
   static const std::map<std::string, Kind> kRefs = {
-      {"body", Kind::kBody},         {"body1", Kind::kBody},          {"body2", Kind::kBody},
-      {"target", Kind::kBody},       {"joint", Kind::kJoint},         {"joint1", Kind::kJoint},
-      {"joint2", Kind::kJoint},      {"jointinparent", Kind::kJoint}, {"geom", Kind::kGeom},
-      {"geom1", Kind::kGeom},        {"geom2", Kind::kGeom},          {"site", Kind::kSite},
-      {"site1", Kind::kSite},        {"site2", Kind::kSite},          {"sidesite", Kind::kSite},
-      {"cranksite", Kind::kSite},    {"slidersite", Kind::kSite},     {"actuator", Kind::kActuator}};
+      {"body", Kind::kBody},      {"body1", Kind::kBody},          {"body2", Kind::kBody},
+      {"target", Kind::kBody},    {"joint", Kind::kJoint},         {"joint1", Kind::kJoint},
+      {"joint2", Kind::kJoint},   {"jointinparent", Kind::kJoint}, {"geom", Kind::kGeom},
+      {"geom1", Kind::kGeom},     {"geom2", Kind::kGeom},          {"site", Kind::kSite},
+      {"site1", Kind::kSite},     {"site2", Kind::kSite},          {"sidesite", Kind::kSite},
+      {"cranksite", Kind::kSite}, {"slidersite", Kind::kSite},     {"actuator", Kind::kActuator}};
   const auto it = kRefs.find(attr);
   if (it == kRefs.end()) return std::nullopt;
   return it->second;
@@ -200,9 +211,12 @@ void renameReferences(XMLElement* e, const Renames& renames) {
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
       const std::string attr = a->Name();
       std::optional<Kind> kind;
-      if (attr == "objname") kind = objKind(e->Attribute("objtype"));
-      else if (attr == "refname") kind = objKind(e->Attribute("reftype"));
-      else kind = refKind(attr);
+      if (attr == "objname")
+        kind = objKind(e->Attribute("objtype"));
+      else if (attr == "refname")
+        kind = objKind(e->Attribute("reftype"));
+      else
+        kind = refKind(attr);
       if (!kind) continue;
       const auto k = renames.find(*kind);
       if (k == renames.end()) continue;
@@ -289,7 +303,8 @@ struct Adapter {
   void section(const YAML::Node& root, const char* key, Kind kind) {
     const YAML::Node sec = root[key];
     if (!sec) return;
-    if (!sec.IsMap()) throw ConfigError("name map '" + map_file + "': " + key + " must be a map of project name: model name");
+    if (!sec.IsMap())
+      throw ConfigError("name map '" + map_file + "': " + key + " must be a map of project name: model name");
     const std::set<std::string> allowed = allowedKeys(kind);
     for (const auto& kv : sec) {
       const std::string project = kv.first.as<std::string>();
@@ -390,8 +405,7 @@ struct Adapter {
       if (c->Attribute("meshdir")) c->SetAttribute("meshdir", mesh_abs.string().c_str());
       if (c->Attribute("texturedir")) c->SetAttribute("texturedir", tex_abs.string().c_str());
     }
-    static const char* kFileAttrs[] = {"file",     "fileright", "fileleft", "fileup",
-                                       "filedown", "filefront", "fileback"};
+    static const char* kFileAttrs[] = {"file", "fileright", "fileleft", "fileup", "filedown", "filefront", "fileback"};
     for (XMLElement* a = doc.RootElement()->FirstChildElement("asset"); a; a = a->NextSiblingElement("asset")) {
       for (XMLElement* e = a->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string tag = e->Name();
@@ -402,10 +416,10 @@ struct Adapter {
           const fs::path p = (fs::path(f).is_absolute() ? fs::path(f) : base / f).lexically_normal();
           std::error_code ec;
           if (!fs::is_regular_file(p, ec)) {
-            error("the model's asset " + tag + " '" + nameOf(e) + "' (" + attr + "=\"" + f + "\") is missing: " +
-                  p.string() + " does not exist (" + (tag == "texture" ? "texturedir" : "meshdir") + " '" +
-                  (tag == "texture" ? texturedir : meshdir) + "' relative to the model's folder " + dir.string() +
-                  "); put the model's asset files back beside it");
+            error("the model's asset " + tag + " '" + nameOf(e) + "' (" + attr + "=\"" + f +
+                  "\") is missing: " + p.string() + " does not exist (" +
+                  (tag == "texture" ? "texturedir" : "meshdir") + " '" + (tag == "texture" ? texturedir : meshdir) +
+                  "' relative to the model's folder " + dir.string() + "); put the model's asset files back beside it");
           }
           e->SetAttribute(attr, p.string().c_str());
         }
@@ -436,8 +450,9 @@ struct Adapter {
     std::string msg = "cannot adapt the Cassie model '" + foreign + "' with the name map '" + map_file + "' (" + stage +
                       "), " + std::to_string(errors.size()) + " problem" + (errors.size() > 1 ? "s" : "") + ":";
     for (const std::string& e : errors) msg += "\n  - " + e;
-    msg += "\nKeys of the name map are the project's names, values the model's own names (model/model_adapter.h "
-           "documents the format; config/models/menagerie_cassie_map.yaml is an example).";
+    msg +=
+        "\nKeys of the name map are the project's names, values the model's own names (model/model_adapter.h "
+        "documents the format; config/models/menagerie_cassie_map.yaml is an example).";
     throw ModelError(msg);
   }
 };
@@ -451,11 +466,13 @@ std::string adaptCassieMjcf(const std::string& foreign_mjcf, const std::string& 
   a.map_file = name_map;
   std::error_code ec;
   if (!fs::is_regular_file(foreign_mjcf, ec)) {
-    throw ModelError("the Cassie model '" + foreign_mjcf + "' (model_path, with model_map set) does not exist; give "
+    throw ModelError("the Cassie model '" + foreign_mjcf +
+                     "' (model_path, with model_map set) does not exist; give "
                      "the path of the robot's MJCF file (not a scene: the project adds its own)");
   }
   if (!fs::is_regular_file(name_map, ec)) {
-    throw ConfigError("name map '" + name_map + "' (model_map) does not exist; give a YAML name map such as "
+    throw ConfigError("name map '" + name_map +
+                      "' (model_map) does not exist; give a YAML name map such as "
                       "config/models/menagerie_cassie_map.yaml");
   }
   YAML::Node map;
@@ -536,7 +553,8 @@ std::string adaptCassieMjcf(const std::string& foreign_mjcf, const std::string& 
     XMLElement* root = out.RootElement();
     XMLElement* include = root->FirstChildElement("include");
     if (!include) {
-      throw ModelError("the scene '" + options.scene_path + "' has no <include> of the robot to replace (the "
+      throw ModelError("the scene '" + options.scene_path +
+                       "' has no <include> of the robot to replace (the "
                        "project's urdf/scene.xml includes cassie.xml)");
     }
     XMLNode* at = include;

@@ -1,32 +1,37 @@
 #include "cassie_irl/model/mujoco_model.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "cassie_irl/common/errors.h"
 
 namespace cassie_irl::model {
 namespace {
 
-constexpr const char* kWarningNames[mjNWARNING] = {
-    "inertia", "contact buffer full", "constraint buffer full", "variable buffer full",
-    "bad qpos", "bad qvel", "bad qacc", "bad ctrl"};
+constexpr const char* kWarningNames[mjNWARNING] = {"inertia",
+                                                   "contact buffer full",
+                                                   "constraint buffer full",
+                                                   "variable buffer full",
+                                                   "bad qpos",
+                                                   "bad qvel",
+                                                   "bad qacc",
+                                                   "bad ctrl"};
 
 LoadedModel checkLoaded(mjModel* m, const char* error, const std::string& what) {
   if (!m) {
     const std::string e(error);
     // a mesh, texture or heightfield file of the model itself: the file is the model's asset,
     // not a sign of the wrong MJCF
-    const bool asset = e.find("Cannot open file") != std::string::npos ||
-                       e.find("could not open") != std::string::npos ||
-                       e.find("resource not found") != std::string::npos ||
-                       e.find("could not parse OBJ") != std::string::npos ||
-                       e.find("could not load") != std::string::npos;
+    const bool asset =
+        e.find("Cannot open file") != std::string::npos || e.find("could not open") != std::string::npos ||
+        e.find("resource not found") != std::string::npos || e.find("could not parse OBJ") != std::string::npos ||
+        e.find("could not load") != std::string::npos;
     if (asset) {
-      throw ModelError("cannot load the MuJoCo model " + what + ": an asset of the model is missing or unreadable: " +
-                       e + ". Asset files are looked up relative to the model's compiler meshdir/texturedir (relative "
+      throw ModelError("cannot load the MuJoCo model " + what +
+                       ": an asset of the model is missing or unreadable: " + e +
+                       ". Asset files are looked up relative to the model's compiler meshdir/texturedir (relative "
                        "to the model file's folder); put the model's asset files back beside it.");
     }
     throw ModelError("cannot load the MuJoCo model " + what + ": " + e +
@@ -83,8 +88,7 @@ std::string describeWarnings(const mjData* d) {
   for (int i = 0; i < mjNWARNING; ++i) {
     if (d->warning[i].number > 0) {
       if (out.tellp() > 0) out << ", ";
-      out << kWarningNames[i] << " x" << d->warning[i].number << " (info " << d->warning[i].lastinfo
-          << ")";
+      out << kWarningNames[i] << " x" << d->warning[i].number << " (info " << d->warning[i].lastinfo << ")";
     }
   }
   return out.str();

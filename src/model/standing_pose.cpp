@@ -28,8 +28,8 @@ void seedFootLinkage(const mjModel* m, mjData* d) {
   }
 }
 
-std::vector<double> standingQpos(const mjModel* m, const CassieIndex& index,
-                                 const std::array<double, 5>& left_motors, double clearance) {
+std::vector<double> standingQpos(const mjModel* m, const CassieIndex& index, const std::array<double, 5>& left_motors,
+                                 double clearance) {
   MjDataPtr data = makeData(m);
   mjData* d = data.get();
   mjtNum* pelvis = d->qpos + index.pelvis_qpos;
@@ -40,15 +40,16 @@ std::vector<double> standingQpos(const mjModel* m, const CassieIndex& index,
   seedFootLinkage(m, d);
   const LoopClosureResult closed = closeLoops(m, d, cassieLoopDofs(m));
   if (closed.max_violation > 1e-6) {
-    throw ModelError("cannot close Cassie's achilles/plantar rod loops at the standing pose "
-                     "(remaining gap " + std::to_string(closed.max_violation) +
-                     " m); check standing.motors in the config is a reachable posture");
+    throw ModelError(
+        "cannot close Cassie's achilles/plantar rod loops at the standing pose "
+        "(remaining gap " +
+        std::to_string(closed.max_violation) + " m); check standing.motors in the config is a reachable posture");
   }
   for (int j = 0; j < m->njnt; ++j) {
     const double q = d->qpos[m->jnt_qposadr[j]];
     if (m->jnt_limited[j] && (q < m->jnt_range[2 * j] - 1e-6 || q > m->jnt_range[2 * j + 1] + 1e-6)) {
-      throw ModelError("the standing pose puts joint '" + std::string(mj_id2name(m, mjOBJ_JOINT, j)) +
-                       "' at " + std::to_string(q) + " rad, outside its range; check standing.motors");
+      throw ModelError("the standing pose puts joint '" + std::string(mj_id2name(m, mjOBJ_JOINT, j)) + "' at " +
+                       std::to_string(q) + " rad, outside its range; check standing.motors");
     }
   }
   // put the lowest point of the foot capsules on z = clearance

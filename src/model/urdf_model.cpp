@@ -14,15 +14,13 @@ namespace {
 Eigen::Isometry3d toEigen(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() << p.position.x, p.position.y, p.position.z;
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   return t;
 }
 
 bool movable(const urdf::Joint& j) {
-  return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS ||
-         j.type == urdf::Joint::PRISMATIC;
+  return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS || j.type == urdf::Joint::PRISMATIC;
 }
 
 }  // namespace
@@ -30,12 +28,14 @@ bool movable(const urdf::Joint& j) {
 UrdfModel::UrdfModel(const std::string& path) {
   std::ifstream f(path);
   if (!f) {
-    throw ModelError("URDF file '" + path + "' does not exist or cannot be read; the project's "
+    throw ModelError("URDF file '" + path +
+                     "' does not exist or cannot be read; the project's "
                      "description is urdf/cassie.urdf");
   }
   model_ = urdf::parseURDFFile(path);
   if (!model_) {
-    throw ModelError("URDF file '" + path + "' is malformed (urdfdom could not parse it); "
+    throw ModelError("URDF file '" + path +
+                     "' is malformed (urdfdom could not parse it); "
                      "regenerate it with scripts/gen_cassie_model.py");
   }
   std::function<void(const urdf::LinkConstSharedPtr&)> walk = [&](const urdf::LinkConstSharedPtr& link) {
@@ -61,8 +61,8 @@ double UrdfModel::totalMass() const {
 
 std::string UrdfModel::rootLink() const { return model_->getRoot()->name; }
 
-std::map<std::string, Eigen::Isometry3d> UrdfModel::linkPoses(
-    const Eigen::Isometry3d& root_pose, const std::map<std::string, double>& angles) const {
+std::map<std::string, Eigen::Isometry3d> UrdfModel::linkPoses(const Eigen::Isometry3d& root_pose,
+                                                              const std::map<std::string, double>& angles) const {
   std::map<std::string, Eigen::Isometry3d> poses;
   std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&)> walk =
       [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& pose) {

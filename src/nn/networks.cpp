@@ -27,9 +27,12 @@ MlpImpl::MlpImpl(int in, int out, const MlpConfig& config) : activation_(config.
   int width = in;
   for (int h : config.hidden) {
     net_->push_back(torch::nn::Linear(width, h));
-    if (config.activation == "relu") net_->push_back(torch::nn::ReLU());
-    else if (config.activation == "tanh") net_->push_back(torch::nn::Tanh());
-    else net_->push_back(torch::nn::ELU());
+    if (config.activation == "relu")
+      net_->push_back(torch::nn::ReLU());
+    else if (config.activation == "tanh")
+      net_->push_back(torch::nn::Tanh());
+    else
+      net_->push_back(torch::nn::ELU());
     width = h;
   }
   net_->push_back(torch::nn::Linear(width, out));
@@ -89,9 +92,7 @@ std::vector<std::pair<torch::Tensor, torch::Tensor>> SquashedGaussianPolicyImpl:
   return layers;
 }
 
-torch::Tensor SquashedGaussianPolicyImpl::deterministic(torch::Tensor obs) {
-  return torch::tanh(forward(obs).first);
-}
+torch::Tensor SquashedGaussianPolicyImpl::deterministic(torch::Tensor obs) { return torch::tanh(forward(obs).first); }
 
 TwinQImpl::TwinQImpl(int obs_dim, int act_dim, const MlpConfig& config) {
   q1_ = register_module("q1", Mlp(obs_dim + act_dim, 1, config));

@@ -74,8 +74,8 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
   std::cout << "[ipmd] " << demos.size() << " expert transitions; "
             << (external_source ? std::string("an external sample source (the graph)")
                                 : std::to_string(c.num_envs) + " envs on " + std::to_string(c.env_threads) + " threads")
-            << "; " << (c.ipmd.average_reward ? "average-reward" : "discounted") << " criterion -> "
-            << lc.out_dir << "\n";
+            << "; " << (c.ipmd.average_reward ? "average-reward" : "discounted") << " criterion -> " << lc.out_dir
+            << "\n";
   r.train = Learner(source, sac, learner, &ipmd.hooks())
                 .run([&](Sac& s) { return evaluatePolicy(s, eval_env, lc.eval_episodes); }, writeWeights);
   r.final_eval = evaluatePolicy(sac, eval_env, 10);
@@ -96,8 +96,7 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
   y << YAML::Key << "machine" << YAML::Value << machineDescription();
   y << YAML::Key << "final_eval_10_episodes_true_r_I" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "mean_return" << YAML::Value << r.final_eval.mean_return << YAML::Key << "std_return" << YAML::Value
-    << r.final_eval.std_return << YAML::Key << "mean_length" << YAML::Value << r.final_eval.mean_length
-    << YAML::EndMap;
+    << r.final_eval.std_return << YAML::Key << "mean_length" << YAML::Value << r.final_eval.mean_length << YAML::EndMap;
   y << YAML::EndMap;
   writeFileAtomic(lc.out_dir + "/provenance.yaml", std::string(y.c_str()) + "\n");
   return r;

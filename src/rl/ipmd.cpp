@@ -71,9 +71,9 @@ struct Ipmd::Impl {
 Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffer& expert) {
   if (expert.size() == 0) throw InvalidArgument("IPMD needs expert transitions; the demonstration buffer is empty");
   if (expert.obsDim() != obs_dim || expert.actDim() != act_dim) {
-    throw InvalidArgument("demonstrations have observations of " + std::to_string(expert.obsDim()) + " and actions of " +
-                          std::to_string(expert.actDim()) + " values; the agent has " + std::to_string(obs_dim) +
-                          " and " + std::to_string(act_dim));
+    throw InvalidArgument("demonstrations have observations of " + std::to_string(expert.obsDim()) +
+                          " and actions of " + std::to_string(expert.actDim()) + " values; the agent has " +
+                          std::to_string(obs_dim) + " and " + std::to_string(act_dim));
   }
   for (long i = 0; i < expert.size(); ++i) {
     for (int k = 0; k < obs_dim; ++k) {
@@ -82,7 +82,8 @@ Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffe
       }
     }
     for (int k = 0; k < act_dim; ++k) {
-      if (!std::isfinite(expert.action(i)[k])) throw InvalidArgument("demonstration " + std::to_string(i) + " holds a non-finite action");
+      if (!std::isfinite(expert.action(i)[k]))
+        throw InvalidArgument("demonstration " + std::to_string(i) + " holds a non-finite action");
     }
   }
   torch::manual_seed(config.seed + 7);
@@ -98,7 +99,8 @@ Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffe
   s->hooks.rho = [s](const torch::Tensor& r) {
     const double mean = r.mean().item<double>();
     if (s->config.rho == "batch_mean") return mean;
-    s->running_rho = s->rho_started ? s->config.rho_momentum * s->running_rho + (1 - s->config.rho_momentum) * mean : mean;
+    s->running_rho =
+        s->rho_started ? s->config.rho_momentum * s->running_rho + (1 - s->config.rho_momentum) * mean : mean;
     s->rho_started = true;
     return s->running_rho;
   };
@@ -145,8 +147,8 @@ void Ipmd::loadReward(const std::string& path) {
   try {
     ar.load_from(path);
   } catch (const std::exception& e) {
-    throw ConfigError("reward checkpoint '" + path + "' cannot be read (missing, truncated or not a reward file): " +
-                      e.what());
+    throw ConfigError("reward checkpoint '" + path +
+                      "' cannot be read (missing, truncated or not a reward file): " + e.what());
   }
   torch::Tensor dims;
   if (!ar.try_read("dims", dims) || dims.numel() != 3 || dims[0].item<int64_t>() != impl_->obs_dim ||
@@ -181,7 +183,8 @@ void Ipmd::loadReward(const std::string& path) {
 
 bool Ipmd::healthy() const { return !impl_->broken && nn::allFinite(*impl_->net); }
 
-void Ipmd::exportReward(const std::string& path, const std::vector<std::pair<std::string, std::string>>& metadata) const {
+void Ipmd::exportReward(const std::string& path,
+                        const std::vector<std::pair<std::string, std::string>>& metadata) const {
   if (!healthy()) throw SimulationError("IPMD reward weights are not finite; not exporting them to '" + path + "'");
   std::vector<std::pair<std::string, std::string>> meta = {
       {"kind", "reward"},

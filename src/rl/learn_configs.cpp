@@ -34,8 +34,9 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
   const YAML::Node n = section(root, "sac", path);
   // the `sac:` section's keys (a file without one holds other sections' keys at its top)
   if (root.IsMap() && root["sac"]) {
-    checkKeys(n, {"gamma", "tau", "lr_policy", "lr_critic", "lr_alpha", "batch", "init_alpha", "auto_alpha",
-                  "torch_threads", "device", "seed", "hidden", "activation"},
+    checkKeys(n,
+              {"gamma", "tau", "lr_policy", "lr_critic", "lr_alpha", "batch", "init_alpha", "auto_alpha",
+               "torch_threads", "device", "seed", "hidden", "activation"},
               path, "sac.");
   }
   SacConfig c;
@@ -56,8 +57,8 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
   c.critic.hidden = c.policy.hidden;
   c.critic.activation = c.policy.activation;
   if (log) {
-    *log << "[sac config] " << path << ": gamma " << c.gamma << ", tau " << c.tau << ", lr " << c.lr_policy
-         << "/" << c.lr_critic << "/" << c.lr_alpha << ", batch " << c.batch << ", hidden";
+    *log << "[sac config] " << path << ": gamma " << c.gamma << ", tau " << c.tau << ", lr " << c.lr_policy << "/"
+         << c.lr_critic << "/" << c.lr_alpha << ", batch " << c.batch << ", hidden";
     for (int h : c.policy.hidden) *log << " " << h;
     *log << ", threads " << c.torch_threads << ", device " << c.device << "\n";
   }
@@ -69,12 +70,14 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
   requireRange(c.batch, 1, 1e6, path, "sac.batch", "transitions");
   requireAbove(c.init_alpha, 0, 1e3, path, "sac.init_alpha");
   requireRange(c.torch_threads, 1, 1024, path, "sac.torch_threads");
-  if (c.policy.hidden.empty()) throw ConfigError("config '" + path + "': sac.hidden must list at least one layer width");
+  if (c.policy.hidden.empty())
+    throw ConfigError("config '" + path + "': sac.hidden must list at least one layer width");
   for (std::size_t i = 0; i < c.policy.hidden.size(); ++i) {
     requireRange(c.policy.hidden[i], 1, 1e5, path, "sac.hidden[" + std::to_string(i) + "]", "units");
   }
   if (c.policy.activation != "relu" && c.policy.activation != "tanh" && c.policy.activation != "elu") {
-    throw ConfigError("config '" + path + "': sac.activation '" + c.policy.activation + "' is unknown (relu | tanh | elu)");
+    throw ConfigError("config '" + path + "': sac.activation '" + c.policy.activation +
+                      "' is unknown (relu | tanh | elu)");
   }
   if (c.device != "cpu" && c.device.rfind("cuda", 0) != 0) {
     throw ConfigError("config '" + path + "': sac.device '" + c.device + "' is unknown (cpu | cuda | cuda:N)");
@@ -87,8 +90,9 @@ IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
   const YAML::Node n = section(root, "ipmd", path);
   // the `ipmd:` section's keys (a file without one holds other sections' keys at its top)
   if (root.IsMap() && root["ipmd"]) {
-    checkKeys(n, {"state_only", "lr_reward", "reward_l2", "reward_penalty", "average_reward", "rho", "rho_momentum",
-                  "mirror_eta", "mirror_period", "reward_every", "reward_batch", "seed", "reward_hidden"},
+    checkKeys(n,
+              {"state_only", "lr_reward", "reward_l2", "reward_penalty", "average_reward", "rho", "rho_momentum",
+               "mirror_eta", "mirror_period", "reward_every", "reward_batch", "seed", "reward_hidden"},
               path, "ipmd.");
   }
   IpmdConfig c;
@@ -107,7 +111,8 @@ IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
   read("seed", c.seed);
   readKey(n, "reward_hidden", c.reward_net.hidden, path, nullptr, "ipmd.");
   if (c.reward_penalty != "rms" && c.reward_penalty != "square") {
-    throw ConfigError("IPMD config '" + path + "': reward_penalty must be rms or square, got '" + c.reward_penalty + "'");
+    throw ConfigError("IPMD config '" + path + "': reward_penalty must be rms or square, got '" + c.reward_penalty +
+                      "'");
   }
   if (c.rho != "batch_mean" && c.rho != "running") {
     throw ConfigError("IPMD config '" + path + "': rho must be batch_mean or running, got '" + c.rho + "'");
@@ -133,9 +138,9 @@ LearnerConfig loadLearnerConfig(const std::string& path, std::ostream* log) {
   const YAML::Node n = section(root, "learner", path);
   // the `learner:` section's keys (a file without one holds other sections' keys at its top)
   if (root.IsMap() && root["learner"]) {
-    checkKeys(n, {"total_steps", "start_steps", "update_after", "updates_per_step", "replay_capacity", "eval_every",
-                  "eval_episodes", "checkpoint_every", "log_every", "out_dir", "resume", "concurrent", "max_lag",
-                  "seed"},
+    checkKeys(n,
+              {"total_steps", "start_steps", "update_after", "updates_per_step", "replay_capacity", "eval_every",
+               "eval_episodes", "checkpoint_every", "log_every", "out_dir", "resume", "concurrent", "max_lag", "seed"},
               path, "learner.");
   }
   LearnerConfig c;
@@ -182,7 +187,8 @@ ImitationIrlConfig loadImitationIrlConfig(const std::string& path, std::ostream*
   // each section is required: without one its loader would read the top level as its own
   for (const char* section : {"sac", "ipmd", "learner"}) {
     if (!n[section]) {
-      throw ConfigError("config '" + path + "': the section '" + section + ":' is missing (see config/ipmd_cassie.yaml)");
+      throw ConfigError("config '" + path + "': the section '" + section +
+                        ":' is missing (see config/ipmd_cassie.yaml)");
     }
   }
   c.sac = loadSacConfig(path, log);

@@ -70,8 +70,10 @@ namespace {
 std::string duration(double s) {
   std::ostringstream o;
   const long t = static_cast<long>(s);
-  if (t >= 3600) o << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
-  else o << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
+  if (t >= 3600)
+    o << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
+  else
+    o << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
   return o.str();
 }
 
@@ -83,9 +85,9 @@ struct LearnerState {
 
 void saveState(const std::string& path, const LearnerState& st) {
   YAML::Emitter y;
-  y << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << st.steps << YAML::Key << "episodes"
-    << YAML::Value << st.episodes << YAML::Key << "wall_seconds" << YAML::Value << st.wall_seconds << YAML::Key
-    << "evals" << YAML::Value << YAML::BeginSeq;
+  y << YAML::BeginMap << YAML::Key << "steps" << YAML::Value << st.steps << YAML::Key << "episodes" << YAML::Value
+    << st.episodes << YAML::Key << "wall_seconds" << YAML::Value << st.wall_seconds << YAML::Key << "evals"
+    << YAML::Value << YAML::BeginSeq;
   for (const EvalResult& e : st.evals) {
     y << YAML::Flow << std::vector<double>{double(e.step), e.mean_return, e.std_return, e.mean_length};
   }
@@ -169,14 +171,16 @@ void keepMetricsUpTo(const std::string& path, long steps) {
       ++dropped;  // a torn last line of a killed run
       continue;
     }
-    if (step <= steps) kept += line + "\n";
-    else ++dropped;
+    if (step <= steps)
+      kept += line + "\n";
+    else
+      ++dropped;
   }
   in.close();
   if (dropped == 0) return;
   writeFileAtomic(path, kept);
-  std::cerr << "[learner] " << path << ": dropped " << dropped << " rows logged after the checkpoint at step "
-            << steps << "\n";
+  std::cerr << "[learner] " << path << ": dropped " << dropped << " rows logged after the checkpoint at step " << steps
+            << "\n";
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -203,7 +207,8 @@ class Checkpointer {
     }
     const std::string holds = "'" + c_.out_dir + "' holds a run (" + joined(found, ", ") + ")";
     if (!c_.resume) {
-      throw ConfigError(holds + " and resuming is off: pass --restart to start it over (its files are removed), "
+      throw ConfigError(holds +
+                        " and resuming is off: pass --restart to start it over (its files are removed), "
                         "or choose another out folder");
     }
     LearnerState st;
@@ -496,8 +501,9 @@ std::uint32_t exportedVersion(const std::string& exported_yaml, std::ostream* lo
     const YAML::Node y = YAML::LoadFile(exported_yaml);
     return y["version"] ? y["version"].as<std::uint32_t>() : 0;
   } catch (const YAML::Exception& e) {
-    if (log) *log << "[learner] warning: cannot read the version of " << exported_yaml << " (" << e.what()
-                  << "); versions start again from 1\n";
+    if (log)
+      *log << "[learner] warning: cannot read the version of " << exported_yaml << " (" << e.what()
+           << "); versions start again from 1\n";
     return 0;
   }
 }
@@ -517,8 +523,8 @@ TrainResult Learner::run(const Evaluate& eval, const OnCheckpoint& on_checkpoint
   TrainResult result;
   result.resumed = checkpoints.resumed();
   if (result.resumed && st.steps >= c.total_steps) {
-    std::cerr << "[learner] the run in " << c.out_dir << " has already reached " << st.steps << " of "
-              << c.total_steps << " steps; raise the step count to continue it\n";
+    std::cerr << "[learner] the run in " << c.out_dir << " has already reached " << st.steps << " of " << c.total_steps
+              << " steps; raise the step count to continue it\n";
   }
   const long first_step = st.steps;
   const double wall_before = st.wall_seconds;
@@ -570,8 +576,9 @@ TrainResult Learner::run(const Evaluate& eval, const OnCheckpoint& on_checkpoint
       for (int i = 0; i < n; ++i) {
         const bool done = source_.terminated()[i] || source_.truncated()[i];
         const double* next = (done ? source_.finalObs() : source_.obs()).data() + static_cast<std::size_t>(i) * od;
-        buffer.add(prev_obs.data() + static_cast<std::size_t>(i) * od, actions.data() + static_cast<std::size_t>(i) * ad,
-                   source_.rewards()[i], next, source_.terminated()[i]);
+        buffer.add(prev_obs.data() + static_cast<std::size_t>(i) * od,
+                   actions.data() + static_cast<std::size_t>(i) * ad, source_.rewards()[i], next,
+                   source_.terminated()[i]);
       }
     }
     for (int i = 0; i < n; ++i) {

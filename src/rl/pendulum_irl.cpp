@@ -77,7 +77,8 @@ PendulumExpert trainPendulumExpert(long steps, std::uint64_t seed) {
   env::VecEnv vec = pendulum(seed);
   VecEnvSource source(vec);
   out.policy = std::make_unique<Sac>(3, 1, sacConfig(seed));
-  Learner(source, *out.policy, learner("/tmp/cassie_irl_pendulum_expert", steps, seed)).run(evaluateOnFixedPendulumEpisodes);
+  Learner(source, *out.policy, learner("/tmp/cassie_irl_pendulum_expert", steps, seed))
+      .run(evaluateOnFixedPendulumEpisodes);
   out.demonstrations = std::make_unique<ReplayBuffer>(4000, 3, 1);
   rollout(*out.policy, 10, 500, *out.demonstrations);
   out.expert_return = evaluateOnFixedPendulumEpisodes(*out.policy).mean_return;
@@ -109,9 +110,8 @@ PendulumIrlResult runPendulumIrl(const PendulumExpert& expert, const PendulumIrl
   env::VecEnv vec = pendulum(seed + 1);
   VecEnvSource source(vec);
   Sac agent(3, 1, sacConfig(seed + 1));
-  const TrainResult r =
-      Learner(source, agent, learner("/tmp/cassie_irl_pendulum_irl", steps, seed + 1), &ipmd.hooks())
-          .run(evaluateOnFixedPendulumEpisodes);
+  const TrainResult r = Learner(source, agent, learner("/tmp/cassie_irl_pendulum_irl", steps, seed + 1), &ipmd.hooks())
+                            .run(evaluateOnFixedPendulumEpisodes);
   PendulumIrlResult out;
   out.evals = r.evals;
   out.wall_seconds = r.wall_seconds;

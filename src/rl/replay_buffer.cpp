@@ -55,7 +55,8 @@ void ReplayBuffer::load(const std::string& path) {
   f.seekg(0);
   long header[5];
   const std::string bad = "replay buffer file '" + path + "' ";
-  if (length < sizeof(header)) throw ConfigError(bad + "is shorter than its header (" + std::to_string(length) + " bytes)");
+  if (length < sizeof(header))
+    throw ConfigError(bad + "is shorter than its header (" + std::to_string(length) + " bytes)");
   f.read(reinterpret_cast<char*>(header), sizeof(header));
   if (!f || header[0] != capacity_ || header[1] != obs_dim_ || header[2] != act_dim_) {
     throw ConfigError(bad + "holds a buffer of other dimensions (capacity " + std::to_string(header[0]) + ", obs " +
@@ -112,7 +113,9 @@ void ReplayBuffer::load(const std::string& path) {
 
 ReplayBuffer ReplayBuffer::fromFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw ConfigError("transition file '" + path + "' does not exist or cannot be read (write one with read_demonstrations BAG --out FILE)");
+  if (!f)
+    throw ConfigError("transition file '" + path +
+                      "' does not exist or cannot be read (write one with read_demonstrations BAG --out FILE)");
   long header[5];
   f.read(reinterpret_cast<char*>(header), sizeof(header));
   if (!f || header[0] <= 0 || header[1] <= 0 || header[2] <= 0 || header[3] < 0 || header[3] > header[0] ||

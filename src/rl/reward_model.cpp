@@ -12,7 +12,8 @@ namespace cassie_irl::rl {
 RewardModel RewardModel::fromFile(const std::string& path, int expect_obs, int expect_act) {
   std::ifstream f(path);
   if (!f) {
-    throw ConfigError("reward file '" + path + "' does not exist or cannot be read; export one with ipmd_trainer "
+    throw ConfigError("reward file '" + path +
+                      "' does not exist or cannot be read; export one with ipmd_trainer "
                       "(reward_mlp.yaml) or point ~reward_file at config/rewards/");
   }
   std::stringstream text;
@@ -20,8 +21,7 @@ RewardModel RewardModel::fromFile(const std::string& path, int expect_obs, int e
   return fromText(text.str(), path, expect_obs, expect_act);
 }
 
-RewardModel RewardModel::fromText(const std::string& yaml, const std::string& source, int expect_obs,
-                                  int expect_act) {
+RewardModel RewardModel::fromText(const std::string& yaml, const std::string& source, int expect_obs, int expect_act) {
   return build(control::parsePolicyNetwork(yaml, source), yaml, source, expect_obs, expect_act);
 }
 

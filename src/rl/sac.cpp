@@ -76,7 +76,7 @@ struct Sac::Impl {
   torch::optim::Adam policy_opt, critic_opt, alpha_opt;
   std::mt19937_64 rng;
   long updates = 0;
-  nn::SquashedGaussianPolicy actor{nullptr};  // the acting copy (enableActorCopy)
+  nn::SquashedGaussianPolicy actor{nullptr};     // the acting copy (enableActorCopy)
   nn::SquashedGaussianPolicy previous{nullptr};  // pi_k of the mirror-descent term (UpdateHooks::mirror_eta)
   std::mutex actor_mutex;
 };
@@ -266,8 +266,7 @@ void Sac::load(const std::string& path) {
   ar.read("hidden", hidden);
   const std::vector<int64_t> shape = hiddenShape(s.config);
   if (dims[0].item<int64_t>() != s.obs_dim || dims[1].item<int64_t>() != s.act_dim ||
-      hidden.numel() != static_cast<int64_t>(shape.size()) ||
-      !torch::equal(hidden, torch::tensor(shape))) {
+      hidden.numel() != static_cast<int64_t>(shape.size()) || !torch::equal(hidden, torch::tensor(shape))) {
     throw ConfigError("checkpoint '" + path + "' holds networks of another shape (obs " +
                       std::to_string(dims[0].item<int64_t>()) + ", act " + std::to_string(dims[1].item<int64_t>()) +
                       "); load it with the config it was trained with");

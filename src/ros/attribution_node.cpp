@@ -39,8 +39,8 @@ AttributionNodeConfig loadAttributionNodeConfig(const ::ros::NodeHandle& pnh) {
     throw ConfigError("parameter " + pnh.resolveName("groups") +
                       " must be a list of feature group names (or [] for the vdn file's groups)");
   }
-  ROS_INFO_STREAM("feature_attribution parameters:\n" << p.log() << "  groups: " << join(c.groups)
-                                                      << (c.groups.empty() ? "  (the vdn file's)" : ""));
+  ROS_INFO_STREAM("feature_attribution parameters:\n"
+                  << p.log() << "  groups: " << join(c.groups) << (c.groups.empty() ? "  (the vdn file's)" : ""));
   p.require(!c.vdn_file.empty(), "vdn_file",
             "set to a value-decomposition model: fit one to the reward on a bag with "
             "`analyse_reward BAG --reward REWARD.yaml --vdn-out vdn.pt`");
@@ -81,8 +81,8 @@ AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
   std::vector<std::string> names;
   for (const analysis::FeatureGroup& g : vdn_->groups()) names.push_back(g.name);
   if (!config_.groups.empty() && config_.groups != names) {
-    throw ConfigError("~groups is " + join(config_.groups) + " but the vdn file '" + vdn_path +
-                      "' was fitted on " + join(names) +
+    throw ConfigError("~groups is " + join(config_.groups) + " but the vdn file '" + vdn_path + "' was fitted on " +
+                      join(names) +
                       "; set ~groups to [] (use the file's) or refit the model with analyse_reward --groups");
   }
   try {
@@ -99,7 +99,8 @@ AttributionNode::AttributionNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
       throw ConfigError("the vdn file '" + vdn_path + "' has group '" + theirs.name + "' of " +
                         std::to_string(theirs.dim) + " dimension(s) at offset " + std::to_string(theirs.offset) +
                         ", but the feature set's has " + std::to_string(mine.dim) + " at offset " +
-                        std::to_string(mine.offset) + " (a model of another feature layout or version); refit it "
+                        std::to_string(mine.offset) +
+                        " (a model of another feature layout or version); refit it "
                         "with analyse_reward");
     }
   }
@@ -157,9 +158,9 @@ void AttributionNode::onStep(const env::ControlStep& k) {
     pub_.publish(out);
     ++published_;
   } catch (const std::exception& e) {
-    ROS_WARN_STREAM_THROTTLE(1.0, "feature_attribution: could not attribute episode " << episode << " step " << step << " ("
-                                                                                      << e.what() << "), " << ++failed_
-                                                                                      << " step(s) skipped so far");
+    ROS_WARN_STREAM_THROTTLE(1.0, "feature_attribution: could not attribute episode "
+                                      << episode << " step " << step << " (" << e.what() << "), " << ++failed_
+                                      << " step(s) skipped so far");
   }
 }
 

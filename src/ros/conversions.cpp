@@ -18,30 +18,37 @@ void toVector(const Array& a, std::vector<double>& v) {
   std::copy(a.begin(), a.end(), v.begin());
 }
 
-bool finite3(const geometry_msgs::Vector3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-bool finite3(const geometry_msgs::Point& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+bool finite3(const geometry_msgs::Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite3(const geometry_msgs::Point& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite4(const geometry_msgs::Quaternion& q) {
   return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
 
-void setVec(geometry_msgs::Vector3& v, const sim::Vec3& a) { v.x = a[0]; v.y = a[1]; v.z = a[2]; }
-void setPoint(geometry_msgs::Point& v, const sim::Vec3& a) { v.x = a[0]; v.y = a[1]; v.z = a[2]; }
+void setVec(geometry_msgs::Vector3& v, const sim::Vec3& a) {
+  v.x = a[0];
+  v.y = a[1];
+  v.z = a[2];
+}
+void setPoint(geometry_msgs::Point& v, const sim::Vec3& a) {
+  v.x = a[0];
+  v.y = a[1];
+  v.z = a[2];
+}
 void setQuat(geometry_msgs::Quaternion& q, const sim::Quat& a) {
-  q.w = a[0]; q.x = a[1]; q.y = a[2]; q.z = a[3];
+  q.w = a[0];
+  q.x = a[1];
+  q.y = a[2];
+  q.z = a[3];
 }
 sim::Vec3 vec(const geometry_msgs::Vector3& v) { return {v.x, v.y, v.z}; }
 sim::Vec3 vec(const geometry_msgs::Point& v) { return {v.x, v.y, v.z}; }
 sim::Quat quat(const geometry_msgs::Quaternion& q) { return {q.w, q.x, q.y, q.z}; }
 
 template <std::size_t N>
-bool readArray(const std::vector<double>& v, std::array<double, N>& out, const char* field,
-               std::string* error) {
+bool readArray(const std::vector<double>& v, std::array<double, N>& out, const char* field, std::string* error) {
   if (v.size() != N) {
-    if (error) *error = std::string(field) + " has " + std::to_string(v.size()) + " entries, expected " + std::to_string(N);
+    if (error)
+      *error = std::string(field) + " has " + std::to_string(v.size()) + " entries, expected " + std::to_string(N);
     return false;
   }
   for (std::size_t i = 0; i < N; ++i) {
@@ -60,12 +67,10 @@ bool fail(std::string* error, const std::string& what) {
 }
 
 // rotates v by unit quaternion q (w, x, y, z) inverse: q^-1 v q
-void rotateInverse(const geometry_msgs::Quaternion& q, const geometry_msgs::Vector3& v,
-                   geometry_msgs::Vector3& out) {
+void rotateInverse(const geometry_msgs::Quaternion& q, const geometry_msgs::Vector3& v, geometry_msgs::Vector3& out) {
   // t = 2 (u x v), v' = v + w t + u x t with u = -(x, y, z)
   const double ux = -q.x, uy = -q.y, uz = -q.z, w = q.w;
-  const double tx = 2 * (uy * v.z - uz * v.y), ty = 2 * (uz * v.x - ux * v.z),
-               tz = 2 * (ux * v.y - uy * v.x);
+  const double tx = 2 * (uy * v.z - uz * v.y), ty = 2 * (uz * v.x - ux * v.z), tz = 2 * (ux * v.y - uy * v.x);
   out.x = v.x + w * tx + (uy * tz - uz * ty);
   out.y = v.y + w * ty + (uz * tx - ux * tz);
   out.z = v.z + w * tz + (ux * ty - uy * tx);
@@ -122,8 +127,7 @@ bool readStateMsg(const CassieState& msg, sim::SensorSnapshot& s, std::string* e
   if (msg.foot_position.size() != model::kNumLegs) {
     return fail(error, "foot_position has " + std::to_string(msg.foot_position.size()) + " entries, expected 2");
   }
-  if (!finite4(msg.imu_orientation) || !finite3(msg.imu_angular_velocity) ||
-      !finite3(msg.imu_linear_acceleration)) {
+  if (!finite4(msg.imu_orientation) || !finite3(msg.imu_angular_velocity) || !finite3(msg.imu_linear_acceleration)) {
     return fail(error, "the IMU fields hold a non-finite value");
   }
   if (!finite3(msg.pelvis_pose.position) || !finite4(msg.pelvis_pose.orientation) ||
@@ -158,9 +162,8 @@ bool readStateMsg(const CassieState& msg, sim::SensorSnapshot& s, std::string* e
   return true;
 }
 
-void createPdTargetMsg(const sim::MotorCommand& t, const std_msgs::Header& answers,
-                       std::uint64_t episode, std::uint64_t step, std::uint8_t mode,
-                       PDTarget& msg) {
+void createPdTargetMsg(const sim::MotorCommand& t, const std_msgs::Header& answers, std::uint64_t episode,
+                       std::uint64_t step, std::uint8_t mode, PDTarget& msg) {
   msg.header.stamp = answers.stamp;
   msg.header.frame_id = "";
   msg.episode = episode;
@@ -192,8 +195,8 @@ bool readPdTargetMsg(const PDTarget& msg, sim::MotorCommand& t, std::string* err
   return true;
 }
 
-bool readResetEpisodeRequest(const ResetEpisode::Request& req, double half_x, double half_y,
-                             sim::ResetOptions& options, std::string* error) {
+bool readResetEpisodeRequest(const ResetEpisode::Request& req, double half_x, double half_y, sim::ResetOptions& options,
+                             std::string* error) {
   const auto range = [](const char* field, double value, double lo, double hi, const char* unit) {
     std::ostringstream s;
     s << field << " = " << value << " " << unit << " is outside [" << lo << ", " << hi << "]";
@@ -231,8 +234,7 @@ bool readResetEpisodeRequest(const ResetEpisode::Request& req, double half_x, do
       out.on_gantry = false;
       break;
     default:
-      return fail(error, "gantry = " + std::to_string(req.gantry) +
-                             " is not one of 0 (default), 1 (hold), 2 (free)");
+      return fail(error, "gantry = " + std::to_string(req.gantry) + " is not one of 0 (default), 1 (hold), 2 (free)");
   }
   options = out;
   return true;
@@ -274,8 +276,7 @@ void createOdometryMsg(const CassieState& state, nav_msgs::Odometry& msg) {
   msg.twist.twist.angular = state.pelvis_angular_velocity;
 }
 
-void createFootWrenchMsg(const CassieState& state, std::size_t leg,
-                         geometry_msgs::WrenchStamped& msg) {
+void createFootWrenchMsg(const CassieState& state, std::size_t leg, geometry_msgs::WrenchStamped& msg) {
   msg.header.stamp = state.header.stamp;
   msg.header.frame_id = kFootContactFrames[leg];
   if (leg < state.foot_wrench.size()) msg.wrench = state.foot_wrench[leg];
@@ -291,8 +292,7 @@ void createPelvisTransform(const CassieState& state, geometry_msgs::TransformSta
   msg.transform.rotation = state.pelvis_pose.orientation;
 }
 
-void createFootContactTransform(const CassieState& state, std::size_t leg,
-                                geometry_msgs::TransformStamped& msg) {
+void createFootContactTransform(const CassieState& state, std::size_t leg, geometry_msgs::TransformStamped& msg) {
   msg.header.stamp = state.header.stamp;
   msg.header.frame_id = kWorldFrame;
   msg.child_frame_id = kFootContactFrames[leg];
@@ -321,8 +321,8 @@ void createComMarker(const CassieState& state, visualization_msgs::Marker& msg) 
   msg.color.a = 1.0f;
 }
 
-void createTerrainMarker(const sim::Heightfield& field, bool flat, int stride,
-                         const ::ros::Time& stamp, visualization_msgs::Marker& msg) {
+void createTerrainMarker(const sim::Heightfield& field, bool flat, int stride, const ::ros::Time& stamp,
+                         visualization_msgs::Marker& msg) {
   msg.header.stamp = stamp;
   msg.header.frame_id = kWorldFrame;
   msg.ns = "terrain";
@@ -371,9 +371,9 @@ void createResetEpisodeRequest(const sim::ResetOptions& options, ResetEpisode::R
   req.x = options.x;
   req.y = options.y;
   req.yaw = options.yaw;
-  req.gantry = !options.on_gantry ? ResetEpisode::Request::GANTRY_DEFAULT
-                                  : (*options.on_gantry ? ResetEpisode::Request::GANTRY_HOLD
-                                                        : ResetEpisode::Request::GANTRY_FREE);
+  req.gantry = !options.on_gantry
+                   ? ResetEpisode::Request::GANTRY_DEFAULT
+                   : (*options.on_gantry ? ResetEpisode::Request::GANTRY_HOLD : ResetEpisode::Request::GANTRY_FREE);
 }
 
 void createResetEpisodeResponse(bool success, const std::string& message, std::uint64_t episode,

@@ -40,7 +40,8 @@ void readMessage(const rosbag::MessageInstance& m, const DemonstrationReaderConf
     if (!msg) fail("topic " + c.target_topic + " does not carry cassie_irl/PDTarget");
     env::StreamTarget t;
     if (!readStreamTarget(*msg, t, &error)) {
-      fail("PD target of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
+      fail("PD target of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " +
+           error);
     }
     if (msg->mode == PDTarget::MODE_DAMPING) return;
     pairer.addTarget(t);
@@ -75,7 +76,8 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
          bag_path + "` (which keeps the original as .orig.bag) and read it again");
   } catch (const rosbag::BagException& e) {
     if (!std::filesystem::exists(bag_path)) {
-      fail(std::string("cannot be read (") + e.what() + "): there is no such file; record one with "
+      fail(std::string("cannot be read (") + e.what() +
+           "): there is no such file; record one with "
            "launch/demonstrations.launch");
     }
     // a recording cut off (killed, disk full) leaves a bag without its index at the end
@@ -100,13 +102,14 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
   } catch (const std::exception& e) {
     // garbled bytes surface as ros::serialization's "Buffer Overrun", a std::bad_alloc of a
     // garbled array length, or a rosbag::BagFormatException
-    const std::string where =
-        index < 0 ? std::string("its index") : "message " + std::to_string(index) + (topic.empty() ? "" : " on " + topic);
+    const std::string where = index < 0 ? std::string("its index")
+                                        : "message " + std::to_string(index) + (topic.empty() ? "" : " on " + topic);
     fail("is damaged: " + where + " cannot be read (" + e.what() + "); check the file with `rosbag check " + bag_path +
          "`, try `rosbag reindex " + bag_path + "` if its recording was cut off, else record it again");
   }
   const env::StepPairingStats& ps = pairer.stats();
-  if (ps.states == 0) fail("no messages on " + c.state_topic + " (record the state topic, e.g. with launch/demonstrations.launch)");
+  if (ps.states == 0)
+    fail("no messages on " + c.state_topic + " (record the state topic, e.g. with launch/demonstrations.launch)");
   if (ps.targets == 0) fail("no messages on " + c.target_topic + " (record the PD-target topic too)");
   const std::vector<env::StepPairer::Key> orphans = pairer.targetsWithoutState();
   if (!orphans.empty()) {
@@ -144,7 +147,9 @@ env::StreamViewFiles streamViewFiles(const DemonstrationReaderConfig& c) {
 rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const DemonstrationReaderConfig& c,
                                     DemonstrationStats* stats) {
   const std::vector<RecordedStep> steps = readRecordedSteps(bag_path, c, stats);
-  const Fail fail = [&](const std::string& what) { throw ConfigError("demonstration bag '" + bag_path + "': " + what); };
+  const Fail fail = [&](const std::string& what) {
+    throw ConfigError("demonstration bag '" + bag_path + "': " + what);
+  };
   const env::ImitationStreamView view_of = env::loadStreamView(streamViewFiles(c)).view;
   rl::ReplayBuffer buffer(static_cast<long>(steps.size()), env::kObsDim, env::kActDim);
   std::vector<double> obs(env::kObsDim), next(env::kObsDim), action(env::kActDim);

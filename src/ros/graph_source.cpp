@@ -9,8 +9,7 @@
 
 namespace cassie_irl::graph {
 
-GraphSource::GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config)
-    : config_(config) {
+GraphSource::GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config) : config_(config) {
   env::StreamViewFiles files;
   files.trajectory = "";  // the env config's, as ImitationEnv has it
   files.env_config = config.env_config;
@@ -27,7 +26,8 @@ GraphSource::GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config)
   terminated_.assign(1, 0);
   truncated_.assign(1, 0);
   target_pub_ = nh.advertise<PDTarget>(config.ns + "/pd_target", 10);
-  state_sub_ = nh.subscribe(config.ns + "/state", 100, &GraphSource::onState, this, ::ros::TransportHints().tcpNoDelay());
+  state_sub_ =
+      nh.subscribe(config.ns + "/state", 100, &GraphSource::onState, this, ::ros::TransportHints().tcpNoDelay());
   reset_client_ = nh.serviceClient<ResetEpisode>(config.ns + "/reset_episode");
 }
 
@@ -116,8 +116,8 @@ void GraphSource::step(const std::vector<double>& actions) {
   while (n.episode == current_.episode && n.step != current_.step + 1) n = next();  // left over: skip
   if (n.episode != current_.episode) {
     // someone else reset the bridge (a reset_episode call): the episode ends here, cut short
-    ROS_WARN_STREAM_THROTTLE(5.0, "graph source: the bridge started episode " << n.episode
-                                  << " unasked; the current episode counts as truncated");
+    ROS_WARN_STREAM_THROTTLE(5.0, "graph source: the bridge started episode "
+                                      << n.episode << " unasked; the current episode counts as truncated");
     std::copy(obs_.begin(), obs_.end(), final_obs_.begin());
     rewards_[0] = 0.0;
     terminated_[0] = 0;

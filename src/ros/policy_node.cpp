@@ -38,8 +38,7 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
   return c;
 }
 
-PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
-    : config_(loadPolicyNodeConfig(pnh)) {
+PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh) : config_(loadPolicyNodeConfig(pnh)) {
   control::ControllerSpec& spec = spec_;
   spec.mode = config_.mode;
   spec.policy_file = config_.policy_file.empty() ? "" : sim::resolvePath(config_.policy_file);
@@ -58,18 +57,15 @@ PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     lower_[m] = lo;
     upper_[m] = hi;
   }
-  ROS_INFO_STREAM("policy: controller " << controller_->name() << "; stale timeout "
-                                        << config_.stale_timeout << " s");
+  ROS_INFO_STREAM("policy: controller " << controller_->name() << "; stale timeout " << config_.stale_timeout << " s");
 
   target_pub_ = nh.advertise<PDTarget>("pd_target", 10);
-  state_sub_ = nh.subscribe("state", 10, &PolicyNode::onState, this,
-                            ::ros::TransportHints().tcpNoDelay());
+  state_sub_ = nh.subscribe("state", 10, &PolicyNode::onState, this, ::ros::TransportHints().tcpNoDelay());
   if (!config_.weights_topic.empty()) {
     weights_sub_ = nh.subscribe(config_.weights_topic, 2, &PolicyNode::onWeights, this);
     ROS_INFO_STREAM("policy: picks up policy weights published on " << config_.weights_topic);
   }
-  watchdog_ = nh.createWallTimer(::ros::WallDuration(1.0 / config_.watchdog_rate),
-                                 &PolicyNode::onWatchdog, this);
+  watchdog_ = nh.createWallTimer(::ros::WallDuration(1.0 / config_.watchdog_rate), &PolicyNode::onWatchdog, this);
 }
 
 void PolicyNode::onWeights(const NetworkWeights::ConstPtr& msg) {
@@ -80,8 +76,8 @@ void PolicyNode::onWeights(const NetworkWeights::ConstPtr& msg) {
   try {
     next = control::makeController(spec);  // built outside the lock: the control loop never waits on parsing
   } catch (const std::exception& e) {
-    ROS_WARN_STREAM("policy: refused policy weights version " << msg->version << ": " << e.what()
-                                                               << " (keeping " << controller_->name() << ")");
+    ROS_WARN_STREAM("policy: refused policy weights version " << msg->version << ": " << e.what() << " (keeping "
+                                                              << controller_->name() << ")");
     return;
   }
   next->reset();
@@ -89,14 +85,13 @@ void PolicyNode::onWeights(const NetworkWeights::ConstPtr& msg) {
   controller_ = std::move(next);
   weights_version_ = msg->version;
   ROS_INFO_STREAM("policy: switched to policy weights version " << msg->version << " (" << msg->trained_steps
-                                                                 << " trained samples)");
+                                                                << " trained samples)");
 }
 
-void PolicyNode::sendDamping(const std_msgs::Header& header, std::uint64_t episode,
-                             std::uint64_t step) {
+void PolicyNode::sendDamping(const std_msgs::Header& header, std::uint64_t episode, std::uint64_t step) {
   auto out = boost::make_shared<PDTarget>();
-  createPdTargetMsg(sim::MotorCommand::damping(config_.damping_kd_scale), header, episode, step,
-                    PDTarget::MODE_DAMPING, *out);
+  createPdTargetMsg(sim::MotorCommand::damping(config_.damping_kd_scale), header, episode, step, PDTarget::MODE_DAMPING,
+                    *out);
   target_pub_.publish(out);
 }
 
@@ -105,9 +100,9 @@ void PolicyNode::onState(const CassieState::ConstPtr& msg) {
   std::string error;
   if (!readStateMsg(*msg, snapshot_, &error)) {
     ++rejected_;
-    ROS_WARN_STREAM_THROTTLE(1.0, "policy: rejected state (episode " << msg->episode << ", step "
-                             << msg->step << "): " << error << "; sending the damping command ("
-                             << rejected_ << " rejected so far)");
+    ROS_WARN_STREAM_THROTTLE(1.0, "policy: rejected state (episode "
+                                      << msg->episode << ", step " << msg->step << "): " << error
+                                      << "; sending the damping command (" << rejected_ << " rejected so far)");
     sendDamping(msg->header, msg->episode, msg->step);
     return;
   }
@@ -146,7 +141,7 @@ void PolicyNode::onWatchdog(const ::ros::WallTimerEvent&) {
   if ((::ros::WallTime::now() - last_state_).toSec() < config_.stale_timeout) return;
   if (!stale_) {
     ROS_WARN_STREAM("policy: no state for " << config_.stale_timeout
-                    << " s; sending the damping command until states return");
+                                            << " s; sending the damping command until states return");
     stale_ = true;
   }
   sendDamping(last_header_, last_episode_, last_step_);

@@ -27,8 +27,10 @@ RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
     : config_(loadRewardNodeConfig(pnh)), pairer_("reward_net", [this](const env::ControlStep& k) { onStep(k); }) {
   env::LoadedStreamView sv = env::loadStreamView(config_.stream);
   view_ = std::make_unique<env::ImitationStreamView>(std::move(sv.view));
-  sum_ = std::make_unique<env::RewardSum>(sv.env.reward_terms, sv.reference, sv.index, env::kObsDim, env::kActDim, false);
-  ROS_INFO_STREAM("reward_net: r_total = " << sum_->describe() << " (reward_terms of " << config_.stream.env_config << ")");
+  sum_ =
+      std::make_unique<env::RewardSum>(sv.env.reward_terms, sv.reference, sv.index, env::kObsDim, env::kActDim, false);
+  ROS_INFO_STREAM("reward_net: r_total = " << sum_->describe() << " (reward_terms of " << config_.stream.env_config
+                                           << ")");
   if (!config_.reward_file.empty()) {
     model_ = rl::RewardModel::fromFile(sim::resolvePath(config_.reward_file), env::kObsDim, env::kActDim);
     ROS_INFO_STREAM("reward_net: r_theta from " << model_->source() << " (version " << model_->version() << ")");
@@ -45,9 +47,9 @@ RewardNode::RewardNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh)
 void RewardNode::onWeights(const NetworkWeights::ConstPtr& msg) {
   if (msg->kind != "reward") return;
   try {
-    rl::RewardModel m = rl::RewardModel::fromText(msg->yaml, "weights on " + config_.weights_topic + " version " +
-                                                                 std::to_string(msg->version),
-                                                  env::kObsDim, env::kActDim);
+    rl::RewardModel m = rl::RewardModel::fromText(
+        msg->yaml, "weights on " + config_.weights_topic + " version " + std::to_string(msg->version), env::kObsDim,
+        env::kActDim);
     if (m.version() != msg->version) {
       ROS_WARN_STREAM("reward_net: weights message says version " << msg->version << " but its file says "
                                                                   << m.version() << "; using the message's");
@@ -57,7 +59,7 @@ void RewardNode::onWeights(const NetworkWeights::ConstPtr& msg) {
     ROS_INFO_STREAM("reward_net: switched to reward weights version " << msg->version);
   } catch (const std::exception& e) {
     ROS_WARN_STREAM("reward_net: refused reward weights version " << msg->version << ": " << e.what()
-                                                                   << " (keeping the current weights)");
+                                                                  << " (keeping the current weights)");
   }
 }
 
@@ -100,7 +102,8 @@ bool RewardNode::onEvaluate(EvaluateReward::Request& req, EvaluateReward::Respon
     if (!std::isfinite(v)) return res.error = "an action value is not finite", true;
   }
   res.rewards.resize(n);
-  for (std::size_t i = 0; i < n; ++i) res.rewards[i] = model_->evaluate(&req.observations[i * od], &req.actions[i * ad]);
+  for (std::size_t i = 0; i < n; ++i)
+    res.rewards[i] = model_->evaluate(&req.observations[i * od], &req.actions[i * ad]);
   res.reward_version = model_version_override_.value_or(model_->version());
   res.ok = true;
   return true;

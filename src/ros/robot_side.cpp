@@ -42,7 +42,8 @@ void readRobotSideConfig(ParamReader& p, const std::string& command_timeout_key,
   p.require(std::isfinite(l.position_margin) && l.position_margin >= 0.0, "target_limits/position_margin",
             "finite and >= 0 (rad beyond each motor joint's range)");
   p.read("target_limits/max_velocity", l.max_velocity);
-  p.require(std::isfinite(l.max_velocity) && l.max_velocity > 0.0, "target_limits/max_velocity", "finite and > 0 (rad/s)");
+  p.require(std::isfinite(l.max_velocity) && l.max_velocity > 0.0, "target_limits/max_velocity",
+            "finite and > 0 (rad/s)");
   p.read("target_limits/max_kp", l.max_kp);
   p.require(std::isfinite(l.max_kp) && l.max_kp > 0.0, "target_limits/max_kp", "finite and > 0 (N m/rad)");
   p.read("target_limits/max_kd", l.max_kd);
@@ -90,9 +91,8 @@ RobotSide::RobotSide(::ros::NodeHandle nh, ::ros::NodeHandle pnh, RobotSideConfi
   latest_target_ = sim::MotorCommand::damping();
   target_sub_ = nh_.subscribe("pd_target", 100, &RobotSide::onTarget, this, ::ros::TransportHints().tcpNoDelay());
   window_start_ = ::ros::WallTime::now();
-  stats_timer_ = nh_.createWallTimer(::ros::WallDuration(1.0), [this](const ::ros::WallTimerEvent&) {
-    publishFigures();
-  });
+  stats_timer_ =
+      nh_.createWallTimer(::ros::WallDuration(1.0), [this](const ::ros::WallTimerEvent&) { publishFigures(); });
 }
 
 RobotSide::~RobotSide() {
@@ -113,9 +113,9 @@ void RobotSide::onTarget(const ::ros::MessageEvent<PDTarget const>& event) {
       std::lock_guard<std::mutex> s(stats_mutex_);
       ++foreign_;
     }
-    ROS_WARN_STREAM_THROTTLE(1.0, who_ << ": dropped a PD target from " << publisher << ": only "
-                                       << config_.accept_targets_from
-                                       << "'s are applied (~accept_targets_from); stop that node or change the parameter");
+    ROS_WARN_STREAM_THROTTLE(
+        1.0, who_ << ": dropped a PD target from " << publisher << ": only " << config_.accept_targets_from
+                  << "'s are applied (~accept_targets_from); stop that node or change the parameter");
     return;
   }
   const PDTarget& msg = *event.getConstMessage();
@@ -308,8 +308,8 @@ void RobotSide::runRealtime(hw::RobotInterface& robot, const std::atomic<bool>& 
         std::lock_guard<std::mutex> s(stats_mutex_);
         ++watchdog_trips_;
       }
-      ROS_WARN_STREAM_THROTTLE(1.0, who_ << ": no valid PD target for " << config_.command_timeout
-                                         << " s; damping until targets return");
+      ROS_WARN_STREAM_THROTTLE(
+          1.0, who_ << ": no valid PD target for " << config_.command_timeout << " s; damping until targets return");
     }
     damping_ = damping;
     if (hooks.before_write && hooks.before_write()) {

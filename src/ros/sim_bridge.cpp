@@ -22,8 +22,7 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   c.sim = sim::loadSimConfig(sim::resolvePath(sim_config), &sim_log);
   p.read("mode", c.mode);
   if (c.mode != "lockstep" && c.mode != "realtime") {
-    throw ConfigError("parameter " + pnh.resolveName("mode") + " is '" + c.mode +
-                      "'; expected lockstep or realtime");
+    throw ConfigError("parameter " + pnh.resolveName("mode") + " is '" + c.mode + "'; expected lockstep or realtime");
   }
   p.read("terrain", c.sim.terrain);
   sim::terrainFromName(c.sim.terrain);  // throws listing the valid names
@@ -67,8 +66,9 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   c.max_control_steps = static_cast<std::uint64_t>(std::max(0, max_control));
   p.read("publish_clock", c.publish_clock);
   p.read("terrain_marker_stride", c.terrain_marker_stride);
-  ROS_INFO_STREAM("sim_bridge parameters (" << pnh.getNamespace() << "):\n" << p.log()
-                  << "CassieSim config " << sim_config << ":\n" << sim_log.str());
+  ROS_INFO_STREAM("sim_bridge parameters (" << pnh.getNamespace() << "):\n"
+                                            << p.log() << "CassieSim config " << sim_config << ":\n"
+                                            << sim_log.str());
   return c;
 }
 
@@ -188,15 +188,17 @@ bool SimBridge::onReset(ResetEpisode::Request& req, ResetEpisode::Response& res)
     ROS_WARN_STREAM("sim_bridge: " << res.message);
     return true;
   }
-  const bool ran = runOnSimThread([&] {
-    try {
-      startEpisode(options);
-      createResetEpisodeResponse(true, "episode " + std::to_string(episode_) + " on " + sim::terrainName(sim_->terrain()),
-                                 episode_, res);
-    } catch (const std::exception& e) {
-      createResetEpisodeResponse(false, e.what(), 0, res);
-    }
-  }, 10.0);
+  const bool ran = runOnSimThread(
+      [&] {
+        try {
+          startEpisode(options);
+          createResetEpisodeResponse(
+              true, "episode " + std::to_string(episode_) + " on " + sim::terrainName(sim_->terrain()), episode_, res);
+        } catch (const std::exception& e) {
+          createResetEpisodeResponse(false, e.what(), 0, res);
+        }
+      },
+      10.0);
   if (!ran) createResetEpisodeResponse(false, "the simulation thread did not answer within 10 s", 0, res);
   return true;
 }
@@ -216,14 +218,16 @@ bool SimBridge::onSetTerrain(SetTerrain::Request& req, SetTerrain::Response& res
 }
 
 bool SimBridge::onSetGantry(SetGantry::Request& req, SetGantry::Response& res) {
-  const bool ran = runOnSimThread([&] {
-    if (req.hold) {
-      sim_->holdOnGantry();
-    } else {
-      sim_->releaseGantry();
-      released_ = true;
-    }
-  }, 10.0);
+  const bool ran = runOnSimThread(
+      [&] {
+        if (req.hold) {
+          sim_->holdOnGantry();
+        } else {
+          sim_->releaseGantry();
+          released_ = true;
+        }
+      },
+      10.0);
   res.success = ran;
   res.message = ran ? (req.hold ? "held" : "released") : "the simulation thread did not answer";
   return true;
@@ -256,8 +260,8 @@ void SimBridge::startEpisode(const sim::ResetOptions& options) {
 void SimBridge::publishTerrain(const ::ros::Time& stamp) {
   if (!config_.robot.publish_ecosystem) return;
   visualization_msgs::Marker marker;
-  createTerrainMarker(sim_->heightfield(), sim_->terrain() == sim::TerrainType::kFlat,
-                      config_.terrain_marker_stride, stamp, marker);
+  createTerrainMarker(sim_->heightfield(), sim_->terrain() == sim::TerrainType::kFlat, config_.terrain_marker_stride,
+                      stamp, marker);
   terrain_pub_.publish(marker);
 }
 
@@ -291,9 +295,9 @@ void SimBridge::endOfStepChecks(sim::StepStatus status) {
     meta_.done = true;
     meta_.done_reason = CassieState::DONE_UNSTABLE;
     meta_.done_message = sim_->lastError();
-  } else if (!s.on_gantry && s.pelvis_position[2] - sim_->heightfield().heightAt(s.pelvis_position[0],
-                                                                               s.pelvis_position[1]) <
-                                 config_.fall_height) {
+  } else if (!s.on_gantry &&
+             s.pelvis_position[2] - sim_->heightfield().heightAt(s.pelvis_position[0], s.pelvis_position[1]) <
+                 config_.fall_height) {
     meta_.done = true;
     meta_.done_reason = CassieState::DONE_FELL;
     meta_.done_message = "pelvis below " + std::to_string(config_.fall_height) + " m";
@@ -308,7 +312,7 @@ void SimBridge::lockstepLoop() {
   startEpisode({});
   if (config_.wait_for_subscribers > 0) {
     ROS_INFO_STREAM("sim_bridge (lockstep): waiting for " << config_.wait_for_subscribers
-                    << " state subscriber(s) and a pd_target publisher");
+                                                          << " state subscriber(s) and a pd_target publisher");
     while (running_ && ::ros::ok() &&
            (side_->statePublisher().getNumSubscribers() < static_cast<std::uint32_t>(config_.wait_for_subscribers) ||
             side_->targetSubscriber().getNumPublishers() == 0)) {
@@ -339,7 +343,8 @@ void SimBridge::lockstepLoop() {
     } else {
       side_->countMissed();
       ROS_WARN_STREAM_THROTTLE(1.0, "sim_bridge: no PD target for step " << step_ << " within "
-                               << config_.target_timeout << " s; the last target applies");
+                                                                         << config_.target_timeout
+                                                                         << " s; the last target applies");
     }
     drainRequests();
     if (restarted_) {

@@ -34,8 +34,9 @@ void StepStream::onState(const CassieState::ConstPtr& msg) {
   const std::uint64_t restarts = pairer_.stats().restarts;
   pairer_.addState(s);
   if (pairer_.stats().restarts != restarts) {
-    ROS_WARN_STREAM(who_ << ": episode " << s.episode << " step 0 after later states: the stream started over "
-                         "(a restarted bridge or a replayed bag); the steps held so far are dropped");
+    ROS_WARN_STREAM(who_ << ": episode " << s.episode
+                         << " step 0 after later states: the stream started over "
+                            "(a restarted bridge or a replayed bag); the steps held so far are dropped");
   }
 }
 

@@ -64,12 +64,14 @@ void UdpDriver::start() {
   thread_ = std::thread([this] {
     std::string why;
     if (config_.realtime_priority && !setRealtimePriority(80, &why)) {
-      ROS_WARN_STREAM("cassie_udp_driver: SCHED_FIFO refused (" << why << "); the loop runs at normal priority (give "
-                                                                           "the user rtprio in /etc/security/limits.conf)");
+      ROS_WARN_STREAM("cassie_udp_driver: SCHED_FIFO refused (" << why
+                                                                << "); the loop runs at normal priority (give "
+                                                                   "the user rtprio in /etc/security/limits.conf)");
     }
     if (config_.wait_for_policy) {
-      ROS_INFO_STREAM("cassie_udp_driver: waiting for a policy (a state subscriber and a pd_target publisher) "
-                      "before taking the robot (~wait_for_policy)");
+      ROS_INFO_STREAM(
+          "cassie_udp_driver: waiting for a policy (a state subscriber and a pd_target publisher) "
+          "before taking the robot (~wait_for_policy)");
       while (running_ && ::ros::ok() &&
              (side_->statePublisher().getNumSubscribers() == 0 || side_->targetSubscriber().getNumPublishers() == 0)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));

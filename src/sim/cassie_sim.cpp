@@ -69,8 +69,7 @@ void addPointMass(mjModel* m, int body, double mass, const Eigen::Vector3d& at) 
 
 }  // namespace
 
-CassieSim::CassieSim(const SimConfig& config)
-    : config_(config), motors_(config.motor), noise_rng_(config.noise.seed) {
+CassieSim::CassieSim(const SimConfig& config) : config_(config), motors_(config.motor), noise_rng_(config.noise.seed) {
   if (config_.control_steps < 1) {
     throw ConfigError("control_steps must be >= 1, got " + std::to_string(config_.control_steps));
   }
@@ -97,7 +96,8 @@ void CassieSim::setPerturbation(const Perturbation& p, std::uint64_t seed) {
   sensing_rng_.seed(seed);
   applyModelPerturbation();
   const double dt = physicsTimestep();
-  const int delay = p.motor_delay < 0 ? config_.motor.delay_steps : static_cast<int>(std::lround(p.motor_delay * 1e-3 / dt));
+  const int delay =
+      p.motor_delay < 0 ? config_.motor.delay_steps : static_cast<int>(std::lround(p.motor_delay * 1e-3 / dt));
   motors_.setPerturbation(p.motor_strength, p.pd_gain_scale, delay);
   observation_delay_steps_ = static_cast<int>(std::lround(p.observation_delay * 1e-3 / dt));
 }
@@ -143,17 +143,16 @@ void CassieSim::push(const Vec3& force, double duration) {
 }
 
 void CassieSim::computeStandingQpos() {
-  standing_qpos_ = model::standingQpos(model_.get(), index_, config_.standing.motors,
-                                       config_.standing.ground_clearance);
+  standing_qpos_ =
+      model::standingQpos(model_.get(), index_, config_.standing.motors, config_.standing.ground_clearance);
 }
 
 void CassieSim::applyTerrain() {
   mjModel* m = model_.get();
   const int h = index_.terrain_hfield;
   const int nrow = m->hfield_nrow[h], ncol = m->hfield_ncol[h];
-  heightfield_ = generateTerrain(terrain_type_, nrow, ncol, m->hfield_size[4 * h],
-                                 m->hfield_size[4 * h + 1], config_.terrain_config,
-                                 config_.terrain_seed);
+  heightfield_ = generateTerrain(terrain_type_, nrow, ncol, m->hfield_size[4 * h], m->hfield_size[4 * h + 1],
+                                 config_.terrain_config, config_.terrain_seed);
   const bool flat = terrain_type_ == TerrainType::kFlat;
   setGeomEnabled(m, index_.floor_geom, flat);
   setGeomEnabled(m, index_.terrain_geom, !flat);
@@ -174,8 +173,7 @@ void CassieSim::setTerrain(const std::string& name, std::uint64_t seed) {
 
 void CassieSim::reset(const ResetOptions& options) {
   if (options.terrain || options.terrain_seed) {
-    setTerrain(options.terrain.value_or(config_.terrain),
-               options.terrain_seed.value_or(config_.terrain_seed));
+    setTerrain(options.terrain.value_or(config_.terrain), options.terrain_seed.value_or(config_.terrain_seed));
   }
   mjModel* m = model_.get();
   mjData* d = data_.get();
@@ -330,8 +328,10 @@ StepStatus CassieSim::stepPhysics(int n, bool read_sensors) {
     status = StepStatus::kUnstable;
   }
   snapshot_.step += 1;
-  if (read_sensors) takeSnapshot();
-  else sensors_stale_ = true;
+  if (read_sensors)
+    takeSnapshot();
+  else
+    sensors_stale_ = true;
   return status;
 }
 
@@ -372,7 +372,8 @@ void CassieSim::perturbObservation(SensorSnapshot& s) {
   if (p.imu_bias > 0 || p.imu_noise > 0) {
     // a small rotation of the estimate, world frame: the bias tilt and the reading's noise
     mjtNum v[3];
-    for (int a = 0; a < 3; ++a) v[a] = p.imu_bias * tilt_axis_[a] + (p.imu_noise > 0 ? p.imu_noise * n(sensing_rng_) : 0.0);
+    for (int a = 0; a < 3; ++a)
+      v[a] = p.imu_bias * tilt_axis_[a] + (p.imu_noise > 0 ? p.imu_noise * n(sensing_rng_) : 0.0);
     const mjtNum angle = mju_normalize3(v);
     if (angle > 0) {
       mjtNum dq[4], out[4];

@@ -10,8 +10,8 @@ namespace cassie_irl::sim {
 namespace {
 
 // "field[m] (motor) = value unit is outside [lo, hi] (why)"
-bool outside(std::string* error, const char* field, std::size_t m, double value, const char* unit,
-             double lo, double hi, const char* why) {
+bool outside(std::string* error, const char* field, std::size_t m, double value, const char* unit, double lo, double hi,
+             const char* why) {
   if (error) {
     std::ostringstream s;
     s.precision(4);
@@ -35,7 +35,7 @@ void requireBound(bool ok, const std::string& what) {
 }  // namespace
 
 MotorCommandLimits MotorCommandLimits::fromModel(const mjModel* m, const model::CassieIndex& ix,
-                                         double max_torque_scale) {
+                                                 double max_torque_scale) {
   requireBound(std::isfinite(max_torque_scale) && max_torque_scale > 0.0,
                "max_torque_scale is " + std::to_string(max_torque_scale) + "; it must be finite and > 0");
   MotorCommandLimits l;
@@ -55,9 +55,9 @@ void MotorCommandLimits::validate() const {
   requireBound(finiteNonNegative(max_kd), "max_kd must be finite and >= 0");
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     const std::string motor(model::kMotorNames[k]);
-    requireBound(std::isfinite(position_lower[k]) && std::isfinite(position_upper[k]) &&
-                     position_lower[k] <= position_upper[k],
-                 "the position range of " + motor + " must be finite with lower <= upper");
+    requireBound(
+        std::isfinite(position_lower[k]) && std::isfinite(position_upper[k]) && position_lower[k] <= position_upper[k],
+        "the position range of " + motor + " must be finite with lower <= upper");
     requireBound(finiteNonNegative(max_torque[k]), "max_torque of " + motor + " must be finite and >= 0");
   }
 }

@@ -13,9 +13,8 @@ constexpr double kRpmToRadPerSec = 2.0 * M_PI / 60.0;
 
 void copyChecked(const std::vector<double>& v, MotorArray& out, const char* field) {
   if (v.size() != model::kNumMotors) {
-    throw InvalidArgument(std::string("PD target field '") + field + "' has " +
-                          std::to_string(v.size()) + " entries; Cassie has " +
-                          std::to_string(model::kNumMotors) +
+    throw InvalidArgument(std::string("PD target field '") + field + "' has " + std::to_string(v.size()) +
+                          " entries; Cassie has " + std::to_string(model::kNumMotors) +
                           " motors (order: cassie_irl::model::kMotorNames)");
   }
   std::copy(v.begin(), v.end(), out.begin());
@@ -40,8 +39,8 @@ MotorCommand MotorCommand::withDefaultGains(const MotorArray& q) {
 }
 
 MotorCommand MotorCommand::fromVectors(const std::vector<double>& q, const std::vector<double>& qd,
-                               const std::vector<double>& kp, const std::vector<double>& kd,
-                               const std::vector<double>& tau_ff) {
+                                       const std::vector<double>& kp, const std::vector<double>& kd,
+                                       const std::vector<double>& tau_ff) {
   MotorCommand t;
   copyChecked(q, t.q, "position");
   copyChecked(qd, t.qd, "velocity");
@@ -60,13 +59,12 @@ void MotorCommand::validate() const {
       const double v = (*arr)[k];
       if (!std::isfinite(v)) {
         throw InvalidArgument(std::string("PD target field '") + name + "' of motor " +
-                              std::string(model::kMotorNames[k]) + " is not finite (" +
-                              std::to_string(v) + "); send finite numbers or the damping command");
+                              std::string(model::kMotorNames[k]) + " is not finite (" + std::to_string(v) +
+                              "); send finite numbers or the damping command");
       }
       if ((arr == &kp || arr == &kd) && v < 0.0) {
-        throw InvalidArgument(std::string("PD gain '") + name + "' of motor " +
-                              std::string(model::kMotorNames[k]) + " is negative (" +
-                              std::to_string(v) + "); gains must be >= 0");
+        throw InvalidArgument(std::string("PD gain '") + name + "' of motor " + std::string(model::kMotorNames[k]) +
+                              " is negative (" + std::to_string(v) + "); gains must be >= 0");
       }
     }
   }
@@ -74,8 +72,7 @@ void MotorCommand::validate() const {
 
 MotorModel::MotorModel(const MotorModelConfig& config) : config_(config) {
   if (config_.delay_steps < 0) {
-    throw InvalidArgument("motor delay_steps must be >= 0, got " +
-                          std::to_string(config_.delay_steps));
+    throw InvalidArgument("motor delay_steps must be >= 0, got " + std::to_string(config_.delay_steps));
   }
   delay_line_.resize(static_cast<std::size_t>(config_.delay_steps) + 1);
   reset();
@@ -99,14 +96,13 @@ void MotorModel::reset() {
   delivered_.fill(0.0);
 }
 
-void MotorModel::update(const MotorCommand& target, const double* joint_q, const double* joint_qd,
-                        double* ctrl_out) {
+void MotorModel::update(const MotorCommand& target, const double* joint_q, const double* joint_qd, double* ctrl_out) {
   MotorArray& slot = delay_line_[head_];
   for (std::size_t k = 0; k < model::kNumMotors; ++k) {
     const model::MotorSpec& spec = model::motorSpec(k);
-    const double tau = gain_scale_ * (target.kp[k] * (target.q[k] - joint_q[k]) +
-                                      target.kd[k] * (target.qd[k] - joint_qd[k])) +
-                       target.tau_ff[k];
+    const double tau =
+        gain_scale_ * (target.kp[k] * (target.q[k] - joint_q[k]) + target.kd[k] * (target.qd[k] - joint_qd[k])) +
+        target.tau_ff[k];
     const double tmax = strength_ * spec.motor_torque_limit;
     double limit = tmax;
     if (config_.speed_limit) {

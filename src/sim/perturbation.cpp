@@ -117,8 +117,7 @@ std::string describePerturbation(const Perturbation& p) {
   for (const PerturbationParameter& param : perturbationParameters()) {
     const double v = p.*param.field;
     if (v == nominal.*param.field) continue;
-    s += (s.empty() ? "" : ", ") + std::string(param.name) + " " + number(v) + (param.unit[0] ? " " : "") +
-         param.unit;
+    s += (s.empty() ? "" : ", ") + std::string(param.name) + " " + number(v) + (param.unit[0] ? " " : "") + param.unit;
   }
   return s.empty() ? "nominal" : s;
 }

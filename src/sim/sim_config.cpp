@@ -35,8 +35,8 @@ class Reader {
       try {
         value = node.as<T>();
       } catch (const YAML::Exception&) {
-        throw ConfigError("config '" + file_ + "': key '" + dotted +
-                          "' has a value of the wrong type (" + describe(node) + ")");
+        throw ConfigError("config '" + file_ + "': key '" + dotted + "' has a value of the wrong type (" +
+                          describe(node) + ")");
       }
     }
     if (log_) *log_ << "  " << dotted << ": " << show(value) << (present ? "" : "  (default)") << "\n";
@@ -140,8 +140,10 @@ std::string pathLookupRule() {
 SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   YAML::Node root;
   if (!std::filesystem::exists(path)) {
-    throw ConfigError("config file '" + path + "' does not exist; pass the path of a YAML file such as "
-                      "config/sim.yaml (" + pathLookupRule() + ")");
+    throw ConfigError("config file '" + path +
+                      "' does not exist; pass the path of a YAML file such as "
+                      "config/sim.yaml (" +
+                      pathLookupRule() + ")");
   }
   if (std::filesystem::is_directory(path)) {
     // found by fuzz/imitation_config.cpp: `sim_config: config` made yaml-cpp's reader throw
@@ -153,7 +155,8 @@ SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   } catch (const std::ios_base::failure& e) {
     throw ConfigError("config file '" + path + "' cannot be read (" + e.what() + ")");
   } catch (const YAML::BadFile&) {
-    throw ConfigError("config file '" + path + "' cannot be read (check its permissions); pass the "
+    throw ConfigError("config file '" + path +
+                      "' cannot be read (check its permissions); pass the "
                       "path of a YAML file such as config/sim.yaml");
   } catch (const YAML::Exception& e) {
     throw ConfigError("config file '" + path + "' is not valid YAML: " + e.what());
@@ -161,8 +164,10 @@ SimConfig loadSimConfig(const std::string& path, std::ostream* log) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   // the keys of each section, checked before any is read: a misspelt key is refused, not
   // silently left at its default
-  checkKeys(root, {"model_path", "model_map", "control_steps", "motor", "terrain", "noise", "standing", "gantry", "perturbation"},
-            path);
+  checkKeys(
+      root,
+      {"model_path", "model_map", "control_steps", "motor", "terrain", "noise", "standing", "gantry", "perturbation"},
+      path);
   checkKeys(root["motor"], {"delay_steps", "speed_limit"}, path, "motor.");
   checkKeys(root["terrain"],
             {"name", "seed", "random_cap", "gradual_cap", "gravel_cap", "sine_cap", "spawn_radius", "blend_width"},

@@ -109,18 +109,21 @@ std::string terrainName(TerrainType type) { return kTerrainNames[static_cast<std
 
 double TerrainConfig::cap(TerrainType type) const {
   switch (type) {
-    case TerrainType::kFlat: return 0.0;
-    case TerrainType::kRandom: return random_cap;
-    case TerrainType::kGradual: return gradual_cap;
-    case TerrainType::kGravel: return gravel_cap;
-    case TerrainType::kSine: return sine_cap;
+    case TerrainType::kFlat:
+      return 0.0;
+    case TerrainType::kRandom:
+      return random_cap;
+    case TerrainType::kGradual:
+      return gradual_cap;
+    case TerrainType::kGravel:
+      return gravel_cap;
+    case TerrainType::kSine:
+      return sine_cap;
   }
   return 0.0;
 }
 
-double Heightfield::maxHeight() const {
-  return height.empty() ? 0.0 : *std::max_element(height.begin(), height.end());
-}
+double Heightfield::maxHeight() const { return height.empty() ? 0.0 : *std::max_element(height.begin(), height.end()); }
 
 double Heightfield::heightAt(double px, double py) const {
   if (nrow < 2 || ncol < 2) return 0.0;
@@ -134,7 +137,7 @@ double Heightfield::heightAt(double px, double py) const {
 }
 
 Heightfield generateTerrain(TerrainType type, int nrow, int ncol, double half_x, double half_y,
-                           const TerrainConfig& config, std::uint64_t seed) {
+                            const TerrainConfig& config, std::uint64_t seed) {
   if (nrow < 2 || ncol < 2 || !(half_x > 0) || !(half_y > 0)) {
     throw InvalidArgument("a heightfield needs at least 2 x 2 samples and a positive size, got " +
                           std::to_string(nrow) + " x " + std::to_string(ncol));
@@ -156,11 +159,20 @@ Heightfield generateTerrain(TerrainType type, int nrow, int ncol, double half_x,
                     static_cast<std::uint32_t>(type) + 0x9e3779b9u};
   std::mt19937_64 rng(seq);
   switch (type) {
-    case TerrainType::kRandom: fillRandom(f, rng); break;
-    case TerrainType::kGradual: fillGradual(f, config, rng); break;
-    case TerrainType::kGravel: fillGravel(f, config, rng); break;
-    case TerrainType::kSine: fillSine(f, config, rng); break;
-    case TerrainType::kFlat: break;
+    case TerrainType::kRandom:
+      fillRandom(f, rng);
+      break;
+    case TerrainType::kGradual:
+      fillGradual(f, config, rng);
+      break;
+    case TerrainType::kGravel:
+      fillGravel(f, config, rng);
+      break;
+    case TerrainType::kSine:
+      fillSine(f, config, rng);
+      break;
+    case TerrainType::kFlat:
+      break;
   }
   // flatten the spawn disc, ramp to full terrain, then scale so the maximum equals the cap
   float lowest = 1e30f;

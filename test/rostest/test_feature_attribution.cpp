@@ -145,8 +145,8 @@ std::string analysed() {
   if (dir.empty()) {
     const std::string out = work + "/analysis";
     const auto t0 = Clock::now();
-    const auto [rc, log] = run({program("analyse_reward"), bagPath(), "--reward", reward_path, "--out",
-                                out, "--epochs", "20", "--batch", "32"},
+    const auto [rc, log] = run({program("analyse_reward"), bagPath(), "--reward", reward_path, "--out", out, "--epochs",
+                                "20", "--batch", "32"},
                                work + "/analyse_reward.log", 60.0);
     seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     EXPECT_EQ(rc, 0) << log;
@@ -169,8 +169,7 @@ std::string wrongSizeReward() {
 // the node's command line (private parameters as _name:=value)
 std::vector<std::string> nodeCommand(const std::string& vdn, const std::string& reward,
                                      const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> c = {program("feature_attribution"), "__ns:=/cassie",
-                                "_reward_file:=" + reward};
+  std::vector<std::string> c = {program("feature_attribution"), "__ns:=/cassie", "_reward_file:=" + reward};
   if (!vdn.empty()) c.push_back("_vdn_file:=" + vdn);
   c.insert(c.end(), extra.begin(), extra.end());
   return c;
@@ -212,14 +211,12 @@ TEST(AnalyseReward, WritesItsFilesForTheBag) {
 TEST(AnalyseReward, ClearErrorsOnBadInput) {
   const std::string states_only = work + "/states_only.bag";
   writeBag(states_only, fixture(), /*targets=*/false);
-  auto [rc, log] = run({program("analyse_reward"), states_only, "--reward", reward_path, "--out",
-                        work + "/bad"},
+  auto [rc, log] = run({program("analyse_reward"), states_only, "--reward", reward_path, "--out", work + "/bad"},
                        work + "/bad1.log", 30.0);
   EXPECT_EQ(rc, 1) << log;
   EXPECT_NE(log.find("no messages on /cassie/pd_target"), std::string::npos) << log;
 
-  std::tie(rc, log) = run({program("analyse_reward"), bagPath(), "--reward", wrongSizeReward(), "--out",
-                           work + "/bad"},
+  std::tie(rc, log) = run({program("analyse_reward"), bagPath(), "--reward", wrongSizeReward(), "--out", work + "/bad"},
                           work + "/bad2.log", 30.0);
   EXPECT_EQ(rc, 1) << log;
   EXPECT_NE(log.find("observations of 70 and actions of 9"), std::string::npos) << log;
@@ -236,11 +233,12 @@ TEST(FeatureAttributionNode, OneMessagePerStepConsistentWithTheCore) {
   ASSERT_GT(node, 0);
   // the node advertises its topic once it has loaded everything
   const auto deadline = Clock::now() + std::chrono::seconds(30);
-  while (sub.getNumPublishers() == 0 && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (sub.getNumPublishers() == 0 && Clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_GT(sub.getNumPublishers(), 0u) << readFile(work + "/node.log");
   // rosbag play waits for the node's subscriptions, then replays the bag at its recorded pace
-  const auto [rc, play_log] = run({"rosbag", "play", "--clock", "-q", "--wait-for-subscribers", bagPath()},
-                                  work + "/play.log", 60.0);
+  const auto [rc, play_log] =
+      run({"rosbag", "play", "--clock", "-q", "--wait-for-subscribers", bagPath()}, work + "/play.log", 60.0);
   EXPECT_EQ(rc, 0) << play_log;
 
   std::map<std::pair<std::uint64_t, std::uint64_t>, std::size_t> expected;  // (episode, step) -> index
@@ -262,7 +260,8 @@ TEST(FeatureAttributionNode, OneMessagePerStepConsistentWithTheCore) {
   std::set<std::pair<std::uint64_t, std::uint64_t>> seen;
   for (const FeatureAttribution& m : received) {
     EXPECT_TRUE(expected.count({m.episode, m.step})) << "episode " << m.episode << " step " << m.step;
-    EXPECT_TRUE(seen.insert({m.episode, m.step}).second) << "a second message for episode " << m.episode << " step " << m.step;
+    EXPECT_TRUE(seen.insert({m.episode, m.step}).second)
+        << "a second message for episode " << m.episode << " step " << m.step;
   }
 
   // the same computation in the test, from the same inputs
@@ -297,7 +296,8 @@ TEST(FeatureAttributionNode, OneMessagePerStepConsistentWithTheCore) {
     EXPECT_EQ(m.reward_version, 1u);
     EXPECT_NE(m.reward_source.find("reward_small_a.yaml"), std::string::npos);
     EXPECT_NE(m.vdn_source.find("vdn.pt"), std::string::npos);
-    EXPECT_NE(m.attribution_method.find("gausslegendre 50 steps, zero baseline"), std::string::npos) << m.attribution_method;
+    EXPECT_NE(m.attribution_method.find("gausslegendre 50 steps, zero baseline"), std::string::npos)
+        << m.attribution_method;
     EXPECT_GE(m.compute_seconds, 0.0);
     // values: r_theta exactly the core's; features, F and IG the core's on the same x
     const analysis::StepInputs in = analysis::stepInputs(view, ep.states[m.step], ep.targets[m.step].q, m.step);
@@ -325,7 +325,8 @@ TEST(FeatureAttributionNode, OneMessagePerStepConsistentWithTheCore) {
     EXPECT_LE(std::abs(m.delta), 0.01 * span + 5e-3);
     within_1pct += std::abs(m.delta) <= 0.01 * span;
     // gait: the detector on the episode's foot forces
-    const auto events = gait[m.episode].update({ep.states[m.step].foot_wrench[0][2], ep.states[m.step].foot_wrench[1][2]});
+    const auto events =
+        gait[m.episode].update({ep.states[m.step].foot_wrench[0][2], ep.states[m.step].foot_wrench[1][2]});
     EXPECT_EQ(m.left_contact, gait[m.episode].inContact()[0]);
     EXPECT_EQ(m.right_contact, gait[m.episode].inContact()[1]);
     std::uint8_t want[2] = {FeatureAttribution::EVENT_NONE, FeatureAttribution::EVENT_NONE};
@@ -362,8 +363,10 @@ TEST(FeatureAttributionNode, BadInputStopsItAtStartWithTheReason) {
   const std::vector<Case> cases = {
       {"wrong layout", nodeCommand(wrong_layout, reward_path), "has group 'foot_force' of 3 dimension(s)", {}},
       {"unknown groups", nodeCommand(unknown, reward_path), "not the locomotion features", {}},
-      {"reward of the wrong input size", nodeCommand(dir + "/vdn.pt", wrongSizeReward()),
-       "observations of 70 and actions of 9", {}},
+      {"reward of the wrong input size",
+       nodeCommand(dir + "/vdn.pt", wrongSizeReward()),
+       "observations of 70 and actions of 9",
+       {}},
       {"no vdn file", nodeCommand("", reward_path), "vdn_file", {}},
       {"missing vdn file", nodeCommand(work + "/none.pt", reward_path), "~vdn_file", {}},
       {"groups other than the file's", nodeCommand(dir + "/vdn.pt", reward_path), "was fitted on", {"foot_force"}},

@@ -54,9 +54,12 @@ TEST(GraphSource, SameTransitionsAsTheInProcessMdp) {
     if (r.terminated || r.truncated) {
       worst = std::max(worst, expectSame(source.finalObs(), next, "final observation, " + at));
       const sim::SensorSnapshot& s = env.sim().sensors();
-      if (r.truncated) ++time_limit;
-      else if (s.pelvis_position[2] < ec.min_height) ++fell;
-      else ++low_reward;
+      if (r.truncated)
+        ++time_limit;
+      else if (s.pelvis_position[2] < ec.min_height)
+        ++fell;
+      else
+        ++low_reward;
       env.reset(obs.data());
     } else {
       obs = next;

@@ -20,18 +20,21 @@ struct StreamRun {
   ros::Subscriber state_sub, target_sub, stats_sub;
 
   void subscribe(ros::NodeHandle& nh, const std::string& ns) {
-    state_sub = nh.subscribe<cassie_irl::CassieState>(ns + "/state", 2000, [this](const cassie_irl::CassieState::ConstPtr& m) {
-      std::lock_guard<std::mutex> l(mutex);
-      states.push_back(*m);
-    });
-    target_sub = nh.subscribe<cassie_irl::PDTarget>(ns + "/pd_target", 2000, [this](const cassie_irl::PDTarget::ConstPtr& m) {
-      std::lock_guard<std::mutex> l(mutex);
-      targets.push_back(*m);
-    });
-    stats_sub = nh.subscribe<cassie_irl::BridgeStats>(ns + "/sim_bridge/stats", 10, [this](const cassie_irl::BridgeStats::ConstPtr& m) {
-      std::lock_guard<std::mutex> l(mutex);
-      stats = m;
-    });
+    state_sub =
+        nh.subscribe<cassie_irl::CassieState>(ns + "/state", 2000, [this](const cassie_irl::CassieState::ConstPtr& m) {
+          std::lock_guard<std::mutex> l(mutex);
+          states.push_back(*m);
+        });
+    target_sub =
+        nh.subscribe<cassie_irl::PDTarget>(ns + "/pd_target", 2000, [this](const cassie_irl::PDTarget::ConstPtr& m) {
+          std::lock_guard<std::mutex> l(mutex);
+          targets.push_back(*m);
+        });
+    stats_sub = nh.subscribe<cassie_irl::BridgeStats>(ns + "/sim_bridge/stats", 10,
+                                                      [this](const cassie_irl::BridgeStats::ConstPtr& m) {
+                                                        std::lock_guard<std::mutex> l(mutex);
+                                                        stats = m;
+                                                      });
   }
   std::size_t numStates() {
     std::lock_guard<std::mutex> l(mutex);

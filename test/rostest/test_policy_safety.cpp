@@ -60,8 +60,7 @@ class Robot {
 Robot robot;
 
 // the first target received after `since` that satisfies pred; waits up to `wait` s
-bool waitFor(const ros::WallTime& since, double wait, std::function<bool(const PDTarget&)> pred,
-             Received* out) {
+bool waitFor(const ros::WallTime& since, double wait, std::function<bool(const PDTarget&)> pred, Received* out) {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait);
   while (ros::WallTime::now() < deadline) {
     {
@@ -115,7 +114,8 @@ TEST(PolicySafety, NanStateGetsDampingWithinTheTimeout) {
   bad.joint_position[3] = std::nan("");
   state_pub.publish(bad);
   Received r;
-  ASSERT_TRUE(waitFor(t, stale_timeout + slack, [&](const PDTarget& m) { return m.step == bad.step; }, &r));
+  ASSERT_TRUE(waitFor(
+      t, stale_timeout + slack, [&](const PDTarget& m) { return m.step == bad.step; }, &r));
   EXPECT_TRUE(isDamping(r.msg)) << "a NaN state must be answered with the damping command";
   std::cout << "NaN state -> damping in " << (r.at - t).toSec() * 1e3 << " ms\n";
   expectControlResumes("a NaN state");
@@ -129,7 +129,8 @@ TEST(PolicySafety, WrongSizeStateGetsDampingWithinTheTimeout) {
   bad.joint_velocity.resize(13);
   state_pub.publish(bad);
   Received r;
-  ASSERT_TRUE(waitFor(t, stale_timeout + slack, [&](const PDTarget& m) { return m.step == bad.step; }, &r));
+  ASSERT_TRUE(waitFor(
+      t, stale_timeout + slack, [&](const PDTarget& m) { return m.step == bad.step; }, &r));
   EXPECT_TRUE(isDamping(r.msg)) << "a wrong-size state must be answered with the damping command";
   std::cout << "wrong-size state -> damping in " << (r.at - t).toSec() * 1e3 << " ms\n";
   expectControlResumes("a wrong-size state");
@@ -192,21 +193,23 @@ int main(int argc, char** argv) {
   cassie_irl::graph::createStateMsg(sim.sensors(), meta, base);
   state_pub = nh.advertise<CassieState>("/cassie/state", 10);
   clamp_pub = nh.advertise<CassieState>("/clamp/state", 10);
-  auto sub = nh.subscribe<PDTarget>("/cassie/pd_target", 1000, boost::function<void(const PDTarget::ConstPtr&)>([](const PDTarget::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    received.push_back({*m, ros::WallTime::now()});
-  }), ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
-  auto sub2 = nh.subscribe<PDTarget>("/clamp/pd_target", 1000, boost::function<void(const PDTarget::ConstPtr&)>([](const PDTarget::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    clamp_received.push_back({*m, ros::WallTime::now()});
-  }));
+  auto sub = nh.subscribe<PDTarget>("/cassie/pd_target", 1000,
+                                    boost::function<void(const PDTarget::ConstPtr&)>([](const PDTarget::ConstPtr& m) {
+                                      std::lock_guard<std::mutex> l(mutex);
+                                      received.push_back({*m, ros::WallTime::now()});
+                                    }),
+                                    ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  auto sub2 = nh.subscribe<PDTarget>("/clamp/pd_target", 1000,
+                                     boost::function<void(const PDTarget::ConstPtr&)>([](const PDTarget::ConstPtr& m) {
+                                       std::lock_guard<std::mutex> l(mutex);
+                                       clamp_received.push_back({*m, ros::WallTime::now()});
+                                     }));
   ros::AsyncSpinner spinner(2);
   spinner.start();
   // wait for both policies to connect
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-  while (ros::WallTime::now() < deadline &&
-         (state_pub.getNumSubscribers() == 0 || clamp_pub.getNumSubscribers() == 0 ||
-          sub.getNumPublishers() == 0 || sub2.getNumPublishers() == 0)) {
+  while (ros::WallTime::now() < deadline && (state_pub.getNumSubscribers() == 0 || clamp_pub.getNumSubscribers() == 0 ||
+                                             sub.getNumPublishers() == 0 || sub2.getNumPublishers() == 0)) {
     ros::WallDuration(0.05).sleep();
   }
   const int rc = RUN_ALL_TESTS();

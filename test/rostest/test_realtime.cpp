@@ -72,9 +72,9 @@ TEST(Realtime, PdLoopAndStateStreamKeepTheirRates) {
   EXPECT_NEAR(measured_physics_rate, physics_rate, tolerance * physics_rate);
   // the policy answered (its targets reach the bridge and are applied)
   EXPECT_GE(targets, states.size() * 9 / 10);
-  std::cout << "realtime: state stream " << measured_state_rate << " Hz (configured " << state_rate
-            << "), PD loop " << measured_physics_rate << " Hz (configured " << physics_rate
-            << "), worst-window tick jitter " << jitter << " us\n";
+  std::cout << "realtime: state stream " << measured_state_rate << " Hz (configured " << state_rate << "), PD loop "
+            << measured_physics_rate << " Hz (configured " << physics_rate << "), worst-window tick jitter " << jitter
+            << " us\n";
 }
 
 }  // namespace
@@ -83,21 +83,27 @@ int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_realtime");
   ros::NodeHandle nh;
-  auto s1 = nh.subscribe<cassie_irl::CassieState>("/cassie/state", 100, boost::function<void(const cassie_irl::CassieState::ConstPtr&)>([](const cassie_irl::CassieState::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    if (recording || states.empty()) {
-      states.push_back(m);
-      arrivals.push_back(ros::WallTime::now());
-    }
-  }));
-  auto s2 = nh.subscribe<cassie_irl::BridgeStats>("/cassie/sim_bridge/stats", 10, boost::function<void(const cassie_irl::BridgeStats::ConstPtr&)>([](const cassie_irl::BridgeStats::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    if (recording) stats.push_back(m);
-  }));
-  auto s3 = nh.subscribe<cassie_irl::PDTarget>("/cassie/pd_target", 100, boost::function<void(const cassie_irl::PDTarget::ConstPtr&)>([](const cassie_irl::PDTarget::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    if (recording && m->mode == cassie_irl::PDTarget::MODE_CONTROL) ++targets;
-  }));
+  auto s1 = nh.subscribe<cassie_irl::CassieState>(
+      "/cassie/state", 100,
+      boost::function<void(const cassie_irl::CassieState::ConstPtr&)>([](const cassie_irl::CassieState::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        if (recording || states.empty()) {
+          states.push_back(m);
+          arrivals.push_back(ros::WallTime::now());
+        }
+      }));
+  auto s2 = nh.subscribe<cassie_irl::BridgeStats>(
+      "/cassie/sim_bridge/stats", 10,
+      boost::function<void(const cassie_irl::BridgeStats::ConstPtr&)>([](const cassie_irl::BridgeStats::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        if (recording) stats.push_back(m);
+      }));
+  auto s3 = nh.subscribe<cassie_irl::PDTarget>(
+      "/cassie/pd_target", 100,
+      boost::function<void(const cassie_irl::PDTarget::ConstPtr&)>([](const cassie_irl::PDTarget::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        if (recording && m->mode == cassie_irl::PDTarget::MODE_CONTROL) ++targets;
+      }));
   ros::AsyncSpinner spinner(2);
   spinner.start();
   return RUN_ALL_TESTS();

@@ -15,8 +15,8 @@
 
 #include "cassie_irl/control/imitation_policy_controller.h"
 #include "cassie_irl/env/imitation.h"
-#include "cassie_irl/model/urdf_model.h"
 #include "cassie_irl/env/stream_view_factory.h"
+#include "cassie_irl/model/urdf_model.h"
 #include "cassie_irl/rl/reward_model.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/sim/sim_config.h"

@@ -29,8 +29,8 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct Seen {
   ros::WallTime at;
   std::uint64_t episode, step;
-  bool ours;            // every motor delivers kTorque
-  double torque0;       // what motor 0 delivers
+  bool ours;       // every motor delivers kTorque
+  double torque0;  // what motor 0 delivers
   bool finite_imu;
 };
 
@@ -99,7 +99,8 @@ class TargetIntake : public ::testing::Test {
         boost::function<void(const cassie_irl::CassieState::ConstPtr&)>([this](const auto& m) { onState(m); }),
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
     stats_sub_ = nh_.subscribe<cassie_irl::BridgeStats>(
-        "/cassie/sim_bridge/stats", 10, boost::function<void(const cassie_irl::BridgeStats::ConstPtr&)>([](const auto& m) {
+        "/cassie/sim_bridge/stats", 10,
+        boost::function<void(const cassie_irl::BridgeStats::ConstPtr&)>([](const auto& m) {
           std::lock_guard<std::mutex> l(mutex);
           stats = *m;
           have_stats = true;
@@ -184,9 +185,10 @@ TEST_F(TargetIntake, RealtimeAppliesOnlyValidTargetsOfTheConfiguredPublisher) {
       if (std::abs(x.torque0 + 7.0) < 1e-3) ++intruders;
     }
   }
-  std::cout << "[intake] realtime: " << ours << " of " << during << " states delivered our target (worst motor-0 torque "
-            << worst << " N m); rejected " << s.rejected_targets << " of " << sent_bad << " malformed, "
-            << s.foreign_targets << " foreign, watchdog trips " << s.watchdog_trips - trips_before << "\n";
+  std::cout << "[intake] realtime: " << ours << " of " << during
+            << " states delivered our target (worst motor-0 torque " << worst << " N m); rejected "
+            << s.rejected_targets << " of " << sent_bad << " malformed, " << s.foreign_targets
+            << " foreign, watchdog trips " << s.watchdog_trips - trips_before << "\n";
   EXPECT_GT(during, 90);
   EXPECT_EQ(intruders, 0) << "the intruder's target reached the motors";
   // on a loaded 2-core machine a valid target can come later than the 50 ms watchdog allows (a

@@ -94,22 +94,30 @@ int main(int argc, char** argv) {
   tf2_ros::Buffer tf_buffer(ros::Duration(60.0));
   tf2_ros::TransformListener listener(tf_buffer);
   buffer = &tf_buffer;
-  auto s1 = nh.subscribe<cassie_irl::CassieState>("/cassie/state", 1000, boost::function<void(const cassie_irl::CassieState::ConstPtr&)>([](const cassie_irl::CassieState::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    states.push_back(m);
-  }));
-  auto s2 = nh.subscribe<sensor_msgs::JointState>("/cassie/joint_states", 10, boost::function<void(const sensor_msgs::JointState::ConstPtr&)>([](const sensor_msgs::JointState::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    joints = m;
-  }));
-  auto s3 = nh.subscribe<sensor_msgs::Imu>("/cassie/imu", 10, boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([](const sensor_msgs::Imu::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    imu = m;
-  }));
-  auto s4 = nh.subscribe<nav_msgs::Odometry>("/cassie/odom", 10, boost::function<void(const nav_msgs::Odometry::ConstPtr&)>([](const nav_msgs::Odometry::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex);
-    odom = m;
-  }));
+  auto s1 = nh.subscribe<cassie_irl::CassieState>(
+      "/cassie/state", 1000,
+      boost::function<void(const cassie_irl::CassieState::ConstPtr&)>([](const cassie_irl::CassieState::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        states.push_back(m);
+      }));
+  auto s2 = nh.subscribe<sensor_msgs::JointState>(
+      "/cassie/joint_states", 10,
+      boost::function<void(const sensor_msgs::JointState::ConstPtr&)>([](const sensor_msgs::JointState::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        joints = m;
+      }));
+  auto s3 = nh.subscribe<sensor_msgs::Imu>(
+      "/cassie/imu", 10,
+      boost::function<void(const sensor_msgs::Imu::ConstPtr&)>([](const sensor_msgs::Imu::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        imu = m;
+      }));
+  auto s4 = nh.subscribe<nav_msgs::Odometry>(
+      "/cassie/odom", 10,
+      boost::function<void(const nav_msgs::Odometry::ConstPtr&)>([](const nav_msgs::Odometry::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        odom = m;
+      }));
   ros::AsyncSpinner spinner(2);
   spinner.start();
   return RUN_ALL_TESTS();

@@ -79,12 +79,12 @@ struct LocomotionFeatures {
   std::array<double, 3> com_to_feet_center{};    // heading frame
   // kinematics the features were computed from (world frame), for checks and plots
   std::array<std::array<double, 3>, model::kNumLegs> foot_point{};  // FK foot points
-  double pelvis_yaw = 0.0;                                        // heading (rad)
+  double pelvis_yaw = 0.0;                                          // heading (rad)
 };
 
 struct FeatureGroup {
-  std::string name;                     // e.g. "foot_force"
-  std::string unit;                     // e.g. "N"
+  std::string name;  // e.g. "foot_force"
+  std::string unit;  // e.g. "N"
   int dim = 0;
   int offset = 0;                       // first index in the flat feature vector
   std::vector<std::string> components;  // dim names, e.g. {"left", "right"}
@@ -102,8 +102,7 @@ class FeatureSet {
   // allFeatureGroupNames(), in any order, each at most once (empty = all, canonical order).
   // Throws ModelError when the model cannot be loaded, ConfigError for an unknown or repeated
   // group name.
-  explicit FeatureSet(const std::vector<std::string>& groups = {},
-                      const std::string& robot_model = "urdf/cassie.xml");
+  explicit FeatureSet(const std::vector<std::string>& groups = {}, const std::string& robot_model = "urdf/cassie.xml");
 
   int dim() const { return dim_; }
   const std::vector<FeatureGroup>& groups() const { return groups_; }

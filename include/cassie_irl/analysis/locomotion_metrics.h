@@ -19,19 +19,19 @@
 namespace cassie_irl::analysis {
 
 struct LocomotionTrace {
-  double dt = 0.03;        // control period (s)
-  double com_x0 = 0.0, com_y0 = 0.0;  // CoM at the reset
+  double dt = 0.03;                                  // control period (s)
+  double com_x0 = 0.0, com_y0 = 0.0;                 // CoM at the reset
   std::vector<double> com_x, com_y, com_vx, com_vy;  // one entry per step walked
-  std::vector<double> force_left, force_right;      // vertical ground force on each foot (N)
-  bool fell = false;       // the episode ended by a fall before its nominal length
+  std::vector<double> force_left, force_right;       // vertical ground force on each foot (N)
+  bool fell = false;                                 // the episode ended by a fall before its nominal length
 };
 
 struct LocomotionMetrics {
-  int length = 0;          // steps walked
+  int length = 0;  // steps walked
   bool fell = false;
-  double mean_speed = 0.0;          // m/s, fallen steps count 0
-  double mean_speed_walking = 0.0;  // m/s
-  double travel = 0.0;              // m
+  double mean_speed = 0.0;                    // m/s, fallen steps count 0
+  double mean_speed_walking = 0.0;            // m/s
+  double travel = 0.0;                        // m
   double drift_final = 0.0, drift_max = 0.0;  // m
   double lateral_velocity_std = 0.0;          // m/s
   double flight_fraction = 0.0;

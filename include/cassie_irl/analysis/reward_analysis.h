@@ -93,7 +93,7 @@ struct RewardAnalysis {
   std::vector<double> time;      // episode time of state k (s)
   std::vector<double> features;  // samples x dim
   std::vector<double> r_theta, r_imitation;
-  std::vector<char> held_out;    // 1: the sample's episode was left out of the fit
+  std::vector<char> held_out;  // 1: the sample's episode was left out of the fit
   // the fit: fit() on the fitted episodes (its own random split), and the held-out episodes
   FitReport fit;
   std::optional<FitMetrics> episode_holdout;

@@ -48,23 +48,23 @@ struct ValueDecompositionConfig {
   MixerType mixer = MixerType::kQmix;
   std::vector<int> utility_hidden = {64, 64};  // per-group utility MLP widths
   std::string utility_activation = "elu";      // elu | relu | tanh
-  int embed = 32;            // QMIX mixing width (Rashid et al.: 32)
-  int hypernet_hidden = 64;  // QMIX hypernetwork hidden width (Rashid et al.: 64)
-  std::string hypernet_activation = "elu";  // elu | relu (the QMIX code's) | tanh
+  int embed = 32;                              // QMIX mixing width (Rashid et al.: 32)
+  int hypernet_hidden = 64;                    // QMIX hypernetwork hidden width (Rashid et al.: 64)
+  std::string hypernet_activation = "elu";     // elu | relu (the QMIX code's) | tanh
   // how the hypernetwork outputs are made non-negative: softplus (smooth, see above) | abs
   // (Rashid et al.)
   std::string mixing_weights = "softplus";
-  std::uint64_t seed = 0;    // initial weights
+  std::uint64_t seed = 0;  // initial weights
   // throws ConfigError naming the value
   void validate() const;
 };
 
 struct FitConfig {
-  double lr = 3e-4;           // Adam, as in the paper
+  double lr = 3e-4;  // Adam, as in the paper
   int batch = 256;
-  int epochs = 100;           // passes over the training split
-  double holdout = 0.2;       // fraction of the samples held out for the report (0 < h < 1)
-  std::uint64_t seed = 0;     // split and minibatch order
+  int epochs = 100;             // passes over the training split
+  double holdout = 0.2;         // fraction of the samples held out for the report (0 < h < 1)
+  std::uint64_t seed = 0;       // split and minibatch order
   int torch_threads = 1;        // > 0: sets LibTorch's (process-wide) thread count
   std::ostream* log = nullptr;  // one line per log_every epochs when given
   int log_every = 10;
@@ -106,8 +106,7 @@ class ValueDecomposition {
   // Adam: sets the standardisation from the training split, holds out config.holdout of the
   // samples (shuffled) and reports R^2 and RMSE on them. Throws InvalidArgument on sizes that do
   // not match, non-finite values, or fewer than 10 samples.
-  FitReport fit(const std::vector<double>& features, const std::vector<double>& targets,
-                const FitConfig& config = {});
+  FitReport fit(const std::vector<double>& features, const std::vector<double>& targets, const FitConfig& config = {});
   // R^2 and RMSE of the model on given samples (no training)
   FitMetrics score(const std::vector<double>& features, const std::vector<double>& targets) const;
 

@@ -42,8 +42,8 @@ class CheckpointStore {
 
   // the newest generation that verifies and that `accept` (a loader: it throws or returns an error
   // text) takes; each one skipped is reported to log with the reason. nullopt when none.
-  std::optional<Generation> loadNewest(const std::function<std::string(const Generation&)>& accept,
-                                       std::ostream* log, std::vector<std::string>* reasons = nullptr) const;
+  std::optional<Generation> loadNewest(const std::function<std::string(const Generation&)>& accept, std::ostream* log,
+                                       std::vector<std::string>* reasons = nullptr) const;
 
   const std::string& dir() const { return root_; }
 

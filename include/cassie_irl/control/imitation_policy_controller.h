@@ -21,7 +21,7 @@
 namespace cassie_irl::control {
 
 struct ImitationPolicyConfig {
-  std::string policy_file;                           // cassie_irl_mlp_v1 with action_scale
+  std::string policy_file;  // cassie_irl_mlp_v1 with action_scale
   std::string policy_text;  // the same file's text (weights received on a topic); used when non-empty
   std::string trajectory = "config/gait/walk.traj";  // the reference it was trained on
   // the robot the policy drives, for the pelvis height's kinematics and the reference's qpos

@@ -21,9 +21,9 @@ constexpr int kObservationSize = 41;
 void buildPhaseObservation(const sim::SensorSnapshot& state, double phase, Eigen::VectorXd& out);
 
 struct PolicyControllerConfig {
-  sim::MotorCommand base;           // â: the reference motor targets (standing posture for now)
-  double action_scale = 0.1;    // rad per unit of network output
-  double phase_period = 0.8;    // s, one gait cycle of the reference phase clock
+  sim::MotorCommand base;     // â: the reference motor targets (standing posture for now)
+  double action_scale = 0.1;  // rad per unit of network output
+  double phase_period = 0.8;  // s, one gait cycle of the reference phase clock
 };
 
 class PolicyController : public Controller {

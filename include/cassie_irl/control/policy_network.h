@@ -18,13 +18,13 @@
 // accumulated in double (it carries most of the rounding error), the later layers in float32,
 // zero (ReLU-off) inputs skipped, the output layer's activation in double; about 2.5x faster. On
 // observation-like inputs its outputs are within 1e-5 of the double evaluation (about 2e-6 on the
-// shipped policies over walks and falls, which reach 21 and partly take the double path; test/test_policy_inference.cpp, bench/bench_policy.cpp);
-// not on arbitrary inputs: every entry uniform in +-5 reaches ~3e-5 on the shipped policies.
-// Float32 rounding grows with the size of the values (ReLU layers scale with their input), so an
-// input whose normalised value exceeds kFloatInputRange in magnitude is evaluated in double
-// instead, and a non-finite input gives all-NaN outputs (the controllers then command damping).
-// A reward network (`kind: reward`: its values are compared and ranked to 1e-9) is evaluated in
-// double (Precision::kDouble); evaluateDouble() is the double evaluation of any network.
+// shipped policies over walks and falls, which reach 21 and partly take the double path;
+// test/test_policy_inference.cpp, bench/bench_policy.cpp); not on arbitrary inputs: every entry uniform in +-5 reaches
+// ~3e-5 on the shipped policies. Float32 rounding grows with the size of the values (ReLU layers scale with their
+// input), so an input whose normalised value exceeds kFloatInputRange in magnitude is evaluated in double instead, and
+// a non-finite input gives all-NaN outputs (the controllers then command damping). A reward network (`kind: reward`:
+// its values are compared and ranked to 1e-9) is evaluated in double (Precision::kDouble); evaluateDouble() is the
+// double evaluation of any network.
 #pragma once
 
 #include <Eigen/Core>

@@ -46,10 +46,10 @@ struct StandingControllerConfig {
   // knee torque against pelvis roll: the lower side's leg is lengthened, the other shortened
   // (the legs' springs and soft knees let the pelvis roll under a lateral load)
   double roll_knee_kp = 300.0, roll_knee_kd = 30.0;  // N m / rad, N m s / rad
-  double com_x_offset = 0.0;  // desired CoM x relative to the feet centre (m)
-  double max_shift = 0.12;    // bound on the pelvis correction (m)
+  double com_x_offset = 0.0;                         // desired CoM x relative to the feet centre (m)
+  double max_shift = 0.12;                           // bound on the pelvis correction (m)
   double integral_limit = 0.1;
-  double gain_scale = 1.0;    // multiplies the published PD gains
+  double gain_scale = 1.0;  // multiplies the published PD gains
 };
 
 class StandingController : public Controller {

@@ -65,14 +65,13 @@ struct ImitationTerms {
 
 // the reward of a state against a reference sample whose pelvis/CoM x is shifted by x_offset
 ImitationTerms imitationReward(const sim::SensorSnapshot& s, const gait::ReferenceSample& ref,
-                               const model::CassieIndex& ix, double x_offset,
-                               const ImitationRewardConfig& c);
+                               const model::CassieIndex& ix, double x_offset, const ImitationRewardConfig& c);
 
 // writes the observation (kObsDim values) for a state, its pelvis height (PelvisHeight) and the
 // reference at the next phase; the one observation function of training, the stream (graph,
 // bags) and the policy node
-void buildImitationObservation(const sim::SensorSnapshot& s, double pelvis_height,
-                               const gait::ReferenceSample& next, const model::CassieIndex& ix, double* out);
+void buildImitationObservation(const sim::SensorSnapshot& s, double pelvis_height, const gait::ReferenceSample& next,
+                               const model::CassieIndex& ix, double* out);
 
 // The imitation MDP seen from a stream of states and PD targets (the ROS graph, a bag, a robot):
 // an episode starts on reference sample start_phase at step 0, so the command answering the
@@ -128,15 +127,15 @@ struct DomainRandomisation {
 struct ImitationEnvConfig {
   sim::SimConfig sim;
   std::string trajectory = "config/gait/walk.traj";
-  int episode_steps = 400;      // time limit in control steps
-  double min_height = 0.4;      // terminate when the pelvis is lower (m above the terrain)
-  double min_reward = 0.3;      // terminate when a step's r_I is lower (0: never, r_I >= 0)
-  bool random_phase = true;     // reset at a random phase of the cycle
-  double action_scale = 0.25;   // rad of residual per unit of policy output
+  int episode_steps = 400;     // time limit in control steps
+  double min_height = 0.4;     // terminate when the pelvis is lower (m above the terrain)
+  double min_reward = 0.3;     // terminate when a step's r_I is lower (0: never, r_I >= 0)
+  bool random_phase = true;    // reset at a random phase of the cycle
+  double action_scale = 0.25;  // rad of residual per unit of policy output
   std::uint64_t seed = 0;
-  ImitationRewardConfig reward;  // r_I's coefficients
+  ImitationRewardConfig reward;    // r_I's coefficients
   RewardTermsConfig reward_terms;  // the reward the learner sees (default: r_I alone)
-  std::string terrain;          // a terrain name or "mixed"; empty: sim.terrain
+  std::string terrain;             // a terrain name or "mixed"; empty: sim.terrain
   TerrainMaps terrain_maps = TerrainMaps::kPerEpisode;
   std::vector<std::string> terrain_mix = {"random", "gradual", "gravel"};  // terrain: mixed
   // maps from the evaluation stream: episode e of this env runs on evaluationMapSeed(first_eval_map + e)
@@ -196,8 +195,8 @@ class ImitationEnv : public Env {
   std::mt19937_64 rng_;
   std::mt19937_64 randomisation_rng_;
   int pushed_at_ = -1;
-  int phase_ = 0;    // index of the current reference sample
-  int cycles_ = 0;   // completed cycles since reset (x offset = cycles * progression)
+  int phase_ = 0;   // index of the current reference sample
+  int cycles_ = 0;  // completed cycles since reset (x offset = cycles * progression)
   int steps_ = 0;
   ImitationTerms terms_;
   PelvisHeight height_;

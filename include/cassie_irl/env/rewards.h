@@ -40,9 +40,9 @@ class RewardModel;
 namespace cassie_irl::env {
 
 struct HandRewardConfig {
-  double speed = 0.125;   // per m/s of CoM velocity along world x
-  double alive = 0.5;     // every step
-  double control = 0.1;   // per unit of |a|^2, a in policy units
+  double speed = 0.125;  // per m/s of CoM velocity along world x
+  double alive = 0.5;    // every step
+  double control = 0.1;  // per unit of |a|^2, a in policy units
 };
 
 enum class RegulariserForm { kPaper, kCode };
@@ -117,8 +117,8 @@ class RewardSum {
   // reached: index of the reference sample the step aimed at; imitation: r_I of that step
   // (computed by the caller, who also needs it for termination); learned: r_theta when supplied
   // (else the loaded model's; NaN without one, and then the total is NaN if its weight is not 0)
-  RewardBreakdown evaluate(const double* obs, const double* action, const sim::SensorSnapshot& next,
-                           int reached, double imitation, const double* learned = nullptr) const noexcept;
+  RewardBreakdown evaluate(const double* obs, const double* action, const sim::SensorSnapshot& next, int reached,
+                           double imitation, const double* learned = nullptr) const noexcept;
   const RewardTermsConfig& config() const { return config_; }
   bool hasLearned() const { return learned_ != nullptr; }
   // "1*hand + 0.025*learned(config/rewards/reward_mlp.yaml)"

@@ -39,9 +39,9 @@ namespace cassie_irl::env {
 struct StreamState {
   std::uint64_t episode = 0, step = 0;
   sim::SensorSnapshot snapshot;
-  bool done = false;               // the last state of its episode
-  std::uint8_t done_reason = 0;    // why (CassieState::DONE_*)
-  std::uint64_t stamp_ns = 0;      // header stamp (ns)
+  bool done = false;             // the last state of its episode
+  std::uint8_t done_reason = 0;  // why (CassieState::DONE_*)
+  std::uint64_t stamp_ns = 0;    // header stamp (ns)
 };
 
 // one PD target of the stream (a PDTarget in control mode), answering state (episode, step)

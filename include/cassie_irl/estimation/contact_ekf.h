@@ -45,9 +45,9 @@ struct EstimatorConfig {
   bool estimate_biases = true;
   // slow bias walks: at 1e-4 / 1e-3 the biases absorbed the kinematic model error and yaw drifted
   // 6.7 deg in 60 s of walking (measured); at these it drifted 0.14 deg
-  double gyro_bias_walk = 1e-5;   // rad/s^2/sqrt(Hz)
-  double accel_bias_walk = 1e-4;  // m/s^3/sqrt(Hz)
-  double foot_slip = 0.05;        // m/s/sqrt(Hz): random walk of a stance foot (slip, rolling)
+  double gyro_bias_walk = 1e-5;    // rad/s^2/sqrt(Hz)
+  double accel_bias_walk = 1e-4;   // m/s^3/sqrt(Hz)
+  double foot_slip = 0.05;         // m/s/sqrt(Hz): random walk of a stance foot (slip, rolling)
   double kinematics_noise = 0.01;  // m: standard deviation of a foot measurement (model error)
   double encoder_noise = 2e-4;     // rad: encoder noise, mapped through the leg Jacobian
   // initial standard deviations
@@ -56,7 +56,7 @@ struct EstimatorConfig {
   double initial_position = 0.01;     // m
   double initial_gyro_bias = 0.001;   // rad/s
   double initial_accel_bias = 0.02;   // m/s^2
-  double max_dt = 0.02;  // s: a longer tick is propagated as max_dt (a stall must not blow it up)
+  double max_dt = 0.02;               // s: a longer tick is propagated as max_dt (a stall must not blow it up)
   ContactConfig contact;
 };
 
@@ -67,11 +67,11 @@ EstimatorConfig loadEstimatorConfig(const std::string& path, std::ostream* log =
 
 // what the robot measures in one tick
 struct EstimatorInput {
-  double dt = 0.0005;                                        // s since the previous tick
-  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();            // rad/s, IMU frame
-  Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();   // m/s^2, IMU frame (specific force)
-  sim::JointArray q{};                                       // the 14 state joints (rad)
-  sim::JointArray qd{};                                      // (rad/s); not used by the filter now
+  double dt = 0.0005;                                       // s since the previous tick
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();           // rad/s, IMU frame
+  Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();  // m/s^2, IMU frame (specific force)
+  sim::JointArray q{};                                      // the 14 state joints (rad)
+  sim::JointArray qd{};                                     // (rad/s); not used by the filter now
   // the IMU's own orientation estimate (a VectorNav reports one): used only to initialise
   bool has_orientation = false;
   Eigen::Quaterniond imu_orientation = Eigen::Quaterniond::Identity();
@@ -94,8 +94,8 @@ struct Estimate {
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
   bool initialized = false;
-  bool healthy = true;       // state and covariance finite, covariance diagonal positive
-  bool input_valid = true;   // this tick's input was finite
+  bool healthy = true;                // state and covariance finite, covariance diagonal positive
+  bool input_valid = true;            // this tick's input was finite
   std::uint64_t rejected_inputs = 0;  // ticks with a non-finite input since reset
 };
 

@@ -19,7 +19,7 @@ namespace cassie_irl::gait {
 
 struct FootTarget {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // foot point (site) in the world
-  double heading = 0.0;  // yaw of the heel-to-toe direction; the sole is kept level
+  double heading = 0.0;                                // yaw of the heel-to-toe direction; the sole is kept level
 };
 
 struct IkTarget {
@@ -32,15 +32,15 @@ struct IkOptions {
   int max_iterations = 100;
   double tolerance = 1e-9;  // on the largest residual entry (m, or sin of the angle)
   double damping = 1e-6;
-  double max_step = 0.2;    // rad per iteration (trust region)
+  double max_step = 0.2;  // rad per iteration (trust region)
 };
 
 struct IkResult {
   bool converged = false;
   int iterations = 0;
-  double foot_position_error = 0.0;    // largest foot-point distance (m)
-  double foot_orientation_error = 0.0; // largest sole tilt / heading error (rad)
-  double loop_violation = 0.0;         // largest loop gap (m)
+  double foot_position_error = 0.0;     // largest foot-point distance (m)
+  double foot_orientation_error = 0.0;  // largest sole tilt / heading error (rad)
+  double loop_violation = 0.0;          // largest loop gap (m)
   bool within_limits = true;
 };
 
@@ -58,8 +58,8 @@ class CassieIk {
   IkResult solve(const IkTarget& target, Eigen::VectorXd& qpos, const IkOptions& options = {}) const;
   // velocities (size nv) consistent with the pose: pelvis moving at the given world linear and
   // body angular velocity, feet at the given world velocities, soles level, loops closed
-  Eigen::VectorXd velocity(const IkTarget& target, const Eigen::VectorXd& qpos,
-                           const Eigen::Vector3d& pelvis_linear, const Eigen::Vector3d& pelvis_angular,
+  Eigen::VectorXd velocity(const IkTarget& target, const Eigen::VectorXd& qpos, const Eigen::Vector3d& pelvis_linear,
+                           const Eigen::Vector3d& pelvis_angular,
                            const std::array<Eigen::Vector3d, 2>& foot_velocity) const;
 
   // the residual (kRows) and its Jacobian (kRows x nv) at qpos; exposed for gradient checks
@@ -79,15 +79,14 @@ class CassieIk {
   double footPointHeight() const { return foot_radius_; }
 
  private:
-  void evaluate(const IkTarget& target, const Eigen::VectorXd& qpos, Eigen::VectorXd* r,
-                Eigen::MatrixXd* J) const;
+  void evaluate(const IkTarget& target, const Eigen::VectorXd& qpos, Eigen::VectorXd* r, Eigen::MatrixXd* J) const;
   void setQpos(const Eigen::VectorXd& qpos) const;
 
   model::MjModelPtr model_;
   model::MjDataPtr data_;  // scratch
   model::CassieIndex index_;
   std::vector<int> ik_dofs_;
-  std::array<int, 2> foot_geom_{};  // contact capsule of each foot (axis: toe -> heel)
+  std::array<int, 2> foot_geom_{};             // contact capsule of each foot (axis: toe -> heel)
   std::array<std::array<int, 2>, 2> loops_{};  // connect constraint ids per leg
   double foot_radius_ = 0.0;
 };

@@ -35,8 +35,8 @@ class CassieIk;
 struct ReferenceSample {
   double phase = 0.0;
   double time = 0.0;
-  Eigen::VectorXd qpos;  // nq
-  Eigen::VectorXd qvel;  // nv
+  Eigen::VectorXd qpos;                                  // nq
+  Eigen::VectorXd qvel;                                  // nv
   std::array<double, model::kNumMotors> motor_target{};  // the reference PD targets a-hat (= q-hat)
   // the rest of the reference command: velocity targets q-hat-dot and the feed-forward torque of
   // the motion's inverse dynamics (GaitParams::pd_feedforward), joint side
@@ -96,11 +96,11 @@ std::shared_ptr<const ReferenceTrajectory> referenceForModel(std::shared_ptr<con
 
 // quality of a built trajectory, as checked by the tests and printed by make_gait
 struct ReferenceReport {
-  double max_foot_error = 0.0;        // m
+  double max_foot_error = 0.0;              // m
   double max_foot_orientation_error = 0.0;  // rad
-  double max_loop_violation = 0.0;    // m
-  double max_feedforward_torque = 0.0;  // largest |tau| of the inverse dynamics (N m), before limits
-  double max_dynamics_residual = 0.0;   // what the stance feet, loops and motors cannot supply
+  double max_loop_violation = 0.0;          // m
+  double max_feedforward_torque = 0.0;      // largest |tau| of the inverse dynamics (N m), before limits
+  double max_dynamics_residual = 0.0;       // what the stance feet, loops and motors cannot supply
   bool all_converged = true;
   bool within_limits = true;
 };
@@ -110,10 +110,9 @@ struct ReferenceReport {
 // inverse-dynamics torque, the published gains. With delta_q = 0 and no clamp the PD delivers
 // exactly the reference torque at the reference state.
 sim::MotorCommand referenceCommand(const ReferenceSample& s, const double* delta_q = nullptr,
-                               const sim::MotorArray* lower = nullptr, const sim::MotorArray* upper = nullptr);
+                                   const sim::MotorArray* lower = nullptr, const sim::MotorArray* upper = nullptr);
 
 // runs the gait through the IK, warm-starting each sample from the previous one
-ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik,
-                                   ReferenceReport* report = nullptr);
+ReferenceTrajectory buildReference(const GaitParams& params, const CassieIk& ik, ReferenceReport* report = nullptr);
 
 }  // namespace cassie_irl::gait

@@ -73,7 +73,7 @@ Calibration loadCalibration(const std::string& path, std::ostream* log = nullptr
 struct SimulatedRobotStatus {
   bool motors_enabled = true;  // the SA switch: radio channel 8 = 1 when enabled, -1 when not
   bool calibrated = true;
-  double battery_charge = 1.0;  // state of charge 0..1
+  double battery_charge = 1.0;        // state of charge 0..1
   double task_execution_time = 2e-4;  // s, of the robot's 2 kHz task
 };
 
@@ -86,9 +86,9 @@ void fillCassieOut(const sim::SensorSnapshot& s, const SimulatedRobotStatus& sta
 
 // the driver's reading of one state packet, in the project's conventions
 struct RobotMeasurement {
-  JointArray q{};   // rad, the 14 state joints
-  JointArray qd{};  // rad/s
-  MotorArray motor_torque{};  // joint-side torque the drives report (N m)
+  JointArray q{};                                     // rad, the 14 state joints
+  JointArray qd{};                                    // rad/s
+  MotorArray motor_torque{};                          // joint-side torque the drives report (N m)
   std::array<double, 4> imu_orientation{1, 0, 0, 0};  // w, x, y, z: IMU frame in the world
   std::array<double, 3> imu_gyro{};                   // rad/s, IMU frame
   std::array<double, 3> imu_accelerometer{};          // m/s^2, specific force, IMU frame
@@ -106,8 +106,8 @@ struct RobotMeasurement {
   double battery_current = 0.0;           // A
   double battery_max_temperature = 0.0;   // deg C
   bool battery_data_good = false;
-  double max_drive_temperature = 0.0;     // deg C over the 10 drives
-  double min_dc_link_voltage = 0.0;       // V over the 10 drives
+  double max_drive_temperature = 0.0;  // deg C over the 10 drives
+  double min_dc_link_voltage = 0.0;    // V over the 10 drives
   std::array<std::uint16_t, model::kNumMotors> drive_status{};
   double cpu_temperature = 0.0;
   double task_execution_time = 0.0;

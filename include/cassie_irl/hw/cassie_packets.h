@@ -24,9 +24,9 @@ namespace cassie_irl::hw {
 
 // ------------------------------------------------------------------ sizes of the wire format
 constexpr std::size_t kHeaderBytes = 2;
-constexpr std::size_t kCassieOutBytes = 697;    // payload of the robot's state packet
-constexpr std::size_t kCassieUserInBytes = 58;  // payload of the user's torque packet
-constexpr std::size_t kCassieOutDatagramBytes = kHeaderBytes + kCassieOutBytes;        // 699
+constexpr std::size_t kCassieOutBytes = 697;                                     // payload of the robot's state packet
+constexpr std::size_t kCassieUserInBytes = 58;                                   // payload of the user's torque packet
+constexpr std::size_t kCassieOutDatagramBytes = kHeaderBytes + kCassieOutBytes;  // 699
 constexpr std::size_t kCassieUserInDatagramBytes = kHeaderBytes + kCassieUserInBytes;  // 60
 
 // published payload offsets of a few fields (the golden offsets the tests check)
@@ -58,9 +58,9 @@ struct TargetPcOut {
 
 struct BatteryOut {
   bool data_good = false;
-  double state_of_charge = 0.0;  // 0..1
-  std::array<double, 12> voltage{};  // per cell (V)
-  double current = 0.0;              // A
+  double state_of_charge = 0.0;         // 0..1
+  std::array<double, 12> voltage{};     // per cell (V)
+  double current = 0.0;                 // A
   std::array<double, 4> temperature{};  // deg C
 };
 
@@ -76,8 +76,8 @@ struct VectorNavOut {
   double pressure = 0.0;     // kPa
   double temperature = 0.0;  // deg C
   std::array<double, 3> magnetic_field{};
-  std::array<double, 3> angular_velocity{};     // rad/s, IMU frame
-  std::array<double, 3> linear_acceleration{};  // m/s^2, IMU frame (see cassie_out_mapping.h)
+  std::array<double, 3> angular_velocity{};       // rad/s, IMU frame
+  std::array<double, 3> linear_acceleration{};    // m/s^2, IMU frame (see cassie_out_mapping.h)
   std::array<double, 4> orientation{1, 0, 0, 0};  // quaternion w, x, y, z
 };
 

@@ -27,9 +27,12 @@ enum class ReadStatus {
 
 inline const char* toString(ReadStatus status) {
   switch (status) {
-    case ReadStatus::kOk: return "ok";
-    case ReadStatus::kSilent: return "silent";
-    case ReadStatus::kFault: return "fault";
+    case ReadStatus::kOk:
+      return "ok";
+    case ReadStatus::kSilent:
+      return "silent";
+    case ReadStatus::kFault:
+      return "fault";
   }
   return "?";
 }

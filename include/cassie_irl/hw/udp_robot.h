@@ -37,8 +37,8 @@
 namespace cassie_irl::hw {
 
 struct UdpRobotConfig {
-  std::string bind_address = "127.0.0.1";  // the user computer's address (robot: 10.10.10.100)
-  int bind_port = 25001;                   // 0: ephemeral (tests)
+  std::string bind_address = "127.0.0.1";   // the user computer's address (robot: 10.10.10.100)
+  int bind_port = 25001;                    // 0: ephemeral (tests)
   std::string robot_address = "127.0.0.1";  // the robot's Target PC (robot: 10.10.10.3)
   int robot_port = 25000;
   int ticks_per_control_period = 60;  // a state every 60 ticks (30 ms): the policy's period
@@ -46,11 +46,11 @@ struct UdpRobotConfig {
   std::string calibration;            // encoder zeros (config/hardware/calibration.yaml; "": identity)
   std::string estimator_config = "config/estimator.yaml";
   std::string model_path = "urdf/cassie.xml";  // joint ranges of the reading's range check
-  double joint_range_margin = 0.3;  // rad beyond a joint's range before a reading is faulty
-  double max_joint_speed = 60.0;    // rad/s beyond which a reading is faulty
-  double announce_period = 0.01;    // s between zero-torque packets while the robot is silent
-  double restart_silence = 0.5;     // s of silence after which the robot counts as restarted: the
-                                    // estimator starts over (shorter silences keep the estimate)
+  double joint_range_margin = 0.3;             // rad beyond a joint's range before a reading is faulty
+  double max_joint_speed = 60.0;               // rad/s beyond which a reading is faulty
+  double announce_period = 0.01;               // s between zero-torque packets while the robot is silent
+  double restart_silence = 0.5;                // s of silence after which the robot counts as restarted: the
+                                               // estimator starts over (shorter silences keep the estimate)
 };
 
 struct UdpRobotCounters {

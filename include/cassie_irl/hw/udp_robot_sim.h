@@ -58,9 +58,9 @@ struct UdpRobotSimConfig {
   bool wait_for_driver = false;       // realtime: time starts with the first valid packet (frozen before)
   double loss = 0.0;                  // probability a datagram is lost, each direction
   std::uint64_t loss_seed = 1;
-  int delay_ticks = 0;                // extra delay of whole ticks, each direction
-  std::string calibration;            // encoder zeros the simulated robot reports with ("": identity)
-  double print_period = 1.0;          // s between counter lines of the program (0: never)
+  int delay_ticks = 0;        // extra delay of whole ticks, each direction
+  std::string calibration;    // encoder zeros the simulated robot reports with ("": identity)
+  double print_period = 1.0;  // s between counter lines of the program (0: never)
 };
 
 // reads config/udp_sim.yaml; every key optional. Throws ConfigError naming the file and key on
@@ -85,8 +85,8 @@ struct UdpRobotSimCounters {
   std::uint64_t sto_ticks = 0;        // ticks with the torque zeroed by STO
   std::uint64_t nan_commands = 0;     // packets whose non-finite torque was replaced by zero
   std::uint64_t send_errors = 0;
-  std::uint64_t late_ticks = 0;       // realtime ticks started more than one period late
-  std::uint64_t resets = 0;           // episode restarts (start, unstable physics)
+  std::uint64_t late_ticks = 0;  // realtime ticks started more than one period late
+  std::uint64_t resets = 0;      // episode restarts (start, unstable physics)
   // the simulator's ground truth (never sent to the driver): the pelvis position (m) and its
   // lowest height above the terrain since the start (m; below 0.4: a fall)
   double pelvis_x = 0.0, pelvis_y = 0.0, pelvis_z = 0.0;
@@ -154,8 +154,8 @@ class UdpRobotSim {
   PacketFilter filter_{kCassieUserInBytes};
   std::mt19937_64 loss_rng_;
   std::atomic<bool> motors_enabled_{true};
-  UdpRobotSimCounters counters_;            // the loop's own
-  UdpRobotSimCounters published_;           // a copy for other threads, under counters_mutex_
+  UdpRobotSimCounters counters_;   // the loop's own
+  UdpRobotSimCounters published_;  // a copy for other threads, under counters_mutex_
   mutable std::mutex counters_mutex_;
   Endpoint peer_;
 

@@ -25,8 +25,8 @@ struct SensorSpec {
 extern const std::array<const char*, 5> kSiteNames;  // imu, the foot points and touch boxes
 extern const std::array<SensorSpec, 8> kSensors;
 extern const std::array<const char*, 8> kClosedChainJoints;  // per leg: achilles rod, heel spring, ...
-extern const std::array<const char*, 4> kLoopConstraints;   // equality constraints closing the rods
-extern const std::array<const char*, 2> kFootGeoms;         // the foot capsules
+extern const std::array<const char*, 4> kLoopConstraints;    // equality constraints closing the rods
+extern const std::array<const char*, 2> kFootGeoms;          // the foot capsules
 
 struct CassieIndex {
   int pelvis_body = -1;

@@ -18,9 +18,8 @@ enum class Leg : std::size_t { kLeft = 0, kRight = 1 };
 
 // state joints, left leg then right leg
 constexpr std::array<std::string_view, kNumJoints> kJointNames = {
-    "left_hip_roll",   "left_hip_yaw",   "left_hip_pitch", "left_knee",  "left_shin",
-    "left_tarsus",     "left_foot",      "right_hip_roll", "right_hip_yaw", "right_hip_pitch",
-    "right_knee",      "right_shin",     "right_tarsus",   "right_foot"};
+    "left_hip_roll",  "left_hip_yaw",  "left_hip_pitch",  "left_knee",  "left_shin",  "left_tarsus",  "left_foot",
+    "right_hip_roll", "right_hip_yaw", "right_hip_pitch", "right_knee", "right_shin", "right_tarsus", "right_foot"};
 
 // motors, left leg then right leg; a motor drives the state joint of the same name
 constexpr std::array<std::string_view, kNumMotors> kMotorNames = {
@@ -35,10 +34,9 @@ constexpr std::array<std::size_t, 4> kPassiveJoints = {4, 5, 11, 12};
 
 // link (MuJoCo body / URDF link) of each state joint's child, same order as kJointNames
 constexpr std::array<std::string_view, kNumJoints> kJointLinks = {
-    "left_hip_roll_link",  "left_hip_yaw_link",  "left_hip_pitch_link", "left_knee_link",
-    "left_shin_link",      "left_tarsus_link",   "left_foot_link",      "right_hip_roll_link",
-    "right_hip_yaw_link",  "right_hip_pitch_link", "right_knee_link",  "right_shin_link",
-    "right_tarsus_link",   "right_foot_link"};
+    "left_hip_roll_link", "left_hip_yaw_link", "left_hip_pitch_link", "left_knee_link",     "left_shin_link",
+    "left_tarsus_link",   "left_foot_link",    "right_hip_roll_link", "right_hip_yaw_link", "right_hip_pitch_link",
+    "right_knee_link",    "right_shin_link",   "right_tarsus_link",   "right_foot_link"};
 
 constexpr std::string_view kPelvisLink = "pelvis";
 constexpr std::array<std::string_view, kNumLegs> kFootSites = {"left_foot", "right_foot"};

@@ -15,7 +15,7 @@
 namespace cassie_irl::model {
 
 struct InverseDynamicsResult {
-  std::array<double, kNumMotors> motor_torque{};     // joint side (N m), order of kMotorNames
+  std::array<double, kNumMotors> motor_torque{};       // joint side (N m), order of kMotorNames
   std::array<Eigen::Vector3d, kNumLegs> foot_force{};  // ground on foot, world frame (N); zero in swing
   double residual = 0.0;  // |A x - b| (N, N m): what no split of the allowed forces can supply
 };

@@ -16,15 +16,15 @@ struct LoopClosureResult {
 // plantar rod) by damped Gauss-Newton on MuJoCo's connect-constraint residuals, until every
 // active connect constraint closes within tol. Other joints keep their values. Uses d as scratch
 // (kinematics are left up to date).
-LoopClosureResult closeLoops(const mjModel* m, mjData* d, const std::vector<int>& free_dofs,
-                             double tol = 1e-9, int max_iterations = 100);
+LoopClosureResult closeLoops(const mjModel* m, mjData* d, const std::vector<int>& free_dofs, double tol = 1e-9,
+                             int max_iterations = 100);
 
 // world positions of the two anchor points of connect constraint `eq` (kinematics current)
 void connectAnchors(const mjModel* m, const mjData* d, int eq, mjtNum p1[3], mjtNum p2[3]);
 // the Jacobian (3 x nv, row-major) of the gap p1 - p2 of connect constraint `eq`, from the
 // anchors of connectAnchors (needs mj_comPos); scratch holds 3 x nv values
-void connectJacobian(const mjModel* m, const mjData* d, int eq, const mjtNum p1[3], const mjtNum p2[3],
-                     mjtNum* jac, mjtNum* scratch);
+void connectJacobian(const mjModel* m, const mjData* d, int eq, const mjtNum p1[3], const mjtNum p2[3], mjtNum* jac,
+                     mjtNum* scratch);
 
 // largest gap of the active connect constraints at the current d->qpos (runs kinematics)
 double connectViolation(const mjModel* m, mjData* d);

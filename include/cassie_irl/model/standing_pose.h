@@ -18,8 +18,8 @@ std::array<double, kNumMotors> mirroredMotors(const std::array<double, 5>& left)
 // the full qpos (size nq) of the standing pose at the origin, pelvis upright, the lowest foot
 // point `clearance` above z = 0. Throws ModelError when the loops cannot close or a joint ends
 // outside its range.
-std::vector<double> standingQpos(const mjModel* m, const CassieIndex& index,
-                                 const std::array<double, 5>& left_motors, double clearance);
+std::vector<double> standingQpos(const mjModel* m, const CassieIndex& index, const std::array<double, 5>& left_motors,
+                                 double clearance);
 
 // seeds the foot four-bar (crank follows the foot, the plantar rod counter-rotates) so loop
 // closure lands on the branch inside the crank's range; call before closeLoops

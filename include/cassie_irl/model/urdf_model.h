@@ -26,8 +26,8 @@ class UrdfModel {
   std::string rootLink() const;
   // world pose of every link, for the root placed at root_pose and the given joint angles
   // (joints not in the map stay at 0)
-  std::map<std::string, Eigen::Isometry3d> linkPoses(
-      const Eigen::Isometry3d& root_pose, const std::map<std::string, double>& angles) const;
+  std::map<std::string, Eigen::Isometry3d> linkPoses(const Eigen::Isometry3d& root_pose,
+                                                     const std::map<std::string, double>& angles) const;
   // the joint's lower/upper limit; throws ModelError for an unknown joint
   std::pair<double, double> limits(const std::string& joint) const;
 

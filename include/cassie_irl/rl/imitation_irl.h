@@ -7,8 +7,8 @@
 // the true r_I (never used for learning: the critics see r_theta); evaluations report it.
 //
 // out_dir gets, besides the learner's files: reward.pt (LibTorch, for resuming) in every
-// checkpoint generation (checkpoints/<step>/), reward_mlp.yaml and policy_mlp.yaml (cassie_irl_mlp_v1, rewritten at every checkpoint with an
-// increasing `version`), provenance.yaml at the end.
+// checkpoint generation (checkpoints/<step>/), reward_mlp.yaml and policy_mlp.yaml (cassie_irl_mlp_v1, rewritten at
+// every checkpoint with an increasing `version`), provenance.yaml at the end.
 #pragma once
 
 #include <cstdint>

@@ -27,23 +27,23 @@
 namespace cassie_irl::rl {
 
 struct IpmdConfig {
-  NetworkSizes reward_net;        // MLP on (s, a), or on s alone with state_only
+  NetworkSizes reward_net;  // MLP on (s, a), or on s alone with state_only
   bool state_only = false;
   double lr_reward = 3e-4;
-  double reward_l2 = 0.05;        // lambda
+  double reward_l2 = 0.05;  // lambda
   // the penalty lambda ||r||: "rms" = lambda sqrt(mean r^2) over both batches (the pendulum
   // figures); "square" = lambda mean r^2, which bounds r_theta's scale near 1 / lambda — with
   // "rms" the separation term outgrows the penalty and the scale grows without bound when the
   // expert and the agent stay apart for long (Cassie: expert r_theta 26 -> 768 per step over 150k
   // samples, the critic loss ~6e5)
   std::string reward_penalty = "rms";
-  bool average_reward = true;     // false: the discounted criterion
-  std::string rho = "batch_mean"; // batch_mean | running
-  double rho_momentum = 0.99;     // running: rho <- m rho + (1 - m) batch mean
-  double mirror_eta = 0.0;        // KL step size of the policy mirror-descent term (0: SAC step)
-  int mirror_period = 1000;       // updates between refreshes of pi_k
-  int reward_every = 10;          // learner updates per reward step (1 destabilised the pendulum agent late in training)
-  int reward_batch = 512;         // expert and agent transitions per reward step
+  bool average_reward = true;      // false: the discounted criterion
+  std::string rho = "batch_mean";  // batch_mean | running
+  double rho_momentum = 0.99;      // running: rho <- m rho + (1 - m) batch mean
+  double mirror_eta = 0.0;         // KL step size of the policy mirror-descent term (0: SAC step)
+  int mirror_period = 1000;        // updates between refreshes of pi_k
+  int reward_every = 10;   // learner updates per reward step (1 destabilised the pendulum agent late in training)
+  int reward_batch = 512;  // expert and agent transitions per reward step
   std::uint64_t seed = 0;
 };
 

@@ -73,7 +73,7 @@ struct LearnerConfig {
   // with resume off, is refused unless restart is set, which removes the run's files first.
   bool resume = true;
   bool restart = false;
-  bool progress = true;           // progress bar on stderr
+  bool progress = true;  // progress bar on stderr
   // updates on their own thread while the environments step (sampling never waits for a
   // gradient step); the update-to-data ratio is kept within max_lag updates. Not bit-
   // reproducible; false runs sampling and updates in turn, deterministically.
@@ -86,7 +86,7 @@ struct LearnerConfig {
   // more state kept in each checkpoint generation (not from YAML; IPMD: its reward network):
   // save_extra writes its files into the generation's folder, load_extra reads them back on resume
   // and throws ConfigError when they are unusable (the previous generation is tried then)
-  std::function<void(const std::string& dir)> save_extra, load_extra;
+  std::function<void(const std::string&dir)> save_extra, load_extra;
 };
 
 // reads the `learner:` keys of a YAML file; every key optional; throws ConfigError

@@ -16,8 +16,8 @@ namespace cassie_irl::rl {
 struct PendulumExpert {
   std::unique_ptr<Sac> policy;
   std::unique_ptr<ReplayBuffer> demonstrations;  // 10 episodes of the stochastic expert
-  double expert_return = 0.0;  // on the fixed 10 evaluation episodes
-  double random_return = 0.0;  // a uniformly random policy on the same episodes
+  double expert_return = 0.0;                    // on the fixed 10 evaluation episodes
+  double random_return = 0.0;                    // a uniformly random policy on the same episodes
 };
 
 struct PendulumIrlSetting {
@@ -29,10 +29,10 @@ struct PendulumIrlSetting {
 };
 
 struct PendulumIrlResult {
-  double irl_return = 0.0;      // mean of the agent's last three evaluations (true reward)
-  double progress = 0.0;        // (irl - random) / (expert - random)
-  double pearson_visited = 0.0; // r_theta vs the true reward over expert + agent state-actions
-  double pearson_box = 0.0;     // ... over 10 000 state-actions uniform in the task's box
+  double irl_return = 0.0;       // mean of the agent's last three evaluations (true reward)
+  double progress = 0.0;         // (irl - random) / (expert - random)
+  double pearson_visited = 0.0;  // r_theta vs the true reward over expert + agent state-actions
+  double pearson_box = 0.0;      // ... over 10 000 state-actions uniform in the task's box
   double wall_seconds = 0.0;
   std::vector<EvalResult> evals;
 };

@@ -21,11 +21,11 @@ struct NetworkSizes {
 struct SacConfig {
   NetworkSizes policy, critic;
   double gamma = 0.99;
-  double tau = 0.005;          // Polyak factor of the target critics
+  double tau = 0.005;  // Polyak factor of the target critics
   double lr_policy = 3e-4, lr_critic = 3e-4, lr_alpha = 3e-4;
   int batch = 512;
   double init_alpha = 1.0;
-  bool auto_alpha = true;      // target entropy -dim(A)
+  bool auto_alpha = true;  // target entropy -dim(A)
   int torch_threads = 1;
   std::string device = "cpu";  // cpu | cuda (where LibTorch has CUDA)
   std::uint64_t seed = 0;
@@ -56,8 +56,7 @@ class Sac {
   void act(const double* obs, int n, double* actions, bool deterministic);
   // one gradient step of critics, policy and temperature on a batch drawn from the buffer; when
   // buffer_mutex is given it is held while the batch is gathered (an actor may be adding)
-  SacMetrics update(const ReplayBuffer& buffer, std::mutex* buffer_mutex = nullptr,
-                    const UpdateHooks* hooks = nullptr);
+  SacMetrics update(const ReplayBuffer& buffer, std::mutex* buffer_mutex = nullptr, const UpdateHooks* hooks = nullptr);
   // for an actor on another thread: act() then reads a copy of the policy, refreshed by
   // syncActor(), so acting never races with an update
   void enableActorCopy();

@@ -39,12 +39,12 @@
 namespace cassie_irl::graph {
 
 struct AttributionNodeConfig {
-  std::string vdn_file;                              // required: a ValueDecomposition::save() file
-  std::string reward_file;                           // cassie_irl_mlp_v1 reward (optional)
-  std::vector<std::string> groups;                   // empty: the vdn file's; else must equal them
+  std::string vdn_file;             // required: a ValueDecomposition::save() file
+  std::string reward_file;          // cassie_irl_mlp_v1 reward (optional)
+  std::vector<std::string> groups;  // empty: the vdn file's; else must equal them
   int ig_steps = 50;
-  std::string ig_method = "gausslegendre";           // analysis::parseIgMethod
-  std::string baseline = "zero";                     // zero | mean
+  std::string ig_method = "gausslegendre";  // analysis::parseIgMethod
+  std::string baseline = "zero";            // zero | mean
   // ~trajectory (the reference of the imitation MDP), ~env_config (action_scale, r_I
   // coefficients), ~start_phase (sim_bridge's reference_phase)
   env::StreamViewFiles stream;

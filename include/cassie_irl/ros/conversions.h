@@ -46,8 +46,7 @@ namespace cassie_irl::graph {
 
 constexpr const char* kWorldFrame = "world";
 constexpr const char* kPelvisFrame = "pelvis";
-constexpr std::array<const char*, model::kNumLegs> kFootContactFrames = {"left_foot_contact",
-                                                                        "right_foot_contact"};
+constexpr std::array<const char*, model::kNumLegs> kFootContactFrames = {"left_foot_contact", "right_foot_contact"};
 
 // episode bookkeeping the core snapshot does not carry
 struct StateMeta {
@@ -67,9 +66,8 @@ void createStateMsg(const sim::SensorSnapshot& s, const StateMeta& meta, CassieS
 bool readStateMsg(const CassieState& msg, sim::SensorSnapshot& s, std::string* error);
 
 // ---- PDTarget <-> MotorCommand
-void createPdTargetMsg(const sim::MotorCommand& t, const std_msgs::Header& answers,
-                       std::uint64_t episode, std::uint64_t step, std::uint8_t mode,
-                       PDTarget& msg);
+void createPdTargetMsg(const sim::MotorCommand& t, const std_msgs::Header& answers, std::uint64_t episode,
+                       std::uint64_t step, std::uint8_t mode, PDTarget& msg);
 // false (with *error naming the field and motor) on a wrong size, non-finite value, negative gain
 // or a mode other than MODE_CONTROL / MODE_DAMPING; the bounds of the values are
 // sim::checkMotorCommand's (sim/motor_command_limits.h)
@@ -80,8 +78,8 @@ bool readPdTargetMsg(const PDTarget& msg, sim::MotorCommand& t, std::string* err
 // placement off the terrain map (|x| <= half_x, |y| <= half_y, m: the heightfield's half extents,
 // flat ground included), a yaw that is not finite or beyond +-2 pi, or a gantry value other than
 // GANTRY_DEFAULT / GANTRY_HOLD / GANTRY_FREE
-bool readResetEpisodeRequest(const ResetEpisode::Request& req, double half_x, double half_y,
-                             sim::ResetOptions& options, std::string* error);
+bool readResetEpisodeRequest(const ResetEpisode::Request& req, double half_x, double half_y, sim::ResetOptions& options,
+                             std::string* error);
 
 // ---- ResetEpisode request <- ResetOptions (the inverse of readResetEpisodeRequest): an unset
 // terrain is "", an unset seed -1, an unset gantry GANTRY_DEFAULT
@@ -94,11 +92,11 @@ void createResetEpisodeResponse(bool success, const std::string& message, std::u
 struct StepRewards {
   ::ros::Time stamp;  // of state k + 1
   std::uint64_t episode = 0;
-  std::uint64_t step = 0;             // k
-  std::uint32_t reward_version = 0;   // of the r_theta weights (0: the file given at start, or none)
+  std::uint64_t step = 0;            // k
+  std::uint32_t reward_version = 0;  // of the r_theta weights (0: the file given at start, or none)
   double r_theta = std::numeric_limits<double>::quiet_NaN();  // NaN while no reward is loaded
-  env::ImitationTerms imitation;      // r_I of state k + 1 and its three terms
-  env::RewardBreakdown terms;         // the env config's reward_terms: hand, regulariser, total
+  env::ImitationTerms imitation;                              // r_I of state k + 1 and its three terms
+  env::RewardBreakdown terms;                                 // the env config's reward_terms: hand, regulariser, total
 };
 void createRewardTermsMsg(const StepRewards& r, RewardTerms& msg);
 // the message's fields back (terms.imitation and terms.learned from r_imitation and r_theta;
@@ -132,14 +130,14 @@ void createFeatureAttributionMsg(const AttributionStep& s, const std::vector<dou
 // ---- BridgeStats and /diagnostics <- the robot side's figures of one window
 struct RobotSideFigures {
   ::ros::Time stamp;
-  std::string mode;            // lockstep | realtime | hardware
-  std::string robot;           // RobotInterface::describe() ("" without a robot)
-  std::string status_name;     // the diagnostic status' name ("<node namespace>: robot")
+  std::string mode;         // lockstep | realtime | hardware
+  std::string robot;        // RobotInterface::describe() ("" without a robot)
+  std::string status_name;  // the diagnostic status' name ("<node namespace>: robot")
   std::uint64_t episode = 0;
   // counts since the start
-  std::uint64_t control_steps = 0, missed_steps = 0, stale_targets = 0, watchdog_trips = 0,
-                rejected_targets = 0, foreign_targets = 0, physics_steps = 0, robot_silent = 0,
-                faulty_readings = 0, motors_disabled_ticks = 0;
+  std::uint64_t control_steps = 0, missed_steps = 0, stale_targets = 0, watchdog_trips = 0, rejected_targets = 0,
+                foreign_targets = 0, physics_steps = 0, robot_silent = 0, faulty_readings = 0,
+                motors_disabled_ticks = 0;
   // the window: its length, the control periods and PD ticks in it, the samples of its figures (us)
   double window_s = 0.0;
   std::uint64_t window_controls = 0, window_physics = 0;
@@ -164,11 +162,10 @@ void createOdometryMsg(const CassieState& state, nav_msgs::Odometry& msg);
 void createFootWrenchMsg(const CassieState& state, std::size_t leg, geometry_msgs::WrenchStamped& msg);
 // world -> pelvis, and world -> <leg>_foot_contact (world-aligned, at the foot point)
 void createPelvisTransform(const CassieState& state, geometry_msgs::TransformStamped& msg);
-void createFootContactTransform(const CassieState& state, std::size_t leg,
-                                geometry_msgs::TransformStamped& msg);
+void createFootContactTransform(const CassieState& state, std::size_t leg, geometry_msgs::TransformStamped& msg);
 void createComMarker(const CassieState& state, visualization_msgs::Marker& msg);
 // the terrain as a triangle mesh in world (every stride-th grid point); flat: a 20 m square
-void createTerrainMarker(const sim::Heightfield& field, bool flat, int stride,
-                         const ::ros::Time& stamp, visualization_msgs::Marker& msg);
+void createTerrainMarker(const sim::Heightfield& field, bool flat, int stride, const ::ros::Time& stamp,
+                         visualization_msgs::Marker& msg);
 
 }  // namespace cassie_irl::graph

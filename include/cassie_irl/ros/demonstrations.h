@@ -24,7 +24,7 @@ struct DemonstrationReaderConfig {
   std::string target_topic = "/cassie/pd_target";
   std::string trajectory = "config/gait/walk.traj";  // the reference the expert tracked
   std::string model_path = "urdf/cassie.xml";
-  int start_phase = 0;        // the reference sample episodes start on (sim_bridge reference_phase)
+  int start_phase = 0;         // the reference sample episodes start on (sim_bridge reference_phase)
   double action_scale = 0.25;  // rad per unit of policy output (the expert's)
 };
 

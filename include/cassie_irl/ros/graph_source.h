@@ -4,12 +4,12 @@
 // on, clamped to the joint limits as ImitationEnv does); the next state gives the observation,
 // r_I (env::ImitationStreamView) and the reward: the env config's weighted sum of reward terms
 // (env/rewards.h: r_I alone for stage one, r_h, r_theta, r_v for the adaptation stage; the
-// bridge then runs on the terrain and map of the in-process env's, a static map). Episodes end as in ImitationEnv: a fall (the bridge's
-// `done`, its fall_height set to the env's min_height), r_I below min_reward (the source asks
-// the bridge for a new episode through reset_episode), or the time limit (the bridge's
-// episode/max_steps set to episode_steps: truncation). With the bridge on the reference at
-// reference_phase = start_phase, noise off, and an ImitationEnv with random_phase false, the two
-// sources give the same transitions for the same actions (rostest graph_source.test).
+// bridge then runs on the terrain and map of the in-process env's, a static map). Episodes end as in ImitationEnv: a
+// fall (the bridge's `done`, its fall_height set to the env's min_height), r_I below min_reward (the source asks the
+// bridge for a new episode through reset_episode), or the time limit (the bridge's episode/max_steps set to
+// episode_steps: truncation). With the bridge on the reference at reference_phase = start_phase, noise off, and an
+// ImitationEnv with random_phase false, the two sources give the same transitions for the same actions (rostest
+// graph_source.test).
 //
 // One bridge = one environment. step() blocks until the bridge answers (lockstep), so the
 // learner's pace is the graph's.
@@ -30,10 +30,10 @@
 namespace cassie_irl::graph {
 
 struct GraphSourceConfig {
-  std::string ns = "/cassie";                      // the bridge's namespace: state, pd_target, reset_episode
+  std::string ns = "/cassie";                        // the bridge's namespace: state, pd_target, reset_episode
   std::string env_config = "config/imitation.yaml";  // action_scale, min_reward, episode_steps, r_I
-  int start_phase = 0;                             // the bridge's episode/reference_phase
-  double state_timeout = 10.0;                     // s (wall) to wait for a state before failing
+  int start_phase = 0;                               // the bridge's episode/reference_phase
+  double state_timeout = 10.0;                       // s (wall) to wait for a state before failing
 };
 
 class GraphSource : public rl::SampleSource {

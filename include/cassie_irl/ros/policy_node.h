@@ -26,18 +26,18 @@
 namespace cassie_irl::graph {
 
 struct PolicyNodeConfig {
-  std::string mode = "stand";          // control::controllerModes()
-  std::string policy_file;             // mode policy
+  std::string mode = "stand";                  // control::controllerModes()
+  std::string policy_file;                     // mode policy
   std::string sim_config = "config/sim.yaml";  // the standing posture
   std::string urdf = "urdf/cassie.urdf";       // joint limits
   double action_scale = 0.1;
   double phase_period = 0.8;
   std::string trajectory = "config/gait/walk.traj";  // mode imitation: the reference
-  int start_phase = 0;  // mode imitation: the reference sample episodes start on (sim_bridge's reference_phase)
-  double stale_timeout = 0.05;         // s wall clock without a state -> damping
-  double watchdog_rate = 200.0;        // Hz: how often staleness is checked / damping re-sent
+  int start_phase = 0;          // mode imitation: the reference sample episodes start on (sim_bridge's reference_phase)
+  double stale_timeout = 0.05;  // s wall clock without a state -> damping
+  double watchdog_rate = 200.0;  // Hz: how often staleness is checked / damping re-sent
   double damping_kd_scale = 1.0;
-  std::string weights_topic;           // mode imitation: NetworkWeights (kind policy) to pick up; empty: off
+  std::string weights_topic;  // mode imitation: NetworkWeights (kind policy) to pick up; empty: off
 };
 
 PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh);

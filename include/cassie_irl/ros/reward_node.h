@@ -33,7 +33,7 @@
 namespace cassie_irl::graph {
 
 struct RewardNodeConfig {
-  std::string reward_file;                           // cassie_irl_mlp_v1 reward (optional)
+  std::string reward_file;  // cassie_irl_mlp_v1 reward (optional)
   std::string weights_topic = "/ipmd/reward_weights";
   // ~trajectory (the reference of the imitation MDP), ~env_config (r_I coefficients, action_scale,
   // reward_terms), ~start_phase (sim_bridge's reference_phase)

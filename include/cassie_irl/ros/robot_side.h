@@ -37,8 +37,8 @@
 namespace cassie_irl::graph {
 
 struct RobotSideConfig {
-  std::string mode = "realtime";  // reported in ~stats: lockstep | realtime | hardware
-  double command_timeout = 0.05;  // s (wall) without a valid PD target -> damping (realtime loop)
+  std::string mode = "realtime";    // reported in ~stats: lockstep | realtime | hardware
+  double command_timeout = 0.05;    // s (wall) without a valid PD target -> damping (realtime loop)
   std::string accept_targets_from;  // resolved node name whose targets are applied (empty: any)
   // the scalar bounds of sim::MotorCommandLimits (the joint ranges come from the model) and the
   // feed-forward bound as a multiple of each motor's output torque limit
@@ -60,8 +60,8 @@ class RobotSide {
  public:
   // what happens to a target that passed the intake (lockstep: sim_bridge's step matching); the
   // default puts it in the realtime loop's mailbox. Runs on a subscriber thread.
-  using TargetHandler = std::function<void(const PDTarget& msg, const sim::MotorCommand& target,
-                                           const ::ros::WallTime& received)>;
+  using TargetHandler =
+      std::function<void(const PDTarget& msg, const sim::MotorCommand& target, const ::ros::WallTime& received)>;
 
   // nh: the topics' namespace; pnh: the node's private one (~stats). The model gives the joint
   // ranges of the target limits. who: the node's name in log lines. Throws ConfigError.

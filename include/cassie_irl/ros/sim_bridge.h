@@ -36,14 +36,14 @@
 #include <mutex>
 #include <thread>
 
+#include <cassie_irl/ResetEpisode.h>
+#include <cassie_irl/SetGantry.h>
+#include <cassie_irl/SetTerrain.h>
 #include "cassie_irl/gait/reference_trajectory.h"
 #include "cassie_irl/hw/sim_robot.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/robot_side.h"
 #include "cassie_irl/sim/motor_command_limits.h"
-#include <cassie_irl/ResetEpisode.h>
-#include <cassie_irl/SetGantry.h>
-#include <cassie_irl/SetTerrain.h>
 
 namespace cassie_irl::graph {
 
@@ -53,23 +53,23 @@ struct SimBridgeConfig {
   // the robot side (robot_side.h): target intake and its limits, the realtime command watchdog
   // (realtime/command_timeout: s without a valid PD target -> damping), the ecosystem topics
   RobotSideConfig robot;
-  double target_timeout = 0.1;    // lockstep: s (wall) to wait for the matching PD target
-  int wait_for_subscribers = 1;   // lockstep: start once state has this many subscribers and
-                                  // pd_target a publisher (0: start at once)
-  double realtime_factor = 0.0;   // lockstep: pace simulated time at this x wall time (0: flat out)
-  double physics_rate = 2000.0;   // realtime: PD-loop ticks per second (wall clock)
-  bool realtime_priority = false;  // realtime: the loop under SCHED_FIFO 80 (needs CAP_SYS_NICE)
+  double target_timeout = 0.1;          // lockstep: s (wall) to wait for the matching PD target
+  int wait_for_subscribers = 1;         // lockstep: start once state has this many subscribers and
+                                        // pd_target a publisher (0: start at once)
+  double realtime_factor = 0.0;         // lockstep: pace simulated time at this x wall time (0: flat out)
+  double physics_rate = 2000.0;         // realtime: PD-loop ticks per second (wall clock)
+  bool realtime_priority = false;       // realtime: the loop under SCHED_FIFO 80 (needs CAP_SYS_NICE)
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
-  double fall_height = 0.55;      // m: pelvis this low above the terrain under it ends the episode
-                                  // (not on the gantry)
-  bool auto_reset = true;         // start a new episode after a done state
-  double release_after = -1.0;    // s of episode time after which the gantry lets go (< 0: never)
-  std::string reference_trajectory;  // non-empty: episodes start on this reference (imitation
-                                     // policies and their demonstrations), off the gantry
-  int reference_phase = 0;           // the sample of the reference an episode starts on
+  double fall_height = 0.55;            // m: pelvis this low above the terrain under it ends the episode
+                                        // (not on the gantry)
+  bool auto_reset = true;               // start a new episode after a done state
+  double release_after = -1.0;          // s of episode time after which the gantry lets go (< 0: never)
+  std::string reference_trajectory;     // non-empty: episodes start on this reference (imitation
+                                        // policies and their demonstrations), off the gantry
+  int reference_phase = 0;              // the sample of the reference an episode starts on
   std::uint64_t max_control_steps = 0;  // lockstep: stop stepping after this many control
                                         // periods in all (0: run until shutdown)
-  bool publish_clock = true;      // lockstep: /clock from simulated time
+  bool publish_clock = true;            // lockstep: /clock from simulated time
   int terrain_marker_stride = 2;
 };
 

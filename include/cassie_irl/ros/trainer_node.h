@@ -10,18 +10,18 @@
 #include <functional>
 #include <string>
 
-#include "cassie_irl/ros/params.h"
 #include "cassie_irl/rl/learner.h"
+#include "cassie_irl/ros/params.h"
 
 namespace cassie_irl::graph {
 
 // ~config, ~out_dir, ~steps, ~resume, ~restart
 struct TrainerParams {
-  std::string config;   // the training file (package-relative paths resolved)
-  std::string out_dir;  // "" keeps the config's learner.out_dir
-  int steps = 0;        // > 0 replaces the config's learner.total_steps
-  bool resume = true;   // a folder holding a run is resumed, never overwritten
-  bool restart = false; // removes that run first
+  std::string config;    // the training file (package-relative paths resolved)
+  std::string out_dir;   // "" keeps the config's learner.out_dir
+  int steps = 0;         // > 0 replaces the config's learner.total_steps
+  bool resume = true;    // a folder holding a run is resumed, never overwritten
+  bool restart = false;  // removes that run first
 };
 
 // reads the block into t (its values are the defaults); throws ConfigError naming a bad parameter

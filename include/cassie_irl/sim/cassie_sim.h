@@ -25,10 +25,10 @@ using JointArray = std::array<double, model::kNumJoints>;
 
 // one reading of the robot, taken at the end of a control period
 struct SensorSnapshot {
-  std::uint64_t step = 0;  // control steps since reset
-  double time = 0.0;       // simulated seconds since reset
-  JointArray q{};          // state joints (rad), order of kJointNames
-  JointArray qd{};         // (rad/s)
+  std::uint64_t step = 0;     // control steps since reset
+  double time = 0.0;          // simulated seconds since reset
+  JointArray q{};             // state joints (rad), order of kJointNames
+  JointArray qd{};            // (rad/s)
   MotorArray motor_torque{};  // joint-side torque delivered by each motor (N m)
   // IMU at the pelvis (frame of the imu site, aligned with the pelvis)
   Quat imu_orientation{1, 0, 0, 0};
@@ -55,10 +55,10 @@ struct SensorSnapshot {
 enum class StepStatus { kOk, kUnstable };
 
 struct ResetOptions {
-  std::optional<std::string> terrain;       // keep the current one when empty
+  std::optional<std::string> terrain;  // keep the current one when empty
   std::optional<std::uint64_t> terrain_seed;
-  double x = 0.0, y = 0.0, yaw = 0.0;       // pelvis placement on the ground (m, m, rad)
-  std::optional<bool> on_gantry;            // default: config.start_on_gantry
+  double x = 0.0, y = 0.0, yaw = 0.0;  // pelvis placement on the ground (m, m, rad)
+  std::optional<bool> on_gantry;       // default: config.start_on_gantry
 };
 
 class CassieSim {
@@ -71,8 +71,7 @@ class CassieSim {
   // places the robot in a given full configuration (qpos size nq, qvel size nv, MuJoCo layout),
   // off the gantry, motors idle, the given target held; the terrain height under the pelvis is
   // added to its z. Throws InvalidArgument on a size mismatch or a non-finite value.
-  void resetToState(const std::vector<double>& qpos, const std::vector<double>& qvel,
-                    const MotorCommand& target);
+  void resetToState(const std::vector<double>& qpos, const std::vector<double>& qvel, const MotorCommand& target);
   // regenerates the terrain (takes effect immediately; call reset() to re-place the robot)
   void setTerrain(const std::string& name, std::uint64_t seed);
 
@@ -115,7 +114,7 @@ class CassieSim {
   void push(const Vec3& force, double duration);
   bool pushing() const { return push_steps_left_ > 0; }
 
-  void holdOnGantry();   // weld the pelvis where it is now
+  void holdOnGantry();  // weld the pelvis where it is now
   void releaseGantry();
   bool onGantry() const;
 

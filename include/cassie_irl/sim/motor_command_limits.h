@@ -38,8 +38,7 @@ struct MotorCommandLimits {
   // the model's motor joint ranges (model::motorJointLimits) and max_torque_scale x each motor's
   // output torque limit; the scalar bounds keep their defaults. Throws InvalidArgument when
   // max_torque_scale is not finite and > 0.
-  static MotorCommandLimits fromModel(const mjModel* m, const model::CassieIndex& ix,
-                                  double max_torque_scale = 3.0);
+  static MotorCommandLimits fromModel(const mjModel* m, const model::CassieIndex& ix, double max_torque_scale = 3.0);
   // throws InvalidArgument naming the first bound that is not finite, negative, or a range whose
   // lower end lies above its upper end
   void validate() const;

@@ -30,8 +30,8 @@ struct MotorCommand {
   // from vectors of any size; throws InvalidArgument naming the field when a vector is not
   // of size 10 or holds a non-finite value
   static MotorCommand fromVectors(const std::vector<double>& q, const std::vector<double>& qd,
-                              const std::vector<double>& kp, const std::vector<double>& kd,
-                              const std::vector<double>& tau_ff);
+                                  const std::vector<double>& kp, const std::vector<double>& kd,
+                                  const std::vector<double>& tau_ff);
   // throws InvalidArgument naming the field and motor of the first non-finite or negative-gain entry
   void validate() const;
 };
@@ -53,8 +53,7 @@ class MotorModel {
   int delaySteps() const { return static_cast<int>(delay_line_.size()) - 1; }
   // one PD/motor update: joint-side position/velocity of the 10 motor joints in, motor-side
   // torque commands (MuJoCo ctrl) out
-  void update(const MotorCommand& target, const double* joint_q, const double* joint_qd,
-              double* ctrl_out);
+  void update(const MotorCommand& target, const double* joint_q, const double* joint_qd, double* ctrl_out);
   // joint-side torque delivered by the last update (after delay and limits)
   const MotorArray& deliveredTorque() const { return delivered_; }
 

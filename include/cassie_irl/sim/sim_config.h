@@ -35,7 +35,7 @@ struct SimConfig {
   // then names that robot's file (not a scene) and the model adapter places it in the project's
   // scene (urdf/scene.xml). Empty: model_path is loaded as it is (the project's own scene).
   std::string model_map;
-  int control_steps = 60;                     // physics steps per control period (60 x 0.5 ms)
+  int control_steps = 60;  // physics steps per control period (60 x 0.5 ms)
   MotorModelConfig motor;
   std::string terrain = "flat";
   std::uint64_t terrain_seed = 0;

@@ -27,8 +27,8 @@ struct TerrainConfig {
   double gradual_cap = 0.3;
   double gravel_cap = 0.1;
   double sine_cap = 0.4;
-  double spawn_radius = 1.0;  // flat disc around the origin (m)
-  double blend_width = 1.0;   // ramp from the flat disc to the full terrain (m)
+  double spawn_radius = 1.0;        // flat disc around the origin (m)
+  double blend_width = 1.0;         // ramp from the flat disc to the full terrain (m)
   double gradual_wavelength = 2.0;  // spacing of the smooth terrain's control points (m)
   double gravel_stone_radius = 0.15;
   double gravel_density = 8.0;  // stones per square metre
@@ -63,6 +63,6 @@ bool isEvaluationMapSeed(std::uint64_t seed);
 
 // generates a terrain; flat gives all zeros. Deterministic for (type, size, config, seed).
 Heightfield generateTerrain(TerrainType type, int nrow, int ncol, double half_x, double half_y,
-                           const TerrainConfig& config, std::uint64_t seed);
+                            const TerrainConfig& config, std::uint64_t seed);
 
 }  // namespace cassie_irl::sim
