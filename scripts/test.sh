@@ -17,4 +17,11 @@ rm -rf build/test_results
 # run_tests exits 0 even when a test fails; catkin_test_results gives the verdict
 catkin_make run_tests -j"${CASSIE_IRL_JOBS:-2}" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
   -DPython3_EXECUTABLE=/usr/bin/python3
-catkin_test_results build/test_results --verbose
+rc=0
+catkin_test_results build/test_results --verbose || rc=$?
+# the whole pipeline at the smoke budget, end to end (scripts/reproduce.py: a second run skips
+# every stage, a changed setting re-runs only its stage and those after it, a killed run resumes)
+/usr/bin/python3 "$root/test/pipeline/test_reproduce.py" || rc=1
+# the report from the artefacts alone, rendered in headless Chromium (scripts/make_report.py)
+/usr/bin/python3 "$root/test/report/test_report.py" || rc=1
+exit $rc
