@@ -123,7 +123,18 @@ add_library(cassie_irl_learn
   src/rl/pendulum_irl.cpp
   src/rl/imitation_irl.cpp
 )
-target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
+# LibTorch is private: no installed header includes it (the Torch headers of the learners live in
+# src/), so the tools and nodes linking the learners build without its include path
+target_include_directories(cassie_irl_learn PRIVATE src)
+target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core PRIVATE ${TORCH_LIBRARIES})
+# one precompiled <torch/torch.h> for the LibTorch translation units of both libraries
+# (bench/bench_torch_build.sh: 335 s -> 160 s for the five of them, the header's 56 s included)
+option(CASSIE_IRL_TORCH_PCH "precompile <torch/torch.h> for the learners' translation units" ON)
+if(CASSIE_IRL_TORCH_PCH)
+  target_precompile_headers(cassie_irl_learn PRIVATE <torch/torch.h>)
+  set_source_files_properties(src/rl/learner.cpp src/rl/pendulum_irl.cpp src/rl/imitation_irl.cpp
+    PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
 
 # reward analysis: value decomposition (VDN / QMIX) and Integrated Gradients (LibTorch)
 add_library(cassie_irl_analysis
@@ -132,10 +143,16 @@ add_library(cassie_irl_analysis
   src/analysis/reward_analysis.cpp
   src/analysis/torch_threads.cpp
 )
-target_link_libraries(cassie_irl_analysis PUBLIC cassie_irl_core ${TORCH_LIBRARIES})
+target_include_directories(cassie_irl_analysis PRIVATE src)
+target_link_libraries(cassie_irl_analysis PUBLIC cassie_irl_core PRIVATE ${TORCH_LIBRARIES})
+if(CASSIE_IRL_TORCH_PCH)
+  target_precompile_headers(cassie_irl_analysis REUSE_FROM cassie_irl_learn)
+  set_source_files_properties(src/analysis/reward_analysis.cpp src/analysis/torch_threads.cpp
+    PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
 
 add_executable(bench_attribution bench/bench_attribution.cpp)
-target_link_libraries(bench_attribution cassie_irl_analysis)
+target_link_libraries(bench_attribution cassie_irl_analysis ${TORCH_LIBRARIES})  # uses LibTorch itself
 
 add_executable(train_sac src/apps/train_sac.cpp)
 target_link_libraries(train_sac cassie_irl_learn)
@@ -147,7 +164,7 @@ add_executable(train_ipmd src/apps/train_ipmd.cpp)
 target_link_libraries(train_ipmd cassie_irl_learn)
 
 add_executable(bench_sac bench/bench_sac.cpp)
-target_link_libraries(bench_sac cassie_irl_learn)
+target_link_libraries(bench_sac cassie_irl_learn ${TORCH_LIBRARIES})  # uses LibTorch itself
 
 # ---------------------------------------------------------------- ROS graph (ros/ + nodes/)
 # only these targets see ROS headers; the core above stays ROS-free
@@ -268,7 +285,7 @@ if(CATKIN_ENABLE_TESTING)
   # scripts/torch_interop.py against LibTorch and MlpNetwork (skips without python3-torch)
   catkin_add_gtest(test_torch_interop test/test_main.cpp test/test_torch_interop.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
-  target_link_libraries(test_torch_interop cassie_irl_learn)
+  target_link_libraries(test_torch_interop cassie_irl_learn ${TORCH_LIBRARIES})
   catkin_add_gtest(test_learn
     test/test_main.cpp
     test/test_sac.cpp
@@ -276,10 +293,13 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config_validation_learn.cpp
     test/test_checkpoints.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
-  target_link_libraries(test_learn cassie_irl_learn)
+  # test_ipmd.cpp reaches the learners' LibTorch internals (src/rl/sac_hooks.h)
+  target_include_directories(test_learn PRIVATE src)
+  target_link_libraries(test_learn cassie_irl_learn ${TORCH_LIBRARIES})
   catkin_add_gtest(test_analysis test/test_main.cpp test/test_analysis.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
-  target_link_libraries(test_analysis cassie_irl_analysis)
+  target_include_directories(test_analysis PRIVATE src)  # src/analysis/integrated_gradients_torch.h
+  target_link_libraries(test_analysis cassie_irl_analysis ${TORCH_LIBRARIES})
   catkin_add_gtest(test_reward_analysis test/test_main.cpp test/test_reward_analysis.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_reward_analysis cassie_irl_analysis)

@@ -51,17 +51,17 @@ inline std::vector<FixtureEpisode> simulateEpisodes(int episodes, int steps, uns
 }
 
 // the (state k, target k, state k + 1) steps of the episodes, numbered 0, 1, ...
-inline std::vector<analysis::StreamStep> toSteps(const std::vector<FixtureEpisode>& episodes) {
-  std::vector<analysis::StreamStep> steps;
+inline std::vector<env::ControlStep> toSteps(const std::vector<FixtureEpisode>& episodes) {
+  std::vector<env::ControlStep> steps;
   for (std::size_t e = 0; e < episodes.size(); ++e) {
     const FixtureEpisode& ep = episodes[e];
     for (std::size_t k = 0; k < ep.targets.size(); ++k) {
-      analysis::StreamStep s;
+      env::ControlStep s;
       s.episode = e;
       s.step = k;
       s.state = ep.states[k];
       s.next_state = ep.states[k + 1];
-      s.target = ep.targets[k].q;
+      s.target = ep.targets[k];
       steps.push_back(s);
     }
   }

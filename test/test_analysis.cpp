@@ -9,10 +9,10 @@
 #include <fstream>
 #include <random>
 
+#include "analysis/integrated_gradients_torch.h"
 #include "cassie_irl/analysis/features.h"
 #include "cassie_irl/analysis/gait_events.h"
 #include "cassie_irl/analysis/integrated_gradients.h"
-#include "cassie_irl/analysis/integrated_gradients_torch.h"
 #include "cassie_irl/analysis/value_decomposition.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/standing_controller.h"

@@ -16,7 +16,7 @@
 #include "cassie_irl/rl/learner.h"
 #include "cassie_irl/rl/pendulum_irl.h"
 #include "cassie_irl/rl/reward_model.h"
-#include "cassie_irl/rl/sac_hooks.h"
+#include "rl/sac_hooks.h"
 
 using namespace cassie_irl;
 

@@ -59,7 +59,7 @@ std::vector<std::string> splitCsv(const std::string& line) {
 // the fixture stream and its analysis, computed once for the tests below
 struct Analysed {
   std::vector<test::FixtureEpisode> episodes = test::simulateEpisodes(3, 30, 1);
-  std::vector<StreamStep> steps = test::toSteps(episodes);
+  std::vector<env::ControlStep> steps = test::toSteps(episodes);
   env::ImitationStreamView view = makeView();
   rl::RewardModel reward = rl::RewardModel::fromFile(sim::resolvePath(kReward), env::kObsDim, env::kActDim);
   FeatureSet features;
@@ -102,10 +102,10 @@ TEST(RewardAnalysis, OutputsAgreeWithTheirParts) {
   FeatureSet features;
   std::vector<double> x(d);
   for (int i = 0; i < n; ++i) {
-    const StreamStep& s = a.steps[i];
+    const env::ControlStep& s = a.steps[i];
     EXPECT_EQ(r.episode[i], s.episode);
     EXPECT_EQ(r.step[i], s.step);
-    const StepInputs in = stepInputs(a.view, s.state, s.target, s.step);
+    const StepInputs in = stepInputs(a.view, s.state, s.target.q, s.step);
     EXPECT_DOUBLE_EQ(r.r_theta[i], a.reward.evaluate(in.observation.data(), in.action.data())) << "sample " << i;
     EXPECT_DOUBLE_EQ(r.r_imitation[i], a.view.reward(s.next_state, s.step).total);
     features.compute(s.state, in.delta_a, x.data());
@@ -214,7 +214,7 @@ TEST(RewardAnalysis, WritesTheDocumentedFiles) {
 
 TEST(RewardAnalysis, MeanBaselineAndVdnMixerOnGroupSubset) {
   const auto episodes = test::simulateEpisodes(1, 25, 3);
-  const std::vector<StreamStep> steps = test::toSteps(episodes);
+  const std::vector<env::ControlStep> steps = test::toSteps(episodes);
   const env::ImitationStreamView view = makeView();
   const rl::RewardModel reward = rl::RewardModel::fromFile(sim::resolvePath(kReward), env::kObsDim, env::kActDim);
   FeatureSet features({"foot_force", "com_velocity", "pelvis_pitch"});
@@ -235,7 +235,7 @@ TEST(RewardAnalysis, MeanBaselineAndVdnMixerOnGroupSubset) {
 
 TEST(RewardAnalysis, RefusesInputsItCannotUse) {
   const auto episodes = test::simulateEpisodes(1, 12, 4);
-  const std::vector<StreamStep> steps = test::toSteps(episodes);
+  const std::vector<env::ControlStep> steps = test::toSteps(episodes);
   const env::ImitationStreamView view = makeView();
   FeatureSet features;
   ValueDecomposition model(features.groups(), smallModel(MixerType::kVdn));
@@ -255,7 +255,7 @@ TEST(RewardAnalysis, RefusesInputsItCannotUse) {
   }
   // too few steps to fit
   const rl::RewardModel reward = rl::RewardModel::fromFile(sim::resolvePath(kReward), env::kObsDim, env::kActDim);
-  const std::vector<StreamStep> few(steps.begin(), steps.begin() + 5);
+  const std::vector<env::ControlStep> few(steps.begin(), steps.begin() + 5);
   EXPECT_THROW(analyseReward(few, view, reward, features, model, quickConfig()), InvalidArgument);
   // a model on other groups than the features'
   FeatureSet other_features({"foot_force"});

@@ -333,7 +333,7 @@ TEST(StepPairing, TheBagReaderGivesThePairersStepsOnARecordedSequence) {
   EXPECT_EQ(c.keys(), expected);
 
   graph::DemonstrationStats stats;
-  const std::vector<graph::RecordedStep> read = graph::readRecordedSteps(path, {}, &stats);
+  const std::vector<env::ControlStep> read = graph::readRecordedSteps(path, {}, &stats);
   ASSERT_EQ(read.size(), expected.size());
   for (std::size_t i = 0; i < read.size(); ++i) {
     const env::ControlStep& a = read[i];

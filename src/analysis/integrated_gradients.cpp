@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cassie_irl/analysis/integrated_gradients_torch.h"
+#include "analysis/integrated_gradients_torch.h"
 #include "cassie_irl/common/errors.h"
 #include "value_decomposition_impl.h"
 

@@ -114,7 +114,7 @@ CompletenessStats completenessStats(const Attributions& a) {
   return s;
 }
 
-RewardAnalysis analyseReward(const std::vector<StreamStep>& steps, const env::ImitationStreamView& view,
+RewardAnalysis analyseReward(const std::vector<env::ControlStep>& steps, const env::ImitationStreamView& view,
                              const rl::RewardModel& reward, FeatureSet& features, ValueDecomposition& model,
                              const RewardAnalysisConfig& config) {
   config.validate();
@@ -152,8 +152,8 @@ RewardAnalysis analyseReward(const std::vector<StreamStep>& steps, const env::Im
   // 1-2. inputs, features, r_theta and r_I of every step
   auto t0 = Clock::now();
   for (int i = 0; i < n; ++i) {
-    const StreamStep& s = steps[i];
-    const StepInputs in = stepInputs(view, s.state, s.target, s.step);
+    const env::ControlStep& s = steps[i];
+    const StepInputs in = stepInputs(view, s.state, s.target.q, s.step);
     const LocomotionFeatures f = features.computeAll(s.state, in.delta_a);
     features.flatten(f, &r.features[static_cast<std::size_t>(i) * dim]);
     force[i] = f.foot_force;

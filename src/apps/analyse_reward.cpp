@@ -138,15 +138,7 @@ int main(int argc, char** argv) {
 
     auto t0 = Clock::now();
     graph::DemonstrationStats stats;
-    const std::vector<graph::RecordedStep> recorded = graph::readRecordedSteps(bag, rc, &stats);
-    std::vector<analysis::StreamStep> steps(recorded.size());
-    for (std::size_t i = 0; i < recorded.size(); ++i) {
-      steps[i].episode = recorded[i].episode;
-      steps[i].step = recorded[i].step;
-      steps[i].state = recorded[i].state;
-      steps[i].next_state = recorded[i].next_state;
-      steps[i].target = recorded[i].target.q;
-    }
+    const std::vector<env::ControlStep> steps = graph::readRecordedSteps(bag, rc, &stats);
     const double seconds_read = std::chrono::duration<double>(Clock::now() - t0).count();
     std::cout << "analyse_reward: " << bag << ": " << stats.states << " states, " << stats.targets << " PD targets, "
               << steps.size() << " steps in " << stats.episodes << " episode(s) (" << std::setprecision(3)

@@ -1,4 +1,4 @@
-#include "cassie_irl/nn/networks.h"
+#include "nn/networks.h"
 
 #include <sstream>
 

@@ -6,8 +6,8 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
-#include "cassie_irl/nn/networks.h"
-#include "cassie_irl/rl/sac_hooks.h"
+#include "nn/networks.h"
+#include "rl/sac_hooks.h"
 
 namespace cassie_irl::rl {
 

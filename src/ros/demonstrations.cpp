@@ -49,7 +49,7 @@ void readMessage(const rosbag::MessageInstance& m, const DemonstrationReaderConf
 }
 
 // the transitions are stored as floats: a finite double beyond float's range would become inf
-void requireFloat(const std::vector<double>& v, const std::string& what, const RecordedStep& r, const Fail& fail) {
+void requireFloat(const std::vector<double>& v, const std::string& what, const env::ControlStep& r, const Fail& fail) {
   constexpr double kMax = std::numeric_limits<float>::max();
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!(std::abs(v[i]) <= kMax)) {
@@ -65,8 +65,8 @@ void requireFloat(const std::vector<double>& v, const std::string& what, const R
 
 }  // namespace
 
-std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& c,
-                                            DemonstrationStats* stats) {
+std::vector<env::ControlStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& c,
+                                                DemonstrationStats* stats) {
   auto fail = [&](const std::string& what) { throw ConfigError("demonstration bag '" + bag_path + "': " + what); };
   rosbag::Bag bag;
   try {
@@ -85,7 +85,7 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
          "`; a bag whose recording was cut off is repaired with `rosbag reindex " + bag_path + "`");
   }
   // the one pairer, unbounded: a bag is read to its end before its steps are judged
-  std::vector<RecordedStep> steps;
+  std::vector<env::ControlStep> steps;
   env::StepPairer pairer([&steps](const env::ControlStep& k) { steps.push_back(k); }, 0);
   // where the reading stands, for the message of a damaged bag
   long index = -1;
@@ -118,14 +118,14 @@ std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const D
          " answers no recorded state (mismatched steps: was the bag cut, or recorded from two graphs?)");
   }
   // in (episode, step) order, whatever order the topics interleaved in
-  std::stable_sort(steps.begin(), steps.end(), [](const RecordedStep& x, const RecordedStep& y) {
+  std::stable_sort(steps.begin(), steps.end(), [](const env::ControlStep& x, const env::ControlStep& y) {
     return std::make_pair(x.episode, x.step) < std::make_pair(y.episode, y.step);
   });
   DemonstrationStats st;
   st.states = static_cast<long>(ps.states);
   st.targets = static_cast<long>(ps.targets);
   std::uint64_t last_episode = ~0ULL;
-  for (const RecordedStep& r : steps) {
+  for (const env::ControlStep& r : steps) {
     ++st.transitions;
     if (r.episode != last_episode) ++st.episodes, last_episode = r.episode;
   }
@@ -146,14 +146,14 @@ env::StreamViewFiles streamViewFiles(const DemonstrationReaderConfig& c) {
 
 rl::ReplayBuffer readDemonstrations(const std::string& bag_path, const DemonstrationReaderConfig& c,
                                     DemonstrationStats* stats) {
-  const std::vector<RecordedStep> steps = readRecordedSteps(bag_path, c, stats);
+  const std::vector<env::ControlStep> steps = readRecordedSteps(bag_path, c, stats);
   const Fail fail = [&](const std::string& what) {
     throw ConfigError("demonstration bag '" + bag_path + "': " + what);
   };
   const env::ImitationStreamView view_of = env::loadStreamView(streamViewFiles(c)).view;
   rl::ReplayBuffer buffer(static_cast<long>(steps.size()), env::kObsDim, env::kActDim);
   std::vector<double> obs(env::kObsDim), next(env::kObsDim), action(env::kActDim);
-  for (const RecordedStep& r : steps) {
+  for (const env::ControlStep& r : steps) {
     view_of.observation(r.state, r.step, obs.data());
     view_of.observation(r.next_state, r.step + 1, next.data());
     view_of.action(r.target.q, r.step, action.data());

@@ -10,7 +10,7 @@
 // Attributions are in the model's output units (reward), per input dimension and summed over
 // each feature group.
 //
-// LibTorch stays out of this header; integrated_gradients_torch.h has the tensor-level function
+// LibTorch stays out of this header; src/analysis/integrated_gradients_torch.h has the tensor-level function
 // for any differentiable function (tests, other models).
 #pragma once
 

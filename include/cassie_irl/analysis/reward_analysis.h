@@ -29,16 +29,13 @@
 #include "cassie_irl/analysis/integrated_gradients.h"
 #include "cassie_irl/analysis/value_decomposition.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/env/step_pairing.h"
 #include "cassie_irl/rl/reward_model.h"
 
 namespace cassie_irl::analysis {
 
-// one control step of a stream: state k, the PD set points answering it, state k + 1
-struct StreamStep {
-  std::uint64_t episode = 0, step = 0;  // k
-  sim::SensorSnapshot state, next_state;
-  sim::MotorArray target{};  // PD position set points (rad), kMotorNames order
-};
+// the steps analysed are env::ControlStep (env/step_pairing.h): state k, the PD target answering
+// it (its position set points are the action), state k + 1
 
 // what r_theta and the features take for one step
 struct StepInputs {
@@ -112,7 +109,7 @@ struct RewardAnalysis {
 // InvalidArgument when there are fewer than 10 steps or the reward does not take the imitation
 // observation and action (obs_dim 69, act_dim 10), or the model's layout is not the features';
 // ConfigError on a bad config.
-RewardAnalysis analyseReward(const std::vector<StreamStep>& steps, const env::ImitationStreamView& view,
+RewardAnalysis analyseReward(const std::vector<env::ControlStep>& steps, const env::ImitationStreamView& view,
                              const rl::RewardModel& reward, FeatureSet& features, ValueDecomposition& model,
                              const RewardAnalysisConfig& config);
 

@@ -41,7 +41,7 @@ struct SacMetrics {
   double mirror_kl = 0.0;    // mean KL to the previous policy (mirror descent, eta > 0)
 };
 
-struct UpdateHooks;  // rl/sac_hooks.h (LibTorch)
+struct UpdateHooks;  // src/rl/sac_hooks.h (LibTorch, private to the learners and their tests)
 // false when hooks report their own state went bad (UpdateHooks::healthy); true for none
 bool hooksHealthy(const UpdateHooks* hooks);
 

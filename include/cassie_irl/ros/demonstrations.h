@@ -39,8 +39,6 @@ struct DemonstrationStats {
 };
 
 // one control step of a recorded stream: the one step type (env/step_pairing.h); this name stays
-// for the callers of readRecordedSteps
-using RecordedStep = env::ControlStep;
 
 // every (state, answering target, next state) triple of each episode, in (episode, step) order,
 // paired by env::StepPairer (its rules, unbounded): a target answering an episode's last state
@@ -50,8 +48,8 @@ using RecordedStep = env::ControlStep;
 // reindex` to repair it), a damaged message (its index and topic), no messages on a topic, a
 // message of another type on it, a target answering no recorded state, arrays of the wrong size, a
 // non-finite value, no complete triple. Only config.state_topic and config.target_topic are used.
-std::vector<RecordedStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& config,
-                                            DemonstrationStats* stats = nullptr);
+std::vector<env::ControlStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& config,
+                                                DemonstrationStats* stats = nullptr);
 
 // reads every (state, answering target, next state) triple of each episode into a buffer.
 // Throws ConfigError naming the bag and the problem: unreadable bag, no messages on a topic, a
