@@ -1,7 +1,7 @@
 // Stage two on Cassie without ROS: IPMD from demonstration transitions saved by
 // `read_demonstrations BAG --out FILE` (the ipmd_trainer node reads the bag itself).
 //
-//   train_ipmd config/ipmd_cassie.yaml --demos FILE [--out DIR] [--steps N] [--restart]
+//   train_ipmd config/ipmd_cassie.yaml --demos FILE [--out DIR] [--steps N] [--seed N] [--restart]
 //
 // `train_ipmd --help` lists every option with its default.
 // Exit status: 0 success, 1 usage or configuration error (bad option, missing or invalid file).
@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdint>
 
 #include <iostream>
 
@@ -52,6 +53,10 @@ int main(int argc, char** argv) {
       app.add_option("--steps", steps,
                      "environment transitions in all, resumed ones included (default: the config's "
                      "learner total_steps)");
+  std::uint64_t seed = 0;
+  CLI::Option* seed_opt = app.add_option("--seed", seed,
+                                         "the learner's, the agent's and the reward network's seed (as train_sac's "
+                                         "--seed; environment i gets seed + i; default: the config's)");
   app.add_flag("--restart,--no-resume", restart,
                "start afresh: remove the out folder's run (metrics, checkpoints) first; without it a run there is "
                "resumed");
@@ -61,6 +66,7 @@ int main(int argc, char** argv) {
     if (out_opt->count()) c.learner.out_dir = out_dir;
     if (steps_opt->count()) c.learner.total_steps = steps;
     if (restart) c.learner.restart = true;
+    if (seed_opt->count()) c.learner.seed = c.sac.seed = c.ipmd.seed = seed;
     c.learner.stop_requested = [] { return interrupted.load(); };
     if (demos.empty())
       throw ConfigError("--demos FILE is required (write one with read_demonstrations BAG --out FILE)");
