@@ -289,7 +289,10 @@ TEST(ShippedConfigs, EveryFileLoadsThroughItsLoader) {
       // file and the calibration table, test_estimation the estimator's; the driver's two files are
       // ROS parameters (cassie_udp_driver reads them key by key; rostest udp_loop loads them)
       "config/udp_sim.yaml", "config/hardware/calibration.yaml", "config/estimator.yaml", "config/udp_driver.yaml",
-      "config/hardware/cassie_robot.yaml"};
+      "config/hardware/cassie_robot.yaml",
+      // the pipeline's presets are scripts/reproduce.py's (Python): test/pipeline/test_reproduce.py
+      // loads each one and runs smoke end to end
+      "config/pipeline/smoke.yaml", "config/pipeline/small.yaml", "config/pipeline/paper.yaml"};
   for (const auto& f : fs::recursive_directory_iterator("config")) {
     if (!f.is_regular_file()) continue;
     const std::string p = f.path().string();

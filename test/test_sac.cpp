@@ -89,6 +89,7 @@ TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
   rl::VecEnvSource source(vec);
   rl::Sac sac(3, 1, smallSac(2));
   rl::LearnerConfig lc = pendulumLearner("/tmp/cassie_irl_test_sac_concurrent", 4000, 6000);
+  lc.total_steps = 16000;  // 4000 more than the synchronous test: the interleaving slows some runs' learning
   lc.concurrent = true;
   lc.max_lag = 50;
   env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
@@ -98,15 +99,17 @@ TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
             << " s; eval returns:";
   for (const auto& e : r.evals) std::cout << " " << e.mean_return;
   std::cout << "\n";
-  EXPECT_NEAR(static_cast<double>(r.updates), 11500.0, 60.0);  // ratio 1 after update_after, within max_lag
-  // the thread interleaving changes the run with the machine's load: finals of -319, -296 and, in
-  // a clean-clone CI run, -569 (after -7088, -694). The synchronous test holds the -400 bar; this
-  // one asserts that concurrent training learns: well above the random policy's -976, and up
-  // from its first evaluation
+  EXPECT_NEAR(static_cast<double>(r.updates), 15500.0, 60.0);  // ratio 1 after update_after, within max_lag
+  // the thread interleaving changes the run with the machine's load: at 12000 steps, finals of
+  // -319, -296 and, in clean-clone CI runs, -569 (after -7088, -694) and -871 (after -5413,
+  // -8570), hence the longer run. The synchronous test holds the -400 bar; this one asserts that
+  // concurrent training learns: well above the random policy's -976, and up from its first
+  // evaluation
   ASSERT_GE(r.evals.size(), 2u);
   EXPECT_GT(r.evals.back().mean_return, -700.0);
   EXPECT_GT(r.evals.back().mean_return, r.evals.front().mean_return);
   EXPECT_TRUE(std::filesystem::exists(lc.out_dir + "/checkpoints/000000012000/checkpoint.pt"));
+  EXPECT_TRUE(std::filesystem::exists(lc.out_dir + "/checkpoints/000000016000/checkpoint.pt"));
 }
 
 TEST(Sac, CheckpointRoundTripContinuesExactly) {

@@ -114,6 +114,14 @@ def main():
     print("test_reproduce: temporary folder %s; make_report.py %s" % (tmp, "present" if have_report else "absent"))
     t_all = time.time()
     try:
+        # 0 ------------------------------------------------------------------------------------
+        print("0. every shipped preset loads (--list on an empty folder)", flush=True)
+        for preset in ("small", "paper"):
+            rc_p = subprocess.run([sys.executable, SCRIPT, "--preset", preset, "--out", os.path.join(tmp, preset),
+                                   "--list"] + extra, capture_output=True, text=True, timeout=120)
+            check(rc_p.returncode == 0 and all(re.search(r"^%s\s+missing" % st, rc_p.stdout, re.M) for st in STAGES),
+                  "preset %s loads and lists every stage as missing (exit %d)%s"
+                  % (preset, rc_p.returncode, "" if rc_p.returncode == 0 else ": " + rc_p.stderr[-500:]))
         # 1 ------------------------------------------------------------------------------------
         print("1. smoke preset end to end", flush=True)
         rc, text, secs = run(["--preset", "smoke", "--out", out] + extra, os.path.join(tmp, "run1.txt"))
