@@ -786,29 +786,27 @@ def section_analysis(doc, provs):
               [fit_row(f"{b} baseline", s) for b, _, _, s in files], p_of(files))
     ranked = [(b, s, rp, ranking_of(rp)) for b, _, rp, s in files if os.path.isfile(rp)]
     if ranked:
-        n = max(len(g) for _, _, _, (g, _) in ranked)
-        header = ["rank"]
-        for b, _, _, _ in ranked:
-            header += [f"{b} baseline: group", f"{b} baseline: mean |attr|"]
-        rows = []
-        for i in range(n):
-            row = [str(i + 1)]
-            for _, _, _, (g, _) in ranked:
-                row += [g[i]["name"], num(float(g[i]["mean_abs"]), 2)] if i < len(g) else ["n/a", "n/a"]
-            rows.append(row)
         srcs = [rel(rp) for _, _, rp, _ in ranked]
+
+        def ranking_table(what, which, count):
+            """rank, then each baseline's name and mean |attribution| of its `which` ranking (0 groups, 1 dimensions)"""
+            header = ["rank"]
+            for b, _, _, _ in ranked:
+                header += [f"{b} baseline: {what}", f"{b} baseline: mean |attr|"]
+            rows = []
+            for i in range(count):
+                row = [str(i + 1)]
+                for _, _, _, r in ranked:
+                    r = r[which]
+                    row += [r[i]["name"], num(float(r[i]["mean_abs"]), 2)] if i < len(r) else ["n/a", "n/a"]
+                rows.append(row)
+            return header, rows
+
+        header, rows = ranking_table("group", 0, max(len(g) for _, _, _, (g, _) in ranked))
         doc.table("analysis_groups", "Feature groups (the paper's Table I) ranked by mean |attribution|.", header, rows,
                   p_of(files, srcs))
         top = 10
-        header = ["rank"]
-        for b, _, _, _ in ranked:
-            header += [f"{b} baseline: dimension", f"{b} baseline: mean |attr|"]
-        rows = []
-        for i in range(top):
-            row = [str(i + 1)]
-            for _, _, _, (_, d) in ranked:
-                row += [d[i]["name"], num(float(d[i]["mean_abs"]), 2)] if i < len(d) else ["n/a", "n/a"]
-            rows.append(row)
+        header, rows = ranking_table("dimension", 1, top)
         doc.table("analysis_dimensions", f"The top {top} feature dimensions.", header, rows, p_of(files, srcs))
         header = ["paper's top four (unordered)", "feature here"]
         for b, _, _, (_, d) in ranked:

@@ -52,6 +52,8 @@ import time
 
 import yaml
 
+from run_study import atomic_write  # scripts/run_study.py, beside this file
+
 ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 STAGES = ["gait", "expert", "expert_eval", "demos", "ipmd", "irl_eval", "irl_bags", "analysis", "adaptation",
           "report"]
@@ -111,16 +113,6 @@ def now_iso():
 
 def stamp():
     return datetime.datetime.now().strftime("%Y%m%dT%H%M%S")
-
-
-def atomic_write(path, text):
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    tmp = "%s.tmp.%d" % (path, os.getpid())
-    with open(tmp, "w") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
 
 
 def dump(data):

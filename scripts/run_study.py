@@ -51,7 +51,10 @@ def load_yaml(path, what):
 
 
 def atomic_write(path, text):
-    tmp = path + ".tmp"
+    """path holds text whole or not at all: a temporary beside it, synced, renamed over it (also
+    scripts/reproduce.py's)"""
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    tmp = "%s.tmp.%d" % (path, os.getpid())
     with open(tmp, "w") as f:
         f.write(text)
         f.flush()
