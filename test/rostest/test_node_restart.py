@@ -27,6 +27,7 @@ Each case prints one [node_restart] line with its figures. Trainers are not in t
 and the lockstep sim_bridge serving them are required (launch/sac_trainer.launch,
 stage_two.launch); killed, they resume from their checkpoints (scripts/fault_injection.sh).
 """
+import functools
 import math
 import os
 import shutil
@@ -36,13 +37,16 @@ import tempfile
 import threading
 import time
 import unittest
-import xmlrpc.client
 
-import rosgraph
 import rospkg
 import rospy
 import rostest
 from cassie_irl.msg import BridgeStats, CassieState, FeatureAttribution, PDTarget, RewardTerms
+
+import graph_processes  # test/rostest/graph_processes.py
+
+pid_of = functools.partial(graph_processes.pid_of, caller="/test_node_restart")
+wait_for = graph_processes.wait_for
 
 NS = "/cassie"
 PERIOD = 0.03  # s: a state every 60 physics steps of 0.5 ms (config/sim_bridge.yaml control_steps)
@@ -107,23 +111,8 @@ class Recorder:
             return [x for x in getattr(self, name) if predicate(x)]
 
 
-def pid_of(name):
-    """the pid of a running node, or None when it is not registered / not answering"""
-    try:
-        uri = rosgraph.Master("/test_node_restart").lookupNode(name)
-        code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/test_node_restart")
-        return pid if code == 1 else None
-    except Exception:  # not registered (yet), or the registered URI is the dead process's
-        return None
 
 
-def wait_for(predicate, timeout):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if predicate():
-            return True
-        time.sleep(0.05)
-    return False
 
 
 def max_gap(times, t0, t1):

@@ -8,18 +8,22 @@ SIGKILL the policy: roslaunch respawns it, sim_bridge keeps publishing states me
 watchdog damps the motors), and the new policy's targets flow again. SIGKILL sim_bridge: it is
 respawned and states resume, answered by the same policy.
 """
+import functools
 import os
 import signal
 import subprocess
 import threading
 import time
 import unittest
-import xmlrpc.client
 
-import rosgraph
 import rospy
 import rostest
 from cassie_irl.msg import BridgeStats, CassieState, PDTarget
+
+import graph_processes  # test/rostest/graph_processes.py
+
+pid_of = functools.partial(graph_processes.pid_of, caller="/test_respawn")
+wait_for = functools.partial(graph_processes.wait_for, poll=0.1)
 
 
 class Stream:
@@ -39,23 +43,8 @@ class Stream:
             return [c for (at, c) in self.seen if at > t and (callerid is None or c == callerid)]
 
 
-def pid_of(name):
-    """the pid of a running node, or None when it is not registered / not answering"""
-    try:
-        uri = rosgraph.Master("/test_respawn").lookupNode(name)
-        code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/test_respawn")
-        return pid if code == 1 else None
-    except Exception:  # not registered (yet), or the registered URI is the dead process's
-        return None
 
 
-def wait_for(predicate, timeout):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if predicate():
-            return True
-        time.sleep(0.1)
-    return False
 
 
 class Respawn(unittest.TestCase):

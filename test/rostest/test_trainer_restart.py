@@ -15,6 +15,7 @@ After the first published version the trainer is SIGKILLed at a random moment; t
     trained on rising too (the reward as well for IPMD).
 Each case prints one [trainer_restart] line with its figures.
 """
+import functools
 import os
 import random
 import re
@@ -25,36 +26,25 @@ import tempfile
 import threading
 import time
 import unittest
-import xmlrpc.client
 
-import rosgraph
 import rospkg
 import rospy
 import rostest
 import yaml
 from cassie_irl.msg import NetworkWeights
 
+import graph_processes  # test/rostest/graph_processes.py
+
+pid_of = functools.partial(graph_processes.pid_of, caller="/test_trainer_restart")
+wait_for = graph_processes.wait_for
+
 INTERVAL = 600     # samples between checkpoints
 TOTAL = 2400       # samples of each run
 LOG_EVERY = 200
 
 
-def pid_of(name):
-    try:
-        uri = rosgraph.Master("/test_trainer_restart").lookupNode(name)
-        code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/test_trainer_restart")
-        return pid if code == 1 else None
-    except Exception:
-        return None
 
 
-def wait_for(predicate, timeout):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if predicate():
-            return True
-        time.sleep(0.05)
-    return False
 
 
 def small_config(src, dst, overrides):
