@@ -1,0 +1,20 @@
+run: random-hand-s2
+hash: 8b47b9b17ece8ba7
+terrain: random
+reward: hand
+reward_terms:
+  hand:
+    weight: 1.0
+seed: 2
+samples: 300000
+evaluation:
+  episodes: 10
+  first_map: 0
+  extra_terrains:
+  - sine
+study: studies/adaptation.yaml
+train_seconds_this_sitting: 1870.9
+commands:
+- /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/random-hand-s2/env.yaml
+  --seed 2 --steps 300000 --out results/studies/adaptation/random-hand-s2 --no-resume
+finished: '2026-12-15 11:17:43'
