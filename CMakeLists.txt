@@ -118,6 +118,7 @@ find_package(Torch REQUIRED)
 add_library(cassie_irl_learn
   src/nn/networks.cpp
   src/rl/sac.cpp
+  src/rl/sac_fused.cpp
   src/rl/learner.cpp
   src/rl/ipmd.cpp
   src/rl/pendulum_irl.cpp
@@ -289,6 +290,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_learn
     test/test_main.cpp
     test/test_sac.cpp
+    test/test_sac_fused.cpp
     test/test_ipmd.cpp
     test/test_config_validation_learn.cpp
     test/test_checkpoints.cpp

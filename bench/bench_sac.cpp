@@ -73,6 +73,15 @@ double sacUpdateFlops(int batch, int obs, int act) {
   return (f_pol + 2 * f_q) + 3 * (2 * f_q) + 3 * (f_pol + 2 * f_q);
 }
 
+// the FLOPs the fused update executes: the same less the critics' weight gradients of the policy
+// step (autograd forms them and the next critic step discards them) and the critics' input
+// gradient for the observation columns
+double fusedUpdateFlops(int batch, int obs, int act) {
+  const double f_q = mlpFlops(batch, {obs + act, 256, 256, 1});
+  const double first_in = mlpFlops(batch, {obs + act, 256}), first_act = mlpFlops(batch, {act, 256});
+  return sacUpdateFlops(batch, obs, act) - 2 * f_q - 2 * (first_in - first_act);
+}
+
 // sgemm throughput (GFLOP/s) of the shape that dominates an update at this batch
 double sgemmGflops(int batch, int reps) {
   torch::Tensor a = torch::randn({batch, 256}), b = torch::randn({256, 256});
@@ -236,36 +245,44 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
 
   rl::ReplayBuffer buffer(20000, obs, act);
   fillRandom(buffer, 20000, obs, act);
-  std::vector<std::unique_ptr<rl::Sac>> sacs;
+  // per batch: the fused update (the default) and the autograd one (the update before issue 16)
+  std::vector<std::unique_ptr<rl::Sac>> sacs, plain_sacs;
   for (int b : batches) {
     rl::SacConfig sc;
     sc.batch = b;
     sacs.push_back(std::make_unique<rl::Sac>(obs, act, sc));
+    sc.update = "autograd";
+    plain_sacs.push_back(std::make_unique<rl::Sac>(obs, act, sc));
   }
   struct Cell {
     int batch, threads;
-    std::vector<double> gflops, cpp, py;
+    std::vector<double> gflops, cpp, plain, py;
   };
   std::vector<Cell> cells;
   for (int b : batches) {
-    for (int t : thread_counts) cells.push_back({b, t, {}, {}, {}});
+    for (int t : thread_counts) cells.push_back({b, t, {}, {}, {}, {}});
   }
 
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t k = 0; k < cells.size(); ++k) {
       Cell& c = cells[k];
       rl::Sac& sac = *sacs[c.batch == batches[0] ? 0 : 1];
+      rl::Sac& plain_sac = *plain_sacs[c.batch == batches[0] ? 0 : 1];
       const int w = r == 0 ? warmup : rewarm;
       // the sgemm rate in every round too (about 32 GFLOP), so that it sees the same load
       at::set_num_threads(c.threads);
       c.gflops.push_back(sgemmGflops(c.batch, 250000 / c.batch));
+      // the two C++ updates interleaved update by update, so that they see the same load
       std::function<void()> cpp = [&] {
         at::set_num_threads(c.threads);
-        for (int i = 0; i < w; ++i) sac.update(buffer);
+        for (int i = 0; i < w; ++i) sac.update(buffer), plain_sac.update(buffer);
         for (int i = 0; i < per_round; ++i) {
-          const auto t0 = Clock::now();
+          auto t0 = Clock::now();
           sac.update(buffer);
           c.cpp.push_back(seconds(t0) * 1e3);
+          t0 = Clock::now();
+          plain_sac.update(buffer);
+          c.plain.push_back(seconds(t0) * 1e3);
         }
       };
       const std::function<void()> py = [&] {
@@ -286,31 +303,114 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
     }
   }
 
-  std::cout << "  batch  threads  sgemm GFLOP/s  bound ms   C++ ms (mean)    PyTorch ms (mean)  C++/PyTorch"
-               "  C++ % sgemm  PyTorch % sgemm\n";
+  std::cout << "  batch  threads  sgemm GFLOP/s  bound ms  fused ms (mean)  autograd ms  PyTorch ms (mean)"
+               "  fused/PyTorch  autograd/PyTorch  fused/autograd  % sgemm: fused (own FLOPs)  autograd  PyTorch\n";
   for (const Cell& c : cells) {
-    const double flops = sacUpdateFlops(c.batch, obs, act);
+    const double flops = sacUpdateFlops(c.batch, obs, act), own = fusedUpdateFlops(c.batch, obs, act);
     const double gflops = median(c.gflops), bound = flops / (gflops * 1e9) * 1e3;
-    const double cpp = median(c.cpp), py = median(c.py);
+    const double cpp = median(c.cpp), plain = median(c.plain), py = median(c.py);
     std::ostringstream line;
     line << std::fixed << std::setw(7) << c.batch << std::setw(9) << c.threads << std::setprecision(1) << std::setw(15)
          << gflops << std::setprecision(2) << std::setw(10) << bound << std::setw(9) << cpp << " (" << std::setw(6)
-         << mean(c.cpp) << ")";
+         << mean(c.cpp) << ")" << std::setw(13) << plain;
     if (!c.py.empty()) {
-      line << std::setw(11) << py << " (" << std::setw(6) << mean(c.py) << ")" << std::setw(13) << cpp / py;
+      line << std::setw(11) << py << " (" << std::setw(6) << mean(c.py) << ")" << std::setw(15) << cpp / py
+           << std::setw(18) << plain / py;
     } else {
-      line << std::setw(20) << "-" << std::setw(13) << "-";
+      line << std::setw(20) << "-" << std::setw(15) << "-" << std::setw(18) << "-";
     }
-    line << std::setprecision(0) << std::setw(12) << 100.0 * bound / cpp << "%";
+    line << std::setw(16) << cpp / plain << std::setprecision(0) << std::setw(14) << 100.0 * bound / cpp << "% ("
+         << 100.0 * own / (gflops * 1e9) * 1e3 / cpp << "%)" << std::setw(9) << 100.0 * bound / plain << "%";
     if (!c.py.empty())
-      line << std::setw(16) << 100.0 * bound / py << "%";
+      line << std::setw(8) << 100.0 * bound / py << "%";
     else
-      line << std::setw(17) << "-";
+      line << std::setw(9) << "-";
     std::cout << line.str() << "\n";
   }
   std::cout << "  bound = the update's " << std::setprecision(2) << std::fixed << sacUpdateFlops(512, obs, act) / 1e9
             << " GFLOP (batch 512; half at 256) at the sgemm rate "
-            << "of batch x 256 x 256 with that thread count (median of the rounds); % sgemm = bound / measured\n";
+            << "of batch x 256 x 256 with that thread count (median of the rounds); % sgemm = bound / measured; "
+            << "the fused update executes " << std::setprecision(2) << fusedUpdateFlops(512, obs, act) / 1e9
+            << " GFLOP of them at batch 512 (its own FLOPs in brackets)\n";
+}
+
+// the concurrent learner against the bound its two threads set (issue 16, deliverable 3)
+void concurrentEndToEnd(int batch) {
+  const int obs = env::kObsDim, act = env::kActDim, envs = 4;
+  const double ratio = 0.25;
+  env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
+  rl::SacConfig sc;
+  sc.batch = batch;
+  // t_sample: stepping the 4 environments and the policy acting for them, on this thread alone
+  double t_sample = 0.0, t_update = 0.0;
+  {
+    env::VecEnv vec(ec, envs, 1);
+    rl::VecEnvSource source(vec);
+    rl::Sac sac(obs, act, sc);
+    sac.enableActorCopy();
+    source.reset();
+    std::vector<double> actions(envs * act);
+    long samples = 0;
+    const auto t0 = Clock::now();
+    while (seconds(t0) < 10.0) {
+      sac.act(source.obs().data(), envs, actions.data(), false);
+      source.step(actions);
+      samples += envs;
+    }
+    t_sample = seconds(t0) / samples;
+    // t_update: the update alone, on a buffer of these transitions' size
+    rl::ReplayBuffer buffer(20000, obs, act);
+    fillRandom(buffer, 20000, obs, act);
+    for (int i = 0; i < 10; ++i) sac.update(buffer);
+    const auto t1 = Clock::now();
+    const int n = 200;
+    for (int i = 0; i < n; ++i) sac.update(buffer);
+    t_update = seconds(t1) / n;
+  }
+  const double bound = 1.0 / std::max(t_sample, t_update * ratio);
+  // the learner itself: the rate between the evaluation calls after the warm-up
+  env::VecEnv vec(ec, envs, 1);
+  rl::VecEnvSource source(vec);
+  rl::Sac sac(obs, act, sc);
+  rl::LearnerConfig lc;
+  lc.total_steps = 14000;
+  lc.start_steps = 2000;
+  lc.update_after = 2000;
+  lc.updates_per_step = ratio;
+  lc.replay_capacity = 100000;
+  lc.eval_every = 2000;
+  lc.checkpoint_every = 1000000;
+  lc.log_every = 1000000;
+  lc.concurrent = true;
+  lc.max_lag = 200;
+  lc.out_dir = "/tmp/cassie_irl_bench_sac_e2e";
+  lc.resume = false;
+  lc.restart = true;
+  lc.progress = false;
+  std::vector<std::pair<Clock::time_point, long>> marks;
+  const auto t_run = Clock::now();
+  rl::Learner(source, sac, lc).run([&](rl::Sac& s) {
+    marks.emplace_back(Clock::now(), s.updates());
+    return rl::EvalResult{};
+  });
+  const double total = seconds(t_run);
+  std::filesystem::remove_all(lc.out_dir);
+  // marks at 2000, 4000, ..., 14000 steps: the rate from 4000 on (updates running, the policy acting)
+  const std::size_t first = 1;
+  double rate = 0.0, update_rate = 0.0;
+  if (marks.size() > first + 1) {
+    const double dt = std::chrono::duration<double>(marks.back().first - marks[first].first).count();
+    rate = (marks.size() - 1 - first) * 2000.0 / dt;
+    update_rate = (marks.back().second - marks[first].second) / dt;
+  }
+  std::cout << "  concurrent end to end (4 envs acting on one thread, updates on another, " << std::setprecision(2)
+            << ratio << " updates per sample, batch " << batch << "): t_sample " << std::setprecision(2)
+            << t_sample * 1e3 << " ms (" << std::setprecision(0) << 1.0 / t_sample << " samples/s alone), t_update "
+            << std::setprecision(2) << t_update * 1e3 << " ms (" << std::setprecision(0) << 1.0 / (t_update * ratio)
+            << " samples/s of updates); bound " << bound << " samples/s, "
+            << (t_sample > t_update * ratio ? "sampler" : "learner") << "-bound; measured " << rate << " samples/s, "
+            << std::setprecision(1) << update_rate << " updates/s = " << std::setprecision(0) << 100.0 * rate / bound
+            << "% of the bound (" << std::setprecision(1) << total << " s run)\n";
 }
 
 }  // namespace
@@ -354,35 +454,41 @@ int main(int argc, char** argv) {
     const double gflops = sgemmGflops(512, 2000);
     std::cout << "  sgemm 512x256x256: " << std::setprecision(1) << gflops << " GFLOP/s\n";
 
-    rl::SacConfig sc;
-    sc.batch = batch;
-    sc.torch_threads = threads;
-    rl::Sac sac(obs, act, sc);
     rl::ReplayBuffer buffer(20000, obs, act);
     fillRandom(buffer, 20000, obs, act);
     const std::vector<double> o(buffer.obs(buffer.size() - 1), buffer.obs(buffer.size() - 1) + obs);
-    for (int i = 0; i < 10; ++i) sac.update(buffer);
-    const auto t1 = Clock::now();
-    for (int i = 0; i < updates; ++i) sac.update(buffer);
-    const double ms = seconds(t1) / updates * 1e3;
-    const double flops = sacUpdateFlops(batch, obs, act);
-    std::cout << "  SAC update: " << std::setprecision(2) << ms << " ms, " << std::setprecision(2) << flops / 1e9
-              << " GFLOP -> " << std::setprecision(1) << flops / (ms * 1e-3) / 1e9
-              << " GFLOP/s = " << 100.0 * flops / (ms * 1e-3) / 1e9 / gflops << "% of sgemm\n";
-
-    // IPMD on the same batch: r_theta (256x256 on (s, a)) in the TD target and a reward step
-    for (int every : {1, 10}) {
-      rl::IpmdConfig ic;
-      ic.reward_batch = batch;
-      ic.reward_every = every;
-      rl::Ipmd ipmd(obs, act, ic, buffer);
-      for (int i = 0; i < 10; ++i) sac.update(buffer, nullptr, &ipmd.hooks());
-      const auto ti = Clock::now();
-      for (int i = 0; i < updates; ++i) sac.update(buffer, nullptr, &ipmd.hooks());
-      const double ipmd_ms = seconds(ti) / updates * 1e3;
-      std::cout << "  IPMD update (reward step every " << every << "): " << std::setprecision(2) << ipmd_ms
-                << " ms = " << ipmd_ms / ms << " x the SAC update\n";
+    // the fused update (the default) and the autograd one, SAC then IPMD on the same batch
+    // (r_theta 256x256 on (s, a) in the TD target and a reward step every 1 or 10 updates)
+    std::unique_ptr<rl::Sac> kept;
+    for (const std::string update : {"fused", "autograd"}) {
+      rl::SacConfig sc;
+      sc.batch = batch;
+      sc.torch_threads = threads;
+      sc.update = update;
+      auto sac = std::make_unique<rl::Sac>(obs, act, sc);
+      for (int i = 0; i < 10; ++i) sac->update(buffer);
+      const auto t1 = Clock::now();
+      for (int i = 0; i < updates; ++i) sac->update(buffer);
+      const double ms = seconds(t1) / updates * 1e3;
+      const double flops = sacUpdateFlops(batch, obs, act);
+      std::cout << "  SAC update (" << update << "): " << std::setprecision(2) << ms << " ms, " << std::setprecision(2)
+                << flops / 1e9 << " GFLOP -> " << std::setprecision(1) << flops / (ms * 1e-3) / 1e9
+                << " GFLOP/s = " << 100.0 * flops / (ms * 1e-3) / 1e9 / gflops << "% of sgemm\n";
+      for (int every : {1, 10}) {
+        rl::IpmdConfig ic;
+        ic.reward_batch = batch;
+        ic.reward_every = every;
+        rl::Ipmd ipmd(obs, act, ic, buffer);
+        for (int i = 0; i < 10; ++i) sac->update(buffer, nullptr, &ipmd.hooks());
+        const auto ti = Clock::now();
+        for (int i = 0; i < updates; ++i) sac->update(buffer, nullptr, &ipmd.hooks());
+        const double ipmd_ms = seconds(ti) / updates * 1e3;
+        std::cout << "  IPMD update (" << update << ", reward step every " << every << "): " << std::setprecision(2)
+                  << ipmd_ms << " ms = " << ipmd_ms / ms << " x the SAC update\n";
+      }
+      if (!kept) kept = std::move(sac);
     }
+    rl::Sac& sac = *kept;
 
     std::vector<double> a1(act);
     for (int i = 0; i < 100; ++i) sac.act(o.data(), 1, a1.data(), true);
@@ -433,6 +539,10 @@ int main(int argc, char** argv) {
               << samples / total << " samples/s, " << n_updates / total << " updates/s; time in simulation "
               << std::setprecision(0) << 100 * t_sim / total << "%, learning " << 100 * t_learn / total << "%\n";
   }
+  // end to end as the expert trains (config/sac_imitation.yaml: 4 envs on one thread acting with a
+  // copy of the policy, the updates concurrent on another, one update per 4 samples, batch 512)
+  // against its bound 1 / max(t_sample, t_update x updates per sample), each term measured alone
+  if (threads == 1) concurrentEndToEnd(batch);
   if (reference) {
     std::cout << "\n";
     referenceTable(updates, rounds, python);

@@ -50,6 +50,8 @@ class SquashedGaussianPolicyImpl : public torch::nn::Module {
   // output is the deterministic action
   std::vector<std::pair<torch::Tensor, torch::Tensor>> meanLayers() const;
   const std::string& activation() const { return trunk_->activation(); }
+  // every linear layer of the trunk (the last one's rows: the mean, then the raw log-std)
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> trunkLayers() const { return trunk_->linearLayers(); }
   int obsDim() const { return obs_dim_; }
   int actDim() const { return act_dim_; }
 
@@ -64,6 +66,10 @@ class TwinQImpl : public torch::nn::Module {
  public:
   TwinQImpl(int obs_dim, int act_dim, const MlpConfig& config);
   std::pair<torch::Tensor, torch::Tensor> forward(torch::Tensor obs, torch::Tensor action);
+  // the linear layers of Q1 (index 0) or Q2 (1); parameters() lists Q1's then Q2's in this order
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> layers(int index) const {
+    return (index == 0 ? q1_ : q2_)->linearLayers();
+  }
 
  private:
   Mlp q1_{nullptr}, q2_{nullptr};

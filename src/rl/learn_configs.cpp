@@ -36,7 +36,7 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
   if (root.IsMap() && root["sac"]) {
     checkKeys(n,
               {"gamma", "tau", "lr_policy", "lr_critic", "lr_alpha", "batch", "init_alpha", "auto_alpha",
-               "torch_threads", "device", "seed", "hidden", "activation"},
+               "torch_threads", "device", "update", "seed", "hidden", "activation"},
               path, "sac.");
   }
   SacConfig c;
@@ -51,6 +51,7 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
   read("auto_alpha", c.auto_alpha);
   read("torch_threads", c.torch_threads);
   read("device", c.device);
+  read("update", c.update);
   read("seed", c.seed);
   readKey(n, "hidden", c.policy.hidden, path, nullptr, "sac.");
   readKey(n, "activation", c.policy.activation, path, nullptr, "sac.");
@@ -60,7 +61,7 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
     *log << "[sac config] " << path << ": gamma " << c.gamma << ", tau " << c.tau << ", lr " << c.lr_policy << "/"
          << c.lr_critic << "/" << c.lr_alpha << ", batch " << c.batch << ", hidden";
     for (int h : c.policy.hidden) *log << " " << h;
-    *log << ", threads " << c.torch_threads << ", device " << c.device << "\n";
+    *log << ", threads " << c.torch_threads << ", device " << c.device << ", update " << c.update << "\n";
   }
   requireAbove(c.gamma, 0, 1, path, "sac.gamma");
   requireAbove(c.tau, 0, 1, path, "sac.tau");
@@ -78,6 +79,9 @@ SacConfig loadSacConfig(const std::string& path, std::ostream* log) {
   if (c.policy.activation != "relu" && c.policy.activation != "tanh" && c.policy.activation != "elu") {
     throw ConfigError("config '" + path + "': sac.activation '" + c.policy.activation +
                       "' is unknown (relu | tanh | elu)");
+  }
+  if (c.update != "fused" && c.update != "autograd") {
+    throw ConfigError("config '" + path + "': sac.update '" + c.update + "' is unknown (fused | autograd)");
   }
   if (c.device != "cpu" && c.device.rfind("cuda", 0) != 0) {
     throw ConfigError("config '" + path + "': sac.device '" + c.device + "' is unknown (cpu | cuda | cuda:N)");

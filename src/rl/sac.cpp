@@ -11,6 +11,7 @@
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
 #include "nn/networks.h"
+#include "rl/sac_fused.h"
 #include "rl/sac_hooks.h"
 
 namespace cassie_irl::rl {
@@ -65,6 +66,37 @@ struct Sac::Impl {
     nn::hardUpdate(*target, *critic);
     for (auto& p : target->parameters()) p.set_requires_grad(false);
     policy->to(device), critic->to(device), target->to(device);
+    if (c.update != "fused" && c.update != "autograd") {
+      throw ConfigError("sac.update '" + c.update + "' is unknown; use fused or autograd");
+    }
+    fused = c.update == "fused" && device == torch::kCPU;
+    if (fused) bindFused();
+  }
+
+  // the fused update's views of the modules' layers, checked against the modules' parameter order
+  // (the optimisers' and the checkpoints')
+  void bindFused() {
+    const fused::Activation act = fused::activationOf(config.policy.activation);
+    pol = {policy->trunkLayers(), act};
+    for (int i = 0; i < 2; ++i) {
+      q[i] = {critic->layers(i), fused::activationOf(config.critic.activation)};
+      tq[i] = {target->layers(i), q[i].activation};
+    }
+    auto same = [](const std::vector<torch::Tensor>& a, const std::vector<torch::Tensor>& b) {
+      if (a.size() != b.size()) return false;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        if (a[i].unsafeGetTensorImpl() != b[i].unsafeGetTensorImpl() || !a[i].is_contiguous() ||
+            a[i].scalar_type() != torch::kFloat) {
+          return false;
+        }
+      }
+      return true;
+    };
+    std::vector<torch::Tensor> qs = fused::parameters(q[0]), q2 = fused::parameters(q[1]);
+    qs.insert(qs.end(), q2.begin(), q2.end());
+    if (!same(fused::parameters(pol), policy->parameters()) || !same(qs, critic->parameters())) {
+      throw std::logic_error("the fused SAC update's layers do not match the modules' parameters");
+    }
   }
 
   SacConfig config;
@@ -79,6 +111,8 @@ struct Sac::Impl {
   nn::SquashedGaussianPolicy actor{nullptr};     // the acting copy (enableActorCopy)
   nn::SquashedGaussianPolicy previous{nullptr};  // pi_k of the mirror-descent term (UpdateHooks::mirror_eta)
   std::mutex actor_mutex;
+  bool fused = false;           // SacConfig::update "fused" on the CPU
+  fused::Mlp pol, q[2], tq[2];  // the fused update's views of policy, critics and targets
 };
 
 Sac::Sac(int obs_dim, int act_dim, const SacConfig& config) {
@@ -137,6 +171,250 @@ torch::Tensor gaussianKl(const torch::Tensor& mean1, const torch::Tensor& log_st
   return (log_std2 - log_std1 + (var1 + (mean1 - mean2).pow(2)) / (2 * var2) - 0.5).sum(-1, true);
 }
 
+// pi_k of the mirror-descent term: a frozen copy of the policy, refreshed every mirror_period updates
+nn::SquashedGaussianPolicy& previousPolicy(Sac::Impl& s, const UpdateHooks& hooks) {
+  if (s.previous.is_empty() || s.updates % std::max(1, hooks.mirror_period) == 0) {
+    if (s.previous.is_empty()) {
+      s.previous = nn::SquashedGaussianPolicy(s.obs_dim, s.act_dim, mlp(s.config.policy));
+      s.previous->to(s.device);
+    }
+    nn::hardUpdate(*s.previous, *s.policy);
+  }
+  return s.previous;
+}
+
+namespace {
+
+constexpr float kLogStdMin = -5.0f, kLogStdMax = 2.0f;  // SquashedGaussianPolicy's clamp
+float clampLogStd(float raw) { return raw < kLogStdMin ? kLogStdMin : (raw > kLogStdMax ? kLogStdMax : raw); }
+bool insideClamp(float raw) { return raw >= kLogStdMin && raw <= kLogStdMax; }
+// softplus with torch's default threshold (20)
+float softplus(float x) { return x > 20.0f ? x : std::log1p(std::exp(x)); }
+// d softplus(x) / dx as torch's softplus_backward forms it
+float softplusGrad(float x) {
+  if (x > 20.0f) return 1.0f;
+  const float z = std::exp(x);
+  return z / (z + 1.0f);
+}
+
+// a reparameterised sample of SquashedGaussianPolicy from its trunk's output (batch x 2 act: the
+// means, then the raw log-stds): the same normal draws, in the same order, as its sample()
+struct SquashedSample {
+  torch::Tensor a, logp, eps;  // batch x act, batch x 1, batch x act
+};
+
+SquashedSample sampleSquashed(const torch::Tensor& out, int act_dim) {
+  const long batch = out.size(0);
+  SquashedSample r{torch::empty({batch, act_dim}), torch::empty({batch, 1}), torch::randn({batch, act_dim})};
+  const float* o = out.data_ptr<float>();
+  const float* e = r.eps.data_ptr<float>();
+  float* a = r.a.data_ptr<float>();
+  float* logp = r.logp.data_ptr<float>();
+  const float log2 = static_cast<float>(std::log(2.0)), half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * M_PI));
+  for (long b = 0; b < batch; ++b) {
+    float sum = 0.0f;
+    for (int j = 0; j < act_dim; ++j) {
+      const float m = o[b * 2 * act_dim + j], l = clampLogStd(o[b * 2 * act_dim + act_dim + j]);
+      const float u = m + std::exp(l) * e[b * act_dim + j];
+      const float z = (u - m) * std::exp(-l);
+      const float gauss = -0.5f * (z * z) - l - half_log_2pi;
+      const float log_det = 2.0f * (log2 - u - softplus(-2.0f * u));
+      sum += gauss - log_det;
+      a[b * act_dim + j] = std::tanh(u);
+    }
+    logp[b] = sum;
+  }
+  return r;
+}
+
+// dL/d(trunk output) of L = mean_b [alpha log pi(a_b|s_b) - min(Q1, Q2)(s_b, a_b)] + eta mean_b KL_b,
+// given dL/da (the critics' part, already over the batch) and, for eta > 0, pi_k's trunk output
+torch::Tensor policyOutputGrad(const torch::Tensor& out, const SquashedSample& smp, const torch::Tensor& grad_a,
+                               float alpha, float eta, const torch::Tensor& previous_out) {
+  const long batch = out.size(0);
+  const int act_dim = static_cast<int>(smp.a.size(1));
+  torch::Tensor d = torch::empty_like(out);
+  const float* o = out.data_ptr<float>();
+  const float* e = smp.eps.data_ptr<float>();
+  const float* a = smp.a.data_ptr<float>();
+  const float* ga = grad_a.data_ptr<float>();
+  const float* po = eta > 0.0f ? previous_out.data_ptr<float>() : nullptr;
+  float* g = d.data_ptr<float>();
+  const float k = alpha / static_cast<float>(batch), kl_k = eta / static_cast<float>(batch);
+  for (long b = 0; b < batch; ++b) {
+    for (int j = 0; j < act_dim; ++j) {
+      const long mi = b * 2 * act_dim + j, li = mi + act_dim, ai = b * act_dim + j;
+      const float m = o[mi], raw = o[li], l = clampLogStd(raw), sd = std::exp(l), inv_sd = std::exp(-l);
+      const float u = m + sd * e[ai], z = (u - m) * inv_sd;
+      // through u: the critics via tanh, the squashing's log-determinant and the Gaussian's density
+      const float du = ga[ai] * (1.0f - a[ai] * a[ai]) + k * ((2.0f - 4.0f * softplusGrad(-2.0f * u)) - z * inv_sd);
+      float dm = du + k * z * inv_sd;
+      float dl = du * sd * e[ai] + k * (z * z - 1.0f);
+      if (po) {
+        const float m2 = po[mi], l2 = clampLogStd(po[li]);
+        const float var1 = std::exp(2.0f * l), var2 = std::exp(2.0f * l2);
+        dm += kl_k * (m - m2) / var2;
+        dl += kl_k * (var1 / var2 - 1.0f);
+      }
+      g[mi] = dm;
+      g[li] = insideClamp(raw) ? dl : 0.0f;
+    }
+  }
+  return d;
+}
+
+// the mean over the batch of KL(pi || pi_k) from the two trunks' outputs (gaussianKl's value)
+double klFromOutputs(const torch::Tensor& out, const torch::Tensor& previous_out, int act_dim) {
+  const float* o = out.data_ptr<float>();
+  const float* p = previous_out.data_ptr<float>();
+  const long batch = out.size(0);
+  double total = 0.0;
+  for (long b = 0; b < batch; ++b) {
+    for (int j = 0; j < act_dim; ++j) {
+      const long mi = b * 2 * act_dim + j, li = mi + act_dim;
+      const double l1 = clampLogStd(o[li]), l2 = clampLogStd(p[li]), dm = o[mi] - p[mi];
+      total += l2 - l1 + (std::exp(2 * l1) + dm * dm) / (2 * std::exp(2 * l2)) - 0.5;
+    }
+  }
+  return total / static_cast<double>(batch);
+}
+
+}  // namespace
+
+// the same steps as autogradSteps without autograd (SacConfig::update "fused", src/rl/sac_fused.h)
+void fusedSteps(Sac::Impl& s, const torch::Tensor& obs, const torch::Tensor& next, const torch::Tensor& act,
+                const torch::Tensor& rew, const torch::Tensor& done, const torch::Tensor& alpha_t,
+                const UpdateHooks* hooks, SacMetrics& m) {
+  const SacConfig& c = s.config;
+  torch::NoGradGuard no_grad;
+  const long batch = obs.size(0);
+  const int A = s.act_dim, O = s.obs_dim;
+  const float alpha = alpha_t.item<float>();
+
+  // critics: soft Bellman target with the twin minimum (discounted, or average reward)
+  const SquashedSample next_s = sampleSquashed(fused::forward(s.pol, next), A);
+  const torch::Tensor next_x = torch::cat({next, next_s.a}, -1);
+  const torch::Tensor t1 = fused::forward(s.tq[0], next_x), t2 = fused::forward(s.tq[1], next_x);
+  const torch::Tensor target =
+      tdTarget(rew, torch::min(t1, t2) - alpha_t * next_s.logp, done, hooks && hooks->average_reward, c.gamma, m.rho);
+  const torch::Tensor x = torch::cat({obs, act}, -1);
+  fused::Trace trace[2];
+  const torch::Tensor q1 = fused::forward(s.q[0], x, &trace[0]), q2 = fused::forward(s.q[1], x, &trace[1]);
+  m.q_loss = (torch::mse_loss(q1, target) + torch::mse_loss(q2, target)).item<double>();
+  m.q_mean = q1.mean().item<double>();
+  std::vector<torch::Tensor> critic_grads, grads(2 * s.q[1].layers.size());
+  for (int i = 0; i < 2; ++i) {
+    fused::backward(s.q[i], trace[i], ((i == 0 ? q1 : q2) - target) * (2.0 / batch), &grads);
+    critic_grads.insert(critic_grads.end(), grads.begin(), grads.end());
+  }
+  std::vector<torch::Tensor> critic_params = fused::parameters(s.q[0]), q2_params = fused::parameters(s.q[1]);
+  critic_params.insert(critic_params.end(), q2_params.begin(), q2_params.end());
+  fused::adamStep(s.critic_opt, critic_params, critic_grads);
+
+  // policy: maximise the soft value through the updated critics (plus, for mirror descent, a KL
+  // to the previous policy); the critics' weight gradients are not formed
+  fused::Trace policy_trace;
+  const torch::Tensor out = fused::forward(s.pol, obs, &policy_trace);
+  const SquashedSample smp = sampleSquashed(out, A);
+  const torch::Tensor xa = torch::cat({obs, smp.a}, -1);
+  const torch::Tensor p1 = fused::forward(s.q[0], xa, &trace[0]), p2 = fused::forward(s.q[1], xa, &trace[1]);
+  // min(p1, p2)'s gradient as torch::min's: to the smaller, halved on a tie
+  torch::Tensor d1 = torch::empty({batch, 1}), d2 = torch::empty({batch, 1});
+  {
+    const float* v1 = p1.data_ptr<float>();
+    const float* v2 = p2.data_ptr<float>();
+    float* g1 = d1.data_ptr<float>();
+    float* g2 = d2.data_ptr<float>();
+    const float share = -1.0f / static_cast<float>(batch);
+    for (long b = 0; b < batch; ++b) {
+      g1[b] = v1[b] < v2[b] ? share : (v1[b] == v2[b] ? 0.5f * share : 0.0f);
+      g2[b] = v2[b] < v1[b] ? share : (v1[b] == v2[b] ? 0.5f * share : 0.0f);
+    }
+  }
+  const torch::Tensor grad_a = fused::backward(s.q[0], trace[0], d1, nullptr, O, O + A) +
+                               fused::backward(s.q[1], trace[1], d2, nullptr, O, O + A);
+  double policy_loss = (alpha_t * smp.logp - torch::min(p1, p2)).mean().item<double>();
+  float eta = 0.0f;
+  torch::Tensor previous_out;
+  if (hooks && hooks->mirror_eta > 0) {
+    nn::SquashedGaussianPolicy& previous = previousPolicy(s, *hooks);
+    previous_out = fused::forward({previous->trunkLayers(), s.pol.activation}, obs);
+    eta = static_cast<float>(hooks->mirror_eta);
+    m.mirror_kl = klFromOutputs(out, previous_out, A);
+    policy_loss += hooks->mirror_eta * m.mirror_kl;
+  }
+  std::vector<torch::Tensor> policy_grads(2 * s.pol.layers.size());
+  fused::backward(s.pol, policy_trace, policyOutputGrad(out, smp, grad_a, alpha, eta, previous_out), &policy_grads);
+  fused::adamStep(s.policy_opt, fused::parameters(s.pol), policy_grads);
+  m.policy_loss = policy_loss;
+
+  // temperature: d/d log(alpha) of -log(alpha) mean(log pi - dim(A))
+  if (c.auto_alpha) {
+    const torch::Tensor grad = -(smp.logp - static_cast<double>(A)).mean().reshape({1});
+    fused::adamStep(s.alpha_opt, {s.log_alpha}, {grad});
+  }
+  std::vector<torch::Tensor> target_params = fused::parameters(s.tq[0]), t2_params = fused::parameters(s.tq[1]);
+  target_params.insert(target_params.end(), t2_params.begin(), t2_params.end());
+  fused::polyak(target_params, critic_params, c.tau);
+  m.alpha = s.log_alpha.exp().item<double>();
+  m.entropy = -smp.logp.mean().item<double>();
+}
+// the critic, policy and temperature steps and the target averaging through LibTorch's autograd
+// and optimisers (SacConfig::update "autograd")
+void autogradSteps(Sac::Impl& s, const torch::Tensor& obs, const torch::Tensor& next, const torch::Tensor& act,
+                   const torch::Tensor& rew, const torch::Tensor& done, const torch::Tensor& alpha,
+                   const UpdateHooks* hooks, SacMetrics& m) {
+  const SacConfig& c = s.config;
+  // critics: soft Bellman target with the twin minimum (discounted, or average reward)
+  torch::Tensor target;
+  {
+    torch::NoGradGuard no_grad;
+    const bool average = hooks && hooks->average_reward;
+    auto [next_a, next_logp] = s.policy->sample(next);
+    auto [t1, t2] = s.target->forward(next, next_a);
+    target = tdTarget(rew, torch::min(t1, t2) - alpha * next_logp, done, average, c.gamma, m.rho);
+  }
+  auto [q1, q2] = s.critic->forward(obs, act);
+  const torch::Tensor q_loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
+  s.critic_opt.zero_grad();
+  q_loss.backward();
+  s.critic_opt.step();
+
+  // policy: maximise the soft value (plus, for mirror descent, a KL to the previous policy)
+  auto [a, logp] = s.policy->sample(obs);
+  auto [p1, p2] = s.critic->forward(obs, a);
+  torch::Tensor policy_loss = (alpha * logp - torch::min(p1, p2)).mean();
+  if (hooks && hooks->mirror_eta > 0) {
+    torch::Tensor prev_mean, prev_log_std;
+    {
+      torch::NoGradGuard no_grad;
+      std::tie(prev_mean, prev_log_std) = previousPolicy(s, *hooks)->forward(obs);
+    }
+    auto [mean, log_std] = s.policy->forward(obs);
+    const torch::Tensor kl = gaussianKl(mean, log_std, prev_mean, prev_log_std).mean();
+    m.mirror_kl = kl.item<double>();
+    policy_loss = policy_loss + hooks->mirror_eta * kl;
+  }
+  s.policy_opt.zero_grad();
+  policy_loss.backward();
+  s.policy_opt.step();
+
+  // temperature: match the target entropy -dim(A)
+  if (c.auto_alpha) {
+    const torch::Tensor alpha_loss =
+        -(s.log_alpha.to(s.device) * (logp.detach() - static_cast<double>(s.act_dim))).mean();
+    s.alpha_opt.zero_grad();
+    alpha_loss.backward();
+    s.alpha_opt.step();
+  }
+  nn::polyakUpdate(*s.target, *s.critic, c.tau);
+  m.q_loss = q_loss.item<double>();
+  m.policy_loss = policy_loss.item<double>();
+  m.alpha = s.log_alpha.exp().item<double>();
+  m.entropy = -logp.mean().item<double>();
+  m.q_mean = q1.mean().item<double>();
+}
+
 SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex, const UpdateHooks* hooks) {
   Impl& s = *impl_;
   const SacConfig& c = s.config;
@@ -159,8 +437,6 @@ SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex, con
   rew = rew.to(s.device), done = done.to(s.device);
   const torch::Tensor alpha = s.log_alpha.exp().detach().to(s.device);
 
-  // critics: soft Bellman target with the twin minimum (discounted, or average reward)
-  torch::Tensor target;
   SacMetrics m;
   {
     torch::NoGradGuard no_grad;
@@ -168,58 +444,13 @@ SacMetrics Sac::update(const ReplayBuffer& buffer, std::mutex* buffer_mutex, con
     const bool average = hooks && hooks->average_reward;
     m.rho = average ? (hooks->rho ? hooks->rho(rew) : rew.mean().item<double>()) : 0.0;
     m.reward_mean = rew.mean().item<double>();
-    auto [next_a, next_logp] = s.policy->sample(next);
-    auto [t1, t2] = s.target->forward(next, next_a);
-    target = tdTarget(rew, torch::min(t1, t2) - alpha * next_logp, done, average, c.gamma, m.rho);
   }
-  auto [q1, q2] = s.critic->forward(obs, act);
-  const torch::Tensor q_loss = torch::mse_loss(q1, target) + torch::mse_loss(q2, target);
-  s.critic_opt.zero_grad();
-  q_loss.backward();
-  s.critic_opt.step();
-
-  // policy: maximise the soft value (plus, for mirror descent, a KL to the previous policy)
-  auto [a, logp] = s.policy->sample(obs);
-  auto [p1, p2] = s.critic->forward(obs, a);
-  torch::Tensor policy_loss = (alpha * logp - torch::min(p1, p2)).mean();
-  if (hooks && hooks->mirror_eta > 0) {
-    if (s.previous.is_empty() || s.updates % std::max(1, hooks->mirror_period) == 0) {
-      if (s.previous.is_empty()) {
-        s.previous = nn::SquashedGaussianPolicy(s.obs_dim, s.act_dim, mlp(c.policy));
-        s.previous->to(s.device);
-      }
-      nn::hardUpdate(*s.previous, *s.policy);
-    }
-    torch::Tensor prev_mean, prev_log_std;
-    {
-      torch::NoGradGuard no_grad;
-      std::tie(prev_mean, prev_log_std) = s.previous->forward(obs);
-    }
-    auto [mean, log_std] = s.policy->forward(obs);
-    const torch::Tensor kl = gaussianKl(mean, log_std, prev_mean, prev_log_std).mean();
-    m.mirror_kl = kl.item<double>();
-    policy_loss = policy_loss + hooks->mirror_eta * kl;
-  }
-  s.policy_opt.zero_grad();
-  policy_loss.backward();
-  s.policy_opt.step();
-
-  // temperature: match the target entropy -dim(A)
-  if (c.auto_alpha) {
-    const torch::Tensor alpha_loss =
-        -(s.log_alpha.to(s.device) * (logp.detach() - static_cast<double>(s.act_dim))).mean();
-    s.alpha_opt.zero_grad();
-    alpha_loss.backward();
-    s.alpha_opt.step();
-  }
-  nn::polyakUpdate(*s.target, *s.critic, c.tau);
+  if (s.fused)
+    fusedSteps(s, obs, next, act, rew, done, alpha, hooks, m);
+  else
+    autogradSteps(s, obs, next, act, rew, done, alpha, hooks, m);
   if (hooks && hooks->after_update) hooks->after_update(obs, act);
   ++s.updates;
-  m.q_loss = q_loss.item<double>();
-  m.policy_loss = policy_loss.item<double>();
-  m.alpha = s.log_alpha.exp().item<double>();
-  m.entropy = -logp.mean().item<double>();
-  m.q_mean = q1.mean().item<double>();
   return m;
 }
 

@@ -28,6 +28,10 @@ struct SacConfig {
   bool auto_alpha = true;  // target entropy -dim(A)
   int torch_threads = 1;
   std::string device = "cpu";  // cpu | cuda (where LibTorch has CUDA)
+  // fused: the hand-derived update of src/rl/sac_fused.h (CPU; the same losses and parameters as
+  // autograd's to float rounding, faster); autograd: LibTorch's autograd and optimisers (always
+  // on CUDA). Checkpoints are the same files either way.
+  std::string update = "fused";
   std::uint64_t seed = 0;
 };
 

@@ -1,0 +1,146 @@
+#include "rl/sac_fused.h"
+
+#include <c10/util/string_utils.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace cassie_irl::rl::fused {
+
+Activation activationOf(const std::string& name) {
+  if (name == "relu") return Activation::relu;
+  if (name == "tanh") return Activation::tanh;
+  if (name == "elu") return Activation::elu;
+  throw std::invalid_argument("the fused SAC update has no activation '" + name + "'");
+}
+
+namespace {
+
+void activate(Activation act, torch::Tensor& h) {
+  float* p = h.data_ptr<float>();
+  const long n = h.numel();
+  switch (act) {
+    case Activation::relu:
+      for (long i = 0; i < n; ++i) p[i] = p[i] < 0.0f ? 0.0f : p[i];  // NaN stays NaN, as torch's relu
+      break;
+    case Activation::tanh:
+      for (long i = 0; i < n; ++i) p[i] = std::tanh(p[i]);
+      break;
+    case Activation::elu:
+      for (long i = 0; i < n; ++i) p[i] = p[i] > 0.0f ? p[i] : std::expm1(p[i]);
+      break;
+  }
+}
+
+// d <- d * act'(.), from the activation's output h
+void activationBackward(Activation act, const torch::Tensor& h, torch::Tensor& d) {
+  const float* y = h.data_ptr<float>();
+  float* g = d.data_ptr<float>();
+  const long n = d.numel();
+  switch (act) {
+    case Activation::relu:
+      for (long i = 0; i < n; ++i) g[i] = y[i] <= 0.0f ? 0.0f : g[i];
+      break;
+    case Activation::tanh:
+      for (long i = 0; i < n; ++i) g[i] *= 1.0f - y[i] * y[i];
+      break;
+    case Activation::elu:
+      for (long i = 0; i < n; ++i) g[i] = y[i] > 0.0f ? g[i] : g[i] * (y[i] + 1.0f);
+      break;
+  }
+}
+
+}  // namespace
+
+torch::Tensor forward(const Mlp& net, const torch::Tensor& x, Trace* trace) {
+  torch::Tensor h = x;
+  if (trace) {
+    trace->out.clear();
+    trace->out.push_back(x);
+  }
+  for (std::size_t l = 0; l < net.layers.size(); ++l) {
+    const auto& [w, b] = net.layers[l];
+    h = at::addmm(b, h, w.t());
+    if (l + 1 < net.layers.size()) activate(net.activation, h);
+    if (trace) trace->out.push_back(h);
+  }
+  return h;
+}
+
+torch::Tensor backward(const Mlp& net, const Trace& trace, const torch::Tensor& dy, std::vector<torch::Tensor>* grads,
+                       int c0, int c1) {
+  torch::Tensor d = dy;
+  for (std::size_t k = net.layers.size(); k-- > 0;) {
+    const torch::Tensor& w = net.layers[k].first;
+    if (grads) {
+      (*grads)[2 * k] = at::mm(d.t(), trace.out[k]);
+      (*grads)[2 * k + 1] = d.sum(0);
+    }
+    if (k > 0) {
+      torch::Tensor dx = at::mm(d, w);
+      activationBackward(net.activation, trace.out[k], dx);
+      d = dx;
+    } else if (c1 > c0) {
+      return at::mm(d, w.narrow(1, c0, c1 - c0));
+    }
+  }
+  return {};
+}
+
+void adamStep(torch::optim::Adam& optimizer, const std::vector<torch::Tensor>& params,
+              const std::vector<torch::Tensor>& grads) {
+  const auto& o = static_cast<const torch::optim::AdamOptions&>(optimizer.param_groups().at(0).options());
+  if (o.amsgrad()) throw std::logic_error("the fused SAC update has no AMSGrad");
+  const double beta1 = std::get<0>(o.betas()), beta2 = std::get<1>(o.betas());
+  auto& states = optimizer.state();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const torch::Tensor& p = params[i];
+    const std::string key = c10::guts::to_string(p.unsafeGetTensorImpl());
+    auto found = states.find(key);
+    if (found == states.end()) {
+      auto fresh = std::make_unique<torch::optim::AdamParamState>();
+      fresh->step(0);
+      fresh->exp_avg(torch::zeros_like(p, torch::MemoryFormat::Preserve));
+      fresh->exp_avg_sq(torch::zeros_like(p, torch::MemoryFormat::Preserve));
+      found = states.emplace(key, std::move(fresh)).first;
+    }
+    auto& st = static_cast<torch::optim::AdamParamState&>(*found->second);
+    st.step(st.step() + 1);
+    const double bias1 = 1.0 - std::pow(beta1, static_cast<double>(st.step()));
+    const double bias2 = 1.0 - std::pow(beta2, static_cast<double>(st.step()));
+    const float b1 = static_cast<float>(beta1), b2 = static_cast<float>(beta2);
+    const float c1 = static_cast<float>(1.0 - beta1), c2 = static_cast<float>(1.0 - beta2);
+    const float sqrt_bias2 = static_cast<float>(std::sqrt(bias2)), eps = static_cast<float>(o.eps());
+    const float step = static_cast<float>(-o.lr() / bias1), decay = static_cast<float>(o.weight_decay());
+    const torch::Tensor g = grads[i].contiguous();
+    float* w = p.data_ptr<float>();
+    float* m = st.exp_avg().data_ptr<float>();
+    float* v = st.exp_avg_sq().data_ptr<float>();
+    const float* gp = g.data_ptr<float>();
+    const long n = p.numel();
+    for (long j = 0; j < n; ++j) {
+      const float gj = decay != 0.0f ? gp[j] + decay * w[j] : gp[j];
+      m[j] = m[j] * b1 + c1 * gj;
+      v[j] = v[j] * b2 + c2 * (gj * gj);
+      w[j] += step * (m[j] / (std::sqrt(v[j]) / sqrt_bias2 + eps));
+    }
+  }
+}
+
+void polyak(const std::vector<torch::Tensor>& target, const std::vector<torch::Tensor>& source, double tau) {
+  const float keep = static_cast<float>(1.0 - tau), take = static_cast<float>(tau);
+  for (std::size_t i = 0; i < target.size(); ++i) {
+    float* t = target[i].data_ptr<float>();
+    const float* s = source[i].data_ptr<float>();
+    const long n = target[i].numel();
+    for (long j = 0; j < n; ++j) t[j] = t[j] * keep + take * s[j];
+  }
+}
+
+std::vector<torch::Tensor> parameters(const Mlp& net) {
+  std::vector<torch::Tensor> out;
+  for (const auto& [w, b] : net.layers) out.insert(out.end(), {w, b});
+  return out;
+}
+
+}  // namespace cassie_irl::rl::fused

@@ -1,0 +1,192 @@
+// The fused SAC update (src/rl/sac_fused.h) against LibTorch's autograd update: the same batch and
+// normal draws give the same losses, parameters, optimiser states and temperature to float
+// rounding, with and without IPMD's hooks (a learned reward, the average-reward criterion, the
+// mirror-descent KL); and a checkpoint written by either update continues in the other.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "cassie_irl/common/errors.h"
+#include "cassie_irl/rl/sac.h"
+#include "nn/networks.h"
+#include "rl/sac_fused.h"
+#include "rl/sac_hooks.h"
+
+using namespace cassie_irl;
+
+namespace {
+
+constexpr int kObs = 12, kAct = 4;
+
+rl::ReplayBuffer randomBuffer() {
+  rl::ReplayBuffer buffer(1000, kObs, kAct);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> o(kObs), n(kObs), a(kAct);
+  for (int i = 0; i < 1000; ++i) {
+    for (double& v : o) v = g(rng);
+    for (double& v : n) v = g(rng);
+    for (double& v : a) v = std::tanh(g(rng));
+    buffer.add(o.data(), a.data(), g(rng), n.data(), i % 37 == 0);
+  }
+  return buffer;
+}
+
+rl::SacConfig config(const std::string& update, const std::string& activation) {
+  rl::SacConfig c;
+  c.policy.hidden = c.critic.hidden = {32, 24};
+  c.policy.activation = c.critic.activation = activation;
+  c.batch = 64;
+  c.seed = 3;
+  c.update = update;
+  return c;
+}
+
+// the networks of a checkpoint, loaded into modules of the test's sizes
+struct Networks {
+  nn::SquashedGaussianPolicy policy;
+  nn::TwinQ critic, target;
+  torch::Tensor log_alpha;
+};
+
+Networks load(const std::string& path, const rl::SacConfig& c) {
+  nn::MlpConfig m{c.policy.hidden, c.policy.activation};
+  Networks n{nn::SquashedGaussianPolicy(kObs, kAct, m), nn::TwinQ(kObs, kAct, m), nn::TwinQ(kObs, kAct, m), {}};
+  torch::serialize::InputArchive ar;
+  ar.load_from(path);
+  auto sub = [&](const char* key, torch::nn::Module& module) {
+    torch::serialize::InputArchive a;
+    ar.read(key, a);
+    module.load(a);
+  };
+  sub("policy", *n.policy);
+  sub("critic", *n.critic);
+  sub("target", *n.target);
+  ar.read("log_alpha", n.log_alpha);
+  return n;
+}
+
+// the largest difference between two modules' parameters, relative to the parameters' scale
+double largestDifference(const torch::nn::Module& a, const torch::nn::Module& b) {
+  double worst = 0.0;
+  const auto pa = a.parameters(), pb = b.parameters();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    const double scale = std::max(1.0, pa[i].abs().max().item<double>());
+    worst = std::max(worst, (pa[i] - pb[i]).abs().max().item<double>() / scale);
+  }
+  return worst;
+}
+
+void expectNear(double a, double b, const char* what) { EXPECT_NEAR(a, b, 2e-5 * std::max(1.0, std::abs(a))) << what; }
+
+// n updates of each learner on the same batches and the same normal draws
+void stepBoth(rl::Sac& x, rl::Sac& y, const rl::ReplayBuffer& buffer, int n, const rl::UpdateHooks* hooks, int seed) {
+  for (int i = 0; i < n; ++i) {
+    torch::manual_seed(seed + i);
+    const rl::SacMetrics mx = x.update(buffer, nullptr, hooks);
+    torch::manual_seed(seed + i);
+    const rl::SacMetrics my = y.update(buffer, nullptr, hooks);
+    expectNear(mx.q_loss, my.q_loss, "q_loss");
+    expectNear(mx.policy_loss, my.policy_loss, "policy_loss");
+    expectNear(mx.alpha, my.alpha, "alpha");
+    expectNear(mx.entropy, my.entropy, "entropy");
+    expectNear(mx.q_mean, my.q_mean, "q_mean");
+    expectNear(mx.reward_mean, my.reward_mean, "reward_mean");
+    expectNear(mx.rho, my.rho, "rho");
+    expectNear(mx.mirror_kl, my.mirror_kl, "mirror_kl");
+  }
+}
+
+void expectSameNetworks(rl::Sac& x, rl::Sac& y, const rl::SacConfig& c) {
+  const std::string px = "/tmp/cassie_irl_fused_x.pt", py = "/tmp/cassie_irl_fused_y.pt";
+  x.save(px);
+  y.save(py);
+  const Networks a = load(px, c), b = load(py, c);
+  EXPECT_LT(largestDifference(*a.policy, *b.policy), 1e-5);
+  EXPECT_LT(largestDifference(*a.critic, *b.critic), 1e-5);
+  EXPECT_LT(largestDifference(*a.target, *b.target), 1e-5);
+  EXPECT_NEAR(a.log_alpha.item<double>(), b.log_alpha.item<double>(), 1e-6);
+  // the updates moved the networks: the comparison is not of two untouched initialisations
+  const Networks fresh = [&] {
+    rl::Sac untouched(kObs, kAct, c);
+    untouched.save("/tmp/cassie_irl_fused_fresh.pt");
+    return load("/tmp/cassie_irl_fused_fresh.pt", c);
+  }();
+  EXPECT_GT(largestDifference(*a.policy, *fresh.policy), 1e-4);
+  EXPECT_GT(largestDifference(*a.critic, *fresh.critic), 1e-4);
+}
+
+}  // namespace
+
+TEST(SacFused, MatchesTheAutogradUpdate) {
+  const rl::ReplayBuffer buffer = randomBuffer();
+  for (const std::string activation : {"relu", "tanh", "elu"}) {
+    SCOPED_TRACE(activation);
+    rl::Sac fused(kObs, kAct, config("fused", activation));
+    rl::Sac plain(kObs, kAct, config("autograd", activation));
+    stepBoth(fused, plain, buffer, 8, nullptr, 100);
+    expectSameNetworks(fused, plain, config("fused", activation));
+  }
+}
+
+TEST(SacFused, MatchesTheAutogradUpdateWithIpmdHooks) {
+  const rl::ReplayBuffer buffer = randomBuffer();
+  // a fixed learned reward of (s, a), the average-reward criterion with a rho of its own, and the
+  // mirror-descent KL refreshed every 3 updates (so both a fresh and a stale pi_k are compared)
+  torch::manual_seed(9);
+  torch::nn::Linear reward_net(kObs + kAct, 1);
+  rl::UpdateHooks hooks;
+  hooks.reward = [&](const torch::Tensor& o, const torch::Tensor& a) {
+    return torch::tanh(reward_net->forward(torch::cat({o, a}, -1)));
+  };
+  hooks.average_reward = true;
+  hooks.rho = [](const torch::Tensor& r) { return 0.5 * r.mean().item<double>(); };
+  hooks.mirror_eta = 0.3;
+  hooks.mirror_period = 3;
+  int after = 0;
+  hooks.after_update = [&](const torch::Tensor& o, const torch::Tensor& a) {
+    EXPECT_EQ(o.size(0), 64);
+    EXPECT_EQ(a.size(1), kAct);
+    EXPECT_TRUE(torch::GradMode::is_enabled());  // IPMD's reward step runs autograd here
+    ++after;
+  };
+  rl::Sac fused(kObs, kAct, config("fused", "relu"));
+  rl::Sac plain(kObs, kAct, config("autograd", "relu"));
+  stepBoth(fused, plain, buffer, 8, &hooks, 200);
+  EXPECT_EQ(after, 16);
+  expectSameNetworks(fused, plain, config("fused", "relu"));
+}
+
+TEST(SacFused, CheckpointsContinueAcrossTheTwoUpdates) {
+  const rl::ReplayBuffer buffer = randomBuffer();
+  // a checkpoint of the autograd update (every checkpoint before the fused one) continues under
+  // the fused update as under autograd, and the reverse
+  for (const auto& [writer, reader] :
+       {std::pair<std::string, std::string>{"autograd", "fused"}, {"fused", "autograd"}}) {
+    SCOPED_TRACE(writer + " -> " + reader);
+    rl::Sac first(kObs, kAct, config(writer, "relu"));
+    torch::manual_seed(1);
+    for (int i = 0; i < 5; ++i) first.update(buffer);
+    const std::string path = "/tmp/cassie_irl_fused_ckpt.pt";
+    first.save(path);
+    rl::SacConfig other = config(reader, "relu");
+    other.seed = 77;  // everything must come from the checkpoint
+    rl::Sac second(kObs, kAct, other);
+    second.load(path);
+    EXPECT_EQ(second.updates(), 5);
+    stepBoth(first, second, buffer, 4, nullptr, 300);
+    expectSameNetworks(first, second, config(writer, "relu"));
+  }
+}
+
+TEST(SacFused, RefusesAnUnknownUpdate) {
+  rl::SacConfig c = config("fast", "relu");
+  try {
+    rl::Sac sac(kObs, kAct, c);
+    FAIL() << "an unknown update was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("fused or autograd"), std::string::npos) << e.what();
+  }
+}
