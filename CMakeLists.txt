@@ -182,6 +182,7 @@ add_library(cassie_irl_ros
   src/ros/sim_bridge.cpp
   src/ros/policy_node.cpp
   src/ros/demonstrations.cpp
+  src/ros/wire_layout.cpp
   src/ros/reward_node.cpp
   src/ros/graph_source.cpp
   src/ros/step_pairer.cpp

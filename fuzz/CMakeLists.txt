@@ -87,7 +87,7 @@ find_library(CPP_COMMON cpp_common)
 find_library(ROSCONSOLE rosconsole)
 if(EXISTS "${MSG_INCLUDE}/cassie_irl/CassieState.h" AND ROSCPP_SERIALIZATION AND ROSBAG_STORAGE)
   add_library(fuzz_ros STATIC ${ROOT}/src/ros/conversions.cpp ${ROOT}/src/ros/demonstrations.cpp
-    ${ROOT}/src/ros/step_pairer.cpp)
+    ${ROOT}/src/ros/step_pairer.cpp ${ROOT}/src/ros/wire_layout.cpp)
   # Debian installs pluginlib, class_loader and what they include (rosbag/bag.h needs them) one
   # folder deeper, as catkin's include list has them
   target_include_directories(fuzz_ros PUBLIC ${MSG_INCLUDE})

@@ -86,6 +86,10 @@ for h in "${harnesses[@]}"; do
   work="$build/corpus/$h"
   out="$root/fuzz/findings/$h"
   mkdir -p "$work" "$out" "$corpus/$h"
+  # the inputs of fixed findings (test/data/fuzz_findings/<harness>_*.bin) start every run too
+  for f in "$root"/test/data/fuzz_findings/"$h"_*.bin; do
+    [ -e "$f" ] && cp "$f" "$work/"
+  done
   log="$build/$h.log"
   echo "[fuzz] $h: ${seconds} s"
   touch "$log.start"

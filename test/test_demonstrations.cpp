@@ -4,6 +4,7 @@
 #include <rosbag/bag.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -13,6 +14,7 @@
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/demonstrations.h"
+#include "cassie_irl/ros/wire_layout.h"
 
 using namespace cassie_irl;
 
@@ -202,5 +204,98 @@ TEST(Demonstrations, GarbledAndTruncatedBagsAreRefusedWithTheBagAndTheFix) {
     const std::string m = e.what();
     EXPECT_NE(m.find(path), std::string::npos) << m;
     EXPECT_NE(m.find("rosbag reindex " + path), std::string::npos) << m;
+  }
+}
+
+namespace {
+template <class M>
+std::vector<std::uint8_t> serialized(const M& m) {
+  std::vector<std::uint8_t> bytes(::ros::serialization::serializationLength(m));
+  ::ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ::ros::serialization::serialize(out, m);
+  return bytes;
+}
+}  // namespace
+
+TEST(Demonstrations, WireLayoutWalkConsumesExactlyARealMessage) {
+  // a state as sim_bridge publishes it (every array at its size, a done message) and a PD target
+  env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
+  env::ImitationEnv e(c);
+  std::vector<double> obs(env::kObsDim);
+  e.reset(obs.data());
+  CassieState state;
+  graph::StateMeta meta;
+  meta.episode = 3, meta.step = 7;
+  graph::createStateMsg(e.sim().sensors(), meta, state);
+  state.header.frame_id = "world";
+  state.done_message = "pelvis below 0.4 m";
+  PDTarget target;
+  target.position.assign(10, 0.1), target.velocity.assign(10, 0.0), target.kp.assign(10, 100.0);
+  target.kd.assign(10, 5.0), target.torque.assign(10, 0.0);
+  const std::vector<std::uint8_t> s = serialized(state), t = serialized(target);
+  EXPECT_EQ(graph::cassieStateWireProblem(s.data(), s.size()), "");
+  EXPECT_EQ(graph::pdTargetWireProblem(t.data(), t.size()), "");
+  // one byte short, one byte over, or the other type: refused
+  EXPECT_NE(graph::cassieStateWireProblem(s.data(), s.size() - 1), "");
+  std::vector<std::uint8_t> longer = s;
+  longer.push_back(0);
+  EXPECT_NE(graph::cassieStateWireProblem(longer.data(), longer.size()).find("left over"), std::string::npos);
+  EXPECT_NE(graph::pdTargetWireProblem(s.data(), s.size()), "");
+  EXPECT_NE(graph::cassieStateWireProblem(t.data(), t.size()), "");
+  // a joint_position count garbled to a billion names the field and the bytes it lacks
+  std::vector<std::uint8_t> garbled = s;
+  const std::size_t prefix = 12 + 4 + state.header.frame_id.size() + 24;
+  const std::uint32_t billion = 1000000000u;
+  std::memcpy(garbled.data() + prefix, &billion, 4);
+  const std::string why = graph::cassieStateWireProblem(garbled.data(), garbled.size());
+  EXPECT_NE(why.find("joint_position"), std::string::npos) << why;
+  EXPECT_NE(why.find("1000000000 elements"), std::string::npos) << why;
+}
+
+TEST(Demonstrations, AGarbledArrayLengthIsRefusedWithoutAllocatingIt) {
+  // demonstration_bag's finding (its input: test/data/fuzz_findings/, replayed by every
+  // scripts/fuzz.sh run): a CassieState in a bag whose array length prefix is garbled made roscpp
+  // resize the array to the stated length (8.5 GB) before it checked the bytes were there. The
+  // same damage to a real recording: joint_position's count set to 1e9 in the bag's bytes.
+  env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
+  env::ImitationEnv e(c);
+  std::vector<double> obs(env::kObsDim);
+  e.reset(obs.data());
+  CassieState state;
+  graph::StateMeta meta;
+  meta.stamp = ::ros::Time(1.0);
+  graph::createStateMsg(e.sim().sensors(), meta, state);
+  const std::string good = "/tmp/cassie_irl_test_length_src.bag";
+  {
+    rosbag::Bag bag(good, rosbag::bagmode::Write);
+    bag.write("/cassie/state", meta.stamp, state);
+  }
+  std::string bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  // the message's own bytes in the bag; its joint_position count follows the header and the 24
+  // bytes of episode, step and time
+  const std::vector<std::uint8_t> message = serialized(state);
+  const std::size_t at = bytes.find(std::string(message.begin(), message.end()));
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t count_at = at + 12 + 4 + state.header.frame_id.size() + 24;
+  std::uint32_t count = 0;
+  std::memcpy(&count, &bytes[count_at], 4);
+  ASSERT_EQ(count, state.joint_position.size());
+  std::string garbled = bytes;
+  const std::uint32_t billion = 1000000000u;
+  std::memcpy(&garbled[count_at], &billion, 4);
+  const std::string path = "/tmp/cassie_irl_test_garbled_length.bag";
+  std::ofstream(path, std::ios::binary) << garbled;
+  try {
+    graph::readDemonstrations(path, {});
+    FAIL() << "the damaged bag was accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find("length prefix says 1000000000 elements"), std::string::npos) << m;
+    EXPECT_NE(m.find("rosbag check"), std::string::npos) << m;
   }
 }

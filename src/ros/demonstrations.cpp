@@ -15,12 +15,68 @@
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/step_pairer.h"
+#include "cassie_irl/ros/wire_layout.h"
 #include "cassie_irl/sim/sim_config.h"
+
+namespace cassie_irl::graph::wire {
+// A message read from a bag through its wire-layout check (wire_layout.h) first: roscpp would
+// size an array from a garbled length prefix before it looks whether the bytes are there
+// (gigabytes). rosbag deserializes it in place from the chunk, as it does the message itself, so
+// nothing of the record's stated size is copied.
+template <class Message>
+struct WireChecked {
+  Message msg;
+  std::string problem;  // empty when the bytes fit the layout
+};
+
+std::string wireProblem(const CassieState*, const std::uint8_t* data, std::size_t size) {
+  return cassieStateWireProblem(data, size);
+}
+std::string wireProblem(const PDTarget*, const std::uint8_t* data, std::size_t size) {
+  return pdTargetWireProblem(data, size);
+}
+
+}  // namespace cassie_irl::graph::wire
+
+// the checked message has the message's type on the wire; reading it walks the layout over the
+// bytes rosbag hands over, then deserializes the message from them when they fit
+namespace ros::message_traits {
+template <class M>
+struct MD5Sum<cassie_irl::graph::wire::WireChecked<M>> {
+  static const char* value() { return MD5Sum<M>::value(); }
+  static const char* value(const cassie_irl::graph::wire::WireChecked<M>&) { return value(); }
+};
+template <class M>
+struct DataType<cassie_irl::graph::wire::WireChecked<M>> {
+  static const char* value() { return DataType<M>::value(); }
+  static const char* value(const cassie_irl::graph::wire::WireChecked<M>&) { return value(); }
+};
+}  // namespace ros::message_traits
+
+namespace ros::serialization {
+template <class M>
+struct Serializer<cassie_irl::graph::wire::WireChecked<M>> {
+  template <typename Stream>
+  static void read(Stream& stream, cassie_irl::graph::wire::WireChecked<M>& m) {
+    m.problem = cassie_irl::graph::wire::wireProblem(&m.msg, stream.getData(), stream.getLength());
+    if (m.problem.empty()) deserialize(stream, m.msg);
+  }
+};
+}  // namespace ros::serialization
 
 namespace cassie_irl::graph {
 namespace {
 
 using Fail = std::function<void(const std::string&)>;
+
+// the checked message, or null when the bag's connection carries another type; throws
+// std::runtime_error naming the field when the bytes do not fit (reported as a damaged message)
+template <class Message>
+boost::shared_ptr<wire::WireChecked<Message>> instantiateChecked(const rosbag::MessageInstance& m) {
+  auto checked = m.instantiate<wire::WireChecked<Message>>();
+  if (checked && !checked->problem.empty()) throw std::runtime_error(checked->problem);
+  return checked;
+}
 
 // one message of the bag into the pairer; fail() throws. A damaged message refuses the whole bag
 // (a damping target too, though it is then skipped: the safety fallback is no demonstration)
@@ -28,16 +84,18 @@ void readMessage(const rosbag::MessageInstance& m, const DemonstrationReaderConf
                  const Fail& fail) {
   std::string error;
   if (m.getTopic() == c.state_topic) {
-    const auto msg = m.instantiate<CassieState>();
-    if (!msg) fail("topic " + c.state_topic + " does not carry cassie_irl/CassieState");
+    const auto checked = instantiateChecked<CassieState>(m);
+    if (!checked) fail("topic " + c.state_topic + " does not carry cassie_irl/CassieState");
+    const CassieState* msg = &checked->msg;
     env::StreamState s;
     if (!readStreamState(*msg, s, &error)) {
       fail("state of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " + error);
     }
     pairer.addState(s);
   } else {
-    const auto msg = m.instantiate<PDTarget>();
-    if (!msg) fail("topic " + c.target_topic + " does not carry cassie_irl/PDTarget");
+    const auto checked = instantiateChecked<PDTarget>(m);
+    if (!checked) fail("topic " + c.target_topic + " does not carry cassie_irl/PDTarget");
+    const PDTarget* msg = &checked->msg;
     env::StreamTarget t;
     if (!readStreamTarget(*msg, t, &error)) {
       fail("PD target of episode " + std::to_string(msg->episode) + " step " + std::to_string(msg->step) + ": " +
@@ -100,8 +158,8 @@ std::vector<env::ControlStep> readRecordedSteps(const std::string& bag_path, con
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
-    // garbled bytes surface as ros::serialization's "Buffer Overrun", a std::bad_alloc of a
-    // garbled array length, or a rosbag::BagFormatException
+    // garbled bytes surface as a wire-layout problem (wire_layout.h: an array or string length
+    // past the message's bytes), ros::serialization's "Buffer Overrun" or a rosbag::BagFormatException
     const std::string where = index < 0 ? std::string("its index")
                                         : "message " + std::to_string(index) + (topic.empty() ? "" : " on " + topic);
     fail("is damaged: " + where + " cannot be read (" + e.what() + "); check the file with `rosbag check " + bag_path +
