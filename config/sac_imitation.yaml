@@ -1,12 +1,12 @@
-# Stage one: the imitation expert, SAC with the paper's sizes (256x256, batch 512, Adam 3e-4,
-# gamma 0.99, replay 1e6) on the imitation MDP on flat ground.
+# Stage one: the imitation expert, SAC with the paper's sizes (256x256, batch 256 as the authors
+# ran stable-baselines3, Adam 3e-4, gamma 0.99, replay 1e6) on the imitation MDP on flat ground.
 env: imitation
 env_config: config/imitation.yaml
 num_envs: 4                   # environments stepped per iteration, on env_threads workers
 env_threads: 1                # one core steps the environments, the other runs the updates
 sac:
   hidden: [256, 256]
-  batch: 512
+  batch: 256                  # 512 until issue 16: 256 met the expert bar at 220k samples against 200k, in 0.74x the wall time (studies/batch_size)
   gamma: 0.99
   tau: 0.005
   lr_policy: 3.0e-4

@@ -1,7 +1,7 @@
 # The shipped stage-1 expert (config/policies/expert_mlp.yaml): how it was made and how it scores.
 artefact: config/policies/expert_mlp.yaml      # cassie_irl_mlp_v1, deterministic tanh(mean) of the SAC policy, 69 -> 256 -> 256 -> 10
 task: stage-1 imitation MDP (env/imitation.h) on flat ground, reward r_I, reference config/gait/walk.traj
-config: config/sac_imitation.yaml               # SAC 256x256, batch 512, Adam 3e-4, gamma 0.99, replay 1e6, 4 envs, UTD 0.25, concurrent
+config: config/sac_imitation.yaml               # SAC 256x256, batch 512, Adam 3e-4, gamma 0.99, replay 1e6, 4 envs, UTD 0.25, concurrent (the file's batch is 256 since issue 16; studies/batch_size/sac_imitation_b512.yaml is the config at 512)
 env_config: config/imitation.yaml               # action_scale 0.25, episode 400 steps, min_reward 0.3, random start phase
 command: ./catkin_ws/devel/lib/cassie_irl/train_sac config/sac_imitation.yaml --out results/expert
 commit: af05daa    # the reference with inverse-dynamics feed-forward; config/sac_imitation.yaml had checkpoint_every 50000 (committed in a58e8f7)

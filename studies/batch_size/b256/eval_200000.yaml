@@ -1,0 +1,14 @@
+policy: results/batch_size/b256/policy_mlp.yaml
+env: config/imitation.yaml
+model: urdf/scene.xml
+model_map: ""
+episodes: 10
+seed: 20000
+falls: 0
+mean_length: 400
+mean_episodic_return: 233.43076179271966
+mean_step_reward: 0.583576904481799
+reward_bar: 0.67500000000000004
+forward_speed: 0.72374038379251959
+reference_speed: 0.79012345679012352
+meets_bar: false
