@@ -335,12 +335,13 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
 }
 
 // the concurrent learner against the bound its two threads set (issue 16, deliverable 3)
-void concurrentEndToEnd(int batch) {
+void concurrentEndToEnd(int batch, const std::string& update) {
   const int obs = env::kObsDim, act = env::kActDim, envs = 4;
   const double ratio = 0.25;
   env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
   rl::SacConfig sc;
   sc.batch = batch;
+  sc.update = update;
   // t_sample: stepping the 4 environments and the policy acting for them, on this thread alone
   double t_sample = 0.0, t_update = 0.0;
   {
@@ -403,14 +404,14 @@ void concurrentEndToEnd(int batch) {
     rate = (marks.size() - 1 - first) * 2000.0 / dt;
     update_rate = (marks.back().second - marks[first].second) / dt;
   }
-  std::cout << "  concurrent end to end (4 envs acting on one thread, updates on another, " << std::setprecision(2)
-            << ratio << " updates per sample, batch " << batch << "): t_sample " << std::setprecision(2)
-            << t_sample * 1e3 << " ms (" << std::setprecision(0) << 1.0 / t_sample << " samples/s alone), t_update "
-            << std::setprecision(2) << t_update * 1e3 << " ms (" << std::setprecision(0) << 1.0 / (t_update * ratio)
-            << " samples/s of updates); bound " << bound << " samples/s, "
-            << (t_sample > t_update * ratio ? "sampler" : "learner") << "-bound; measured " << rate << " samples/s, "
-            << std::setprecision(1) << update_rate << " updates/s = " << std::setprecision(0) << 100.0 * rate / bound
-            << "% of the bound (" << std::setprecision(1) << total << " s run)\n";
+  std::cout << "  concurrent end to end, " << update << " update (4 envs acting on one thread, updates on another, "
+            << std::setprecision(2) << ratio << " updates per sample, batch " << batch << "): t_sample "
+            << std::setprecision(2) << t_sample * 1e3 << " ms (" << std::setprecision(0) << 1.0 / t_sample
+            << " samples/s alone), t_update " << std::setprecision(2) << t_update * 1e3 << " ms ("
+            << std::setprecision(0) << 1.0 / (t_update * ratio) << " samples/s of updates); bound " << bound
+            << " samples/s, " << (t_sample > t_update * ratio ? "sampler" : "learner") << "-bound; measured " << rate
+            << " samples/s, " << std::setprecision(1) << update_rate << " updates/s = " << std::setprecision(0)
+            << 100.0 * rate / bound << "% of the bound (" << std::setprecision(1) << total << " s run)\n";
 }
 
 }  // namespace
@@ -542,7 +543,10 @@ int main(int argc, char** argv) {
   // end to end as the expert trains (config/sac_imitation.yaml: 4 envs on one thread acting with a
   // copy of the policy, the updates concurrent on another, one update per 4 samples, batch 512)
   // against its bound 1 / max(t_sample, t_update x updates per sample), each term measured alone
-  if (threads == 1) concurrentEndToEnd(batch);
+  // the fused update and the autograd one before it, in one run
+  if (threads == 1) {
+    for (const char* update : {"fused", "autograd"}) concurrentEndToEnd(batch, update);
+  }
   if (reference) {
     std::cout << "\n";
     referenceTable(updates, rounds, python);

@@ -1,6 +1,9 @@
 #include "rl/sac_fused.h"
 
+#include <ATen/Parallel.h>
 #include <c10/util/string_utils.h>
+
+#include <Eigen/Core>
 
 #include <cmath>
 #include <stdexcept>
@@ -16,38 +19,43 @@ Activation activationOf(const std::string& name) {
 
 namespace {
 
+// elementwise loops split over the torch threads (one chunk below this size)
+constexpr long kGrain = 32768;
+
 void activate(Activation act, torch::Tensor& h) {
   float* p = h.data_ptr<float>();
-  const long n = h.numel();
-  switch (act) {
-    case Activation::relu:
-      for (long i = 0; i < n; ++i) p[i] = p[i] < 0.0f ? 0.0f : p[i];  // NaN stays NaN, as torch's relu
-      break;
-    case Activation::tanh:
-      for (long i = 0; i < n; ++i) p[i] = std::tanh(p[i]);
-      break;
-    case Activation::elu:
-      for (long i = 0; i < n; ++i) p[i] = p[i] > 0.0f ? p[i] : std::expm1(p[i]);
-      break;
-  }
+  at::parallel_for(0, h.numel(), kGrain, [&](long begin, long end) {
+    switch (act) {
+      case Activation::relu:
+        for (long i = begin; i < end; ++i) p[i] = p[i] < 0.0f ? 0.0f : p[i];  // NaN stays NaN, as torch's relu
+        break;
+      case Activation::tanh:
+        for (long i = begin; i < end; ++i) p[i] = std::tanh(p[i]);
+        break;
+      case Activation::elu:
+        for (long i = begin; i < end; ++i) p[i] = p[i] > 0.0f ? p[i] : std::expm1(p[i]);
+        break;
+    }
+  });
 }
 
 // d <- d * act'(.), from the activation's output h
 void activationBackward(Activation act, const torch::Tensor& h, torch::Tensor& d) {
   const float* y = h.data_ptr<float>();
   float* g = d.data_ptr<float>();
-  const long n = d.numel();
-  switch (act) {
-    case Activation::relu:
-      for (long i = 0; i < n; ++i) g[i] = y[i] <= 0.0f ? 0.0f : g[i];
-      break;
-    case Activation::tanh:
-      for (long i = 0; i < n; ++i) g[i] *= 1.0f - y[i] * y[i];
-      break;
-    case Activation::elu:
-      for (long i = 0; i < n; ++i) g[i] = y[i] > 0.0f ? g[i] : g[i] * (y[i] + 1.0f);
-      break;
-  }
+  at::parallel_for(0, d.numel(), kGrain, [&](long begin, long end) {
+    switch (act) {
+      case Activation::relu:
+        for (long i = begin; i < end; ++i) g[i] = y[i] <= 0.0f ? 0.0f : g[i];
+        break;
+      case Activation::tanh:
+        for (long i = begin; i < end; ++i) g[i] *= 1.0f - y[i] * y[i];
+        break;
+      case Activation::elu:
+        for (long i = begin; i < end; ++i) g[i] = y[i] > 0.0f ? g[i] : g[i] * (y[i] + 1.0f);
+        break;
+    }
+  });
 }
 
 }  // namespace
@@ -113,17 +121,25 @@ void adamStep(torch::optim::Adam& optimizer, const std::vector<torch::Tensor>& p
     const float sqrt_bias2 = static_cast<float>(std::sqrt(bias2)), eps = static_cast<float>(o.eps());
     const float step = static_cast<float>(-o.lr() / bias1), decay = static_cast<float>(o.weight_decay());
     const torch::Tensor g = grads[i].contiguous();
-    float* w = p.data_ptr<float>();
-    float* m = st.exp_avg().data_ptr<float>();
-    float* v = st.exp_avg_sq().data_ptr<float>();
+    float* wp = p.data_ptr<float>();
+    float* mp = st.exp_avg().data_ptr<float>();
+    float* vp = st.exp_avg_sq().data_ptr<float>();
     const float* gp = g.data_ptr<float>();
-    const long n = p.numel();
-    for (long j = 0; j < n; ++j) {
-      const float gj = decay != 0.0f ? gp[j] + decay * w[j] : gp[j];
-      m[j] = m[j] * b1 + c1 * gj;
-      v[j] = v[j] * b2 + c2 * (gj * gj);
-      w[j] += step * (m[j] / (std::sqrt(v[j]) / sqrt_bias2 + eps));
-    }
+    // Eigen's array expressions: one vectorised pass (a plain loop's sqrt keeps errno and stays scalar)
+    at::parallel_for(0, p.numel(), kGrain, [&](long begin, long end) {
+      const long n = end - begin;
+      Eigen::Map<Eigen::ArrayXf> w(wp + begin, n), m(mp + begin, n), v(vp + begin, n);
+      const Eigen::Map<const Eigen::ArrayXf> raw(gp + begin, n);
+      auto update = [&](const auto& gj) {
+        m = m * b1 + c1 * gj;
+        v = v * b2 + c2 * gj.square();
+        w += step * (m / (v.sqrt() / sqrt_bias2 + eps));
+      };
+      if (decay != 0.0f)
+        update((raw + decay * w).eval());
+      else
+        update(raw);
+    });
   }
 }
 
@@ -132,8 +148,9 @@ void polyak(const std::vector<torch::Tensor>& target, const std::vector<torch::T
   for (std::size_t i = 0; i < target.size(); ++i) {
     float* t = target[i].data_ptr<float>();
     const float* s = source[i].data_ptr<float>();
-    const long n = target[i].numel();
-    for (long j = 0; j < n; ++j) t[j] = t[j] * keep + take * s[j];
+    at::parallel_for(0, target[i].numel(), kGrain, [&](long begin, long end) {
+      for (long j = begin; j < end; ++j) t[j] = t[j] * keep + take * s[j];
+    });
   }
 }
 
