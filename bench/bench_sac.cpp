@@ -133,9 +133,11 @@ class PythonReference {
   }
 
   // per-update times (ms) of n updates after `warmup`; empty (and why() set) on failure
-  std::vector<double> measure(int batch, int threads, int n, int warmup) {
+  // kind: "sac", or "ipmdK" (IPMD with a reward step every K updates)
+  std::vector<double> measure(int batch, int threads, int n, int warmup, const std::string& kind = "sac") {
     std::vector<double> times;
-    if (std::fprintf(to_, "measure %d %d %d %d\n", batch, threads, n, warmup) < 0 || std::fflush(to_) != 0) {
+    if (std::fprintf(to_, "measure %d %d %d %d %s\n", batch, threads, n, warmup, kind.c_str()) < 0 ||
+        std::fflush(to_) != 0) {
       why_ = "the reference process stopped reading";
       return times;
     }
@@ -332,6 +334,79 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
             << "of batch x 256 x 256 with that thread count (median of the rounds); % sgemm = bound / measured; "
             << "the fused update executes " << std::setprecision(2) << fusedUpdateFlops(512, obs, act) / 1e9
             << " GFLOP of them at batch 512 (its own FLOPs in brackets)\n";
+
+  // IPMD (IpmdConfig's defaults: r_theta 256x256 on (s, a) in the average-reward target, a reward
+  // step on the batch and 512 expert transitions every K updates) at batch 512, the same rounds
+  rl::ReplayBuffer expert(20000, obs, act);
+  fillRandom(expert, 20000, obs, act);
+  struct IpmdCell {
+    int every, threads;
+    std::vector<double> fused, plain, py;
+  };
+  std::vector<IpmdCell> ipmd_cells;
+  for (int every : {1, 10}) {
+    for (int t : thread_counts) ipmd_cells.push_back({every, t, {}, {}, {}});
+  }
+  std::vector<std::unique_ptr<rl::Ipmd>> ipmds;  // per cell: the fused learner's, then the autograd one's
+  for (std::size_t k = 0; k < ipmd_cells.size(); ++k) {
+    rl::IpmdConfig ic;
+    ic.reward_every = ipmd_cells[k].every;
+    ic.reward_batch = 512;
+    ipmds.push_back(std::make_unique<rl::Ipmd>(obs, act, ic, expert));
+    ipmds.push_back(std::make_unique<rl::Ipmd>(obs, act, ic, expert));
+  }
+  for (int r = 0; r < rounds; ++r) {
+    for (std::size_t k = 0; k < ipmd_cells.size(); ++k) {
+      IpmdCell& c = ipmd_cells[k];
+      const int w = r == 0 ? warmup : rewarm;
+      rl::Sac& fused = *sacs[1];
+      rl::Sac& plain = *plain_sacs[1];
+      const std::function<void()> cpp = [&] {
+        at::set_num_threads(c.threads);
+        for (int i = 0; i < w; ++i) {
+          fused.update(buffer, nullptr, &ipmds[2 * k]->hooks());
+          plain.update(buffer, nullptr, &ipmds[2 * k + 1]->hooks());
+        }
+        for (int i = 0; i < per_round; ++i) {
+          auto t0 = Clock::now();
+          fused.update(buffer, nullptr, &ipmds[2 * k]->hooks());
+          c.fused.push_back(seconds(t0) * 1e3);
+          t0 = Clock::now();
+          plain.update(buffer, nullptr, &ipmds[2 * k + 1]->hooks());
+          c.plain.push_back(seconds(t0) * 1e3);
+        }
+      };
+      const std::function<void()> py = [&] {
+        if (!have_ref) return;
+        const std::vector<double> t = ref.measure(512, c.threads, per_round, w, "ipmd" + std::to_string(c.every));
+        if (t.empty()) {
+          std::cout << "  PyTorch reference stopped: " << ref.why() << "\n";
+          have_ref = false;
+        }
+        c.py.insert(c.py.end(), t.begin(), t.end());
+      };
+      const bool cpp_first = (r + k) % 2 == 0;
+      (cpp_first ? cpp : py)();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      (cpp_first ? py : cpp)();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  std::cout << "  IPMD update, batch 512 (the reference's Ipmd: the same hooks in PyTorch)\n"
+            << "  reward step every  threads  fused ms  autograd ms  PyTorch ms  fused/PyTorch  autograd/PyTorch  "
+               "fused/autograd\n";
+  for (const IpmdCell& c : ipmd_cells) {
+    const double f = median(c.fused), p = median(c.plain), py = median(c.py);
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(2) << std::setw(19) << c.every << std::setw(9) << c.threads << std::setw(10)
+         << f << std::setw(13) << p;
+    if (!c.py.empty())
+      line << std::setw(12) << py << std::setw(15) << f / py << std::setw(18) << p / py;
+    else
+      line << std::setw(12) << "-" << std::setw(15) << "-" << std::setw(18) << "-";
+    line << std::setw(16) << f / p;
+    std::cout << line.str() << "\n";
+  }
 }
 
 // the concurrent learner against the bound its two threads set (issue 16, deliverable 3)

@@ -42,8 +42,9 @@ Usage:
   sac_update_reference.py [--batch B] [--threads T] [--updates N] [--warmup W]
       prints: reference_update_ms batch=B threads=T n=N median=... mean=...
   sac_update_reference.py --serve
-      reads lines "measure B T N W" on stdin; for each, W warm-up then N timed updates of a learner
-      of batch B (built on first use, kept) at T torch threads, and prints the line above followed
+      reads lines "measure B T N W [KIND]" on stdin; for each, W warm-up then N timed updates of a
+      learner of batch B and kind KIND (sac, the default, or ipmdK: IPMD with a reward step every K
+      updates; built on first use, kept) at T torch threads, and prints the line above followed
       by " times=t1,t2,..." (ms); prints "ready torch=<version>" first. bench_sac drives it this way.
 Exit status 3 with a line "skip: ..." when torch cannot be imported.
 bench_sac starts it with MALLOC_MMAP_THRESHOLD_ and MALLOC_TRIM_THRESHOLD_ at 268435456, the glibc
@@ -130,11 +131,12 @@ class Sac:
 
         # critics: soft Bellman target with the twin minimum
         with torch.no_grad():
+            rew = self.learned_reward(obs, act, rew)
             reward_mean = rew.mean().item()
             next_a, next_logp = self.policy.sample(nxt)
             t1, t2 = self.target(nxt, next_a)
             bootstrap = (1.0 - done) * (torch.min(t1, t2) - alpha * next_logp)
-            target = rew + GAMMA * bootstrap
+            target = self.td_target(rew, bootstrap)
         q1, q2 = self.critic(obs, act)
         q_loss = F.mse_loss(q1, target) + F.mse_loss(q2, target)
         self.critic_opt.zero_grad()
@@ -158,8 +160,59 @@ class Sac:
         with torch.no_grad():
             for t, s in zip(self.target.parameters(), self.critic.parameters()):
                 t.mul_(1.0 - TAU).add_(s, alpha=TAU)
+        self.after_update(obs, act)
         return (q_loss.item(), policy_loss.item(), self.log_alpha.exp().item(), -logp.mean().item(),
                 q1.mean().item(), reward_mean)
+
+
+    # what IPMD (Ipmd below) changes; SAC: the buffer's rewards, the discounted target, nothing after
+    def learned_reward(self, obs, act, rew):
+        return rew
+
+    def td_target(self, rew, bootstrap):
+        return rew + GAMMA * bootstrap
+
+    def after_update(self, obs, act):
+        pass
+
+
+class Ipmd(Sac):
+    """IPMD's update as src/rl/ipmd.cpp's hooks make it with IpmdConfig's defaults: r_theta (an MLP
+    obs+act -> 256 -> 256 -> 1, ReLU) replaces the buffer's rewards under no_grad, the average-reward
+    target r - rho + (1 - done) v' with rho the batch mean (.item()), and every `every` updates a
+    reward step on the batch and 512 expert transitions: mean r(agent) - mean r(expert)
+    + 0.05 sqrt(mean r^2 over both), Adam lr 3e-4, with the loss read back (.item())."""
+
+    def __init__(self, batch, every):
+        super().__init__(batch)
+        self.every, self.calls = every, 0
+        self.reward = mlp(OBS + ACT, 1)
+        self.reward_opt = torch.optim.Adam(self.reward.parameters(), lr=LR)
+        self.e_obs = torch.randn(BUFFER_ROWS, OBS)
+        self.e_act = torch.tanh(torch.randn(BUFFER_ROWS, ACT))
+        self.rho = 0.0
+
+    def learned_reward(self, obs, act, rew):
+        r = self.reward(torch.cat([obs, act], -1))
+        self.rho = r.mean().item()
+        return r
+
+    def td_target(self, rew, bootstrap):
+        return rew - self.rho + bootstrap
+
+    def after_update(self, obs, act):
+        self.calls += 1
+        if self.calls % self.every != 0:
+            return
+        idx = torch.randint(0, BUFFER_ROWS, (512,))
+        r_agent = self.reward(torch.cat([obs[:512], act[:512]], -1))
+        r_expert = self.reward(torch.cat([self.e_obs[idx], self.e_act[idx]], -1))
+        penalty = torch.cat([r_agent, r_expert], 0).pow(2).mean().sqrt()
+        loss = r_agent.mean() - r_expert.mean() + 0.05 * penalty
+        loss.item()
+        self.reward_opt.zero_grad()
+        loss.backward()
+        self.reward_opt.step()
 
 
 def measure(learner, threads, n, warmup):
@@ -187,13 +240,15 @@ def serve():
         parts = request.split()
         if not parts:
             continue
-        if parts[0] != "measure" or len(parts) != 5:
-            print("error: expected 'measure BATCH THREADS N WARMUP', got %r" % request.strip(), flush=True)
+        if parts[0] != "measure" or len(parts) not in (5, 6):
+            print("error: expected 'measure BATCH THREADS N WARMUP [sac|ipmdK]', got %r" % request.strip(),
+                  flush=True)
             continue
-        batch, threads, n, warmup = (int(p) for p in parts[1:])
-        if batch not in learners:
-            learners[batch] = Sac(batch)
-        times = measure(learners[batch], threads, n, warmup)
+        batch, threads, n, warmup = (int(p) for p in parts[1:5])
+        kind = parts[5] if len(parts) == 6 else "sac"
+        if (batch, kind) not in learners:
+            learners[(batch, kind)] = Sac(batch) if kind == "sac" else Ipmd(batch, int(kind[4:]))
+        times = measure(learners[(batch, kind)], threads, n, warmup)
         print(line(batch, threads, times) + " times=" + ",".join("%.4f" % t for t in times), flush=True)
 
 

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/rl/ipmd.h"
 #include "cassie_irl/rl/sac.h"
 #include "nn/networks.h"
 #include "rl/sac_fused.h"
@@ -178,6 +179,56 @@ TEST(SacFused, CheckpointsContinueAcrossTheTwoUpdates) {
     EXPECT_EQ(second.updates(), 5);
     stepBoth(first, second, buffer, 4, nullptr, 300);
     expectSameNetworks(first, second, config(writer, "relu"));
+  }
+}
+
+TEST(SacFused, IpmdRewardStepMatchesAutograd) {
+  // the fused reward step (ipmd.update: fused) against autograd's: the same expert batches (the
+  // same seed), the same agent batches; after 20 steps the same loss and the same r_theta, with
+  // both penalties, on (s, a) and on s alone
+  const rl::ReplayBuffer expert = randomBuffer();
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (const std::string penalty : {"rms", "square"}) {
+    for (const bool state_only : {false, true}) {
+      SCOPED_TRACE(penalty + (state_only ? ", state only" : ", (s, a)"));
+      rl::IpmdConfig c;
+      c.reward_net.hidden = {32, 24};
+      c.reward_batch = 48;
+      c.reward_every = 1;
+      c.reward_penalty = penalty;
+      c.state_only = state_only;
+      c.update = "fused";
+      rl::Ipmd fused(kObs, kAct, c, expert);
+      c.update = "autograd";
+      rl::Ipmd plain(kObs, kAct, c, expert);
+      for (int i = 0; i < 20; ++i) {
+        torch::Tensor o = torch::randn({64, kObs}), a = torch::tanh(torch::randn({64, kAct}));
+        fused.hooks().after_update(o, a);
+        plain.hooks().after_update(o, a);
+        expectNear(fused.lastRewardLoss(), plain.lastRewardLoss(), "reward loss");
+      }
+      EXPECT_EQ(fused.rewardSteps(), 20);
+      std::vector<double> o(kObs), a(kAct);
+      double worst = 0.0, moved = 0.0;
+      rl::Ipmd fresh(kObs, kAct, c, expert);
+      for (int k = 0; k < 50; ++k) {
+        for (double& v : o) v = g(rng);
+        for (double& v : a) v = std::tanh(g(rng));
+        double rf, rp, r0;
+        fused.reward(o.data(), a.data(), 1, &rf);
+        plain.reward(o.data(), a.data(), 1, &rp);
+        fresh.reward(o.data(), a.data(), 1, &r0);
+        worst = std::max(worst, std::abs(rf - rp) / std::max(1.0, std::abs(rp)));
+        moved = std::max(moved, std::abs(rp - r0));
+      }
+      EXPECT_LT(worst, 1e-5);
+      EXPECT_GT(moved, 1e-3);  // the steps changed r_theta: the comparison is not of two fresh networks
+      // and the fused reward in the TD target (the hook) is the same function
+      const torch::Tensor to = torch::randn({16, kObs}), ta = torch::tanh(torch::randn({16, kAct}));
+      const torch::Tensor hf = fused.hooks().reward(to, ta), hp = plain.hooks().reward(to, ta);
+      EXPECT_LT((hf - hp).abs().max().item<double>(), 1e-5);
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/yaml_config.h"
 #include "nn/networks.h"
+#include "rl/sac_fused.h"
 #include "rl/sac_hooks.h"
 
 namespace cassie_irl::rl {
@@ -19,10 +20,48 @@ struct Ipmd::Impl {
         expert(e),
         net(c.state_only ? obs_dim : obs_dim + act_dim, 1, nn::MlpConfig{c.reward_net.hidden, c.reward_net.activation}),
         opt(net->parameters(), torch::optim::AdamOptions(c.lr_reward)),
-        rng(c.seed) {}
+        rng(c.seed) {
+    if (c.update != "fused" && c.update != "autograd") {
+      throw ConfigError("ipmd.update '" + c.update + "' is unknown; use fused or autograd");
+    }
+    fused = c.update == "fused";
+    if (fused) view = {net->linearLayers(), fused::activationOf(c.reward_net.activation)};
+  }
 
+  torch::Tensor input(const torch::Tensor& obs, const torch::Tensor& act) const {
+    return config.state_only ? obs.contiguous() : torch::cat({obs, act}, -1);
+  }
   torch::Tensor r(const torch::Tensor& obs, const torch::Tensor& act) {
-    return net->forward(config.state_only ? obs : torch::cat({obs, act}, -1));
+    if (fused) {
+      torch::NoGradGuard no_grad;
+      return fused::forward(view, input(obs, act));
+    }
+    return net->forward(input(obs, act));
+  }
+
+  // the loss's gradient by hand, one backward per batch, one Adam pass (update "fused"); false
+  // (and broken set, the weights kept) when the loss is not finite
+  bool fusedStep(const torch::Tensor& agent_in, const torch::Tensor& expert_in) {
+    torch::NoGradGuard no_grad;
+    fused::Trace ta, te;
+    const torch::Tensor ra = fused::forward(view, agent_in, &ta), re = fused::forward(view, expert_in, &te);
+    const double na = static_cast<double>(ra.size(0)), ne = static_cast<double>(re.size(0)), n = na + ne;
+    const double square = (ra.pow(2).sum().item<double>() + re.pow(2).sum().item<double>()) / n;
+    const bool rms = config.reward_penalty != "square";
+    const double penalty = rms ? std::sqrt(square) : square;
+    last_loss = ra.mean().item<double>() - re.mean().item<double>() + config.reward_l2 * penalty;
+    if (!std::isfinite(last_loss)) {  // keep the last good weights; the learner stops (hooks.healthy)
+      broken = true;
+      return false;
+    }
+    // d penalty / d r_k = r_k / (n sqrt(mean r^2)) (rms) or 2 r_k / n (square)
+    const double k = config.reward_l2 * (rms ? 1.0 / (n * std::sqrt(square)) : 2.0 / n);
+    std::vector<torch::Tensor> grads(2 * view.layers.size()), expert_grads(grads.size());
+    fused::backward(view, ta, ra * k + 1.0 / na, &grads);
+    fused::backward(view, te, re * k - 1.0 / ne, &expert_grads);
+    for (std::size_t i = 0; i < grads.size(); ++i) grads[i] += expert_grads[i];
+    fused::adamStep(opt, fused::parameters(view), grads);
+    return true;
   }
 
   // one reward step on the agent's batch and an expert batch
@@ -38,6 +77,12 @@ struct Ipmd::Impl {
       std::copy_n(expert.action(k), act_dim, pa + static_cast<long>(i) * act_dim);
     }
     const long na = std::min<long>(agent_obs.size(0), b);
+    if (fused) {
+      if (!fusedStep(input(agent_obs.slice(0, 0, na).cpu(), agent_act.slice(0, 0, na).cpu()), input(eo, ea))) return;
+      if (!nn::allFinite(*net)) broken = true;
+      ++steps;
+      return;
+    }
     const torch::Tensor r_agent = r(agent_obs.slice(0, 0, na).cpu(), agent_act.slice(0, 0, na).cpu());
     const torch::Tensor r_expert = r(eo, ea);
     const torch::Tensor all = torch::cat({r_agent, r_expert}, 0);
@@ -60,6 +105,8 @@ struct Ipmd::Impl {
   int obs_dim, act_dim;
   const ReplayBuffer& expert;
   nn::Mlp net;
+  bool fused = false;
+  fused::Mlp view;  // the fused update's view of net's layers
   torch::optim::Adam opt;
   std::mt19937_64 rng;
   UpdateHooks hooks;

@@ -96,7 +96,7 @@ IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
   if (root.IsMap() && root["ipmd"]) {
     checkKeys(n,
               {"state_only", "lr_reward", "reward_l2", "reward_penalty", "average_reward", "rho", "rho_momentum",
-               "mirror_eta", "mirror_period", "reward_every", "reward_batch", "seed", "reward_hidden"},
+               "mirror_eta", "mirror_period", "reward_every", "reward_batch", "update", "seed", "reward_hidden"},
               path, "ipmd.");
   }
   IpmdConfig c;
@@ -112,11 +112,15 @@ IpmdConfig loadIpmdConfig(const std::string& path, std::ostream* log) {
   read("mirror_period", c.mirror_period);
   read("reward_every", c.reward_every);
   read("reward_batch", c.reward_batch);
+  read("update", c.update);
   read("seed", c.seed);
   readKey(n, "reward_hidden", c.reward_net.hidden, path, nullptr, "ipmd.");
   if (c.reward_penalty != "rms" && c.reward_penalty != "square") {
     throw ConfigError("IPMD config '" + path + "': reward_penalty must be rms or square, got '" + c.reward_penalty +
                       "'");
+  }
+  if (c.update != "fused" && c.update != "autograd") {
+    throw ConfigError("IPMD config '" + path + "': update must be fused or autograd, got '" + c.update + "'");
   }
   if (c.rho != "batch_mean" && c.rho != "running") {
     throw ConfigError("IPMD config '" + path + "': rho must be batch_mean or running, got '" + c.rho + "'");

@@ -44,6 +44,9 @@ struct IpmdConfig {
   int mirror_period = 1000;        // updates between refreshes of pi_k
   int reward_every = 10;   // learner updates per reward step (1 destabilised the pendulum agent late in training)
   int reward_batch = 512;  // expert and agent transitions per reward step
+  // fused: r_theta's forward and its reward step without autograd (src/rl/sac_fused.h, the same
+  // loss and weights to float rounding); autograd: LibTorch's autograd and Adam
+  std::string update = "fused";
   std::uint64_t seed = 0;
 };
 
