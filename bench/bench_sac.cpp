@@ -353,6 +353,7 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
     ic.reward_every = ipmd_cells[k].every;
     ic.reward_batch = 512;
     ipmds.push_back(std::make_unique<rl::Ipmd>(obs, act, ic, expert));
+    ic.update = "autograd";  // the autograd column: SAC and the reward network both through autograd
     ipmds.push_back(std::make_unique<rl::Ipmd>(obs, act, ic, expert));
   }
   for (int r = 0; r < rounds; ++r) {
@@ -554,6 +555,7 @@ int main(int argc, char** argv) {
         rl::IpmdConfig ic;
         ic.reward_batch = batch;
         ic.reward_every = every;
+        ic.update = update;  // the reward network through the same kind of update
         rl::Ipmd ipmd(obs, act, ic, buffer);
         for (int i = 0; i < 10; ++i) sac->update(buffer, nullptr, &ipmd.hooks());
         const auto ti = Clock::now();
