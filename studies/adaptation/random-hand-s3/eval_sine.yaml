@@ -1,0 +1,32 @@
+policy: /work/main/results/studies/adaptation/random-hand-s3/policy_mlp.yaml
+env: /work/main/results/studies/adaptation/random-hand-s3/env.yaml
+terrain: sine
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: a7c4cf7
+summary:
+  falls: 10
+  length: {mean: 83.900000000000006, ci95: 21.180422338565393, n: 10}
+  mean_speed: {mean: 0.10386157791831681, ci95: 0.0162961439046071, n: 10}
+  mean_speed_walking: {mean: 0.77016452391991153, ci95: 0.078901815200987949, n: 10}
+  travel: {mean: 1.8593901969810589, ci95: 0.29500234019317823, n: 10}
+  drift_final: {mean: 0.2869515518039315, ci95: 0.27618278246476047, n: 10}
+  drift_max: {mean: 0.28971112413594391, ci95: 0.27494924165010332, n: 10}
+  lateral_velocity_std: {mean: 0.18132611161811149, ci95: 0.10165568912073986, n: 10}
+  flight_fraction: {mean: 0.053927856354492244, ci95: 0.015485551246264244, n: 10}
+  return: {mean: 31.65297794086333, ci95: 6.4681073011977031, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 79, fell: true, mean_speed: 0.094662427991551876, mean_speed_walking: 0.71895514930292559, travel: 1.6988235822199154, drift_final: 0.026015543228723223, drift_max: 0.039270958427627872, lateral_velocity_std: 0.099090838503081938, flight_fraction: 0.050632911392405063, return: 32.967896879543247, r_imitation: 0.71241642083936119, r_hand: 0.41731515037396516, r_theta: .nan, r_regulariser: 2.5582105536892263}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 68, fell: true, mean_speed: 0.10023820774995286, mean_speed_walking: 0.88445477426428998, travel: 1.7911384329365005, drift_final: 0.10056133949386875, drift_max: 0.11490164761508823, lateral_velocity_std: 0.10369322667885507, flight_fraction: 0.073529411764705885, return: 23.595511557921274, r_imitation: 0.68138617110481248, r_hand: 0.34699281702825402, r_theta: .nan, r_regulariser: 2.429950486891078}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 83, fell: true, mean_speed: 0.10394676591802747, mean_speed_walking: 0.75142240422670459, travel: 1.859302396083341, drift_final: 0.078258707100758856, drift_max: 0.078258707100758856, lateral_velocity_std: 0.1405980061403454, flight_fraction: 0.048192771084337352, return: 32.971049351043987, r_imitation: 0.71283201493728265, r_hand: 0.39724155844631309, r_theta: .nan, r_regulariser: 2.563717344361172}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 81, fell: true, mean_speed: 0.10326543469008741, mean_speed_walking: 0.76492914585249927, travel: 1.8535688745756433, drift_final: 0.090471895931407809, drift_max: 0.090471895931407809, lateral_velocity_std: 0.1018835949569778, flight_fraction: 0.07407407407407407, return: 35.083733699746517, r_imitation: 0.69564083312675196, r_hand: 0.43313251481168541, r_theta: .nan, r_regulariser: 2.4952855944404089}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 57, fell: true, mean_speed: 0.081213764427281593, mean_speed_walking: 0.8548817308134905, travel: 1.4430642065505026, drift_final: 0.40283840383290331, drift_max: 0.40283840383290331, lateral_velocity_std: 0.21689528317872317, flight_fraction: 0.017543859649122806, return: 20.952879054314522, r_imitation: 0.66851883212102337, r_hand: 0.36759436937393897, r_theta: .nan, r_regulariser: 2.25162634842571}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 58, fell: true, mean_speed: 0.084797263232655032, mean_speed_walking: 0.87721306792401765, travel: 1.5078287774887897, drift_final: 0.41630805075050364, drift_max: 0.41630805075050364, lateral_velocity_std: 0.21667757545449154, flight_fraction: 0.051724137931034482, return: 21.639254394565885, r_imitation: 0.6629688725946361, r_hand: 0.37309059300975667, r_theta: .nan, r_regulariser: 2.2296793253276279}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 157, fell: true, mean_speed: 0.1350522704659014, mean_speed_walking: 0.51612332662127924, travel: 2.4365828506696934, drift_final: 1.3134169765477981, drift_max: 1.3134169765477981, lateral_velocity_std: 0.56552907463239999, flight_fraction: 0.019108280254777069, return: 48.812052081295398, r_imitation: 0.62639519294530277, r_hand: 0.3109047903267223, r_theta: .nan, r_regulariser: 2.358140160330374}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 63, fell: true, mean_speed: 0.078047889544765062, mean_speed_walking: 0.74331323375966718, travel: 1.3951124857380297, drift_final: 0.070985001362050146, drift_max: 0.070985001362050146, lateral_velocity_std: 0.10238955781736732, flight_fraction: 0.079365079365079361, return: 25.288466547210536, r_imitation: 0.71980783352288424, r_hand: 0.40140423090810373, r_theta: .nan, r_regulariser: 2.5432140484986805}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 104, fell: true, mean_speed: 0.1489937386902716, mean_speed_walking: 0.85957926167464394, travel: 2.6640173332164019, drift_final: 0.13237078687541728, drift_max: 0.13237078687541728, lateral_velocity_std: 0.13712067308630693, flight_fraction: 0.057692307692307696, return: 41.796454119310702, r_imitation: 0.70319777482206236, r_hand: 0.40188898191644906, r_theta: .nan, r_regulariser: 2.4951730256757592}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 89, fell: true, mean_speed: 0.10839801647267376, mean_speed_walking: 0.73077314475959843, travel: 1.9444630303317714, drift_final: 0.23828881291588375, drift_max: 0.23828881291588375, lateral_velocity_std: 0.12938328573256616, flight_fraction: 0.06741573033707865, return: 33.422481723681251, r_imitation: 0.68579080774983714, r_hand: 0.3755335025132725, r_theta: .nan, r_regulariser: 2.4794705284286254}

@@ -1,0 +1,32 @@
+policy: /work/main/results/studies/adaptation/random-hand-s3/policy_mlp.yaml
+env: /work/main/results/studies/adaptation/random-hand-s3/env.yaml
+terrain: random
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: a7c4cf7
+summary:
+  falls: 10
+  length: {mean: 86.200000000000003, ci95: 14.153525983301828, n: 10}
+  mean_speed: {mean: 0.12019994547100063, ci95: 0.015377391547567414, n: 10}
+  mean_speed_walking: {mean: 0.84842995116099507, ci95: 0.062394789225736422, n: 10}
+  travel: {mean: 2.1440285075307308, ci95: 0.27463300085493364, n: 10}
+  drift_final: {mean: 0.22662204086629184, ci95: 0.14707680190249292, n: 10}
+  drift_max: {mean: 0.24044033629219275, ci95: 0.136603487198832, n: 10}
+  lateral_velocity_std: {mean: 0.16942150036267856, ci95: 0.041948012745708696, n: 10}
+  flight_fraction: {mean: 0.042947618483456074, ci95: 0.021118195613809312, n: 10}
+  return: {mean: 34.412071480334383, ci95: 6.1732064620885474, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 95, fell: true, mean_speed: 0.14418311816310084, mean_speed_walking: 0.91063021997747884, travel: 2.573876847237528, drift_final: 0.072996391443351599, drift_max: 0.072996391443351599, lateral_velocity_std: 0.10794693638588908, flight_fraction: 0.021052631578947368, return: 38.800693164621904, r_imitation: 0.71637946497090033, r_hand: 0.40842834910128323, r_theta: .nan, r_regulariser: 2.4836536732010353}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 73, fell: true, mean_speed: 0.11994476753786863, mean_speed_walking: 0.98584740442083807, travel: 2.136972901497296, drift_final: 0.17215387649702987, drift_max: 0.17215387649702987, lateral_velocity_std: 0.10548513713137869, flight_fraction: 0.013698630136986301, return: 26.761848877945692, r_imitation: 0.67089490532492835, r_hand: 0.36660066956089987, r_theta: .nan, r_regulariser: 2.372580126038768}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 91, fell: true, mean_speed: 0.11893307412970767, mean_speed_walking: 0.78417411514092972, travel: 2.1223654428658887, drift_final: 0.19590044056053679, drift_max: 0.19590044056053679, lateral_velocity_std: 0.20114684563405952, flight_fraction: 0.02197802197802198, return: 36.240191106269336, r_imitation: 0.7141998829017504, r_hand: 0.39824385831065207, r_theta: .nan, r_regulariser: 2.5342292593867248}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 95, fell: true, mean_speed: 0.14399860030708297, mean_speed_walking: 0.90946484404473449, travel: 2.5644652832752608, drift_final: 0.0040860383557804573, drift_max: 0.062139488358694026, lateral_velocity_std: 0.12519329585926595, flight_fraction: 0.010526315789473684, return: 39.397194282267641, r_imitation: 0.71823944085664981, r_hand: 0.41470730823439622, r_theta: .nan, r_regulariser: 2.4808612007089472}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 59, fell: true, mean_speed: 0.088567265938602091, mean_speed_walking: 0.90068406039256366, travel: 1.5755587421500494, drift_final: 0.42979530357777712, drift_max: 0.42979530357777712, lateral_velocity_std: 0.21637127075988535, flight_fraction: 0.067796610169491525, return: 22.351223683967074, r_imitation: 0.65723741951659254, r_hand: 0.3788342997282555, r_theta: .nan, r_regulariser: 2.208510620592929}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 59, fell: true, mean_speed: 0.088630637132134288, mean_speed_walking: 0.90132851320814533, travel: 1.5764861391867284, drift_final: 0.43099720128512159, drift_max: 0.43099720128512159, lateral_velocity_std: 0.21717130629143136, flight_fraction: 0.050847457627118647, return: 22.350713764479465, r_imitation: 0.65731830807639624, r_hand: 0.3788256570250757, r_theta: .nan, r_regulariser: 2.2087927169210881}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 105, fell: true, mean_speed: 0.13208313013895057, mean_speed_walking: 0.7547607436511462, travel: 2.3565885685781356, drift_final: 0.1566714590992524, drift_max: 0.1566714590992524, lateral_velocity_std: 0.14817663021083566, flight_fraction: 0.038095238095238099, return: 40.482455752033566, r_imitation: 0.70246548030147238, r_hand: 0.38554719763841494, r_theta: .nan, r_regulariser: 2.5041605442109969}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 79, fell: true, mean_speed: 0.10307561496808618, mean_speed_walking: 0.78285277190951519, travel: 1.8481493324523195, drift_final: 0.158203425097939, drift_max: 0.158203425097939, lateral_velocity_std: 0.12877641203992968, flight_fraction: 0.10126582278481013, return: 32.803070377860408, r_imitation: 0.71965499101772901, r_hand: 0.4152287389602583, r_theta: .nan, r_regulariser: 2.5257317758150073}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 122, fell: true, mean_speed: 0.14429803295574725, mean_speed_walking: 0.70966245715941279, travel: 2.5747695710226641, drift_final: 0.63284565414210392, drift_max: 0.63284565414210392, lateral_velocity_std: 0.28526117163718745, flight_fraction: 0.032786885245901641, return: 49.684829291340392, r_imitation: 0.66274161644902629, r_hand: 0.40725269910934747, r_theta: .nan, r_regulariser: 2.4219468025824327}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 84, fell: true, mean_speed: 0.118285213438726, mean_speed_walking: 0.84489438170518572, travel: 2.1110522470414366, drift_final: 0.012570618604025408, drift_max: 0.092700122860120915, lateral_velocity_std: 0.15868599767692285, flight_fraction: 0.071428571428571425, return: 35.248494502558366, r_imitation: 0.70917472300602902, r_hand: 0.41962493455426625, r_theta: .nan, r_regulariser: 2.4707097832595379}
