@@ -245,6 +245,25 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
   else
     std::cout << "  PyTorch reference skipped: " << ref.why() << "\n";
 
+  // the reference's per-update times into `into` (nothing once it has stopped)
+  auto referenceTimes = [&](int batch, int threads, int n, int w, const std::string& kind, std::vector<double>& into) {
+    if (!have_ref) return;
+    const std::vector<double> t = ref.measure(batch, threads, n, w, kind);
+    if (t.empty()) {
+      std::cout << "  PyTorch reference stopped: " << ref.why() << "\n";
+      have_ref = false;
+    }
+    into.insert(into.end(), t.begin(), t.end());
+  };
+  // both sides of one configuration in one round, which one first alternating round by round; a
+  // pause between the sides lets the other process's idle OpenMP threads stop spinning
+  auto bothSides = [](std::size_t round_and_cell, const std::function<void()>& cpp, const std::function<void()>& py) {
+    const bool cpp_first = round_and_cell % 2 == 0;
+    (cpp_first ? cpp : py)();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    (cpp_first ? py : cpp)();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  };
   rl::ReplayBuffer buffer(20000, obs, act);
   fillRandom(buffer, 20000, obs, act);
   // per batch: the fused update (the default) and the autograd one (the update before issue 16)
@@ -287,21 +306,7 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
           c.plain.push_back(seconds(t0) * 1e3);
         }
       };
-      const std::function<void()> py = [&] {
-        if (!have_ref) return;
-        const std::vector<double> t = ref.measure(c.batch, c.threads, per_round, w);
-        if (t.empty()) {
-          std::cout << "  PyTorch reference stopped: " << ref.why() << "\n";
-          have_ref = false;
-        }
-        c.py.insert(c.py.end(), t.begin(), t.end());
-      };
-      // a pause between the sides lets the other process's idle OpenMP threads stop spinning
-      const bool cpp_first = (r + k) % 2 == 0;
-      (cpp_first ? cpp : py)();
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      (cpp_first ? py : cpp)();
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      bothSides(r + k, cpp, [&] { referenceTimes(c.batch, c.threads, per_round, w, "sac", c.py); });
     }
   }
 
@@ -377,20 +382,8 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
           c.plain.push_back(seconds(t0) * 1e3);
         }
       };
-      const std::function<void()> py = [&] {
-        if (!have_ref) return;
-        const std::vector<double> t = ref.measure(512, c.threads, per_round, w, "ipmd" + std::to_string(c.every));
-        if (t.empty()) {
-          std::cout << "  PyTorch reference stopped: " << ref.why() << "\n";
-          have_ref = false;
-        }
-        c.py.insert(c.py.end(), t.begin(), t.end());
-      };
-      const bool cpp_first = (r + k) % 2 == 0;
-      (cpp_first ? cpp : py)();
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      (cpp_first ? py : cpp)();
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      bothSides(r + k, cpp,
+                [&] { referenceTimes(512, c.threads, per_round, w, "ipmd" + std::to_string(c.every), c.py); });
     }
   }
   std::cout << "  IPMD update, batch 512 (the reference's Ipmd: the same hooks in PyTorch)\n"

@@ -20,6 +20,11 @@ using namespace cassie_irl;
 
 namespace {
 
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 struct Recorded {
   std::vector<std::vector<double>> obs, actions;
 };
@@ -150,11 +155,7 @@ TEST(Demonstrations, GarbledAndTruncatedBagsAreRefusedWithTheBagAndTheFix) {
     rosbag::Bag bag(good, rosbag::bagmode::Write);
     recordEpisode(6, 0, bag);
   }
-  std::string bytes;
-  {
-    std::ifstream in(good, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  const std::string bytes = fileBytes(good);
   ASSERT_GT(bytes.size(), 4096u);
   const std::string path = "/tmp/cassie_irl_test_garbled.bag";
   // a few garbled bytes anywhere after the bag's header: either the damage is harmless, or the
@@ -215,18 +216,27 @@ std::vector<std::uint8_t> serialized(const M& m) {
   ::ros::serialization::serialize(out, m);
   return bytes;
 }
+
+// the imitation MDP's reset state as sim_bridge publishes it
+CassieState resetStateMsg(const graph::StateMeta& meta) {
+  env::ImitationEnv e(env::loadImitationEnvConfig("config/imitation.yaml"));
+  std::vector<double> obs(env::kObsDim);
+  e.reset(obs.data());
+  CassieState state;
+  graph::createStateMsg(e.sim().sensors(), meta, state);
+  return state;
+}
+
+// where joint_position's element count sits in a serialized CassieState: after the header
+// (seq, stamp, frame id) and the 24 bytes of episode, step and time
+std::size_t jointPositionCountOffset(const CassieState& state) { return 12 + 4 + state.header.frame_id.size() + 24; }
 }  // namespace
 
 TEST(Demonstrations, WireLayoutWalkConsumesExactlyARealMessage) {
   // a state as sim_bridge publishes it (every array at its size, a done message) and a PD target
-  env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
-  env::ImitationEnv e(c);
-  std::vector<double> obs(env::kObsDim);
-  e.reset(obs.data());
-  CassieState state;
   graph::StateMeta meta;
   meta.episode = 3, meta.step = 7;
-  graph::createStateMsg(e.sim().sensors(), meta, state);
+  CassieState state = resetStateMsg(meta);
   state.header.frame_id = "world";
   state.done_message = "pelvis below 0.4 m";
   PDTarget target;
@@ -244,9 +254,8 @@ TEST(Demonstrations, WireLayoutWalkConsumesExactlyARealMessage) {
   EXPECT_NE(graph::cassieStateWireProblem(t.data(), t.size()), "");
   // a joint_position count garbled to a billion names the field and the bytes it lacks
   std::vector<std::uint8_t> garbled = s;
-  const std::size_t prefix = 12 + 4 + state.header.frame_id.size() + 24;
   const std::uint32_t billion = 1000000000u;
-  std::memcpy(garbled.data() + prefix, &billion, 4);
+  std::memcpy(garbled.data() + jointPositionCountOffset(state), &billion, 4);
   const std::string why = graph::cassieStateWireProblem(garbled.data(), garbled.size());
   EXPECT_NE(why.find("joint_position"), std::string::npos) << why;
   EXPECT_NE(why.find("1000000000 elements"), std::string::npos) << why;
@@ -257,30 +266,20 @@ TEST(Demonstrations, AGarbledArrayLengthIsRefusedWithoutAllocatingIt) {
   // scripts/fuzz.sh run): a CassieState in a bag whose array length prefix is garbled made roscpp
   // resize the array to the stated length (8.5 GB) before it checked the bytes were there. The
   // same damage to a real recording: joint_position's count set to 1e9 in the bag's bytes.
-  env::ImitationEnvConfig c = env::loadImitationEnvConfig("config/imitation.yaml");
-  env::ImitationEnv e(c);
-  std::vector<double> obs(env::kObsDim);
-  e.reset(obs.data());
-  CassieState state;
   graph::StateMeta meta;
   meta.stamp = ::ros::Time(1.0);
-  graph::createStateMsg(e.sim().sensors(), meta, state);
+  const CassieState state = resetStateMsg(meta);
   const std::string good = "/tmp/cassie_irl_test_length_src.bag";
   {
     rosbag::Bag bag(good, rosbag::bagmode::Write);
     bag.write("/cassie/state", meta.stamp, state);
   }
-  std::string bytes;
-  {
-    std::ifstream in(good, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  // the message's own bytes in the bag; its joint_position count follows the header and the 24
-  // bytes of episode, step and time
+  const std::string bytes = fileBytes(good);
+  // the message's own bytes in the bag, and its joint_position count in them
   const std::vector<std::uint8_t> message = serialized(state);
   const std::size_t at = bytes.find(std::string(message.begin(), message.end()));
   ASSERT_NE(at, std::string::npos);
-  const std::size_t count_at = at + 12 + 4 + state.header.frame_id.size() + 24;
+  const std::size_t count_at = at + jointPositionCountOffset(state);
   std::uint32_t count = 0;
   std::memcpy(&count, &bytes[count_at], 4);
   ASSERT_EQ(count, state.joint_position.size());
