@@ -2,7 +2,7 @@
 # how it was made and how it scores. The shipped expert (expert_mlp.yaml) is the nominal one.
 artefact: config/policies/expert_dr_mlp.yaml   # cassie_irl_mlp_v1, deterministic tanh(mean) of the SAC policy, 69 -> 256 -> 256 -> 10
 task: stage-1 imitation MDP (env/imitation.h), reward r_I, reference config/gait/walk.traj, every episode drawn from config/imitation_randomised.yaml's randomisation ranges (20 parameters - masses, payload, friction, motor strength, 1-12 ms motor and 0-12 ms observation delay, gains, springs, sensor noise and bias, pushes up to 4 N s)
-config: config/sac_imitation.yaml              # SAC 256x256, batch 512, Adam 3e-4, gamma 0.99, replay 1e6, 4 envs, UTD 0.25, concurrent (the nominal expert's settings)
+config: config/sac_imitation.yaml              # SAC 256x256, batch 512, Adam 3e-4, gamma 0.99, replay 1e6, 4 envs, UTD 0.25, concurrent (the nominal expert's settings) (the file's batch is 256 since issue 16; studies/batch_size/sac_imitation_b512.yaml is the config at 512)
 env_config: config/imitation_randomised.yaml
 command: ./catkin_ws/devel/lib/cassie_irl/train_sac config/sac_imitation.yaml --env-config config/imitation_randomised.yaml --steps 400000 --out results/expert_dr
 commit: 721bdff    # the binary was built from the working tree of this commit (the perturbation and randomisation code) minutes before it was committed
