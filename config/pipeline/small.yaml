@@ -21,7 +21,8 @@ gait:
 
 expert:
   config: config/sac_imitation.yaml
-  samples: 200000                     # per seed; the shipped expert met the bar at 200k
+  samples: 250000                     # per seed; the shipped expert met the bar at 200k (batch 512),
+                                      # the batch-256 config at 220k (studies/batch_size/)
   learner: {}                         # the config's: checkpoints every 50k, evaluations every 20k
 
 expert_eval:
