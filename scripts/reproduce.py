@@ -148,6 +148,25 @@ def sha256_text(text):
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+def child_setup(cpus=None):
+    """the preexec of a child: it dies with the pipeline, and runs on its share of the CPUs (--jobs)"""
+    def setup():
+        set_pdeathsig()
+        if cpus:
+            with contextlib.suppress(OSError):
+                os.sched_setaffinity(0, cpus)
+    return setup
+
+
+def cpu_groups(n):
+    """the CPUs this process may use, dealt into n groups (one per parallel job); None each when there
+    are fewer CPUs than jobs (then the kernel shares them out)"""
+    cpus = sorted(os.sched_getaffinity(0))
+    if n > len(cpus):
+        return [None] * n
+    return [cpus[i::n] for i in range(n)]
+
+
 def set_pdeathsig():
     """children die with the pipeline: a trainer checkpoints on SIGTERM, roslaunch shuts its nodes down"""
     try:
@@ -349,6 +368,7 @@ class Ctx:
         self.started = now_iso()
         self.t0 = time.time()
         self.current = None       # the running child process
+        self.children = set()     # the trainers running side by side (--jobs N)
         self.interrupted = False
         self._bin_hash = {}
         self.bin_info = {}        # tool -> sha256 of the executable, of each project library, combined
@@ -1086,7 +1106,7 @@ class Runner:
         self.c = c
 
     # one child process, its output appended to the stage log; polls for progress and interrupts
-    def spawn(self, stage, argv, log, env=None, what=None):
+    def spawn(self, stage, argv, log, env=None, what=None, cpus=None):
         tool = os.path.basename(argv[0]) if not argv[0].endswith("python3") else os.path.basename(argv[1])
         for attempt in range(6):
             try:
@@ -1094,7 +1114,7 @@ class Runner:
                     lf.write("\n$ %s\n# %s\n" % (" ".join(shlex.quote(a) for a in argv), now_iso()))
                     lf.flush()
                     proc = subprocess.Popen(argv, stdout=lf, stderr=subprocess.STDOUT, cwd=ROOT, env=env,
-                                            preexec_fn=set_pdeathsig)
+                                            preexec_fn=child_setup(cpus))
                 return proc
             except OSError as e:
                 # a binary being rebuilt: missing, busy or half-written for a few seconds
@@ -1142,31 +1162,28 @@ class Runner:
             rc = self.wait(stage, proc, tick)
             if rc in job.ok_rc:
                 return rc
-            early = time.time() - t < 5
-            loader = rc == 127 and re.search(r"undefined symbol|error while loading shared libraries|not found",
-                                             read_from(log, offset))
-            if early and crashes < 8 and (loader or (rc < 0 and -rc in (signal.SIGBUS, signal.SIGSEGV, signal.SIGILL))):
+            why = rebuild_crash(time.time() - t, rc, log, offset)
+            if why and crashes < 8:
                 # a binary or its library replaced under it by a rebuild: try again once it settled
                 crashes += 1
-                say("%s: %s failed at start (%s); retrying in 15 s (a rebuild in progress?)"
-                    % (stage, job.tool, "the loader: %s" % loader.group(0) if loader else "signal %d" % -rc))
+                say("%s: %s failed at start (%s); retrying in 15 s (a rebuild in progress?)" % (stage, job.tool, why))
                 time.sleep(15)
                 continue
             raise PipelineError(stage, "%s exited with status %s" % (job.tool, rc if rc >= 0 else "signal %d" % -rc),
                                 command=job.argv, log=log, hint=hint_for(job.tool, rc, log))
 
-    def run_train(self, stage, job, log, tick):
-        prov = os.path.join(job.out_dir, "provenance.yaml")
+    @staticmethod
+    def train_finished(job):
+        try:
+            return int(eval_of(os.path.join(job.out_dir, "provenance.yaml")).get("samples", 0)) >= job.steps and \
+                os.path.exists(os.path.join(job.out_dir, "policy_mlp.yaml"))
+        except (ValueError, TypeError, PipelineError):
+            return False
 
-        def finished():
-            try:
-                return int(eval_of(prov).get("samples", 0)) >= job.steps and \
-                    os.path.exists(os.path.join(job.out_dir, "policy_mlp.yaml"))
-            except (ValueError, TypeError, PipelineError):
-                return False
-
-        if finished():  # it ended before this stage's record could say so
-            return 0
+    def train_prepare(self, stage, job):
+        """True when the job's run is already finished; otherwise readies its folder (resume or afresh)"""
+        if self.train_finished(job):  # it ended before this stage's record could say so
+            return True
         if os.path.isdir(job.out_dir) and os.path.exists(os.path.join(job.out_dir, "metrics.csv")) \
                 and not has_checkpoint(job.out_dir):
             dst = move_aside(job.out_dir)
@@ -1174,15 +1191,103 @@ class Runner:
                 % (stage, rel(job.out_dir), rel(dst)))
         elif has_checkpoint(job.out_dir):
             say("%s: %s: resuming from its checkpoint" % (stage, rel(job.out_dir)))
-        self.run_cmd(stage, job, log, tick)
-        if not finished():
+        return False
+
+    def train_check(self, stage, job, log):
+        if not self.train_finished(job):
             if self.c.interrupted:
                 raise Interrupted()
-            got = eval_of(prov).get("samples")
+            got = eval_of(os.path.join(job.out_dir, "provenance.yaml")).get("samples")
             raise PipelineError(stage, "%s exited 0 at %s of %d samples (stopped by a signal?)"
                                 % (job.tool, got, job.steps), command=job.argv, log=log,
                                 hint="run the same command again: it resumes from the checkpoint")
+
+    def run_train(self, stage, job, log, tick):
+        if self.train_prepare(stage, job):
+            return 0
+        self.run_cmd(stage, job, log, tick)
+        self.train_check(stage, job, log)
         return 0
+
+    def run_trains(self, stage, jobs, log, tick, live, on_done):
+        """the trainers of one stage side by side, --jobs at a time, each pinned to its share of the
+        CPUs and writing its own log (OUT/<stage>/log.<job>.txt); live maps a running job to its log
+        for the progress lines. A failure stops the others with a checkpoint before it is raised."""
+        groups = cpu_groups(self.c.args.jobs)
+        free = list(range(len(groups)))
+        pending = list(jobs)
+        running = {}  # job id -> (job, process, its log, group, start time, crashes)
+
+        def stop_all(sig):
+            procs = [r[1] for r in running.values()]
+            for proc in procs:
+                with contextlib.suppress(ProcessLookupError):
+                    if proc.poll() is None:
+                        proc.send_signal(sig)
+            deadline = time.time() + 120
+            for proc in procs:
+                try:
+                    proc.wait(timeout=max(1.0, deadline - time.time()))
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait()
+            self.c.children.clear()
+
+        def start(job, g, crashes=0):
+            jlog = self.c.sdir(stage, "log.%s.txt" % job.id)
+            with open(log, "a") as lf:
+                lf.write("\n# %s: %s on CPU %s, its output in %s\n" % (
+                    now_iso(), job.id, ",".join(map(str, groups[g])) if groups[g] else "any", rel(jlog)))
+            offset = os.path.getsize(jlog) if os.path.exists(jlog) else 0
+            proc = self.spawn(stage, job.argv, jlog, cpus=groups[g])
+            self.c.children.add(proc)
+            running[job.id] = (job, proc, jlog, g, time.time(), crashes, offset)
+            live[job.id] = (jlog, offset)
+
+        try:
+            while pending or running:
+                while pending and free:
+                    job = pending.pop(0)
+                    if self.train_prepare(stage, job):
+                        on_done(job)
+                        continue
+                    start(job, free.pop(0))
+                if not running:
+                    continue
+                time.sleep(1.0)
+                if self.c.interrupted:
+                    raise KeyboardInterrupt
+                for jid in list(running):
+                    job, proc, jlog, g, t, crashes, offset = running[jid]
+                    rc = proc.poll()
+                    if rc is None:
+                        continue
+                    self.c.children.discard(proc)
+                    del running[jid]
+                    live.pop(jid, None)
+                    if rc not in job.ok_rc:
+                        why = rebuild_crash(time.time() - t, rc, jlog, offset)
+                        if why and crashes < 8:
+                            say("%s: %s failed at start (%s); retrying in 15 s (a rebuild in progress?)"
+                                % (stage, job.tool, why))
+                            time.sleep(15)
+                            start(job, g, crashes + 1)
+                            continue
+                        raise PipelineError(stage, "%s (%s) exited with status %s" % (
+                            job.tool, job.id, rc if rc >= 0 else "signal %d" % -rc), command=job.argv, log=jlog,
+                            hint=hint_for(job.tool, rc, jlog))
+                    self.train_check(stage, job, jlog)
+                    free.append(g)
+                    on_done(job)
+                tick()
+        except KeyboardInterrupt:
+            self.c.interrupted = True
+            say("%s: interrupted; waiting for %d trainer(s) to stop (each writes a checkpoint)" % (stage, len(running)))
+            stop_all(signal.SIGINT)
+            raise Interrupted()
+        except (Interrupted, PipelineError):
+            stop_all(signal.SIGINT)  # the others write their checkpoints; nothing is lost
+            raise
 
     def run_launch(self, stage, job, log, tick):
         L = job.launch
@@ -1308,60 +1413,76 @@ class Runner:
         state_box = {"last": time.time(), "first": None}
         done_samples = sum(j.steps for j in pl.jobs if j.id in jobs_done)
 
+        live = {}  # the running trainers: job id -> (log, offset of this sitting's output)
+
+        def finish(job):
+            nonlocal done_samples
+            if job.kind == "train":
+                done_samples += job.steps
+            jobs_done.append(job.id)
+            record["jobs_done"] = jobs_done
+            record["wall_seconds"] = round(wall_before + time.time() - t_stage, 3)
+            write_record(c, stage, record)
+
+        def tick(job, what=None):
+            now = time.time()
+            total_done = None
+            if job.kind == "train":
+                total_done = done_samples + sum((progress_of(lg, off) or (0, 0))[0] for lg, off in live.values())
+            elif job.progress_glob:
+                total_done = sum((progress_of(p) or (0, 0))[0] for p in glob.glob(job.progress_glob))
+            if total_done is not None:
+                if state_box["first"] is None or total_done < state_box["first"][1]:
+                    state_box["first"] = (now, total_done)
+                t1, s1 = state_box["first"]
+                if now - t1 > 5 and total_done > s1:
+                    c.rates[pl.rate_kind] = (total_done - s1) / (now - t1)
+            if now - state_box["last"] < every:
+                return
+            state_box["last"] = now
+            elapsed = wall_before + now - t_stage
+            line = "%s: %s, elapsed %s" % (stage, what or job.id, fmt_s(elapsed))
+            if total_done is not None and pl.samples_total:
+                rate = c.rates.get(pl.rate_kind)
+                eta = (pl.samples_total - total_done) / rate + 10 * (len(pl.jobs) - len(jobs_done)) if rate \
+                    else est and max(0.0, est - elapsed)
+                line += ", %d/%d samples at %s samples/s, ETA %s" % (
+                    total_done, pl.samples_total, "%.0f" % rate if rate else "?", fmt_s(eta))
+            elif est:
+                line += ", ETA ~%s" % fmt_s(max(0.0, est - elapsed))
+            say(line)
+
+        parallel = [j for j in pl.jobs if j.kind == "train" and j.id not in jobs_done] if c.args.jobs > 1 else []
+        if len(parallel) > 1:
+            record["parallel_jobs"] = c.args.jobs
+            say("%s: %d trainers, %d at a time, each on its own CPU share" % (stage, len(parallel), c.args.jobs))
+        else:
+            parallel = []
         for job in pl.jobs:
             if job.id in jobs_done:
                 continue
-            offset = os.path.getsize(log) if os.path.exists(log) else 0
-
-            def tick(job=job, offset=offset):
-                now = time.time()
-                total_done = None
-                if job.kind == "train":
-                    prog = progress_of(log, offset)
-                    total_done = done_samples + (prog[0] if prog else 0)
-                elif job.progress_glob:
-                    total_done = sum((progress_of(p) or (0, 0))[0] for p in glob.glob(job.progress_glob))
-                if total_done is not None:
-                    if state_box["first"] is None or total_done < state_box["first"][1]:
-                        state_box["first"] = (now, total_done)
-                    t1, s1 = state_box["first"]
-                    if now - t1 > 5 and total_done > s1:
-                        c.rates[pl.rate_kind] = (total_done - s1) / (now - t1)
-                if now - state_box["last"] < every:
-                    return
-                state_box["last"] = now
-                elapsed = wall_before + now - t_stage
-                line = "%s: %s, elapsed %s" % (stage, job.id, fmt_s(elapsed))
-                if total_done is not None and pl.samples_total:
-                    rate = c.rates.get(pl.rate_kind)
-                    eta = (pl.samples_total - total_done) / rate + 10 * (len(pl.jobs) - len(jobs_done)) if rate \
-                        else est and max(0.0, est - elapsed)
-                    line += ", %d/%d samples at %s samples/s, ETA %s" % (
-                        total_done, pl.samples_total, "%.0f" % rate if rate else "?", fmt_s(eta))
-                elif est:
-                    line += ", ETA ~%s" % fmt_s(max(0.0, est - elapsed))
-                say(line)
-
+            if job in parallel:
+                self.run_trains(stage, parallel, log, lambda: tick(parallel[0], "%d trainer(s) running" % len(live)), live, finish)
+                continue
+            live.clear()
+            live[job.id] = (log, os.path.getsize(log) if os.path.exists(log) else 0)
+            step = lambda job=job: tick(job)  # noqa: E731
             if job.kind == "train":
-                self.run_train(stage, job, log, tick)
-                done_samples += job.steps
+                self.run_train(stage, job, log, step)
             elif job.kind == "cmd":
-                rc = self.run_cmd(stage, job, log, tick)
+                rc = self.run_cmd(stage, job, log, step)
                 if rc != 0:
                     record.setdefault("exit_status", {})[job.id] = rc
                     say("%s: %s exited with status %d (recorded: %s)" % (stage, job.id, rc, hint_for(job.tool, rc, log)))
             elif job.kind == "launch":
-                self.run_launch(stage, job, log, tick)
+                self.run_launch(stage, job, log, step)
             elif job.kind == "py":
                 try:
                     job.func()
                 except (KeyError, ValueError, OSError, ZeroDivisionError, TypeError) as e:
                     raise PipelineError(stage, "computing %s failed: %s: %s" % (job.id, type(e).__name__, e), log=log,
                                         hint="check the evaluation files this stage reads")
-            jobs_done.append(job.id)
-            record["jobs_done"] = jobs_done
-            record["wall_seconds"] = round(wall_before + time.time() - t_stage, 3)
-            write_record(c, stage, record)
+            finish(job)
         missing = [p for p in pl.outputs.values() if not os.path.exists(p)]
         if missing:
             raise PipelineError(stage, "the stage finished without writing %s" % rel(missing[0]), log=log,
@@ -1415,6 +1536,20 @@ def estimate_unplanned(c, st):
     if prev:
         return prev[0]
     return 30.0 if st != "report" else 10.0
+
+
+def rebuild_crash(ran_s, rc, log, offset):
+    """why a child that failed within 5 s looks like a binary replaced under it by a rebuild (the
+    loader cannot resolve it, or it crashed on a half-written file), else None"""
+    if ran_s >= 5:
+        return None
+    loader = rc == 127 and re.search(r"undefined symbol|error while loading shared libraries|not found",
+                                     read_from(log, offset))
+    if loader:
+        return "the loader: %s" % loader.group(0)
+    if rc < 0 and -rc in (signal.SIGBUS, signal.SIGSEGV, signal.SIGILL):
+        return "signal %d" % -rc
+    return None
 
 
 def read_from(path, offset):
@@ -1521,6 +1656,9 @@ def main():
     ap.add_argument("--seeds", help="comma-separated seeds, replacing the preset's (e.g. 0,1,2)")
     ap.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
                     help="override one preset value, e.g. --set analysis.epochs=50 --set expert.samples=1e5")
+    ap.add_argument("--jobs", type=int, default=1, metavar="N",
+                    help="run N trainers of a stage side by side (the seeds of expert and ipmd), each pinned to "
+                         "its share of the CPUs; on a 2-core machine --jobs 2 trains faster in all (README)")
     ap.add_argument("--list", action="store_true", help="print each stage's state (done/partial/stale/missing), run nothing")
     ap.add_argument("--only", choices=STAGES, help="run only this stage (the earlier ones must be done)")
     ap.add_argument("--from", dest="from_", choices=STAGES, help="run from this stage on (the earlier ones must be done)")
@@ -1533,6 +1671,10 @@ def main():
     ap.add_argument("--progress-every", type=float, default=30.0, help="seconds between progress lines (default 30)")
     a = ap.parse_args()
 
+    if a.jobs < 1:
+        sys.stderr.write("%s error: --jobs %d: give 1 or more trainers at a time (2 on a 2-core machine)\n"
+                         % (TAG, a.jobs))
+        return 1
     try:
         seeds = [int(s) for s in a.seeds.split(",")] if a.seeds else None
     except ValueError:
@@ -1568,9 +1710,10 @@ def main():
 
     def on_term(signum, frame):
         c.interrupted = True
-        if c.current is not None and c.current.poll() is None:
-            with contextlib.suppress(ProcessLookupError):
-                c.current.send_signal(signal.SIGTERM)
+        for proc in [c.current] + list(c.children):
+            if proc is not None and proc.poll() is None:
+                with contextlib.suppress(ProcessLookupError):
+                    proc.send_signal(signal.SIGTERM)
 
     signal.signal(signal.SIGTERM, on_term)
     signal.signal(signal.SIGHUP, on_term)

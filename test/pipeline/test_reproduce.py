@@ -10,7 +10,9 @@
      status 1, a message naming the stage, the command and the log, and leaves the earlier
      stages' outputs intact;
   5. the pipeline SIGKILLed (its whole process group) in the middle of the expert stage, after the
-     first checkpoint, resumes the trainer from that checkpoint when started again and completes.
+     first checkpoint, resumes the trainer from that checkpoint when started again and completes;
+  6. --jobs 2 trains two seeds at once, each pinned to its own CPU; Ctrl-C stops both with a
+     checkpoint (exit status 130) and the next run resumes them and completes the stage.
 
   /usr/bin/python3 test/pipeline/test_reproduce.py [--keep] [--bin DIR]
 
@@ -262,6 +264,48 @@ def main():
         with open(os.path.join(run_dir, "metrics.csv")) as f:
             steps = [int(line.split(",")[0]) for line in list(f)[1:] if line.strip()]
         check(steps == sorted(set(steps)), "metrics.csv holds every step once")
+
+        # 6 ------------------------------------------------------------------------------------
+        print("6. --jobs 2: the expert seeds side by side, Ctrl-C, then resume", flush=True)
+        out3 = os.path.join(tmp, "out_jobs")
+        log7 = open(os.path.join(tmp, "run7.txt"), "w")
+        p = subprocess.Popen([sys.executable, SCRIPT, "--preset", "smoke", "--out", out3, "--to", "expert", "--jobs",
+                              "2"] + extra, stdout=log7, stderr=subprocess.STDOUT, cwd=ROOT, start_new_session=True)
+        both = False
+        deadline = time.time() + 300
+        while time.time() < deadline and p.poll() is None:
+            runs = set(os.path.basename(os.path.dirname(os.path.dirname(os.path.dirname(g)))) for g in glob.glob(
+                os.path.join(out3, "expert", "s*", "checkpoints", "*", "MANIFEST.yaml")))
+            if len(runs) >= 2:
+                both = True
+                break
+            time.sleep(0.2)
+        check(both, "two seeds' trainers wrote checkpoints at the same time")
+        p.send_signal(signal.SIGINT)
+        try:
+            rc = p.wait(timeout=180)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            rc = p.wait()
+        log7.close()
+        check(rc == 130, "Ctrl-C: exit status 130 (got %s)" % rc)
+        check(not group_members(p.pid), "no trainer left running after Ctrl-C")
+        with open(os.path.join(out3, "expert", "log.txt")) as f:
+            cpus = re.findall(r"train_s\d+ on CPU (\S+),", f.read())
+        if (os.cpu_count() or 1) >= 2:
+            check(len(cpus) >= 2 and cpus[0] != cpus[1], "the two trainers ran pinned to different CPUs (%s)" % cpus)
+        rc, text, secs = run(["--preset", "smoke", "--out", out3, "--to", "expert", "--jobs", "2"] + extra,
+                             os.path.join(tmp, "run8.txt"))
+        print("   resumed run: %.0f s" % secs)
+        check(rc == 0, "the resumed --jobs 2 run exits 0 (got %s)" % rc)
+        rec = load(os.path.join(out3, "expert", "STAGE.yaml"))
+        check(rec["status"] == "done" and rec.get("parallel_jobs") == 2, "the record: done, parallel_jobs 2")
+        seeds = load(os.path.join(ROOT, "config/pipeline/smoke.yaml"))["seeds"]
+        provs = [load(os.path.join(out3, "expert", "s%d" % sd, "provenance.yaml")) for sd in seeds]
+        check(all(int(pv.get("samples", 0)) >= 2000 for pv in provs), "every seed's trainer finished its samples")
+        check(sum(bool(pv.get("resumed")) for pv in provs) >= 2, "the interrupted seeds resumed from checkpoints")
+        check(all(os.path.exists(os.path.join(out3, "expert", "log.train_s%d.txt" % sd)) for sd in seeds),
+              "each trainer wrote its own log")
     finally:
         print("test_reproduce: %.0f s in all" % (time.time() - t_all))
         if a.keep or failures:
