@@ -185,6 +185,7 @@ add_library(cassie_irl_ros
   src/ros/wire_layout.cpp
   src/ros/reward_node.cpp
   src/ros/graph_source.cpp
+  src/ros/groups_source.cpp
   src/ros/step_pairer.cpp
   src/ros/trainer_node.cpp
 )
@@ -383,3 +384,4 @@ include(cmake/structure.cmake)
 
 include(cmake/step_pairing.cmake)
 include(cmake/node_restart.cmake)
+include(cmake/actor_groups.cmake)

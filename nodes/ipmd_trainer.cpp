@@ -11,14 +11,15 @@
 // reward_topic (/ipmd/reward_weights), policy_topic (/ipmd/policy_weights), and the reader's
 // trajectory / start_phase (the reference the expert tracked; action_scale from the env config),
 // source: inprocess (default, the fast path) | graph (the agent acts through a lockstep
-// sim_bridge at bridge_ns, graph::GraphSource; launch it as launch/sac_trainer.launch does).
+// sim_bridge at bridge_ns, graph::GraphSource; launch it as launch/sac_trainer.launch does; or
+// through actor groups on any hosts: groups, discover_wait, min_groups, drop_after, as
+// sac_trainer, graph::makeGraphSource).
 #include <memory>
 
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/imitation_irl.h"
 #include "cassie_irl/ros/demonstrations.h"
-#include "cassie_irl/ros/graph_source.h"
 #include "cassie_irl/ros/trainer_node.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -42,9 +43,7 @@ int main(int argc, char** argv) {
     reader.trajectory = files.trajectory;
     reader.start_phase = files.start_phase;
     p.read("source", source_kind);
-    p.read("bridge_ns", gc.ns);
     p.require(source_kind == "inprocess" || source_kind == "graph", "source", "inprocess or graph");
-    ROS_INFO_STREAM("ipmd_trainer parameters:\n" << p.log());
     p.require(!bag.empty(), "demonstrations",
               "a bag of expert episodes (record one with launch/demonstrations.launch)");
 
@@ -65,12 +64,13 @@ int main(int argc, char** argv) {
       reward_pub.publish(k.version, static_cast<std::uint64_t>(k.steps), k.reward_file);
       policy_pub.publish(k.version, static_cast<std::uint64_t>(k.steps), k.policy_file);
     };
-    std::unique_ptr<graph::GraphSource> graph_source;
+    std::unique_ptr<rl::SampleSource> graph_source;
     if (source_kind == "graph") {
       gc.env_config = c.env_config;
       gc.start_phase = reader.start_phase;
-      graph_source = std::make_unique<graph::GraphSource>(nh, gc);
+      graph_source = graph::makeGraphSource(nh, p, gc, "ipmd_trainer");
     }
+    ROS_INFO_STREAM("ipmd_trainer parameters:\n" << p.log());
     const rl::ImitationIrlResult r =
         rl::trainImitationIrl(c, demos, commandLine(argc, argv), publish, graph_source.get());
     ROS_INFO_STREAM("ipmd_trainer: done, " << r.train.steps << " samples; IRL agent on the true r_I: return "

@@ -8,9 +8,10 @@
 // Parameters: config (config/sac_imitation.yaml), out_dir / steps (override the learner's),
 // resume (true; a folder holding a run is resumed, never overwritten), restart (false; true
 // removes the run first), bridge_ns (/cassie), start_phase (the bridge's episode/reference_phase),
-// policy_topic (/sac/policy_weights). The bridge needs episode/reference_trajectory set to the
-// env config's trajectory, episode/max_steps to its episode_steps and episode/fall_height to its
-// min_height (launch/sac_trainer.launch sets them).
+// policy_topic (/sac/policy_weights); groups, discover_wait, min_groups, drop_after: actor groups
+// on any hosts instead of the one bridge (graph::makeGraphSource, launch/actor_groups.launch). The bridge needs
+// episode/reference_trajectory set to the env config's trajectory, episode/max_steps to its episode_steps and
+// episode/fall_height to its min_height (launch/sac_trainer.launch sets them).
 #include <malloc.h>
 #include <yaml-cpp/yaml.h>
 
@@ -18,7 +19,6 @@
 
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
-#include "cassie_irl/ros/graph_source.h"
 #include "cassie_irl/ros/trainer_node.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -34,10 +34,8 @@ int main(int argc, char** argv) {
     std::string policy_topic = "/sac/policy_weights";
     graph::GraphSourceConfig gc;
     graph::readTrainerParams(p, tp);
-    p.read("bridge_ns", gc.ns);
     p.read("start_phase", gc.start_phase);
     p.read("policy_topic", policy_topic);
-    ROS_INFO_STREAM("sac_trainer parameters:\n" << p.log());
     const std::string config_path = sim::resolvePath(tp.config);
     rl::LearnerConfig lc = rl::loadLearnerConfig(config_path);
     const rl::SacConfig sc = rl::loadSacConfig(config_path);
@@ -47,7 +45,9 @@ int main(int argc, char** argv) {
 
     ros::AsyncSpinner spinner(2);
     spinner.start();
-    graph::GraphSource source(nh, gc);
+    const std::unique_ptr<rl::SampleSource> source_ptr = graph::makeGraphSource(nh, p, gc, "sac_trainer");
+    ROS_INFO_STREAM("sac_trainer parameters:\n" << p.log());
+    rl::SampleSource& source = *source_ptr;
     env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath(gc.env_config));
     ec.seed = 10000 + lc.seed;
     env::ImitationEnv eval_env(ec);
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
                                         {"trained_by", "sac_trainer " + tp.config + " (commit " + gitCommit() + ")"}});
       policy_pub.publish(version, static_cast<std::uint64_t>(trained), policy_file);
     };
-    ROS_INFO_STREAM("sac_trainer: learning through the graph at " << gc.ns << " -> " << lc.out_dir);
+    ROS_INFO_STREAM("sac_trainer: learning through the graph (" << source.numEnvs() << " bridge(s)) -> " << lc.out_dir);
     const rl::TrainResult r =
         rl::Learner(source, sac, lc)
             .run([&](rl::Sac& s) { return rl::evaluatePolicy(s, eval_env, lc.eval_episodes); }, publish);

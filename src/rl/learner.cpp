@@ -484,6 +484,8 @@ class EpisodeReturns {
     running_[i] = 0.0;
     return true;
   }
+  // env i's running episode is lost (an actor group that dropped out): start it afresh
+  void discard(int i) { running_[i] = 0.0; }
   double mean() const {
     return recent_.empty() ? NAN : std::accumulate(recent_.begin(), recent_.end(), 0.0) / recent_.size();
   }
@@ -571,9 +573,14 @@ TrainResult Learner::run(const Evaluate& eval, const OnCheckpoint& on_checkpoint
       sac_.act(prev_obs.data(), n, actions.data(), false);
     }
     source_.step(actions);
+    const std::vector<char>* valid = source_.valid();
+    auto real = [valid](int i) { return valid == nullptr || (*valid)[static_cast<std::size_t>(i)] != 0; };
+    long added = 0;
     {
       const auto lock = updater.lockBuffer();
       for (int i = 0; i < n; ++i) {
+        if (!real(i)) continue;
+        ++added;
         const bool done = source_.terminated()[i] || source_.truncated()[i];
         const double* next = (done ? source_.finalObs() : source_.obs()).data() + static_cast<std::size_t>(i) * od;
         buffer.add(prev_obs.data() + static_cast<std::size_t>(i) * od,
@@ -582,13 +589,18 @@ TrainResult Learner::run(const Evaluate& eval, const OnCheckpoint& on_checkpoint
       }
     }
     for (int i = 0; i < n; ++i) {
-      if (returns.add(i, source_.rewards()[i], source_.terminated()[i] || source_.truncated()[i])) ++st.episodes;
+      if (!real(i)) {
+        returns.discard(i);
+      } else if (returns.add(i, source_.rewards()[i], source_.terminated()[i] || source_.truncated()[i])) {
+        ++st.episodes;
+      }
     }
-    st.steps += n;
-    updater.transitionsAdded(st.steps, n);
+    if (added == 0) continue;  // every environment away this step (actor groups rejoining)
+    st.steps += added;
+    updater.transitionsAdded(st.steps, static_cast<int>(added));
     failIfDiverged();
-    // every multiple of an interval crossed by this batch of n transitions
-    auto crossed = [&](long every) { return every > 0 && st.steps % every < static_cast<long>(n); };
+    // every multiple of an interval crossed by this batch of `added` transitions
+    auto crossed = [&](long every) { return every > 0 && st.steps % every < added; };
     const bool do_eval = crossed(c.eval_every);
     EvalResult ev{st.steps, NAN, NAN, NAN};
     if (do_eval) {

@@ -98,11 +98,40 @@ void GraphSource::reset() {
   view_->observation(current_.snapshot, current_.step, obs_.data());
 }
 
+bool GraphSource::stateWaiting() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !queue_.empty();
+}
+
+void GraphSource::forget() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  queue_.clear();
+}
+
+bool GraphSource::rejoin() {
+  Received r;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (queue_.empty()) return false;
+    r = std::move(queue_.back());  // the newest: the one the bridge waits on
+    queue_.clear();
+  }
+  if (r.step != 0 || r.done) r = restart(r);
+  current_ = r;
+  view_->observation(current_.snapshot, current_.step, obs_.data());
+  return true;
+}
+
 void GraphSource::step(const std::vector<double>& actions) {
   if (actions.size() != static_cast<std::size_t>(env::kActDim)) {
     throw InvalidArgument("graph source: " + std::to_string(actions.size()) + " action values for one environment of " +
                           std::to_string(env::kActDim));
   }
+  send(actions.data());
+  receive();
+}
+
+void GraphSource::send(const double* actions) {
   double delta[env::kActDim];
   for (int k = 0; k < env::kActDim; ++k) {
     if (!std::isfinite(actions[k])) throw InvalidArgument("graph source: the action holds a non-finite value");
@@ -110,8 +139,11 @@ void GraphSource::step(const std::vector<double>& actions) {
   }
   const sim::MotorCommand command = gait::referenceCommand(view_->aim(current_.step), delta, &lower_, &upper_);
   answer(current_, command);
-  double applied[env::kActDim];  // the action the robot received (as ImitationEnv's rewards see it)
-  view_->action(command.q, current_.step, applied);
+  view_->action(command.q, current_.step, applied_);  // as ImitationEnv's rewards see it
+}
+
+void GraphSource::receive() {
+  const double* applied = applied_;
   Received n = next();
   while (n.episode == current_.episode && n.step != current_.step + 1) n = next();  // left over: skip
   if (n.episode != current_.episode) {

@@ -153,7 +153,9 @@ bool SimBridge::runOnSimThread(std::function<void()> work, double timeout_s) {
   {
     std::lock_guard<std::mutex> lock(request_mutex_);
     requests_.push_back({std::move(work), &done});
+    requests_waiting_ = true;
   }
+  { std::lock_guard<std::mutex> lock(target_mutex_); }  // a waiter has either seen the flag or sleeps
   target_cv_.notify_all();
   if (f.wait_for(std::chrono::duration<double>(timeout_s)) == std::future_status::ready) return true;
   // the sim thread is gone or stuck: take the request back so nobody touches the promise
@@ -173,6 +175,7 @@ void SimBridge::drainRequests() {
   {
     std::lock_guard<std::mutex> lock(request_mutex_);
     todo.swap(requests_);
+    requests_waiting_ = false;
   }
   for (Request& r : todo) {
     r.work();
@@ -331,13 +334,25 @@ void SimBridge::lockstepLoop() {
     // the answer to the state just published, or the last target on timeout
     // (checked by onTarget: a refused answer never arrives here, the step then misses)
     std::optional<sim::MotorCommand> answer;
+    bool request = false;
     {
       std::unique_lock<std::mutex> lock(target_mutex_);
       target_cv_.wait_for(lock, std::chrono::duration<double>(config_.target_timeout),
-                          [this] { return target_fresh_ || !running_; });
+                          [this] { return target_fresh_ || !running_ || requests_waiting_; });
       if (target_fresh_) answer = latest_target_;
+      request = !answer && requests_waiting_;
     }
     if (!running_) break;
+    if (request) {
+      // a service request (reset_episode, set_terrain) came while waiting: serve it now; a new
+      // episode publishes its first state, anything else goes back to waiting for this step's target
+      drainRequests();
+      if (restarted_) {
+        restarted_ = false;
+        publishState(::ros::Time(sim_clock_));
+      }
+      continue;
+    }
     if (answer) {
       sim_->setTargetSafe(*answer);
     } else {

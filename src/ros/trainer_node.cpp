@@ -37,6 +37,54 @@ void applyTrainerParams(const TrainerParams& t, rl::LearnerConfig& lc, const std
   lc.stop_requested = trainerStopRequested;
 }
 
+std::unique_ptr<rl::SampleSource> makeGraphSource(ros::NodeHandle& nh, ParamReader& p, const GraphSourceConfig& gc,
+                                                  const std::string& node) {
+  std::string groups, bridge_ns = gc.ns;
+  double discover_wait = 30.0, drop_after = 5.0;
+  int min_groups = 1;
+  p.read("bridge_ns", bridge_ns);
+  p.read("groups", groups);
+  p.read("discover_wait", discover_wait);
+  p.read("min_groups", min_groups);
+  p.read("drop_after", drop_after);
+  p.require(drop_after > 0.0, "drop_after", "> 0 s");
+  p.require(min_groups >= 1, "min_groups", ">= 1");
+  if (groups.empty()) {
+    GraphSourceConfig one = gc;
+    one.ns = bridge_ns;
+    return std::make_unique<GraphSource>(nh, one);
+  }
+  GroupsSourceConfig c;
+  c.graph = gc;
+  c.drop_after = drop_after;
+  c.node = node;
+  c.namespaces.clear();
+  if (groups == "auto") {
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(discover_wait);
+    while (ros::ok()) {
+      c.namespaces = discoverGroups();
+      if (static_cast<int>(c.namespaces.size()) >= min_groups || ros::WallTime::now() > until) break;
+      ros::WallDuration(0.5).sleep();
+    }
+    p.require(!c.namespaces.empty(), "groups",
+              "a list of namespaces: auto found no cassie_irl/CassieState '<ns>/state' topic within discover_wait");
+  } else {
+    std::string token;
+    for (char ch : groups + ",") {
+      if (ch == ',' || ch == ' ' || ch == '\t') {
+        if (!token.empty()) c.namespaces.push_back(token);
+        token.clear();
+      } else {
+        token += ch;
+      }
+    }
+  }
+  std::string list;
+  for (const auto& ns : c.namespaces) list += (list.empty() ? "" : ", ") + ns;
+  ROS_INFO_STREAM(node << ": " << c.namespaces.size() << " actor group(s): " << list);
+  return std::make_unique<GroupsSource>(nh, c);
+}
+
 bool trainerStopRequested() { return interrupted.load() || !ros::ok(); }
 
 int runTrainerNode(int argc, char** argv, const std::string& name,

@@ -33,6 +33,11 @@ class SampleSource {
   virtual const std::vector<double>& rewards() const = 0;
   virtual const std::vector<char>& terminated() const = 0;
   virtual const std::vector<char>& truncated() const = 0;
+  // which environments' transitions of the last step are real (1) and go into the buffer: a
+  // source whose environments come and go (graph::GroupsSource: actor groups that die and rejoin)
+  // marks the others 0, and the learner skips them and does not count them as samples.
+  // nullptr (the default): every environment's transition is real
+  virtual const std::vector<char>* valid() const { return nullptr; }
 };
 
 // the fast path: a VecEnv on worker threads, actions scaled to each env's units

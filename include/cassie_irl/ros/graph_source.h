@@ -48,7 +48,24 @@ class GraphSource : public rl::SampleSource {
   // waits for a state; starts a fresh episode unless the bridge is at step 0 of one. Throws
   // SimulationError when no state arrives within state_timeout (is sim_bridge running?)
   void reset() override;
-  void step(const std::vector<double>& actions) override;
+  void step(const std::vector<double>& actions) override;  // send(actions) then receive()
+
+  // the two halves of step(), so that several bridges step at once (graph::GroupsSource):
+  // send answers the current state with actDim() actions in [-1, 1] (InvalidArgument when one
+  // is not finite); receive blocks for the next state and fills the step's results (throws
+  // SimulationError when none comes within state_timeout)
+  void send(const double* actions);
+  void receive();
+  // a state is waiting to be taken (the bridge is up and stepping)
+  bool stateWaiting();
+  // after a drop (receive or reset threw): forget the states received so far, so that the bridge's
+  // next one starts over (rejoin() then resumes from it)
+  void forget();
+  // joins the bridge again from the newest state waiting (a new episode unless it is at step 0);
+  // false when no state is waiting. Throws SimulationError as reset() does
+  bool rejoin();
+  void setStateTimeout(double seconds) { config_.state_timeout = seconds; }
+  const std::string& ns() const { return config_.ns; }
   const std::vector<double>& obs() const override { return obs_; }
   const std::vector<double>& finalObs() const override { return final_obs_; }
   const std::vector<double>& rewards() const override { return rewards_; }
@@ -85,6 +102,7 @@ class GraphSource : public rl::SampleSource {
   std::condition_variable cv_;
   std::deque<Received> queue_;
   Received current_;
+  double applied_[env::kActDim] = {};  // the action the robot received, between send and receive
   std::vector<double> obs_, final_obs_, rewards_;
   std::vector<char> terminated_, truncated_;
   env::ImitationTerms terms_;

@@ -143,6 +143,9 @@ class SimBridge {
 
   std::mutex request_mutex_;
   std::deque<Request> requests_;
+  // a service request waits for the sim thread: it wakes the lockstep wait for a target, so that
+  // reset_episode is answered while the bridge waits for a learner that asks for it
+  std::atomic<bool> requests_waiting_{false};
 };
 
 }  // namespace cassie_irl::graph

@@ -8,9 +8,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "cassie_irl/rl/learner.h"
+#include "cassie_irl/ros/groups_source.h"
 #include "cassie_irl/ros/params.h"
 
 namespace cassie_irl::graph {
@@ -32,6 +34,14 @@ void readTrainerParams(ParamReader& p, TrainerParams& t);
 // a ROS shutdown
 void applyTrainerParams(const TrainerParams& t, rl::LearnerConfig& lc, const std::string& default_out);
 
+// The graph as the trainer's sample source (~source: graph): one lockstep sim_bridge at
+// ~bridge_ns (GraphSource), or, when ~groups is set, actor groups (GroupsSource): ~groups a list
+// of namespaces separated by commas or spaces ("/g0,/g1,/g2"), or "auto" (the namespaces with a
+// CassieState `state` topic, looked up for ~discover_wait s until ~min_groups are seen);
+// ~drop_after (5 s) without a group's next state drops it until it steps again. gc holds the
+// env config and start phase; throws ConfigError naming a bad parameter
+std::unique_ptr<rl::SampleSource> makeGraphSource(ros::NodeHandle& nh, ParamReader& p, const GraphSourceConfig& gc,
+                                                  const std::string& node);
 // true once SIGINT or SIGTERM reached a node run by runTrainerNode, or ROS is shutting down
 bool trainerStopRequested();
 
