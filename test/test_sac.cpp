@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include <filesystem>
+#include <fstream>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/control/imitation_policy_controller.h"
@@ -110,6 +111,63 @@ TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
   EXPECT_GT(r.evals.back().mean_return, r.evals.front().mean_return);
   EXPECT_TRUE(std::filesystem::exists(lc.out_dir + "/checkpoints/000000012000/checkpoint.pt"));
   EXPECT_TRUE(std::filesystem::exists(lc.out_dir + "/checkpoints/000000016000/checkpoint.pt"));
+}
+
+namespace {
+// environment 1 away every other 50 steps, as an actor group that dropped out
+// (graph::GroupsSource): its slot marked invalid, holding a NaN reward the learner must not take
+class DropOutSource : public rl::SampleSource {
+ public:
+  explicit DropOutSource(rl::SampleSource& inner) : inner_(inner), valid_(inner.numEnvs(), 1) {}
+  int numEnvs() const override { return inner_.numEnvs(); }
+  int obsDim() const override { return inner_.obsDim(); }
+  int actDim() const override { return inner_.actDim(); }
+  void reset() override { inner_.reset(); }
+  void step(const std::vector<double>& actions) override {
+    inner_.step(actions);
+    ++t_;
+    rewards_ = inner_.rewards();
+    valid_[1] = (t_ / 50) % 2 == 0;
+    if (!valid_[1]) rewards_[1] = NAN;
+    real_ += std::count(valid_.begin(), valid_.end(), 1);
+  }
+  const std::vector<double>& obs() const override { return inner_.obs(); }
+  const std::vector<double>& finalObs() const override { return inner_.finalObs(); }
+  const std::vector<double>& rewards() const override { return rewards_; }
+  const std::vector<char>& terminated() const override { return inner_.terminated(); }
+  const std::vector<char>& truncated() const override { return inner_.truncated(); }
+  const std::vector<char>* valid() const override { return &valid_; }
+  long real() const { return real_; }
+
+ private:
+  rl::SampleSource& inner_;
+  std::vector<double> rewards_;
+  std::vector<char> valid_;
+  long t_ = 0, real_ = 0;
+};
+}  // namespace
+
+TEST(Sac, LearnerSkipsAndDoesNotCountInvalidTransitions) {
+  env::VecEnv vec(pendulums(2, 5), 1);
+  rl::VecEnvSource inner(vec);
+  DropOutSource source(inner);
+  rl::Sac sac(3, 1, smallSac(5));
+  rl::LearnerConfig lc = pendulumLearner("/tmp/cassie_irl_test_sac_dropout", 0, 0);
+  lc.total_steps = 3000;
+  lc.log_every = 500;
+  // a NaN reward in the buffer would make the critic's loss non-finite: the learner throws then
+  const rl::TrainResult r = rl::Learner(source, sac, lc).run([](rl::Sac&) { return rl::EvalResult{}; });
+  EXPECT_EQ(r.steps, source.real());  // the samples counted are the valid ones
+  EXPECT_GE(r.steps, lc.total_steps);
+  EXPECT_LE(r.steps, lc.total_steps + 1);
+  EXPECT_GT(r.updates, 2000);
+  EXPECT_TRUE(sac.finite());
+  std::ifstream metrics(lc.out_dir + "/metrics.csv");
+  std::string line, last;
+  while (std::getline(metrics, line)) last = line;
+  ASSERT_FALSE(last.empty());
+  EXPECT_EQ(last.find("nan,nan,nan,nan,nan"), std::string::npos) << last;  // the losses and the return are numbers
+  EXPECT_EQ(last.substr(0, last.find(',')), std::to_string(r.steps));
 }
 
 TEST(Sac, CheckpointRoundTripContinuesExactly) {
