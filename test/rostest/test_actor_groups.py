@@ -8,6 +8,7 @@ follows the trainer's per-group counts on /diagnostics and its metrics.csv:
     together);
   - /g1's sim_bridge SIGKILLed: the trainer drops /g1 (WARN) while /g0 and /g2 go on, and takes it
     back once roslaunch has respawned it (rejoins >= 1, its transitions rising again);
+  - /g2's sim_bridge stalled (SIGSTOP past drop_after): dropped, and back once it goes on (SIGCONT);
   - the learner keeps learning through it: metrics rows after the rejoin, updates still running,
     and the training return of the last rows above that of the first.
 """
@@ -114,6 +115,20 @@ class ActorGroups(unittest.TestCase):
             steps_back = (rows(run) or [{"step": 0}])[-1]["step"]
             self.assertTrue(wait_for(lambda: diag.get("/g1")[1] > g1_down + 200, 60.0),
                             "/g1 delivers no transitions after the rejoin: %s" % (diag.get("/g1"),))
+            # a stall: /g2's bridge stopped (SIGSTOP) past drop_after, then continued
+            pid2 = graph_processes.pid_of("/g2/sim_bridge", caller="/test_actor_groups")
+            self.assertIsNotNone(pid2, "/g2/sim_bridge is not running")
+            os.kill(pid2, signal.SIGSTOP)
+            try:
+                self.assertTrue(wait_for(lambda: diag.get("/g2")[2] >= 1 and diag.get("/g2")[0] != 0, 20.0),
+                                "the trainer did not drop the stalled /g2: %s" % (diag.get("/g2"),))
+                time.sleep(2.0)
+            finally:
+                os.kill(pid2, signal.SIGCONT)
+            t_cont = time.time()
+            self.assertTrue(wait_for(lambda: diag.get("/g2")[3] >= 1 and diag.get("/g2")[0] == 0, 60.0),
+                            "/g2 did not rejoin after its stall: %s" % (diag.get("/g2"),))
+            t_stall_back = time.time()
             self.assertTrue(wait_for(lambda: len([r for r in rows(run) if r["step"] > steps_back + 3000]) > 0, 180.0),
                             "the learner logged nothing 3000 samples after the rejoin")
         finally:
@@ -136,10 +151,11 @@ class ActorGroups(unittest.TestCase):
         self.assertIsNotNone(re.search(r"actor group /g1 dropped", text))
         self.assertIsNotNone(re.search(r"actor group /g1 rejoined", text))
         final = {g: diag.get(g) for g in GROUPS}
-        print("[actor_groups] 3 groups; /g1 killed, dropped after %.1f s, rejoined %.1f s after the kill; "
-              "transitions per group %s; %d samples in all, train return %.2f -> %.2f"
-              % (t_drop - t_kill, t_back - t_kill, {g: v[1] for g, v in final.items()}, m[-1]["step"], first, last),
-              flush=True)
+        print("[actor_groups] 3 groups; /g1 killed, dropped after %.1f s, rejoined %.1f s after the kill; /g2 stalled "
+              "past drop_after, rejoined %.1f s after it went on; transitions per group %s; %d samples in all, "
+              "train return %.2f -> %.2f"
+              % (t_drop - t_kill, t_back - t_kill, t_stall_back - t_cont, {g: v[1] for g, v in final.items()},
+                 m[-1]["step"], first, last), flush=True)
         shutil.rmtree(work, ignore_errors=True)
 
 
