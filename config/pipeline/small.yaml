@@ -1,19 +1,17 @@
 # Pipeline preset "small" (scripts/reproduce.py --preset small): what the 2-core VM finishes in a
-# few hours with results that mean something: the budgets at which the shipped agents first met
-# their bars (the expert at 200k samples, the IRL agent walking 10/10 episodes from ~300k; README
-# "Status"), three seeds each, the README's evaluation, demonstration and analysis settings, and
-# two stage-four runs (r_h and r_h + 0.02 r_theta on gravel) at half the study's 300k budget.
+# few hours with results that mean something: three seeds of the expert at 250k samples (the
+# batch-256 expert met its bar at 220k) and of IPMD at 200k, the README's evaluation,
+# demonstration and analysis settings, and two stage-four runs (r_h and r_h + 0.02 r_theta on
+# gravel) at half the study's 300k budget.
 #
-# Estimate (README's measured rates on this VM, 2 cores: the expert 200k in 31 min = 107 samples/s,
-# IPMD 440k in 44 min = 167 samples/s, the study's gravel runs 300k in ~37 min = 136 samples/s):
-#   expert 3 x 200k ~ 93 min, ipmd 3 x 300k ~ 90 min, adaptation 2 x 150k ~ 37 min,
-#   evaluations, graph recordings (10 x 400 and 3 x 3 x 400 steps), 3 analyses of 400 epochs and
-#   the report ~ 10-15 min: about 3 h 50 min in all. Measured 2026-12-15 with a training job on
-#   the other core (20k-sample runs of the shipped configs): train_sac 85 and train_ipmd 80
-#   samples/s once the updates run, which makes it about 6 h 20 min.
+# Measured 2026-12-15 (README "Reproducing"; the run of studies/pipeline_small), with builds and a
+# clean-clone test suite beside it for most of the time: the expert 3 x 250k in 54m47s (228
+# samples/s), IPMD 116-130 samples/s. IPMD was 300k per seed until then; at its rate that
+# did not fit the session, and 200k is what ran. On a free machine the expert ran at ~400
+# samples/s (its first minutes).
 preset: small
 seeds: [0, 1, 2]
-rates: {train_sac: 107, train_ipmd: 167, adaptation: 136}   # samples/s, the first ETA before a rate is seen
+rates: {train_sac: 230, train_ipmd: 125, adaptation: 210}   # samples/s, the first ETA before a rate is seen
 
 gait:
   params: config/gait/walk.yaml
@@ -37,7 +35,8 @@ demos:
 
 ipmd:
   config: config/ipmd_cassie.yaml
-  samples: 300000                     # per seed; the shipped IRL agent walked from ~300k
+  samples: 200000                     # per seed (the shipped IRL agent walked 10/10 from ~300k; 300k
+                                      # per seed did not fit this machine's session, see above)
   learner: {}
 
 irl_eval:
