@@ -1426,12 +1426,19 @@ class Runner:
 
         def tick(job, what=None):
             now = time.time()
-            total_done = None
+            total_done, measurable = None, True
             if job.kind == "train":
-                total_done = done_samples + sum((progress_of(lg, off) or (0, 0))[0] for lg, off in live.values())
+                progs = [progress_of(lg, off) for lg, off in live.values()]
+                total_done = done_samples + sum(p[0] for p in progs if p)
+                # a trainer without its first progress line yet (a resumed one then jumps to its
+                # checkpoint's count) gives no rate; nor does the tick a trainer starts or ends on
+                measurable = all(progs)
             elif job.progress_glob:
                 total_done = sum((progress_of(p) or (0, 0))[0] for p in glob.glob(job.progress_glob))
-            if total_done is not None:
+            who = (tuple(sorted(live)), len(jobs_done))
+            if not measurable or state_box.get("who") != who:
+                state_box["first"], state_box["who"] = None, who
+            if total_done is not None and measurable:
                 if state_box["first"] is None or total_done < state_box["first"][1]:
                     state_box["first"] = (now, total_done)
                 t1, s1 = state_box["first"]
