@@ -3,14 +3,14 @@
 # settings, and the stage-four comparisons on gravel (r_h, r_h + r_theta, r_h + r_v,
 # r_h + r_theta + r_v) with three seeds each, zero-shot on sine.
 #
-# Estimate at the README's measured rates on the 2-core VM (107 / 167 / 136 samples/s for the
-# expert / IPMD / adaptation runs): expert 3 x 5e6 ~ 39 h, ipmd 3 x 5e6 ~ 25 h, adaptation
-# 12 x 5e6 ~ 123 h: about 8 days (about 12 days at the 85 / 80 samples/s measured with another job
-# on the second core); run it on a bigger machine (the runs of a stage are sequential,
-# one trainer at a time; every stage resumes after an interruption).
+# Estimate from the rates measured on the 2-core VM on 2026-12-15, one trainer on both cores with
+# nothing beside it: the expert ~400 samples/s, IPMD ~200, an adaptation run ~210 on one core
+# (the study's), so perhaps ~350 on two. That is the expert 3 x 5e6 ~ 10 h, IPMD 3 x 5e6 ~ 21 h,
+# adaptation 12 x 5e6 ~ 48-80 h: about 3.3-4.6 days. Run it on a bigger machine: --jobs N trains
+# a stage's seeds side by side, and every stage resumes after an interruption.
 preset: paper
 seeds: [0, 1, 2]
-rates: {train_sac: 107, train_ipmd: 167, adaptation: 136}
+rates: {train_sac: 400, train_ipmd: 200, adaptation: 300}
 
 gait:
   params: config/gait/walk.yaml
