@@ -1465,31 +1465,38 @@ class Runner:
             say("%s: %d trainers, %d at a time, each on its own CPU share" % (stage, len(parallel), c.args.jobs))
         else:
             parallel = []
-        for job in pl.jobs:
-            if job.id in jobs_done:
-                continue
-            if job in parallel:
-                self.run_trains(stage, parallel, log, lambda: tick(parallel[0], "%d trainer(s) running" % len(live)), live, finish)
-                continue
-            live.clear()
-            live[job.id] = (log, os.path.getsize(log) if os.path.exists(log) else 0)
-            step = lambda job=job: tick(job)  # noqa: E731
-            if job.kind == "train":
-                self.run_train(stage, job, log, step)
-            elif job.kind == "cmd":
-                rc = self.run_cmd(stage, job, log, step)
-                if rc != 0:
-                    record.setdefault("exit_status", {})[job.id] = rc
-                    say("%s: %s exited with status %d (recorded: %s)" % (stage, job.id, rc, hint_for(job.tool, rc, log)))
-            elif job.kind == "launch":
-                self.run_launch(stage, job, log, step)
-            elif job.kind == "py":
-                try:
-                    job.func()
-                except (KeyError, ValueError, OSError, ZeroDivisionError, TypeError) as e:
-                    raise PipelineError(stage, "computing %s failed: %s: %s" % (job.id, type(e).__name__, e), log=log,
-                                        hint="check the evaluation files this stage reads")
-            finish(job)
+        try:
+            for job in pl.jobs:
+                if job.id in jobs_done:
+                    continue
+                if job in parallel:
+                    self.run_trains(stage, parallel, log, lambda: tick(parallel[0], "%d trainer(s) running" % len(live)),
+                                    live, finish)
+                    continue
+                live.clear()
+                live[job.id] = (log, os.path.getsize(log) if os.path.exists(log) else 0)
+                step = lambda job=job: tick(job)  # noqa: E731
+                if job.kind == "train":
+                    self.run_train(stage, job, log, step)
+                elif job.kind == "cmd":
+                    rc = self.run_cmd(stage, job, log, step)
+                    if rc != 0:
+                        record.setdefault("exit_status", {})[job.id] = rc
+                        say("%s: %s exited with status %d (recorded: %s)" % (stage, job.id, rc, hint_for(job.tool, rc, log)))
+                elif job.kind == "launch":
+                    self.run_launch(stage, job, log, step)
+                elif job.kind == "py":
+                    try:
+                        job.func()
+                    except (KeyError, ValueError, OSError, ZeroDivisionError, TypeError) as e:
+                        raise PipelineError(stage, "computing %s failed: %s: %s" % (job.id, type(e).__name__, e), log=log,
+                                            hint="check the evaluation files this stage reads")
+                finish(job)
+        except (Interrupted, PipelineError, KeyboardInterrupt):
+            # the time of this sitting counts: a resumed stage's wall time is the sum of its sittings
+            record["wall_seconds"] = round(wall_before + time.time() - t_stage, 3)
+            write_record(c, stage, record)
+            raise
         missing = [p for p in pl.outputs.values() if not os.path.exists(p)]
         if missing:
             raise PipelineError(stage, "the stage finished without writing %s" % rel(missing[0]), log=log,
