@@ -482,6 +482,32 @@ def check_pipeline(md, doc, run_dir):
     check_adaptation(t, "pipeline_adaptation", os.path.join(ROOT, "studies", "adaptation"))
 
 
+SHIPPED_PIPELINE = os.path.join(ROOT, "studies", "pipeline_small")  # scripts/ship_pipeline.py's copy of a run
+
+
+def check_real_pipeline(md, run_dir):
+    """a shipped pipeline run's report against its own files: every seed's episodic r_I (expert and
+    IRL agent), the IRL/expert ratio per seed, and every seed's group ranks"""
+    doc = yaml_file(os.path.join(run_dir, "manifest.yaml"))
+    st = doc["stages"]
+    t = md_tables(md)
+    h, rows = t["pipeline_agents"]
+    for stage, label in (("expert_eval", "expert"), ("irl_eval", "IRL agent")):
+        for k, v in (st.get(stage) or {}).get("seeds", {}).items():
+            ev = yaml_file(os.path.join(run_dir, v["eval"]))
+            r = row_by(rows, {0: label, 1: str(k)})
+            close(r[col(h, "episodic r_I")], ev["mean_episodic_return"], f"shipped pipeline {label} seed {k}")
+    h, rows = t["pipeline_ratio"]
+    for k, v in ((st.get("irl_eval") or {}).get("ratio") or {}).get("per_seed", {}).items():
+        close(row_by(rows, {0: str(k)})[col(h, "ratio (manifest)")], v, f"shipped pipeline ratio seed {k}")
+    h, rows = t["pipeline_analysis_groups"]
+    for k, v in (st.get("analysis") or {}).get("seeds", {}).items():
+        for g in csv_rows(os.path.join(run_dir, v["ranking"])):
+            if g["level"] == "group":
+                check(row_by(rows, {0: g["name"]})[col(h, f"rank, seed {k}")] == g["rank"],
+                      f"shipped pipeline rank {g['name']} seed {k}")
+
+
 def main():
     t0 = time.time()
     tmp = tempfile.mkdtemp(prefix="test_report_")
@@ -496,6 +522,10 @@ def main():
         fake_pipeline(partial_dir, full=False)
         ok = generate(partial, "--pipeline", partial_dir, "--only-pipeline") and ok
         ok = generate(again, "--pipeline", partial_dir, "--only-pipeline") and ok
+        real = os.path.join(tmp, "pipeline_small")
+        have_real = os.path.isfile(os.path.join(SHIPPED_PIPELINE, "manifest.yaml"))
+        if have_real:
+            ok = generate(real, "--pipeline", SHIPPED_PIPELINE, "--only-pipeline") and ok
         if not ok:
             raise SystemExit(1)
         # determinism: a second generation from the same artefacts gives the same bytes; and the shipped
@@ -533,7 +563,19 @@ def main():
                           "regenerate it with scripts/make_report.py")
                 else:
                     print("  the committed docs/report/report.md is up to date with the artefacts")
-        for m, what, where in ((md, "shipped", shipped), (md_p, "pipeline", piped), (md_partial, "partial", partial)):
+        md_real = None
+        if have_real:
+            with open(os.path.join(real, "report.md"), encoding="utf-8") as f:
+                md_real = f.read()
+            committed = os.path.join(ROOT, "docs", "report", "pipeline_small", "report.md")
+            if not os.path.isfile(committed) or open(committed, encoding="utf-8").read() != md_real:
+                print("  NOTE: docs/report/pipeline_small/report.md differs from a fresh generation: regenerate it "
+                      "with scripts/make_report.py --pipeline studies/pipeline_small --only-pipeline "
+                      "--out docs/report/pipeline_small")
+            else:
+                print("  the committed docs/report/pipeline_small/report.md is up to date with studies/pipeline_small")
+        for m, what, where in ((md, "shipped", shipped), (md_p, "pipeline", piped), (md_partial, "partial", partial)) + (
+                ((md_real, "shipped pipeline", real),) if have_real else ()):
             figs = check_captions(m, what)
             check(all(os.path.isfile(os.path.join(where, f)) for f in figs), f"{what}: every figure file exists")
         stages = md_tables(md_partial)["pipeline_stages"][1]
@@ -550,13 +592,15 @@ def main():
             print("SKIP: Chromium (chromium-headless-shell) is not installed and not installable here; the "
                   "browser checks did not run")
         else:
-            for where in (shipped, piped, partial):
+            for where in (shipped, piped, partial) + ((real,) if have_real else ()):
                 browser_check(browser, os.path.join(where, "report.html"), os.path.join(tmp, "profile"))
 
         section("3. the numbers in report.md against the artefacts")
         n0 = passes
         check_shipped(md, shipped)
         check_pipeline(md_p, doc, run_dir)
+        if have_real:
+            check_real_pipeline(md_real, SHIPPED_PIPELINE)
         print(f"  {passes - n0} number and row checks")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

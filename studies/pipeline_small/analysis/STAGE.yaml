@@ -1,0 +1,431 @@
+# scripts/reproduce.py stage record: the stage is skipped while this matches its inputs
+stage: analysis
+status: done
+key: 26b2d0ab49a0ffa960e6f664a41edf11349d74562d7eb4b529242abfb2e98dfb
+preset: small
+started: '2026-12-15T16:56:17+00:00'
+inputs:
+  bag_s0:
+    path: results/pipeline/small/irl_bags/s0.bag
+    sha256: c7de6c0dd3be70d6f29ea1c2a1e7dc08c6779a6512b1ae45ecc569ab57cd17c1
+  bag_s1:
+    path: results/pipeline/small/irl_bags/s1.bag
+    sha256: e7908226fb32eb513096a760d3db911a953f1700df93d50b487d88ae0a1f2a63
+  bag_s2:
+    path: results/pipeline/small/irl_bags/s2.bag
+    sha256: 5ee2b10d677825753e82ae8f71343e719b5c910da311433f1c528ac7fcc618e2
+  env_config:
+    path: results/pipeline/small/gait/imitation.yaml
+    sha256: b59035cfe0a666ff09ca9e6844b47f535e74424d9b56478404e66ee7314009d5
+  reward_s0:
+    path: results/pipeline/small/ipmd/s0/reward_mlp.yaml
+    sha256: f33e4a064b992299141b6e6a67bd58aa0aabd683278c3c8298f220f81c221e16
+  reward_s1:
+    path: results/pipeline/small/ipmd/s1/reward_mlp.yaml
+    sha256: 164915e4bc1aa7ed015260d272a4c2de92f440d2aca4073f034fe5f8466dda4d
+  reward_s2:
+    path: results/pipeline/small/ipmd/s2/reward_mlp.yaml
+    sha256: 638dfbe3b179d76063952bf1d0df2d7e6cb26f92135c8df07345626bcdc64732
+  trajectory:
+    path: results/pipeline/small/gait/walk.traj
+    sha256: a71e86fef7f47afd2b942cad52e9c2b114936948afb2445f4e189db3ce45a10f
+config:
+  seeds:
+  - 0
+  - 1
+  - 2
+  epochs: 400
+  baseline: mean
+  mixer: qmix
+  seed: 0
+binaries:
+  analyse_reward:
+    path: /work/pipe_bin/analyse_reward
+    sha256: ddf523c89649748a84bc1c245e1f603d6d46cd1a2674a81bbe79b7ee29c7494e
+    libraries:
+      libarmadillo.so.11: 4f17eafe99f0eb9ddb52d2af5d3b5a2439e56c43e819ea233dbf0249a73e69c2
+      libdfalt.so.0: c1b2d6ae618333b11dc10a07c9d5c5d94dfb7d883f57ac3c16954421c8659197
+      libgloo.so.0: 7592c4f9fc3fb27514e25e1d4005026d05da131f8d2fe8b3764e4b7284257f60
+      libmfhdfalt.so.0: 3a53d7cbc0e978cb76e654ba0fc3e46fa6b9d160fca80bda54f034c20eea9612
+      libogdi.so.4.1: 00d51640f68a0cc34926b60b5c09ca1d607f0c4b33e793f59e19bb28eab7be21
+      libGL.so.1: b278058f0d4148e312a56f06b4632a7d7a67dacb150a0dde34601c579d2f894b
+      libGLX.so.0: b702c46681f3d2fc6b95aaacc289dbe6b1bc1271cee3d51c5ab9ff1a812c6705
+      libGLdispatch.so.0: 53c73f15a1cbd61649ab26e03246f14fcea94f81686cff79dc79361c328c5190
+      libIex-3_1.so.30: 9cd2a3ad5bdbeb5c30af19698432bcebd7c13950b5f3298d76e1148d6e246ca9
+      libIlmThread-3_1.so.30: 778024159ac576d025f254f80d3e4e51e8ea6872453fcefcf984ccab8dd31a17
+      libImath-3_1.so.29: ce3f14d38d79e9fe6c2874d04de225ffacd265b8feec52407a8e64e4cf688638
+      libLerc.so.4: 6b465f547b06f1b3ac7aef08d4f2233f1417417c3e4e5a5f80f8dec806b0e2c7
+      libOpenCL.so.1: b2b25f05472ab9109566852683f2a0e59c941e47fad1e23077d7b32a7cbd6327
+      libOpenEXR-3_1.so.30: e72b7a55f7ca4a2ea10c5c1a5b9c1b6785a6a57ba86bfb3b3ee2a96e096a7785
+      libOpenGL.so.0: ca4ca99d02ede68501eedcf99c3505764f774383585a628284b1acd9c778200c
+      libQt5Core.so.5: 4ec067d4de85a99674dea58e37d5b8c546bbaaa0d87d8f12ec4e314ebea24ee4
+      libQt5Gui.so.5: eb1e5b29fb7c4a114020d9bb416fcb4e13d2919744300d980161b85a4f818ba1
+      libQt5OpenGL.so.5: ab10d03e5356571d07ee440d302efd8905aa0c5b48e5565106a7e7280aefe3a4
+      libQt5Test.so.5: d229f8216891c7ceb8f2a5a9e55450092a9cbb77589e945438787284615f0eb4
+      libQt5Widgets.so.5: 074efebb86fb0aa5dc85b3d61183ca1eff26aa87192d042e228beeae0d279f3c
+      libSvtAv1Enc.so.1: 8b5b42015e42a27044123f5f1e6a2cc2c00dfaafa44d6bcbf384d08fa3ef9c72
+      libX11-xcb.so.1: b909c2a5d093f563cf5a4cb9fdb4ecbc75c20280a0f2d4d915d95765adcafec3
+      libX11.so.6: 688d7edc1a02a0e7993722d57a42821b22435e249071554625a5ec4784787d3d
+      libXNNPACK.so.0: 40298990e9ad33f768a17ca12cb39a1a5f0617d1d69e685d76c321114d7d2221
+      libXau.so.6: 833aa73cf8f645330907d5923fcbf380e0895ab2551d522b41b0308747a51e27
+      libXdmcp.so.6: 911ecd1cf42f310e788652f2719803bb4632e077b6e292af31b876c836bba264
+      libXext.so.6: 32471a718f4cfef053aae4b84154ebb34ad16996d5db5dd6254e41e5fb36079e
+      libXfixes.so.3: a9e0b36916394b36351fbb017a80e5ec09c0454e6f1bf1125cb2b66cb1bbc6e6
+      libXrender.so.1: 5cd723d723504af24d297cf9bc87156c0e023f4becbee2ce8432555cbaa73836
+      libactionlib.so.1d: 2895858bfab2bd8589724badd92f378936cd513b423c9e48e48702dde9b02cfc
+      libaec.so.0: 44c4e4c2dadb74303124b440f1e7326496563e159a821bd000e7940411cf2657
+      libament_index_cpp.so.0d: 5391f29da58565f4f3f14657c69311ff648c806b7bfb6e6ca4c450c82f900c54
+      libaom.so.3: 68520e4d8fe2965c7d8a88e72529e31853b02e51c29df700791f32b7948e1d28
+      libapr-1.so.0: 31b524d17bb328af172e5c72fe898c64a050df3a07aa74f8c59c258a1a606e7c
+      libaprutil-1.so.0: e93cd47382be119e7719a06732a2cfe4da1623c8d2ed5ca3280e4ddfe593be96
+      libarpack.so.2: 84021d8767785866cf547f832bb3564613efed32f3e3921f52d1a805ab650fb8
+      libavcodec.so.59: 4af5d9cffe2721f5c2cabf35d63c5c6a039b400df5721aaedf69995e37bd2a0d
+      libavformat.so.59: 28aadd0a03e3e83d3aa6d4797b6a8569c15e09a5f49e6d71ff4866180871de8d
+      libavutil.so.57: c46ee8987cacb9f9af711f676cc98bb6d465a340566dad9c678d21baa26e2c9d
+      libb64.so.0d: 9d910643a635b0b534228f1437af9787d8386cf7b955639019ce6f65422b8f37
+      libblas.so.3: d7377d4e68319cb198e9fac995b1a0633bae2318ac620ac806d97fbbab006613
+      libblkid.so.1: cc3d6ca965cab25eacb8d7d98f0b13be7c94a19583983fb864ba10163e5536b0
+      libblosc.so.1: 9bb1824aeea950a814ee0b092430d56c52b9fea09fa9d6c2ef87a7f742da9e71
+      libbluray.so.2: f877f722f4a2e8f1eb3b5b6bf030de272ab56e5d5de8edd41af676e6d0107e88
+      libboost_chrono.so.1.74.0: f82c2d0126e5903989c19e41f781cae5185f20dd1efabc3c5aa45cc606443fa4
+      libboost_filesystem.so.1.74.0: cc474ce744b3f3028f353de2aa398dc99188a14c0c4a1e8c35a3864c6a1add25
+      libboost_program_options.so.1.74.0: 75535a46b7a1e9a6e8034247661728a434ca396fcf0a5da3bd45b9579707d421
+      libboost_regex.so.1.74.0: 1e838ab74066205368b1bea8b245eda2dfd90435f328ad9163e7e499a668b56b
+      libboost_thread.so.1.74.0: 1775d1c2719ec6cbf60be28c030f79952c2cf707b1be34e3ded524e5083f881e
+      libbrotlicommon.so.1: 7a22eb878ad6033f1ee0908faeb5d665aa0809a1da2eb6f49bf37081cfff888a
+      libbrotlidec.so.1: 0ed56000cc214627a4f00af7b7a20c86ffdc9de4d81d56ce12cba637ab9b3ff0
+      libbrotlienc.so.1: b87ba40f39630cf33cfaa3fe6d623cc32cffc6da2227aeb729c169c08a96bfc9
+      libbsd.so.0: c34693b27401e6e74d7ac32184c79bfb0cca936d3b1be990d435124a6a5686f5
+      libbz2.so.1.0: e4f501c8bd22390e42422691093d8af4e744a3e854809b809948055e8b08bda5
+      libc.so.6: 6b4a45352fd0c540a9c7c718f35ce8c8e46a4e482f9d3885a910c32d1a0e1421
+      libc10.so.1.13: 28fe1b7b7cbdef0a3a24867bd4e36df99cd3bd8ac6eb43916c449fe14341b9b8
+      libcairo-gobject.so.2: 76ce6bcb51d7b3116de8c01b7a7655e0ddbf34ee2cc699ef182487dbd3893df6
+      libcairo.so.2: 207b61c5a21fbbae4b6a33617d33df7d4fec063370e8ac0fa26ed6d437e588ba
+      libccd.so.2: 812a6e629b58557c229a73c1c98d31d4fe9ef2324a12d219ad6cf0ef105154b9
+      libcfitsio.so.10: 1814579e7ce0a2a7d9e3b5cc4374b9ea9d4860b54f5effcce239466fada03369
+      libcharls.so.2: 5a4c7d65764fbb99eeb077d3a2a95fe7a09d73bb51932ae9799d32347bfb059c
+      libchromaprint.so.1: 26e36d30adcf5537a72dca3bf5014f28144ccd0ee41966dffac7315807558fef
+      libcjson.so.1: 959f9ad8d02ff1c4b81a9063f8aa7508fcb7e0900b4ece4e1e8d232c3402ecf5
+      libclass_loader.so.3d: 69d5568089af9d5240d4e1b083f059ac4e2ae054cf68234aecfa4bba5a718cd2
+      libcodec2.so.1.0: 2bc69094e3f1bb6c2d4b2b393fd1d9ea219c7255be1748c1be328c8ffd83d192
+      libcom_err.so.2: 2af7b6aeb8685c319a4783fc3732c7166f1c71f56bdea79a619e1fe0cdb17074
+      libconsole_bridge.so.1.0: 5e0f5a3bafca3acb1662fc4787c45183f7c40cad9b910381be43a41c3e88bf81
+      libcpp_common.so.0d: c4a5e15e165917204fbfe3608e822bdb1f909daecd27580966f5e7ebebf00f0a
+      libcpuinfo.so.0: 437503c2c3506321812b9c38a8da3d4c3fbd25741ac1f682a7c729f7011b8029
+      libcrypt.so.1: 5db18e8a8894ef4746eb8230855b638a5e52e782b2f10deede5f1dad846178bb
+      libcrypto.so.3: 7c3c55df3d0972beaf53a784401711764aa764ad33c360e45bdc27e1c55a275b
+      libcurl-gnutls.so.4: 9bab2919d33b1fb4b93bb01b02ca21bdc75e406d63e573be811bb93a9ceffe0f
+      libcurl.so.4: 779a9dc6aefb38a1f7c4da99677dc04983fdc7605080f626e271a3074a2dbc58
+      libdatrie.so.1: cc5825727da9ca869263a95783d7d0a3ab69e3108b1460b84258826a37bcc76a
+      libdav1d.so.6: 5c14fcb11d700445ad113c8dccee7094c35821b9a23fd768f8280f74e1f9568c
+      libdc1394.so.25: ab93f62fd92a0caa34eb67377225c9c680213275820a3cce7a2e62d497415533
+      libde265.so.0: 7d176696493041893a97519a6ba67d363f245ef5248eac9d0edc3c3cb56daa8a
+      libdeflate.so.0: 7a20781883ba5f05bdf0a259b026109142b9d9af9169e489af608b51c4e233d5
+      libdl.so.2: 95d521b2c39fd0333271b6fdcdddff878ae82001a304313a837b8e728ebe3cb1
+      libdnnl.so.2: a4f9d8057729f5ce8ddbbed61ef8d68425a9ca8a01415b7a8360ecb86bcb932e
+      libdouble-conversion.so.3: 93b35315237d8b37bb1f2d599705b166b1667793f49472ff7d2765b5045327f1
+      libdrm.so.2: 6917ab7077a47373b0a00514dcf8c60d9ab19e649c927cfd1de6094d5a7c1eb9
+      libdw.so.1: f770356f92ffea62d68dfe97c2e644275e28f337c9452f72d86e34c1a28471f5
+      libelf.so.1: b58343c451efd4db9e7de55a9243fa388ea4fcfe53fc4f159d909dc878efe3e4
+      libexif.so.12: 857724ffb53424633a6f0e92d27d49c08c156b51741ffa77a3200b16c81cf0e7
+      libexpat.so.1: 5284992cab1e026b8fc254576c89e7fcc37bcf43d5b6dc66a9fb1fb1cd400f88
+      libffi.so.8: 983e72b7e964f3db43fe8a3dc8b338e731fade6ca38df6867aebb58186aaeb68
+      libfmt.so.9: 4f700944b05dc8e08fc3ba0fdb88534667585b903de8b1282cfee14ff2a41d50
+      libfontconfig.so.1: eba9fe8895df08cb98d6a294825132a52b65b53f4f1bce26bb3f6ee6ac6b16ec
+      libfreetype.so.6: 5c691e2297772f84647dc07392a1a5d682ff4a190b057df34cd26bd2c4a27179
+      libfreexl.so.1: 38579b583b4345c4ee45906f8a77575711ab92db9d557ada6a56a5e1a55ca155
+      libfribidi.so.0: 4b2fa738995e433a57f724ea2bc32549b3b883c0ffb15244d32e3d39f82d46ad
+      libfyba.so.0: a209ec725dd22ef4a16ad9c11ad56078b3c4ff9aef5a3be1edd0ad770ea1a564
+      libfygm.so.0: f9bb7cc1004930599154bb4098f2c004847a02e07002bec18e13395d785d4848
+      libfyut.so.0: d0ad8c5146a428ab3c627843ee871e0c79e594ae42ba86919d595775d32bb0b5
+      libgcc_s.so.1: 2bd1552c47799ef67e701e81d4383061fd76059868e446e63560f0dd0d5ec14e
+      libgcrypt.so.20: fe29e63f2d536bdf48f17237e8c71e34d0b3c43dc202644521787f86b15b0179
+      libgdal.so.32: 59b5a1cb3376aec055631f0407f7bb8fd57de477d930ff1136049eb19ee7d594
+      libgdcmCommon.so.3.0: d1bad97dac7502e9057322a5b6c9a0d45e7345be2c92e7bb3bcda77cfd5894ad
+      libgdcmDICT.so.3.0: ede5ddf500f976e659c2895dc56b39c2ef40b1a5cf0873c61a2d1caf1b436b8b
+      libgdcmDSED.so.3.0: 342d45aa0d1996b6ba3270c56c3c2304907610a403decd9c51726490bd770ea8
+      libgdcmIOD.so.3.0: 9bc6e847d3f683b9f3cb918c801c5ce9d0b91018a0475943426030b097725f3d
+      libgdcmMSFF.so.3.0: 1d4fcd5fc277101f83de36ccd888eb19dfec7eb79adc0687076f3db6c6682187
+      libgdcmjpeg12.so.3.0: 99c8280af725637b48214b987cee08c5b457802f4a4955c8eaee452740dc794a
+      libgdcmjpeg16.so.3.0: b9f495ae6a6a6403e5f52622fcec47b3be53ec0713b1bab774e294c9c3060df0
+      libgdcmjpeg8.so.3.0: 9292caa1395a021f161bc7dafe2a009b3d296e22d40affa371a988532da7a215
+      libgdk_pixbuf-2.0.so.0: 38be457019a1141f50847ad6cf8a44dbffa560606b1ca97733341ff6b41cb3a4
+      libgeos.so.3.11.1: 731a185ce32a1ea796ca57ec713eb692ab8eeb0606eefb2781925bc9ebb3202f
+      libgeos_c.so.1: 8f0654d182cf592865ac37f0c151090eba281309bc84775966ed84e85b68911a
+      libgeotiff.so.5: fc6e041b2b95cb35ae663abe15028206807801e4e1f9065ebd6332f0770bf012
+      libgflags.so.2.2: 66cb4d1aee4f1bbd6b27907210239b1ad004a31d9ed2944ba067f02df5ce8840
+      libgfortran.so.5: 59811b6f7cff9cc414fcca4f5c29deaed251d410a2384602f323cf011a845877
+      libgif.so.7: efd884bd8368fc08477a65158247909c2dbe68ab12ccb77189da39ec1ce066c8
+      libgio-2.0.so.0: 80d4cb3dbb89589f0e64b1ae5e35f309bf8199e6cba5171b1d13d8ba27d66387
+      libglib-2.0.so.0: 254c7683f5a6d5cecf7ddf703060cbdaf1b5c3d139cbaaa48e6843c1cd15164b
+      libglog.so.1: 034500bc4d8f6f263f9cdba1940086760eda3996f8fe3ecc2b1a43e9c5de746d
+      libgme.so.0: 8b5dc1ffa83be234e30c06cfb060f5f750be50001f8144b971cd72c7bd9f6804
+      libgmodule-2.0.so.0: 1d5335d7841a56f8cf7483708c96caab9bf01b3da651c8bcd08462a61ea6b70d
+      libgmp.so.10: 7376c9af0afd6e7698a64ee19de3c8a0199418664974384c70435a51c7ff7f3f
+      libgnutls.so.30: 3a3db153fe2a03fc4ec3fb71339b1e21bdc797537f3c3d9907082278c5e70da9
+      libgobject-2.0.so.0: fd9804676b0ac4da190b8cdde4cda9b7c68cacc71c412ef64b0676e4b46eac17
+      libgomp.so.1: f9a9ad78a8dc39c0e90a265ffa551fae6c92a40f360889b44a7e141f9a2adfb1
+      libgpg-error.so.0: f93b4f9a2d482d553f743d1fe6ac6b219f88f20d59b528d46a61610c5d0ac10e
+      libgphoto2.so.6: 93a41105b4feb2526065f337179648c48918fd490e894873565a9e0cdf851e6f
+      libgphoto2_port.so.12: c8316467c5548fc92a43b6bdd0db1b7d3067dc0d08b1c1ba100ea2dabeb89f40
+      libgraphite2.so.3: b7934b55cdac7cba5ed61409aef2b6d6ddc928a937cadeec54574ff7ff40fb9a
+      libgsm.so.1: e8f2c037aa0a2dd125082618e762091e429b432c9c2b1fdaac5da0a8d9cf2fcf
+      libgssapi_krb5.so.2: 99a66096acdadb78d0360ded3c2bd902a50cd19965d62d12f26c01e05871b135
+      libgstapp-1.0.so.0: 9fb42ed09c5adc335d5c1b36d5240e931def59d097f34889866da29c5b3adb31
+      libgstaudio-1.0.so.0: 2f5d75ef86ea588b18331aa48a6d002aff6a7e3d52c16fe305989506032abaa2
+      libgstbase-1.0.so.0: 9c1ad6c03a9a5ed7b5f3ae0cca65d695fc0f2be93f82fc8bbb70ba6aa178d58c
+      libgstpbutils-1.0.so.0: c4178afb15384ac98e7c4fb3ca0a4bffd400844db418d0dc07c4c95786002f78
+      libgstreamer-1.0.so.0: 508e4fee3455df8d4908e6de8e03489706f0effd867257553c607900ea7b05a4
+      libgstriff-1.0.so.0: 3afb5f380a1a26899e2a1345f6ac640a6b9ea8cfdf594c15eac34b6245d7200c
+      libgsttag-1.0.so.0: 85644daddec193baf0546de1a9cc22b8b4e3f3ac84503337e7515da16b014ca7
+      libgstvideo-1.0.so.0: 2ec58c167869d6edf90a227084ce048396e219951e176e1f02fa97c8d3a8e61b
+      libharfbuzz.so.0: 1b55afd639cdf32fef66721032a29ee02b9c5af5527845cf53d185bc5413df1a
+      libhdf5_serial.so.103: 8768aa43001857ae8d05cd717c40d3eb79cdfaa5319dc32fa3e9a984cef40fa9
+      libhdf5_serial_hl.so.100: b926ac43a866aa419256e0b4ffe4ca526e9b9117869d7dab39d1b34feaa3fc08
+      libheif.so.1: 7a436c824a91b2deee3f080eeadcf307bf7e3c0f8e671c09272dc916a856a51b
+      libhiredis.so.0.14: 93a3341c5d37ce6b08db97c020aab4a4be943aa2fe71096f3137a50af6df7afc
+      libhogweed.so.6: 480675ed8d58f9266ced954eb746c74a6c4ae3479bf5dccbcbc56ff0c814b9e4
+      libhwy.so.1: 019861aca5df2ac7946958d8d0802f22a1aa3e6b5b66832a66289daf91e64e99
+      libibverbs.so.1: f809f34bc16cc21be248da374ef72e44d5e336eae4bb10f5a2cebf3c330aa163
+      libicudata.so.72: 5f572a055d6410ab50fc45770d529109dcc4fe8888f3b2834f76730ff19ebf58
+      libicui18n.so.72: 6ff8ea51aebfa7b77587a4ac3b691e894263e08a2e9d93b636f0d276e4dcaeb2
+      libicuuc.so.72: 6ae74e03d74c29774be16f877aeba4b8c347ea83d8cb43b730fd283e205b375e
+      libidn2.so.0: 864f32ec2dc74d90c51d389a02b30003465b84e2090bf940039c0cd4b41b8f63
+      libjbig.so.0: 92f86d0ba0b9c6e342d61abe8edec5810d0d9cedad41e28a61fa1ecdbc040710
+      libjpeg.so.62: dad87949ccad2be7e40a02986306087fdcfb35ccaadd59aea923a3f96d290eec
+      libjson-c.so.5: c149286f60f117d20b27502902d3d386658ae90ef764f59261cf88354f1f4205
+      libjxl.so.0.7: d5b7cf16828b52a9c6e8945b6345a13dd8f025999ae4d0090a480ea8d7bad711
+      libjxl_threads.so.0.7: 06f07da4a2f784814ea4b37b1f1de4664d74498ac8fb07e301676a992536fdbc
+      libk5crypto.so.3: e4cbad8ba7a8469dadb8f64c221af46546e04ae195960ef159e7c258cec3a7d0
+      libkeyutils.so.1: 3b2f8f3f07a1f8083f1084c6d61f242071fb6e6938a318dbf968b345507c7b71
+      libkmlbase.so.1: 49ae669ee7d2b395ac627d7fc1dc5c34fd99b599fca2bd59d11cf28083158d65
+      libkmldom.so.1: e2f672bbbc5d5d3b73ec3eb1f20c12b61e601e4b81c59b686aceff907fcf311f
+      libkmlengine.so.1: 57d87ea66949982d51781c2eed2c9e60524af395f5476a25e2941726b5993936
+      libkrb5.so.3: 3a7f934a1948f7286b6200e945e0dd32434b705e80cd0b206c9cd2467034a914
+      libkrb5support.so.0: aa3ef88850c545cae1786a5027d961a3800906446b8ac8784b772df35601ab4d
+      liblapack.so.3: 85205469724c9bd57ba162a65df3bc16c5587f078fedc9e05494bc51d8dfb161
+      liblber-2.5.so.0: 64f183c14330855843841747ff1975ed87e767de2e2f1b1cc4d7abd2302cb7a9
+      liblcms2.so.2: 7826c2951dcb1d74bd6ef42571327ea365d4ab874184a47ca03efb8dc8e6de72
+      libldap-2.5.so.0: 062bb940f27b45cdcac5d3d66a727f441755b17f59842641ceaebaf990e1634d
+      libleveldb.so.1d: 9019fb5bc37fb481b10c0a5bc400b416a3102d7b2dbda36d4a3484d201052b7c
+      liblmdb.so.0: 85416158b55f41b4b8e391585428406b14361b65a134095c3cb7b940def8b1b0
+      liblodepng.so.0: 89fedb3ce19edfaf5a814c95077dfc6307dd432f1269b8a051592585a97181d6
+      liblog4cxx.so.15: 695efc1d5821832030c439bfedb01a7ac45ca2d9e884cfe6840e5349ff0907d8
+      libltdl.so.7: eefec20eb69408b2c76922cf95ee307f89d8ce1d33890689631cb0086fecc17e
+      liblz4.so.1: 0f0ce52208a22570370eb2e96d250b3c088cb024f15cb7c48565e749eeab7cd5
+      liblzma.so.5: aaead752b2f290547267341891424f17244d86a95202c3f3a41cc75c77d76821
+      libm.so.6: 7f2ca87f652f56b094462474b076749e90e689d0ecb9cb63c7679820b271b4e7
+      libmariadb.so.3: 2db2abfde1604086774bcb5e7a8f6216728f21e8ca3b7d79ecfb40c215a49763
+      libmbedcrypto.so.7: c04f91fdb172e17ddb21c9e0b75c04cb4f802bdfc40bb65484550746cd0019a8
+      libmd.so.0: 9e8462f7650da0b39ecfe1680fa87fe393f0710b324250931ab36fa0135b14cc
+      libmd4c.so.0: a0d7a2c19d841aab1da681933c33c46451394c5f621bf6b782148b9134b76f0b
+      libmfx.so.1: 044fe46e213112a30f5298abb3e2e22741fc3b190b2a9d857d75d0671a6836ed
+      libminizip.so.1: 921a58d8f63163e96a6e3e89919ac35556f4388a29df371dcc56444e5ab298f6
+      libmount.so.1: 70c1da7f7a3d802c498f4938449bfc7a51877c46b16572d1a396901c032758bc
+      libmp3lame.so.0: 33aec7029d42a903d0a127c549021c4e886273d29e97422b6f5b7fc6d49b8d1b
+      libmpg123.so.0: 24393058828c9e0bc242f3bfa7cf792bf5617980a56cdacc8f7df4d54ce052f6
+      libmujoco.so.2.2.2: 8e561b7bb70b34f8a61e2d66c1ab2560fe5ad7ea064b5442fc3f024b3659d210
+      libnetcdf.so.19: e4d69d7f6897295e9d1541aec9a305aa3875fab3e8604f43fbb85a9306b6b24c
+      libnettle.so.8: 63f8ec7a41906ad65a800d27294cdbb34bf6c709252a575ed513a3c048d71019
+      libnghttp2.so.14: c01aa2676582ecdb05cda3fce4a9fb83ddd17002c3e31f88aa11fdef3b99f56c
+      libnl-3.so.200: a9aeb09860d011cfafde5d8333e532d99d668ad49d2f994657e75176d0617da9
+      libnl-route-3.so.200: 6a64fbc77d0281b2670a3a8c57b6edb75ea3627a8b752611ac3598de88b7d2b5
+      libnorm.so.1: f2cb1b619127400f6a12c3539f71048ecccf2797d836f3ccfabfbe3e3f24d51f
+      libnspr4.so: d7ddad6e67266e1517ce5f5240ea5057f20038bf98954c255fe628e92e6ca1a9
+      libnss3.so: 9e5194a16a5674fef6d1f817114597d81c6958fcbfb118d7fdf179b4ed46117d
+      libnssutil3.so: eb35046314ff8d1edc387d71a07ada3b20748ffa9dce68d29aa8cb24b16d2976
+      libnuma.so.1: bb2bb9250f348587ea3b7594a0a22055312134e55d065434d1f7e22e99ebf1d5
+      libodbc.so.2: 94de4cd1acf7718eaf88873af551b92beee6a0643e21ad3d1726bc6fd8fb4619
+      libodbcinst.so.2: ef8c8cf9be0885fac22a101a3e8075b598ab6e1efdf78f3b2754e748708e884c
+      libogg.so.0: e694b4995fcb1e3372029899504d1faf976d25af6d70f0939caa205ed383592f
+      libonnx.so.1: e38d4bace3b65e941a1a65d558e498b25ed07d065946eef1e4e505e3268f256f
+      libonnx_proto.so.1: a63dd27b6b4eb15add62fc4d7131939fc44cac706920ab2f4cdcfb3438ecb13f
+      libopenblas.so.0: 3c5ecc47b35745ac84ecdd91fb4e422d00996678f2c11e7c22d6ca69c0ddfca9
+      libopencv_calib3d.so.406: a88df68f32253f4ca0a8f04cc1fb12c0b6bc8d41c6fff24386c58d823b4ac37a
+      libopencv_core.so.406: 5be065497078dc28beac3ab90bef80d168cb2a444d930d2a8ed467717cc3b79a
+      libopencv_dnn.so.406: 9b8424c0a8bd796ef6f0f4c6036d56fbe7e86b81cbb1b8b0bbaa82ced20d9342
+      libopencv_features2d.so.406: 04381240699b4ef39909c292dbf4b5e2000d8839a825e1e23f1239a4be4a16a5
+      libopencv_flann.so.406: 770fe7bfed846d03ad51c5a076c9bab339661e5f0273bc0769385582e5687493
+      libopencv_highgui.so.406: 85304e155701af4b6a410a6f3f3e96a4aba4c55c4b38d9880e051cc582e19917
+      libopencv_imgcodecs.so.406: 295023f11f24291d536ca758e6b2f4fed5731af1edf58dff0d3efbf3a2e313d4
+      libopencv_imgproc.so.406: 178d8d3b40c703fefcb57a3cb8aec0faf5f024d830271ef2971fe885e23929de
+      libopencv_optflow.so.406: 37a206fcba685a0def5241cdb4e9eadc490aad173ea4d71a0ddd50ef9ca2b3ab
+      libopencv_video.so.406: 86726daaff92b8d3be6a3b8c6b92206fa36c310b312f408bbd5d6318593f7552
+      libopencv_videoio.so.406: 72f7d2dcd363457e183341185027ecc4eb1f659ef5e54f21112deda3f67306d4
+      libopencv_ximgproc.so.406: b580664ca35b3ada0cef4dc20cbbf03c6070586396cf1fa4ea7efbaf9fbd43aa
+      libopenjp2.so.7: a666217fc2c9835acff70422584d9947e8c43c97c23f2a95dc581e64e3f2ca5f
+      libopenmpt.so.0: 04cd1b65e9b46f4565485fac812ab8a3af1d456079c06a622d346e0e18d09113
+      libopus.so.0: b9b1c55e42d607ec1fe5f8fa4b1418d6bf6a342db5488551e9b2343bd847589c
+      liborc-0.4.so.0: f0cbd8bd33e7acc1b9e8eb49fb9c9b2c970904b36c7024f04ae7b6ed3ae67aa3
+      libp11-kit.so.0: a0a560ae54a793a11ab78d6ce12b902537932b2d7aab2352250391a035977ef1
+      libpango-1.0.so.0: 01746c3514fc0bdeb45a350392c40746ca499bd54c126f8a7abf97da39510f3e
+      libpangocairo-1.0.so.0: 53e7d5a5bea4b8ec0b49866c515a70ec06a4d69d3b0d16208ffbf679f5d74b53
+      libpangoft2-1.0.so.0: e03bdc7262cf07cb96aca77b077caf75e3939d1e1932f7a618831e513af05c02
+      libpcre2-16.so.0: e23775f4f9270fef9566cab90a51aff49f1e8ba39f9bc4eb704ffc7b6b9c0276
+      libpcre2-8.so.0: 092bc945140e65c691c7c717d71083111f46813f31a76dd848bf82e91450778b
+      libpgm-5.3.so.0: 86a31e6b2804d779b671f9072829fe6aacb69e12a4c8025815e5608e918634bc
+      libpixman-1.so.0: cbbdbb3a14ee65123419a6bafcca3f66faad1255efd05ef818da66da1baf9eee
+      libplc4.so: e1f9c8d573e371179f57c95ff99c5b7a89b4384eaaa6f8f0c231851bfb684eeb
+      libplds4.so: 74cf29f1ad2c66a5811effb4473d721c97eceae692fa6c8c4b858a610161aab6
+      libpng16.so.16: 0a0c6ccfd03fcc94e54a16f74537e8b309901424cd3b48c90f0a59c5500cb3fc
+      libpoppler.so.126: 5afb9342b4c11498a1189b541912f0d4872576c550f99c3ad01077b29abb7048
+      libpq.so.5: f632a8e2d0ff8bc24ae338123ad4622a21f76caa06ad616b5e21ab84581dbcba
+      libproj.so.25: 222f463fb3a72ee830a9dc9ea5494b5f39f781b60834588626222f8c6361aa2f
+      libprotobuf.so.32: 92983d5d4deb49f32db0d37d164e202a23995e9b64d7a672a071211f2324bb9e
+      libpsl.so.5: 20f0bf67e12445271935d9c05d9a9d8fd567046132c6873388eb1c0a8681c28e
+      libpthread.so.0: b93a680da8a05b939b235c1533572e7a2f6d3d8808bf70209997edc64ea5fedc
+      libpthreadpool.so.0: 6c04af410bcfbd1c2d10ba682fe918a95223885195f9d2c4725118984ef1d71d
+      libpython3.11.so.1.0: 1807c7f3e431db25776966bc90c8762ad5ad473f75f935309584127eb89dabf1
+      libqhull_r.so.8.0: 96619e151ec9b30ed48aa39be7fe65ecd289dca35a2cd282472f71ad54fb7918
+      libquadmath.so.0: 8c3e12967a5e6dccb0dc2a2b92f415d76ab2b90bea645eb5ec8a01531d01cefb
+      librabbitmq.so.4: 43e9e327c8a94bfd7880b3034ecfd6647ba8209a2125ed122d5b5736a1ce7626
+      librav1e.so.0: ea5a8ed4c9d680ad7225a715225fd5ba8d383d1cb4f68518da923a8f70e14930
+      libraw1394.so.11: 3b5222eba222c742640c8878969c77c8c0211c027778c7938c5d41cded96e88d
+      librcpputils.so.1d: f4a456e7f36d3cacbe0abd69b282a435672c1d137329746fd6db53f815bffb2f
+      librcutils.so.1d: 493b6ab590a58df5fe4bb0a439044caa01cb0dfa124c96ec77b98c66c2ffe6ba
+      libresolv.so.2: ac3924c6cdb26cdfff10fec2ab2748705c83931b39c7f6e638a2b31ae34d420b
+      librist.so.4: 4d33d170a0e7fb683e9fb7b3d22366d46418e2cce1ee578afe510dbfdda3ccbb
+      librosbag_storage.so.4d: 324fe5619bc4a26be34f4fb7b3e0edb85e3186713f48ee82a9ccb01d92318902
+      librosconsole.so.3d: 150c0a259e5735274d3fef07a4d66a1f615d5f9307a00e0f95390c714ed69555
+      librosconsole_backend_interface.so.3d: 169014dff33f3b04c7b59ea95927fdff040b7ce214cd8fa686c10775506972da
+      librosconsole_log4cxx.so.3d: f04182ff6f6116fc8d017807dc6eb25465ffa5e06116b1b74a5209434c2a4cc0
+      libroscpp.so.4d: 5a6c7f44404a50d18c2d6d977ef96a08c8e04242291854723b985a8117cd6afd
+      libroscpp_serialization.so.0d: 14e8f83e89a99ee6c48091db209026786f68507b39b7ff915ac81d62b7b607cd
+      libroslib.so.0d: 47fcae75a9b1857411491df72c85d3d06e0db3fa78658930dce695aab22eb3f5
+      libroslz4.so.1d: 58fec30046a1e72a3fce806e0de62d8adcf8bffd604f033fae070f862862971f
+      librospack.so.0d: b7ee770be3e90a075c7caf29869a31af5e28e2c852ba42c35cdf07ae92b936b9
+      librostime.so.1d: 519fc96dd0ad43ce1d951ca9c4b7396520659dfee929e210deedc290b6acc4ba
+      librsvg-2.so.2: 75b86d8a0f73cd6901f417682b7c1cfa5f846a53e29fc10d5edb4c9a588a0cac
+      librtmp.so.1: 60631c5df675831d9e9338e5cf859f3df713f8b04571aaff1ca65c9287832cb8
+      librttopo.so.1: b175095523e7d4779450cf6e54b62921d8f175d2926f8a0fb878af5996e0751f
+      libsasl2.so.2: 0e214d8cc294d6ce547946b2b1145d394a06bba3aea7506f0f37b38d32d660bf
+      libselinux.so.1: 0207e4908ea384e186c75925b0e56996a3eccecd48c99252aeb757d0d3451c93
+      libshine.so.3: 64a2941b893372d558d2f69e320b0d93d2661807b423b3a4fa6504d1cb4e5b55
+      libsleef.so.3: 692eef8d266e8a147b17f2f8d49344fff992bb847d33857f26cc4ef5fcac3222
+      libsmime3.so: b6d811516e872c957e8192dbcff93cc34c08ce287a6f7308a0905e0ffde66f59
+      libsnappy.so.1: f877f91f6b09dc43160ff8cec697c2986613b7cded2a03fb27a8b112d0a9bb73
+      libsodium.so.23: 703b3f766ce3f4a0c6bb67790763ccc87c50c6efa15c6f6559007ee719b6fb5e
+      libsoxr.so.0: c57c8de5a9bf1634735103c9aa52efd343b7933e3bfaeec7f6157fc55d180884
+      libspatialite.so.7: 234499c9e028db41f6657c94449f5c594ca54526b032c19366213ec9e0952199
+      libspeex.so.1: 0e600de667e0241363769dbf1b0a0659396d718669e650a0aa101748692c7ae9
+      libsqlite3.so.0: 2e6eef9a727f081f0d453b4e5e6cbd8b9ef8b6f86cbf7681cbad444d3b0b55c8
+      libsrt-gnutls.so.1.5: 33c4e822b7ad462c39bc73c614a3431825c731be25ac6807e24336b8aeca342b
+      libssh-gcrypt.so.4: fc07758e071c7b6a0fbd4b2ec51b9e034b481b751e18daefd63baa94289437c1
+      libssh2.so.1: 66f751ec9d3d5bff254a498e020d37f9bbde8e0193ba11d1b78f29153ffe694a
+      libssl.so.3: 59d05945be216348714894906b60b8411e9d8dfdd414c38cb1024e3011bb9630
+      libstdc++.so.6: e7848e32af4932840ba775169041759a2a8dd5a008af360e5c55bce506eebcf4
+      libsuperlu.so.5: 1308dee6264da009d7c203ec753b0d877ea8c0861b3d99408d05b56e617798a9
+      libswresample.so.4: 8858da6d309d6f62d89bc78a541112b1bd62ad0ae714ecc54aa61c14219e73b4
+      libswscale.so.6: 74693df891b0d13f465bb0b759bc865fffdbca27a1326175ac09b8eb18aaac91
+      libsz.so.2: 9525fec6da37adcde98ffaa4049ad8a0a06eca3801979515ea2887e3f07d4634
+      libtasn1.so.6: 139e933ac55f26bb80520fc63893ff2a528055fdf8058d8341bbd9d7bd762a5e
+      libtbb.so.12: 4d79fbbd87b6ce4603dd2b258fd80e8b955872f5d3c80903e3425fe809ef64a5
+      libtensorpipe.so.0: a30c56eb9d334fb7607e272f641c2d445cbda592e5226c0afd01fe865be471ff
+      libtf2.so.2d: acc8697ca2450eb77abf727cdb7a24d9b1a1124f4b9a51eee8a06962b0c6eb54
+      libtf2_ros.so.1d: 6bf6340dcf65f9493dac187e05f20fd6ff16a5ee09895fe13887629803f7789e
+      libthai.so.0: 6a0a7928dfa5ddde72412007f723840a9fb8492be104d3f84c668ad71b442dc8
+      libtheoradec.so.1: 9852e35b1c768bfdcf5d1398a549d282db6dc71c89ca25e3907d782c17a6490e
+      libtheoraenc.so.1: 8a205582ea1c1c96b09c94b9fa7de35bda7bedef6b1275fbe79bec1e8fd8545d
+      libtiff.so.6: 8a2b1ded9a29a00808918ec9b012d2dbd8af771852d7bd3f07293ce4421508be
+      libtinyxml.so.2.6.2: 39a3edcf7e51f56f9bac6c09f00f5bc95448ed30b8b3735c98b546697a1437d5
+      libtinyxml2.so.9: 3ecbd64445cefbc318132c1b2f4d44e10b3887a357241b08dcbab695931caa7c
+      libtirpc.so.3: abc417c4461e32736ab4721e5b620f00efed84b0a1ec2efd3777ba808560ffda
+      libtorch.so.1.13: b21f5ec1c680bde1915f40ecabee17a89e91a316de9d4ee7b4dd175260544905
+      libtorch_cpu.so.1.13: dc0e80b6e53c88005360cb3fb597f45ac609db5df7d87494c0e961db38b6930c
+      libtwolame.so.0: fe4d103778cc9158c82fb6f14b878bbb9425f93a5e278556a1f9011a354457b2
+      libudev.so.1: 6cf4f673a54e5bec5f0730a792178258adbe136a68f4f90456741ea01c06fdb2
+      libudfread.so.0: c271482df48605dfbb9e998244fe8bad53f833e87e6826d30705abc1253d42f4
+      libunistring.so.2: bc5951aa3d6eaba20ff9688efa3420dc95785aae3709ec48ff6df46d6f409ee5
+      libunwind.so.8: c66c0e877d919d0cea417cb58372884c00e529f13a9ddf78b9760a16a887dba0
+      liburdfdom_model.so.3.0: dce62dca7c5128a12cff84a6394a79c10771585433e34ac80d3ce9aa3816a099
+      liburdfdom_world.so.3.0: eaaeb91d01516362dd168e3db7b395f186fca3aef9884debeb854c8de8f85065
+      liburiparser.so.1: a93a9fbc96315835552df3c229ea3b1848caae7f44ccb735efdee7ac4ac209f6
+      libusb-1.0.so.0: 9d0e975d3666b74954e280aa2a8f6a4ec3af70b14deec891ae7cbe0aa7be0a01
+      libuuid.so.1: 94176513740e4b8d24a68e6c37a43986b488f2910c9eaa34f69bd7ba8c49307d
+      libuv.so.1: c85c14dbe2fc8d38cedcacf3a7f9b4f71cd9fc40b2ea5f29eb6b8e929cb32bfb
+      libva-drm.so.2: bb2917e7a30aa7fd131fdc859963cb6125639f849e3908abd796a868934951c3
+      libva-x11.so.2: 63d467149f44460966689b52512c33a5819db7d3dca81af1e7b082727b20699b
+      libva.so.2: fb60968d2b5c9bd399628bd277b238217cbbbfab5c7df8a312cee107834a3b1a
+      libvdpau.so.1: 4826c0493d14c6f05aa6d7a8eeb6fe4b4b8385f09fbb49d410ac92e68eef21d5
+      libvorbis.so.0: efe5d67767878529ab895d8185c89f971408b98416284936f087f172dac5db82
+      libvorbisenc.so.2: 39121c4b0e7864c7f10d99aca4945608fc134c227d9f736f278148c58587ee4f
+      libvorbisfile.so.3: 893839d05f0d02ce9f4beb8a24a5dc8d7feda2ab85cee1eaeaf390204daa9703
+      libvpx.so.7: 47f09e7b5c4131771bf66db4204b319edd2ba5a908d7c6ef4b8b4100c907d89a
+      libwebp.so.7: 4fedb320592cad963eab7f598d3acf3fa9054a2ccffac95bc97085b134ffdc3e
+      libwebpmux.so.3: 0ef03d06bdb13d3f5be6140e87365ff381bb60aed9a11c6bca201594b43dd875
+      libx264.so.164: df2ae77fb306f1bc427992db9f6f1cbe4fd38dd64cff32f709b9473c4bac3a10
+      libx265.so.199: 40d78df44817cd89c2ebd891eda7810b8d4bce99f1e7e5c6813ff89884b57235
+      libxcb-dri3.so.0: c885f292ff6ed9299b907cedfb0dd98bf0b0d8abd319ae6d467e623b5275812e
+      libxcb-render.so.0: e2b5e78b21258f8fce20c6ea7435c843a5b635087411d496da5cf82430d3f1d4
+      libxcb-shm.so.0: ce4b516a319766fcacecacc213dfc2de46a6ca7a5aa5a9066fd1bfe604db0257
+      libxcb.so.1: 35e218293d7c1f65b765337b92c6425f3495e80f5973058d8847fa08258cb97e
+      libxerces-c-3.2.so: 6b8271c4a90fa1fad383aaca0fe2a99add91c6b935742df1cf13ac5f23039e21
+      libxml2.so.2: c05750a6f1c9a90c254df313a9dda9b4c958c0a768b0faf4c15e04b3515c7d93
+      libxmlrpcpp.so.3d: e54605ca49aa11c4e4ab5a07298269d0325f2573db6b35350651fb6bb5e8911d
+      libxvidcore.so.4: a7230550e2f636bdf753c8924e9f28d4cb7cccd9f2191eb9e816ea81881f927c
+      libyaml-cpp.so.0.7: 5304502b90c821cf58a1bc19385221093d42b97c9447cd97a6041a72e9756e0c
+      libz.so.1: 7e2a72b4c4b38c61e6962de6e3f4a5e9ae692e732c68deead10a7ce2135a7f68
+      libzmq.so.5: 98f0defc3ab562a85a2b402fbd5200fe8383a830e259498d9e3c3cb451a8d31a
+      libzstd.so.1: 37412b7ac11063c25a375bdff6f4fdb340362f926cd9c3a55962e8a9c9bc702e
+      libzvbi.so.0: c98850173acfee131daff729736ee8a5c3405e4b3a88fa0a6987fb8be12e9a05
+      libcassie_irl_analysis.so: 44205f017ff5b366b4ce5da7668dd8ad5c8b674a617bee1245d9a2d400e68930
+      libcassie_irl_core.so: 79fc823277f00adeeadf9476669d2e733927f7fda71fe08b142a7800e7322b8f
+      libcassie_irl_loopback.so: 5922cf2157c198942d2a2462c6a826de94a1e52e400bf58addd2aa5e0e9ff1a5
+      libcassie_irl_ros.so: 26b74814057941182cd5862bb4bb8733930e535dfd670e358d773f2291324564
+    with_libraries: 53a9bc16303f26e3bc7e0f529cf7bab589cf71dd965c8bac88a5d8f85fa8c995
+files: {}
+commands:
+- /work/pipe_bin/analyse_reward /work/main/results/pipeline/small/irl_bags/s0.bag --reward /work/main/results/pipeline/small/ipmd/s0/reward_mlp.yaml
+  --trajectory /work/main/results/pipeline/small/gait/walk.traj --env /work/main/results/pipeline/small/gait/imitation.yaml
+  --out /work/main/results/pipeline/small/analysis/s0 --epochs 400 --baseline mean --mixer qmix --seed 0
+- /work/pipe_bin/analyse_reward /work/main/results/pipeline/small/irl_bags/s1.bag --reward /work/main/results/pipeline/small/ipmd/s1/reward_mlp.yaml
+  --trajectory /work/main/results/pipeline/small/gait/walk.traj --env /work/main/results/pipeline/small/gait/imitation.yaml
+  --out /work/main/results/pipeline/small/analysis/s1 --epochs 400 --baseline mean --mixer qmix --seed 0
+- /work/pipe_bin/analyse_reward /work/main/results/pipeline/small/irl_bags/s2.bag --reward /work/main/results/pipeline/small/ipmd/s2/reward_mlp.yaml
+  --trajectory /work/main/results/pipeline/small/gait/walk.traj --env /work/main/results/pipeline/small/gait/imitation.yaml
+  --out /work/main/results/pipeline/small/analysis/s2 --epochs 400 --baseline mean --mixer qmix --seed 0
+outputs:
+  ranking_s0: results/pipeline/small/analysis/s0/ranking.csv
+  summary_s0: results/pipeline/small/analysis/s0/summary.yaml
+  ranking_s1: results/pipeline/small/analysis/s1/ranking.csv
+  summary_s1: results/pipeline/small/analysis/s1/summary.yaml
+  ranking_s2: results/pipeline/small/analysis/s2/ranking.csv
+  summary_s2: results/pipeline/small/analysis/s2/summary.yaml
+  rank_correlation: results/pipeline/small/analysis/rank_correlation.yaml
+samples_total: 0
+jobs_done:
+- analyse_s0
+- analyse_s1
+- analyse_s2
+- rank_correlation
+wall_seconds: 28.641
+finished: '2026-12-15T16:56:45+00:00'
+output_sha256:
+  ranking_s0: dea0056f969fd7779f202e1ebee8fbfea2ee54975d9d37efc6b7700ee8c283c2
+  summary_s0: 5ea172b8907080669e94095b00d6499f3a661a0382d1e4549ceb63635c28968f
+  ranking_s1: 337f20fd76461d4e1b6b2ff734894113d7edfc087745298bd6251259f5cf56c7
+  summary_s1: f2db5bfb393ed96e349a851db15b65ab636921a060bc561cb34d9a3951c8bb70
+  ranking_s2: 7cb4055bf463790a44ca21e12a4d071bc31c1bdb018685cceead531419c52a35
+  summary_s2: c46c618f61e501c79307ceb3128740e2bfad65d948a6abb5a585c69e3b18bdbb
+  rank_correlation: f7f5c6ac3a661fbeb9f2f0146302a80e6a751c7b61cfaef51cab871e77c817d5
+manifest:
+  seeds:
+    '0':
+      dir: results/pipeline/small/analysis/s0
+      ranking: results/pipeline/small/analysis/s0/ranking.csv
+      summary: results/pipeline/small/analysis/s0/summary.yaml
+      bag: results/pipeline/small/irl_bags/s0.bag
+    '1':
+      dir: results/pipeline/small/analysis/s1
+      ranking: results/pipeline/small/analysis/s1/ranking.csv
+      summary: results/pipeline/small/analysis/s1/summary.yaml
+      bag: results/pipeline/small/irl_bags/s1.bag
+    '2':
+      dir: results/pipeline/small/analysis/s2
+      ranking: results/pipeline/small/analysis/s2/ranking.csv
+      summary: results/pipeline/small/analysis/s2/summary.yaml
+      bag: results/pipeline/small/irl_bags/s2.bag
+  rank_correlation: results/pipeline/small/analysis/rank_correlation.yaml
+  rank_correlation_mean:
+    dimension: 0.6041721563460692
+    group: 0.9277389277389277

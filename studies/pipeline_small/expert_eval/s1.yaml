@@ -1,0 +1,14 @@
+policy: /work/main/results/pipeline/small/expert/s1/policy_mlp.yaml
+env: /work/main/results/pipeline/small/gait/imitation.yaml
+model: urdf/scene.xml
+model_map: ""
+episodes: 10
+seed: 20000
+falls: 0
+mean_length: 400
+mean_episodic_return: 272.01877046688946
+mean_step_reward: 0.68004692616722395
+reward_bar: 0.67500000000000004
+forward_speed: 0.80803924451153153
+reference_speed: 0.79012345679012352
+meets_bar: true

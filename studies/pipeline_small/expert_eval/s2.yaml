@@ -1,0 +1,14 @@
+policy: /work/main/results/pipeline/small/expert/s2/policy_mlp.yaml
+env: /work/main/results/pipeline/small/gait/imitation.yaml
+model: urdf/scene.xml
+model_map: ""
+episodes: 10
+seed: 20000
+falls: 0
+mean_length: 400
+mean_episodic_return: 266.20951680384798
+mean_step_reward: 0.66552379200961997
+reward_bar: 0.67500000000000004
+forward_speed: 0.83153531554539339
+reference_speed: 0.79012345679012352
+meets_bar: false

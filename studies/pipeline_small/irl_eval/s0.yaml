@@ -1,0 +1,14 @@
+policy: /work/main/results/pipeline/small/ipmd/s0/policy_mlp.yaml
+env: /work/main/results/pipeline/small/gait/imitation.yaml
+model: urdf/scene.xml
+model_map: ""
+episodes: 10
+seed: 20000
+falls: 10
+mean_length: 198.09999999999999
+mean_episodic_return: 135.1766141547246
+mean_step_reward: 0.67803937943509918
+reward_bar: 0.67500000000000004
+forward_speed: 0.67666967881308182
+reference_speed: 0.79012345679012352
+meets_bar: false

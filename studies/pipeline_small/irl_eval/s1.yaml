@@ -1,0 +1,14 @@
+policy: /work/main/results/pipeline/small/ipmd/s1/policy_mlp.yaml
+env: /work/main/results/pipeline/small/gait/imitation.yaml
+model: urdf/scene.xml
+model_map: ""
+episodes: 10
+seed: 20000
+falls: 10
+mean_length: 86.5
+mean_episodic_return: 57.33360720001248
+mean_step_reward: 0.66240816722796003
+reward_bar: 0.67500000000000004
+forward_speed: 0.94595833930094064
+reference_speed: 0.79012345679012352
+meets_bar: false

@@ -1,0 +1,14 @@
+policy: /work/main/results/pipeline/small/ipmd/s2/policy_mlp.yaml
+env: /work/main/results/pipeline/small/gait/imitation.yaml
+model: urdf/scene.xml
+model_map: ""
+episodes: 10
+seed: 20000
+falls: 10
+mean_length: 90.799999999999997
+mean_episodic_return: 60.905691509550387
+mean_step_reward: 0.67162891698619465
+reward_bar: 0.67500000000000004
+forward_speed: 0.84430547421864921
+reference_speed: 0.79012345679012352
+meets_bar: false
