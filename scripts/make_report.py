@@ -1415,12 +1415,16 @@ def section_pipeline(doc, run):
     if not d or not os.path.isdir(d):
         doc.p(f"Not run: the adaptation folder {run.show(d)} is missing." if d else "Not run: no `adaptation` stage.")
     else:
-        names = []
+        names, parents = [], set()
         for r in ad.get("runs") or []:
             if isinstance(r, dict):
+                if r.get("dir"):  # the run folders' own parent (reproduce.py: <dir>/artefacts/<run>)
+                    parents.add(os.path.dirname(os.path.normpath(run.path(r["dir"]))))
                 r = r.get("name") or r.get("run") or r.get("dir") or r.get("run_dir")
             if r:
                 names.append(os.path.basename(os.path.normpath(str(r))))
+        if len(parents) == 1 and os.path.isdir(next(iter(parents))):
+            d = next(iter(parents))
         doc.p(f"From `{run.show(d)}` ({len(names)} runs listed in the manifest"
               + ("; every run folder there is shown)." if not names else ")."))
         section_adaptation(doc, d, [], "pipeline_adaptation", only=names or None)

@@ -24,7 +24,7 @@ import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 KEEP = (".yaml", ".csv", ".txt", ".png", ".md", ".html", ".traj")
-SKIP_DIRS = ("checkpoints", "ros_home", "log")
+SKIP_DIRS = ("checkpoints", "ros_home", "log", "work")  # work: run_study's scratch; its artefacts/ copy is kept
 
 
 def rel(p):

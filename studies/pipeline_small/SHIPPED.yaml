@@ -1,32 +1,79 @@
 # scripts/ship_pipeline.py: what of the pipeline run was copied here and what was left out
 from: results/pipeline/small
-copied: '2026-12-15T16:59:49+00:00'
+copied: '2026-12-15T17:12:29+00:00'
 command: scripts/ship_pipeline.py results/pipeline/small studies/pipeline_small
-unfinished_stages:
-- adaptation
+unfinished_stages: []
 max_bytes_per_file: 1500000
 kept:
   adaptation/STAGE.yaml:
-    bytes: 30527
-    sha256: ba29629037095ca76d6f60bd14d881b8c678e7eea37497bcc87a216ca3aed0af
+    bytes: 31997
+    sha256: 1a4475c67260886906e5d4fdbd3e4a546f1856a257b8d5a31bc0207d75161013
   adaptation/base.yaml:
     bytes: 472
     sha256: 0cc8853b0b937d216f7bfe0b16d0f7be5f96007b40deb567df6834dea89fab54
   adaptation/log.txt:
-    bytes: 515
-    sha256: 9c2d6882bdba0577240179dd31573a551d45720a3559e7db1f5b129f2f3be069
+    bytes: 2951
+    sha256: b2f8be00283b0053c7358cca2782feadfccbb739b7fb8530f5989db0f2689d87
   adaptation/sac_adaptation.yaml:
     bytes: 681
     sha256: c60a866cc3c2fb7b72533fea0a5d4560361637bae376f809061e0b391201e191
   adaptation/study.yaml:
     bytes: 683
     sha256: b973a09270656f062a4f54f192044404caee0532fe7b181db560a42218d787a5
-  adaptation/work/gravel-hand-s1/env.yaml:
+  adaptation/artefacts/gravel-hand-s1/env.yaml:
     bytes: 353
     sha256: bc6985c5d5e49b4f16d66762f14b57824926790d13fd7c0d34b3c997d07a96da
-  adaptation/work/gravel-hand-s1/metrics.csv:
-    bytes: 808
-    sha256: 0140c036c2e8c0bb3f42be79203bcdcdf761a96ae19be0efbfee8507dc934b43
+  adaptation/artefacts/gravel-hand-s1/eval_sine.yaml:
+    bytes: 5720
+    sha256: ca51f250c1f0e2e6516514cc7e5776e2b1197b461ae729bfe37b3450d1f56312
+  adaptation/artefacts/gravel-hand-s1/evaluation.yaml:
+    bytes: 5704
+    sha256: 0813c36a3e391e607f27ea86e490f3edb2fde2238c763e0c5d09a60be0486c2e
+  adaptation/artefacts/gravel-hand-s1/metrics.csv:
+    bytes: 3654
+    sha256: cf03e63cad306a2548d4e29c956b774682da2e9fb9dd22b6f81c3fc9bfb69bac
+  adaptation/artefacts/gravel-hand-s1/policy_mlp.yaml:
+    bytes: 1224671
+    sha256: 82c51a647e4543c38a74a15c6f669bcd1206a08e2723fe720fbe36207924ef8b
+  adaptation/artefacts/gravel-hand-s1/provenance.yaml:
+    bytes: 709
+    sha256: b4072ec4ade2515794ab5e014b82da153765f67870f6e8f485ec7943ab5f4e95
+  adaptation/artefacts/gravel-hand-s1/run.yaml:
+    bytes: 588
+    sha256: cc77f7cc9aef611e7f959913d801c3fe91954d7545ff816ce98422caadafab03
+  adaptation/artefacts/gravel-hand-s1/trace.csv:
+    bytes: 10148
+    sha256: af98a066c91869e1dbd247c1e1ebd6fa07cefe4ed477b876076c8411b004a86c
+  adaptation/artefacts/gravel-hand-s1/trace_sine.csv:
+    bytes: 7815
+    sha256: 39a4ee769ec7f0bfe484efe95f94207ff1686e28dfd3e29d608054efeee87c8b
+  adaptation/artefacts/gravel-hand_learned-s1/env.yaml:
+    bytes: 446
+    sha256: 4030dd62647b3fd3197f9a01fb5605b6f606e62e10208074bd2c5777652d7e50
+  adaptation/artefacts/gravel-hand_learned-s1/eval_sine.yaml:
+    bytes: 5941
+    sha256: 61b22138094204bd29f75bc6f8b3ab5058b55717b11d5ae89c1171114c4a0c94
+  adaptation/artefacts/gravel-hand_learned-s1/evaluation.yaml:
+    bytes: 5930
+    sha256: 9184786a0cdf2d5e7b9beeda231a813e8ebf8ba1855e52f8316eb317ff18dbda
+  adaptation/artefacts/gravel-hand_learned-s1/metrics.csv:
+    bytes: 3657
+    sha256: 61b6cc3d453ba205684d2d87b32d51f34549abb4901d6d20fa2f4bd6bfbd6464
+  adaptation/artefacts/gravel-hand_learned-s1/policy_mlp.yaml:
+    bytes: 1228552
+    sha256: 37663d9df3de61f1221edcf1c2222d5c9474e1ab02937b653cf81ac298c924e7
+  adaptation/artefacts/gravel-hand_learned-s1/provenance.yaml:
+    bytes: 772
+    sha256: f3a8f0b883c9c5653d8043baac4b04aac8805a9fffb0c65cc2a63688731745e0
+  adaptation/artefacts/gravel-hand_learned-s1/run.yaml:
+    bytes: 707
+    sha256: 760f52c5cba05afcee46469c0c991afc450a7a013c7fe15feddae6ba1581f2ce
+  adaptation/artefacts/gravel-hand_learned-s1/trace.csv:
+    bytes: 10504
+    sha256: 45d1ff76b31d314a684493dad8477720b8d612d3b65dd7b9f5ffb4dd1d29f48b
+  adaptation/artefacts/gravel-hand_learned-s1/trace_sine.csv:
+    bytes: 8234
+    sha256: fde6c55ad68c21c9ce2c3d9aa55495eb14c06685395b721b5ae427abe36b1f8b
   analysis/STAGE.yaml:
     bytes: 34111
     sha256: 926b9fa06909e32707e29a2f1dddfa41a45b1231b6781e042159d4aad77a82cf
@@ -211,11 +258,10 @@ kept:
     bytes: 428
     sha256: 999788b3d480b264d29e6fd5cf7fd13111c6533dc42c424b860c60a3ae474bc3
 left_out_bytes:
+  report/: 2418405
   ipmd.superseded-20261215T155530/: 607892233
   .lock: 0
-  adaptation/work/gravel-hand-s1/checkpoints/: 603922287
-  adaptation/work/gravel-hand-s1/policy.pt: 363218
-  adaptation/work/gravel-hand-s1/run.log: 3193
+  adaptation/work/: 2418963522
   analysis/s0/attributions.csv: 1689527
   analysis/s0/vdn.pt: 409409
   analysis/s1/attributions.csv: 1671667
@@ -245,4 +291,4 @@ left_out_bytes:
   irl_bags/s1.launch: 668
   irl_bags/s2.bag: 1659793
   irl_bags/s2.launch: 668
-left_out_total_bytes: 8487115979
+left_out_total_bytes: 10304209208

@@ -1,8 +1,8 @@
 # scripts/reproduce.py's manifest of this run, its paths relative to this folder (scripts/ship_pipeline.py)
 pipeline:
   preset: small
-  commit: 92ff395
-  dirty: true
+  commit: 915548b
+  dirty: false
   machine: 2 CPUs, AMD EPYC, 24 GiB
   started: '2026-12-15T16:57:35+00:00'
   out: .
@@ -11,7 +11,7 @@ pipeline:
   - 0
   - 1
   - 2
-  written: '2026-12-15T16:57:38+00:00'
+  written: '2026-12-15T17:11:33+00:00'
   shipped_from: results/pipeline/small
 stages:
   gait:
@@ -185,6 +185,40 @@ stages:
     rank_correlation_mean:
       dimension: 0.6041721563460692
       group: 0.9277389277389277
+  adaptation:
+    wall_seconds: 828.642
+    dir: adaptation
+    study: adaptation/study.yaml
+    reward_seed: 0
+    samples: 150000
+    runs:
+    - name: gravel-hand-s1
+      terrain: gravel
+      reward: hand
+      seed: 1
+      samples: 150000
+      dir: adaptation/artefacts/gravel-hand-s1
+      policy: adaptation/artefacts/gravel-hand-s1/policy_mlp.yaml
+      metrics: adaptation/artefacts/gravel-hand-s1/metrics.csv
+      evaluation: adaptation/artefacts/gravel-hand-s1/evaluation.yaml
+      falls: 10
+      mean_speed: 0.10819648383524508
+      mean_speed_ci95: 0.0387410514385973
+    - name: gravel-hand_learned-s1
+      terrain: gravel
+      reward: hand_learned
+      seed: 1
+      samples: 150000
+      dir: adaptation/artefacts/gravel-hand_learned-s1
+      policy: adaptation/artefacts/gravel-hand_learned-s1/policy_mlp.yaml
+      metrics: adaptation/artefacts/gravel-hand_learned-s1/metrics.csv
+      evaluation: adaptation/artefacts/gravel-hand_learned-s1/evaluation.yaml
+      falls: 10
+      mean_speed: 0.1526293418686077
+      mean_speed_ci95: 0.025164199569619024
+  report:
+    wall_seconds: 6.212
+    dir: report
 states:
   gait: done
   expert: done
@@ -194,5 +228,5 @@ states:
   irl_eval: done
   irl_bags: done
   analysis: done
-  adaptation: missing
-  report: missing
+  adaptation: done
+  report: done

@@ -1,6 +1,6 @@
 # scripts/reproduce.py stage record: the stage is skipped while this matches its inputs
 stage: adaptation
-status: running
+status: done
 key: eaf61a3b8b0dd64ef9e393950c6bb0063af45e40c2c47b2b6e34eed556fbbf74
 preset: small
 started: '2026-12-15T16:57:38+00:00'
@@ -384,5 +384,40 @@ outputs:
   run_gravel-hand-s1: results/pipeline/small/adaptation/artefacts/gravel-hand-s1/run.yaml
   run_gravel-hand_learned-s1: results/pipeline/small/adaptation/artefacts/gravel-hand_learned-s1/run.yaml
 samples_total: 300000
-jobs_done: []
-wall_seconds: 0.0
+jobs_done:
+- run_study
+wall_seconds: 828.642
+finished: '2026-12-15T17:11:27+00:00'
+output_sha256:
+  run_gravel-hand-s1: cc77f7cc9aef611e7f959913d801c3fe91954d7545ff816ce98422caadafab03
+  run_gravel-hand_learned-s1: 760f52c5cba05afcee46469c0c991afc450a7a013c7fe15feddae6ba1581f2ce
+manifest:
+  dir: results/pipeline/small/adaptation
+  study: results/pipeline/small/adaptation/study.yaml
+  reward_seed: 0
+  samples: 150000
+  runs:
+  - name: gravel-hand-s1
+    terrain: gravel
+    reward: hand
+    seed: 1
+    samples: 150000
+    dir: results/pipeline/small/adaptation/artefacts/gravel-hand-s1
+    policy: results/pipeline/small/adaptation/artefacts/gravel-hand-s1/policy_mlp.yaml
+    metrics: results/pipeline/small/adaptation/artefacts/gravel-hand-s1/metrics.csv
+    evaluation: results/pipeline/small/adaptation/artefacts/gravel-hand-s1/evaluation.yaml
+    falls: 10
+    mean_speed: 0.10819648383524508
+    mean_speed_ci95: 0.0387410514385973
+  - name: gravel-hand_learned-s1
+    terrain: gravel
+    reward: hand_learned
+    seed: 1
+    samples: 150000
+    dir: results/pipeline/small/adaptation/artefacts/gravel-hand_learned-s1
+    policy: results/pipeline/small/adaptation/artefacts/gravel-hand_learned-s1/policy_mlp.yaml
+    metrics: results/pipeline/small/adaptation/artefacts/gravel-hand_learned-s1/metrics.csv
+    evaluation: results/pipeline/small/adaptation/artefacts/gravel-hand_learned-s1/evaluation.yaml
+    falls: 10
+    mean_speed: 0.1526293418686077
+    mean_speed_ci95: 0.025164199569619024

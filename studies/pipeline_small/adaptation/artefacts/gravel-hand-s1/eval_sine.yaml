@@ -1,0 +1,32 @@
+policy: /work/main/results/pipeline/small/adaptation/work/gravel-hand-s1/policy_mlp.yaml
+env: /work/main/results/pipeline/small/adaptation/work/gravel-hand-s1/env.yaml
+terrain: sine
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: 915548b
+summary:
+  falls: 10
+  length: {mean: 79.299999999999997, ci95: 8.6236638362125415, n: 10}
+  mean_speed: {mean: 0.08836681676761754, ci95: 0.032639197901437968, n: 10}
+  mean_speed_walking: {mean: 0.68394917840931768, ci95: 0.23862804291627643, n: 10}
+  travel: {mean: 1.5914814018445778, ci95: 0.57239932049491993, n: 10}
+  drift_final: {mean: 0.33377584388798059, ci95: 0.19331231059142098, n: 10}
+  drift_max: {mean: 0.33413021868721299, ci95: 0.19309801881013847, n: 10}
+  lateral_velocity_std: {mean: 0.22115458813618155, ci95: 0.090836797948970177, n: 10}
+  flight_fraction: {mean: 0.055149146756831455, ci95: 0.01202248032892498, n: 10}
+  return: {mean: 31.312853092802687, ci95: 4.113554164421938, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 72, fell: true, mean_speed: 0.098111340177641934, mean_speed_walking: 0.81759450148034951, travel: 1.7550085321101667, drift_final: 0.12117399118107519, drift_max: 0.12117399118107519, lateral_velocity_std: 0.10834071605837776, flight_fraction: 0.041666666666666664, return: 32.261763152129234, r_imitation: 0.72937850720453468, r_hand: 0.44808004377957267, r_theta: .nan, r_regulariser: 2.5112812404505274}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 75, fell: true, mean_speed: 0.092836126670999136, mean_speed_walking: 0.74268901336799309, travel: 1.6655114101850879, drift_final: 0.20309219686760452, drift_max: 0.20309219686760452, lateral_velocity_std: 0.15433753275274775, flight_fraction: 0.053333333333333337, return: 30.302808893049928, r_imitation: 0.72874857465302889, r_hand: 0.40403745190733237, r_theta: .nan, r_regulariser: 2.5288316671716542}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 76, fell: true, mean_speed: 0.098708567578812703, mean_speed_walking: 0.77927816509588976, travel: 1.7697159064795329, drift_final: 0.097425339147000078, drift_max: 0.097425339147000078, lateral_velocity_std: 0.11533419999080463, flight_fraction: 0.052631578947368418, return: 32.469615003213846, r_imitation: 0.74696616528700888, r_hand: 0.42723177635807691, r_theta: .nan, r_regulariser: 2.579859222873464}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 73, fell: true, mean_speed: 0.10968136737269445, mean_speed_walking: 0.90149069073447485, travel: 1.9633864045048155, drift_final: 0.1302928583782825, drift_max: 0.1302928583782825, lateral_velocity_std: 0.18895568326872095, flight_fraction: 0.095890410958904104, return: 30.976542260603484, r_imitation: 0.70463014159406645, r_hand: 0.42433619535073264, r_theta: .nan, r_regulariser: 2.3982462968943881}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 89, fell: true, mean_speed: 0.017592805820247304, mean_speed_walking: 0.11860318530503801, travel: 0.35362725950780333, drift_final: 0.96454448092104683, drift_max: 0.96454448092104683, lateral_velocity_std: 0.52895484201667453, flight_fraction: 0.056179775280898875, return: 26.118523387496349, r_imitation: 0.63745609838269268, r_hand: 0.29346655491568929, r_theta: .nan, r_regulariser: 2.1788471288150681}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 86, fell: true, mean_speed: 0.0003537013638102482, mean_speed_walking: 0.0024676839335598709, travel: 0.054331507935974632, drift_final: 0.52282437536587856, drift_max: 0.52282437536587856, lateral_velocity_std: 0.27069080407840024, flight_fraction: 0.046511627906976744, return: 23.876009980552372, r_imitation: 0.634071167158611, r_hand: 0.27762802302967876, r_theta: .nan, r_regulariser: 2.1305122472411115}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 103, fell: true, mean_speed: 0.14486679358221233, mean_speed_walking: 0.84388423445948935, travel: 2.5988822088238406, drift_final: 0.464673952453243, drift_max: 0.464673952453243, lateral_velocity_std: 0.21515760885800517, flight_fraction: 0.048543689320388349, return: 42.902345942947505, r_imitation: 0.71671450580705942, r_hand: 0.41652763051405345, r_theta: .nan, r_regulariser: 2.5281813083091329}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 59, fell: true, mean_speed: 0.084429517853046351, mean_speed_walking: 0.85860526630216627, travel: 1.5137720246660111, drift_final: 0.12667789306594796, drift_max: 0.13022164105827216, lateral_velocity_std: 0.10605577651610043, flight_fraction: 0.067796610169491525, return: 24.933772147055233, r_imitation: 0.70659928201635736, r_hand: 0.42260630757720735, r_theta: .nan, r_regulariser: 2.4936614394861061}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 86, fell: true, mean_speed: 0.13033442307752885, mean_speed_walking: 0.90930992844787573, travel: 2.327056961369391, drift_final: 0.39452718595486591, drift_max: 0.39452718595486591, lateral_velocity_std: 0.23088006673158343, flight_fraction: 0.034883720930232558, return: 37.362430986706599, r_imitation: 0.70860403385989479, r_hand: 0.43444687193844883, r_theta: .nan, r_regulariser: 2.45298333616494}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 74, fell: true, mean_speed: 0.10675352417918212, mean_speed_walking: 0.86556911496634148, travel: 1.9135218028631551, drift_final: 0.31252616554486129, drift_max: 0.31252616554486129, lateral_velocity_std: 0.29283865109040097, flight_fraction: 0.054054054054054057, return: 31.924719174272312, r_imitation: 0.70981142459843938, r_hand: 0.43141512397665288, r_theta: .nan, r_regulariser: 2.4314051536986097}

@@ -1,0 +1,21 @@
+# written by scripts/run_study.py for run gravel-hand_learned-s1
+action_scale: 0.25
+episode_steps: 600
+min_height: 0.4
+min_reward: 0.0
+random_phase: true
+reward_terms:
+  hand:
+    weight: 1.0
+  learned:
+    file: results/pipeline/small/ipmd/s0/reward_mlp.yaml
+    weight: 0.02
+seed: 0
+sim_config: config/sim.yaml
+terrain: gravel
+terrain_maps: per_episode
+terrain_mix:
+- random
+- gradual
+- gravel
+trajectory: results/pipeline/small/gait/walk.traj
