@@ -1,9 +1,12 @@
-"""Helpers the rostests that kill nodes share (test_respawn, test_node_restart, test_trainer_restart):
-a node's pid from the master, and polling for a condition."""
+"""Helpers the rostests that kill nodes share (test_respawn, test_node_restart, test_trainer_restart,
+test_actor_groups, test_actor_hosts): a node's pid from the master, polling for a condition, and a
+small endless SAC training file."""
+import os
 import time
 import xmlrpc.client
 
 import rosgraph
+import yaml
 
 
 def pid_of(name, caller):
@@ -25,3 +28,18 @@ def wait_for(predicate, timeout, poll=0.05):
             return True
         time.sleep(poll)
     return False
+
+
+def long_sac_run(pkg, dst, replay_capacity):
+    """writes dst: config/sac_imitation.yaml made small and endless for a test that stops the trainer
+    itself (batch 64, updates from 300 samples, no evaluations, a metrics row every 300 samples,
+    concurrent updates); the actor-group rostests share it"""
+    with open(os.path.join(pkg, "config/sac_imitation.yaml")) as f:
+        c = yaml.safe_load(f)
+    c["sac"]["batch"] = 64
+    c["learner"].update({"total_steps": 1000000, "start_steps": 300, "update_after": 300,
+                         "replay_capacity": replay_capacity, "eval_every": 0, "eval_episodes": 1,
+                         "checkpoint_every": 100000, "log_every": 300, "concurrent": True})
+    with open(dst, "w") as f:
+        yaml.safe_dump(c, f)
+    return dst

@@ -25,7 +25,6 @@ import unittest
 import rospkg
 import rospy
 import rostest
-import yaml
 from diagnostic_msgs.msg import DiagnosticArray
 
 import graph_processes  # test/rostest/graph_processes.py
@@ -72,15 +71,8 @@ class ActorGroups(unittest.TestCase):
         rospy.init_node("test_actor_groups")
         pkg = rospkg.RosPack().get_path("cassie_irl")
         work = tempfile.mkdtemp(prefix="cassie_actor_groups_")
-        with open(os.path.join(pkg, "config/sac_imitation.yaml")) as f:
-            c = yaml.safe_load(f)
-        c["sac"]["batch"] = 64
-        c["learner"].update({"total_steps": 1000000, "start_steps": 300, "update_after": 300,
-                             "replay_capacity": 100000, "eval_every": 0, "eval_episodes": 1,
-                             "checkpoint_every": 100000, "log_every": 300, "concurrent": True})
         cfg, run = os.path.join(work, "sac.yaml"), os.path.join(work, "run")
-        with open(cfg, "w") as f:
-            yaml.safe_dump(c, f)
+        graph_processes.long_sac_run(pkg, cfg, replay_capacity=100000)
         diag = Diagnostics()
         log = open(os.path.join(work, "launch.log"), "w")
         # drop after 2 s without a state; the killed bridge comes back 6 s later (so it is dropped first)

@@ -17,11 +17,11 @@ import subprocess
 import tempfile
 import time
 import unittest
-import xmlrpc.client
 
 import rospkg
 import rostest
-import yaml
+
+import graph_processes  # test/rostest/graph_processes.py
 
 NS_L, NS_A = "cirl_learner", "cirl_actor"
 IP_L, IP_A = "10.231.7.1", "10.231.7.2"
@@ -70,15 +70,8 @@ class ActorHosts(unittest.TestCase):
         setup = os.path.join(pkg, "catkin_ws", "devel", "setup.bash")
         if not os.path.exists(setup):  # the package inside a workspace's src/: the workspace's devel
             setup = os.path.join(os.environ.get("CMAKE_PREFIX_PATH", "").split(":")[0], "setup.bash")
-        with open(os.path.join(pkg, "config/sac_imitation.yaml")) as f:
-            c = yaml.safe_load(f)
-        c["sac"]["batch"] = 64
-        c["learner"].update({"total_steps": 1000000, "start_steps": 300, "update_after": 300,
-                             "replay_capacity": 50000, "eval_every": 0, "eval_episodes": 1,
-                             "checkpoint_every": 100000, "log_every": 300, "concurrent": True})
         cfg, run = os.path.join(work, "sac.yaml"), os.path.join(work, "run")
-        with open(cfg, "w") as f:
-            yaml.safe_dump(c, f)
+        graph_processes.long_sac_run(pkg, cfg, replay_capacity=50000)
         env = {k: v for k, v in os.environ.items() if not k.startswith("ROS_") and k != "CASSIE_IRL_NETWORK_SET"}
         env.update({"ROS_MASTER_URI": MASTER, "ROS_HOME": os.path.join(work, "ros_home"), "CASSIE_IRL_SETUP": setup})
         procs = []
@@ -133,9 +126,8 @@ class ActorHosts(unittest.TestCase):
         finally:
             for p, log in reversed(procs):
                 if p.poll() is None:
-                    with_sig = signal.SIGINT
                     try:
-                        os.killpg(p.pid, with_sig)
+                        os.killpg(p.pid, signal.SIGINT)
                         p.wait(timeout=20)
                     except (subprocess.TimeoutExpired, ProcessLookupError):
                         try:
