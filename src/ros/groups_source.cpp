@@ -153,21 +153,17 @@ void GroupsSource::step(const std::vector<double>& actions) {
     valid_[g] = 1;
     ++status_[g].transitions;
   }
-  bool any = false;
-  for (std::size_t g = 0; g < n; ++g) {
-    if (!status_[g].active && groups_[g]->stateWaiting()) tryRejoin(g);
-    any = any || status_[g].active;
-  }
-  if (!any) {
-    // nobody up: wait a little for a group to come back, then let the learner look at its stop flag
-    for (int k = 0; k < 10 && !any; ++k) {
-      ::ros::WallDuration(0.1).sleep();
-      for (std::size_t g = 0; g < n && !any; ++g) {
-        if (groups_[g]->stateWaiting()) tryRejoin(g);
-        any = status_[g].active;
-      }
+  // the dropped groups whose bridges step again rejoin; true when any group is up
+  auto rejoinWaiting = [&] {
+    bool any = false;
+    for (std::size_t g = 0; g < n; ++g) {
+      if (!status_[g].active && groups_[g]->stateWaiting()) tryRejoin(g);
+      any = any || status_[g].active;
     }
-  }
+    return any;
+  };
+  // nobody up: wait a little for a group to come back, then let the learner look at its stop flag
+  for (int k = 0; !rejoinWaiting() && k < 10; ++k) ::ros::WallDuration(0.1).sleep();
   publishDiagnostics(false);
 }
 
