@@ -5,6 +5,7 @@
 // throughput when a whole sequence is attributed in batches.
 //
 //   bench_attribution [--seconds S] [--mixer qmix|vdn] [--steps N] [--threads T] [--rows R] [--weights softplus|abs]
+//                     [--out FILE.yaml]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,7 @@
 
 #include <torch/torch.h>
 
+#include "bench_record.h"
 #include "cassie_irl/analysis/features.h"
 #include "cassie_irl/analysis/integrated_gradients.h"
 #include "cassie_irl/analysis/value_decomposition.h"
@@ -34,6 +36,7 @@ constexpr double kControlHz = 1.0 / 0.03;  // 60 physics steps of 0.5 ms
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::Record record("bench_attribution", argc, argv);
   double budget = 3.0;
   int threads = 1, steps = 50, rows = IgConfig{}.max_batch_rows;
   std::string mixer = "qmix", weights = ValueDecompositionConfig{}.mixing_weights;
@@ -52,7 +55,7 @@ int main(int argc, char** argv) {
       weights = argv[++i];
     else {
       std::cerr << "usage: bench_attribution [--seconds S] [--mixer qmix|vdn] [--steps N] [--threads T] [--rows R] "
-                   "[--weights softplus|abs]\n";
+                   "[--weights softplus|abs] [--out FILE.yaml]\n";
       return 1;
     }
   }
@@ -150,11 +153,20 @@ int main(int argc, char** argv) {
   const double rate = 1.0 / t_chain;
   std::cout << std::setprecision(0) << "live: " << rate << " attributions/s = " << std::setprecision(1)
             << rate / kControlHz << "x real time at 33.3 Hz (aim >= 10x)\n";
+  record.note("model", mixer + " mixer, " + weights + " weights, " + std::to_string(steps) + " IG steps, " +
+                           std::to_string(threads) + " thread(s)");
+  record.figure("features_us", 1e6 * t_features, "us");
+  record.figure("model_forward_us", 1e6 * t_forward, "us");
+  record.figure("ig_us", 1e6 * t_ig, "us (F(x) and F(x') included)");
+  record.figure("per_step_us", 1e6 * t_chain, "us (features + IG)");
+  record.figure("live_attributions_per_s", rate, "attributions/s");
+  record.figure("live_times_real_time", rate / kControlHz, "x real time at 33.3 Hz (aim >= 10)");
 
   // offline: a recorded sequence attributed in one call (in passes of max_batch_rows rows)
   const double t_batch = time([&](int) { integratedGradients(model, x_all, ig); }) / readings.size();
   std::cout << std::setprecision(0) << "offline (" << readings.size() << " readings per call): " << 1.0 / t_batch
             << " attributions/s = " << std::setprecision(1) << 1.0 / t_batch / kControlHz << "x real time\n";
+  record.figure("offline_attributions_per_s", 1.0 / t_batch, "attributions/s");
 
   // completeness over the recorded readings: |delta| / |F(x) - F(x')| for both baselines
   for (const bool mean_baseline : {false, true}) {
@@ -169,6 +181,9 @@ int main(int argc, char** argv) {
     std::cout << std::scientific << std::setprecision(1) << "completeness, " << (mean_baseline ? "mean" : "zero")
               << " baseline: |delta| / |F(x) - F(x')| median " << rel[rel.size() / 2] << ", 90th percentile "
               << rel[rel.size() * 9 / 10] << ", max " << rel.back() << std::fixed << "\n";
+    const std::string key = std::string("completeness_") + (mean_baseline ? "mean" : "zero") + "_baseline_";
+    record.figure(key + "median", rel[rel.size() / 2], "|delta| / |F(x) - F(x')|");
+    record.figure(key + "max", rel.back(), "|delta| / |F(x) - F(x')|");
   }
-  return 0;
+  return record.write() ? 0 : 1;
 }

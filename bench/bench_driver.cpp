@@ -5,15 +5,18 @@
 // packet sent -> the robot's reading that acknowledges it) and the estimator's cost per tick, from
 // one run. Prints a table; --seconds sets the length. --realtime-priority puts both loops (one
 // process) under SCHED_FIFO: on the 2-vCPU development VM that made things worse (the robot fell;
-// without it it walked), so it is off by default.
+// without it it walked), so it is off by default. --out FILE.yaml writes the figures too.
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "bench_record.h"
 #include "cassie_irl/common/cli.h"
 #include "cassie_irl/control/imitation_policy_controller.h"
 #include "cassie_irl/hw/udp_robot.h"
@@ -42,6 +45,7 @@ double stddev(const std::vector<double>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::Record record("bench_driver", argc, argv);
   CLI::App app{"The UDP driver's 2 kHz loop against cassie_udp_sim's robot (realtime, loopback), the expert walking"};
   double seconds = 10.0;
   bool fifo = false, lockstep = false;
@@ -137,9 +141,30 @@ int main(int argc, char** argv) {
       "  robot: walked %.2f m, lowest pelvis %.3f m (fell at %.2f s; < 0: never), %llu late ticks of the simulator\n",
       c.pelvis_x, c.min_pelvis_height, c.fell_at, static_cast<unsigned long long>(c.late_ticks));
   std::printf("  %-34s %10s %10s %10s\n", "figure (us)", "median", "p99", "max");
-  auto row = [](const char* name, const std::vector<double>& v) {
-    std::printf("  %-34s %10.1f %10.1f %10.1f\n", name, pct(v, 0.5), pct(v, 0.99),
-                v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));
+  record.note("run", policy_file + ", " + (lockstep ? "lockstep" : "realtime") + ", model " +
+                         (model.empty() ? "the project's" : model) + ", realtime priority " + (fifo ? "on" : "off"));
+  record.figure("robot_seconds", seconds, "s of robot time");
+  record.figure("ticks", static_cast<double>(interval.size()), "ticks");
+  record.figure("silent_reads", static_cast<double>(silent), "reads");
+  record.figure("walked_m", c.pelvis_x, "m");
+  record.figure("fell_at_s", c.fell_at, "s (< 0: never)");
+  record.figure("simulator_late_ticks", static_cast<double>(c.late_ticks), "ticks");
+  auto row = [&record](const char* name, const std::vector<double>& v) {
+    const double mx = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+    std::printf("  %-34s %10.1f %10.1f %10.1f\n", name, pct(v, 0.5), pct(v, 0.99), mx);
+    std::string key(name);
+    key = key.substr(0, key.find(" ("));
+    std::string id;  // "PD law + torque packet out" -> "pd_law_torque_packet_out"
+    for (const char ch : key) {
+      if (std::isalnum(static_cast<unsigned char>(ch)))
+        id += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      else if (!id.empty() && id.back() != '_')
+        id += '_';
+    }
+    key = id;
+    record.figure(key + "_median_us", pct(v, 0.5), "us");
+    record.figure(key + "_p99_us", pct(v, 0.99), "us");
+    record.figure(key + "_max_us", mx, "us");
   };
   row("tick period", interval);
   std::printf("  %-34s %10.1f\n", "tick period jitter (std)", stddev(interval));
@@ -148,5 +173,7 @@ int main(int argc, char** argv) {
   row("estimator update (per reading)", estimator);
   row("policy (every 60th tick)", policy_us);
   row("link round trip (UDP)", rtt);
-  return 0;
+  record.figure("tick_period_jitter_us", stddev(interval), "us (std)");
+  record.figure("worst_lateness_us", late_max, "us (period - 500 us)");
+  return record.write() ? 0 : 1;
 }

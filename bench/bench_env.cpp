@@ -3,7 +3,7 @@
 // time spent outside mj_step (CassieSim's profiling clock around every mj_step call) and, as the
 // machine's own ceiling, the scaling of two unsynchronised single-env loops run at once.
 //
-//   bench_env [--seconds S] [--envs N]
+//   bench_env [--seconds S] [--envs N] [--out FILE.yaml]
 #include <chrono>
 #include <cstring>
 #include <iomanip>
@@ -11,6 +11,7 @@
 #include <random>
 #include <thread>
 
+#include "bench_record.h"
 #include "cassie_irl/env/vec_env.h"
 
 using namespace cassie_irl;
@@ -55,6 +56,7 @@ double independentPairRate(const env::ImitationEnvConfig& c, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::Record record("bench_env", argc, argv);
   double seconds = 3.0;
   int envs = 4;
   for (int i = 1; i < argc; ++i) {
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--envs") && i + 1 < argc)
       envs = std::stoi(argv[++i]);
     else {
-      std::cerr << "usage: bench_env [--seconds S] [--envs N]\n";
+      std::cerr << "usage: bench_env [--seconds S] [--envs N] [--out FILE.yaml]\n";
       return 1;
     }
   }
@@ -86,6 +88,12 @@ int main(int argc, char** argv) {
               << "x (two independent loops: " << pair / r1 << "x)   time outside mj_step (1 env) "
               << std::setprecision(1) << 100.0 * outside << "%\n"
               << std::setprecision(0);
+    const std::string t(terrain);
+    record.figure(t + "_1env_steps_per_s", r1, "control steps/s, one core");
+    record.figure(t + "_" + std::to_string(envs) + "envs_2threads_steps_per_s", rn, "control steps/s, two threads");
+    record.figure(t + "_scaling", rn / r1, "x");
+    record.figure(t + "_independent_pair_scaling", pair / r1, "x (the machine's ceiling)");
+    record.figure(t + "_outside_mj_step_percent", 100.0 * outside, "% of one env's time");
   }
-  return 0;
+  return record.write() ? 0 : 1;
 }

@@ -4,7 +4,8 @@
 //             in-process without ROS (CassieSim + the same controller), their ratio, and the
 //             round trip state -> PD target measured by sim_bridge (median, p99)
 //   realtime  the PD-loop rate, the state rate, tick jitter and worst lateness over ~seconds
-// Figures are printed; nothing is asserted.
+// Figures are printed (and written to the file of the ~out parameter, bench/bench_record.h);
+// nothing is asserted.
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "bench_record.h"
 #include "cassie_irl/control/controller_factory.h"
 #include "cassie_irl/ros/conversions.h"
 
@@ -39,8 +41,12 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::Record record("bench_graph", argc, argv);
   ros::init(argc, argv, "bench_graph");
   ros::NodeHandle nh, pnh("~");
+  std::string out;
+  pnh.param("out", out, out);
+  if (!out.empty()) record.setPath(out);
   std::string policy_mode = "hold";
   std::string mode = "lockstep", transport = "tcpros", sim_config = "config/sim.yaml",
               stats_topic = "/sim_bridge/stats";
@@ -103,8 +109,13 @@ int main(int argc, char** argv) {
               << "  state stream " << ctrl / std::max(w, 1e-9) << " Hz (configured 33.3)\n"
               << "  tick period jitter (std, worst window) " << jit << " us\n"
               << "  worst tick lateness " << late << " us\n";
+    record.note("mode", "realtime, " + transport + ", " + std::to_string(c.stats.size()) + " stats windows");
+    record.figure("realtime_pd_loop_hz", phys / std::max(w, 1e-9), "Hz (configured 2000)");
+    record.figure("realtime_state_hz", ctrl / std::max(w, 1e-9), "Hz (configured 33.3)");
+    record.figure("realtime_tick_jitter_us", jit, "us (std, worst window)");
+    record.figure("realtime_worst_tick_late_us", late, "us");
     ros::shutdown();
-    return 0;
+    return record.write() ? 0 : 1;
   }
 
   // lockstep: the graph first (the bridge stops after warmup + steps), then in-process
@@ -164,6 +175,14 @@ int main(int argc, char** argv) {
             << std::setprecision(1) << "  round trip state -> PD target: median " << rt_median << " us, p99 " << rt_p99
             << " us (worst 1 s window; " << samples << " samples)\n"
             << "  missed steps " << missed << "\n";
+  record.note("mode", "lockstep, " + transport + ", policy " + policy_mode + ", " + std::to_string(steps) +
+                          " control steps after " + std::to_string(warmup) + " warm-up");
+  record.figure("lockstep_graph_steps_per_s", graph_rate, "control steps/s");
+  record.figure("lockstep_in_process_steps_per_s", inproc_rate, "control steps/s");
+  record.figure("lockstep_ratio_graph_over_in_process", graph_rate / inproc_rate, "x");
+  record.figure("round_trip_median_us", rt_median, "us");
+  record.figure("round_trip_p99_us", rt_p99, "us (worst 1 s window)");
+  record.figure("missed_steps", static_cast<double>(missed), "steps");
   ros::shutdown();
-  return 0;
+  return record.write() ? 0 : 1;
 }

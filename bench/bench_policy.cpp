@@ -3,7 +3,7 @@
 // at a time on observations recorded by running the policy in the imitation env: microseconds per
 // call (median and p99 over all calls), their ratio, and the largest output difference.
 //
-//   bench_policy [policy_mlp.yaml] [--steps N] [--repeats R]
+//   bench_policy [policy_mlp.yaml] [--steps N] [--repeats R] [--out FILE.yaml]
 //   (default config/policies/expert_mlp.yaml, 400 recorded steps, each evaluated 200 times)
 #include <algorithm>
 #include <chrono>
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_record.h"
 #include "cassie_irl/control/policy_network.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/sim/sim_config.h"
@@ -49,6 +50,7 @@ double quantile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::Record record("bench_policy", argc, argv);
   std::string path = "config/policies/expert_mlp.yaml";
   int steps = 400, repeats = 200;
   for (int i = 1; i < argc; ++i) {
@@ -59,7 +61,7 @@ int main(int argc, char** argv) {
     else if (argv[i][0] != '-')
       path = argv[i];
     else {
-      std::cerr << "usage: bench_policy [policy_mlp.yaml] [--steps N] [--repeats R]\n";
+      std::cerr << "usage: bench_policy [policy_mlp.yaml] [--steps N] [--repeats R] [--out FILE.yaml]\n";
       return 1;
     }
   }
@@ -100,5 +102,14 @@ int main(int argc, char** argv) {
             << "  ratio (median double / float32): " << old_med / new_med << "x\n"
             << std::scientific << std::setprecision(2) << "  max |output difference|: " << max_diff
             << (max_diff <= 1e-5 ? " (within 1e-5)" : " (OVER 1e-5)") << "\n";
+  record.note("policy", file + " (" + net->describe() + ")");
+  record.figure("calls", static_cast<double>(t_new.size()), "calls per variant");
+  record.figure("double_median_us", old_med, "us");
+  record.figure("double_p99_us", quantile(t_old, 0.99), "us");
+  record.figure("float32_median_us", new_med, "us");
+  record.figure("float32_p99_us", quantile(t_new, 0.99), "us");
+  record.figure("ratio_double_over_float32", old_med / new_med, "x");
+  record.figure("max_output_difference", max_diff, "absolute (aim <= 1e-5)");
+  if (!record.write()) return 1;
   return max_diff <= 1e-5 ? 0 : 2;
 }

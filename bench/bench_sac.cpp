@@ -27,6 +27,7 @@
 
 #include <torch/torch.h>
 
+#include "bench_record.h"
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/ipmd.h"
 #include "cassie_irl/rl/learner.h"
@@ -39,6 +40,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: bench_sac [--updates N] [--threads T] [--reference | --no-reference] [--rounds R] [--python PATH]\n"
+    "                 [--out FILE.yaml]\n"
     "  --updates N     timed updates per figure (default 200); with the reference, per side and\n"
     "                  configuration, split over the rounds\n"
     "  --threads T     torch threads of the figures before the reference table (default 1)\n"
@@ -51,7 +53,8 @@ constexpr const char* kUsage =
     "  --no-reference  the figures without the reference table\n"
     "  --rounds R      alternating rounds of the reference table (default 4)\n"
     "  --python PATH   the interpreter of the reference (default /usr/bin/python3, Debian's\n"
-    "                  python3-torch, then python3 on PATH)\n";
+    "                  python3-torch, then python3 on PATH)\n"
+    "  --out FILE.yaml every figure also to this file (bench/bench_record.h; docs/bench/ for the report)\n";
 
 // glibc's mmap and trim thresholds, as train_sac sets them: big blocks stay mapped between updates
 constexpr int kMallocThreshold = 256 * 1024 * 1024;
@@ -214,7 +217,7 @@ class PythonReference {
 // the C++ update against the Python reference at batch 256 and 512, 1 and 2 threads: each round
 // measures every configuration on both sides (which side goes first alternates round by round), so
 // machine load falls on both alike; medians over all rounds' per-update times
-void referenceTable(int updates, int rounds, const std::string& python_flag) {
+void referenceTable(int updates, int rounds, const std::string& python_flag, bench::Record& record) {
   const int obs = env::kObsDim, act = env::kActDim;
   const std::vector<int> batches = {256, 512}, thread_counts = {1, 2};
   const int per_round = std::max(1, updates / rounds), warmup = 10, rewarm = 2;
@@ -240,10 +243,13 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
             << ", MLPs 256x256 relu, " << rounds << " rounds x " << per_round
             << " updates per side and configuration, sides alternating; medians per update; both processes "
             << "with glibc's mmap and trim thresholds at " << (kMallocThreshold >> 20) << " MiB\n";
-  if (have_ref)
+  if (have_ref) {
     std::cout << "  reference: " << ref.python() << ", torch " << ref.version() << "\n";
-  else
+    record.note("reference", ref.python() + ", torch " + ref.version());
+  } else {
     std::cout << "  PyTorch reference skipped: " << ref.why() << "\n";
+    record.note("reference", "skipped: " + ref.why());
+  }
 
   // the reference's per-update times into `into` (nothing once it has stopped)
   auto referenceTimes = [&](int batch, int threads, int n, int w, const std::string& kind, std::vector<double>& into) {
@@ -333,6 +339,16 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
     else
       line << std::setw(9) << "-";
     std::cout << line.str() << "\n";
+    const std::string key = "sac_b" + std::to_string(c.batch) + "_t" + std::to_string(c.threads) + "_";
+    record.figure(key + "sgemm_gflops", gflops, "GFLOP/s");
+    record.figure(key + "bound_ms", bound, "ms");
+    record.figure(key + "fused_ms", cpp, "ms (median)");
+    record.figure(key + "autograd_ms", plain, "ms (median)");
+    if (!c.py.empty()) {
+      record.figure(key + "pytorch_ms", py, "ms (median)");
+      record.figure(key + "fused_over_pytorch", cpp / py, "x (aim <= 0.75)");
+    }
+    record.figure(key + "fused_percent_of_sgemm_bound", 100.0 * bound / cpp, "% (aim >= 70)");
   }
   std::cout << "  bound = the update's " << std::setprecision(2) << std::fixed << sacUpdateFlops(512, obs, act) / 1e9
             << " GFLOP (batch 512; half at 256) at the sgemm rate "
@@ -400,11 +416,18 @@ void referenceTable(int updates, int rounds, const std::string& python_flag) {
       line << std::setw(12) << "-" << std::setw(15) << "-" << std::setw(18) << "-";
     line << std::setw(16) << f / p;
     std::cout << line.str() << "\n";
+    const std::string key = "ipmd_every" + std::to_string(c.every) + "_t" + std::to_string(c.threads) + "_";
+    record.figure(key + "fused_ms", f, "ms (median, batch 512)");
+    record.figure(key + "autograd_ms", p, "ms (median, batch 512)");
+    if (!c.py.empty()) {
+      record.figure(key + "pytorch_ms", py, "ms (median, batch 512)");
+      record.figure(key + "fused_over_pytorch", f / py, "x (aim <= 0.75)");
+    }
   }
 }
 
 // the concurrent learner against the bound its two threads set (issue 16, deliverable 3)
-void concurrentEndToEnd(int batch, const std::string& update) {
+void concurrentEndToEnd(int batch, const std::string& update, bench::Record& record) {
   const int obs = env::kObsDim, act = env::kActDim, envs = 4;
   const double ratio = 0.25;
   env::ImitationEnvConfig ec = env::loadImitationEnvConfig(sim::resolvePath("config/imitation.yaml"));
@@ -481,6 +504,10 @@ void concurrentEndToEnd(int batch, const std::string& update) {
             << " samples/s, " << (t_sample > t_update * ratio ? "sampler" : "learner") << "-bound; measured " << rate
             << " samples/s, " << std::setprecision(1) << update_rate << " updates/s = " << std::setprecision(0)
             << 100.0 * rate / bound << "% of the bound (" << std::setprecision(1) << total << " s run)\n";
+  const std::string key = "e2e_" + update + "_";
+  record.figure(key + "bound_samples_per_s", bound, "samples/s");
+  record.figure(key + "measured_samples_per_s", rate, "samples/s");
+  record.figure(key + "percent_of_bound", 100.0 * rate / bound, "% (aim >= 90)");
 }
 
 }  // namespace
@@ -488,6 +515,7 @@ void concurrentEndToEnd(int batch, const std::string& update) {
 int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, kMallocThreshold);
   mallopt(M_TRIM_THRESHOLD, kMallocThreshold);
+  bench::Record record("bench_sac", argc, argv);
   int updates = 200, threads = 1, rounds = 4;
   bool figures = true, reference = true;
   std::string python;
@@ -510,8 +538,8 @@ int main(int argc, char** argv) {
     }
   }
   if (!figures) {
-    referenceTable(updates, rounds, python);
-    return 0;
+    referenceTable(updates, rounds, python, record);
+    return record.write() ? 0 : 1;
   }
   at::set_num_threads(threads);
   const int obs = env::kObsDim, act = env::kActDim, batch = 512;
@@ -523,6 +551,7 @@ int main(int argc, char** argv) {
   {
     const double gflops = sgemmGflops(512, 2000);
     std::cout << "  sgemm 512x256x256: " << std::setprecision(1) << gflops << " GFLOP/s\n";
+    record.figure("sgemm_512x256x256_gflops", gflops, "GFLOP/s");
 
     rl::ReplayBuffer buffer(20000, obs, act);
     fillRandom(buffer, 20000, obs, act);
@@ -544,6 +573,7 @@ int main(int argc, char** argv) {
       std::cout << "  SAC update (" << update << "): " << std::setprecision(2) << ms << " ms, " << std::setprecision(2)
                 << flops / 1e9 << " GFLOP -> " << std::setprecision(1) << flops / (ms * 1e-3) / 1e9
                 << " GFLOP/s = " << 100.0 * flops / (ms * 1e-3) / 1e9 / gflops << "% of sgemm\n";
+      record.figure("sac_update_" + update + "_ms", ms, "ms (batch 512, mean)");
       for (int every : {1, 10}) {
         rl::IpmdConfig ic;
         ic.reward_batch = batch;
@@ -556,6 +586,8 @@ int main(int argc, char** argv) {
         const double ipmd_ms = seconds(ti) / updates * 1e3;
         std::cout << "  IPMD update (" << update << ", reward step every " << every << "): " << std::setprecision(2)
                   << ipmd_ms << " ms = " << ipmd_ms / ms << " x the SAC update\n";
+        record.figure("ipmd_update_" + update + "_every" + std::to_string(every) + "_ms", ipmd_ms,
+                      "ms (batch 512, mean)");
       }
       if (!kept) kept = std::move(sac);
     }
@@ -567,6 +599,7 @@ int main(int argc, char** argv) {
     const int infer = 5000;
     for (int i = 0; i < infer; ++i) sac.act(o.data(), 1, a1.data(), true);
     std::cout << "  policy inference, batch 1: " << std::setprecision(1) << seconds(t2) / infer * 1e6 << " us\n";
+    record.figure("torch_policy_inference_batch1_us", seconds(t2) / infer * 1e6, "us (LibTorch actor)");
   }
 
   // end to end on Cassie: 4 envs on 2 threads, one update per 4 transitions
@@ -609,17 +642,19 @@ int main(int argc, char** argv) {
     std::cout << "  Cassie imitation, 4 envs / 2 threads, 1 update per 4 samples: " << std::setprecision(0)
               << samples / total << " samples/s, " << n_updates / total << " updates/s; time in simulation "
               << std::setprecision(0) << 100 * t_sim / total << "%, learning " << 100 * t_learn / total << "%\n";
+    record.figure("sequential_e2e_samples_per_s", samples / total,
+                  "samples/s (4 envs / 2 threads, one thread learning)");
   }
   // end to end as the expert trains (config/sac_imitation.yaml: 4 envs on one thread acting with a
   // copy of the policy, the updates concurrent on another, one update per 4 samples, batch 512)
   // against its bound 1 / max(t_sample, t_update x updates per sample), each term measured alone
   // the fused update and the autograd one before it, in one run
   if (threads == 1) {
-    for (const char* update : {"fused", "autograd"}) concurrentEndToEnd(batch, update);
+    for (const char* update : {"fused", "autograd"}) concurrentEndToEnd(batch, update, record);
   }
   if (reference) {
     std::cout << "\n";
-    referenceTable(updates, rounds, python);
+    referenceTable(updates, rounds, python, record);
   }
-  return 0;
+  return record.write() ? 0 : 1;
 }

@@ -8,7 +8,7 @@
 // Each episode starts at the standing pose and runs 0.5 s of simulated time before a reset, so
 // both models see the same mix of standing and folding contacts.
 //
-//   bench_sim [--menagerie PATH/scene.xml] [--seconds S]
+//   bench_sim [--menagerie PATH/scene.xml] [--seconds S] [--out FILE.yaml]
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_record.h"
 #include "cassie_irl/hw/sim_robot.h"
 #include "cassie_irl/model/cassie_layout.h"
 #include "cassie_irl/model/mujoco_model.h"
@@ -137,6 +138,7 @@ std::vector<std::string> motorJoints(const char* sep) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bench::Record record("bench_sim", argc, argv);
   std::string menagerie;
   double seconds = 3.0;
   for (int i = 1; i < argc; ++i) {
@@ -145,7 +147,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc)
       seconds = std::stod(argv[++i]);
     else {
-      std::cerr << "usage: bench_sim [--menagerie PATH/scene.xml] [--seconds S]\n";
+      std::cerr << "usage: bench_sim [--menagerie PATH/scene.xml] [--seconds S] [--out FILE.yaml]\n";
       return 1;
     }
   }
@@ -166,6 +168,8 @@ int main(int argc, char** argv) {
               << "   CassieSim loop " << std::setw(7) << full << "   overhead " << std::setprecision(1)
               << 100.0 * (bare / full - 1.0) << "%\n"
               << std::setprecision(0);
+    record.figure(std::string(terrain) + "_bare_steps_per_s", bare, "physics steps/s, one core");
+    record.figure(std::string(terrain) + "_cassiesim_steps_per_s", full, "physics steps/s, one core");
   }
   {
     cfg.terrain = "flat";
@@ -181,6 +185,8 @@ int main(int argc, char** argv) {
               << every[2] << " us, once per period " << once[2] << " us: " << std::setprecision(2) << every[2] / once[2]
               << "x\n"
               << std::setprecision(0);
+    record.figure("tick_sensors_every_tick_us", every[2], "us");
+    record.figure("tick_sensors_once_per_period_us", once[2], "us");
   }
   if (!menagerie.empty()) {
     model::LoadedModel ref = model::loadMjcf(menagerie);
@@ -210,8 +216,11 @@ int main(int argc, char** argv) {
               << " alternating rounds: " << std::setprecision(2) << median(ratios) << "  [min "
               << *std::min_element(ratios.begin(), ratios.end()) << ", max "
               << *std::max_element(ratios.begin(), ratios.end()) << "]\n";
+    record.figure("menagerie_flat_bare_steps_per_s", median(ref_rates), "physics steps/s, one core");
+    record.figure("ratio_cassie_irl_over_menagerie", median(ratios), "x (median of alternating rounds)");
   } else {
     std::cout << "  (pass --menagerie PATH/scene.xml for the reference model's figure)\n";
   }
-  return 0;
+  record.figure("seconds_per_figure", seconds, "s");
+  return record.write() ? 0 : 1;
 }

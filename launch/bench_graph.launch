@@ -10,6 +10,7 @@
   <arg name="steps" default="3000" doc="lockstep: measured control steps"/>
   <arg name="warmup" default="100" doc="lockstep: control steps before measuring"/>
   <arg name="seconds" default="5" doc="realtime: seconds measured"/>
+  <arg name="out" default="" doc="write the figures to this YAML file too (e.g. $(find cassie_irl)/docs/bench/bench_graph_tcpros.yaml); empty: print only"/>
   <arg name="policy_mode" default="hold" doc="controller of the policy node and of the in-process loop: hold (fixed targets: isolates the transport) | stand (balancing controller, its IK included)"/>
 
   <group ns="cassie">
@@ -31,6 +32,7 @@
       <param name="warmup" value="$(arg warmup)"/>
       <param name="seconds" value="$(arg seconds)"/>
       <param name="stats_topic" value="sim_bridge/stats"/>
+      <param name="out" value="$(arg out)"/>
     </node>
   </group>
 </launch>

@@ -698,19 +698,38 @@ def section_agents(doc, agents):
                        sources=[rel(os.path.join(ROOT, "config", "rewards", "reward_rank.yaml"))]))
 
 
+PENDULUM_FILE = os.path.join(ROOT, "docs", "pendulum", "ipmd_pendulum.yaml")
+
+
 def section_pendulum(doc):
     doc.h(2, "3. IPMD on the pendulum (ground truth)", "pendulum")
-    files = sorted(glob.glob(os.path.join(ROOT, "docs", "**", "*pendulum*"), recursive=True)
-                   + glob.glob(os.path.join(ROOT, "config", "**", "*pendulum*result*"), recursive=True))
-    if files:
-        doc.p("Pendulum result files: " + ", ".join(f"`{rel(f)}`" for f in files) + " (not rendered: no reader "
-              "for their format yet).")
-    else:
-        doc.p("**Not available from artefacts.** No committed file records the pendulum ground-truth runs "
-              "(`ipmd_pendulum --steps 30000` prints its table to the console and writes nothing the repository "
-              "keeps); the figures exist only as text in the README and are not copied here. To fill this "
-              "section: have `ipmd_pendulum` write its table (settings, true returns, Pearson correlations, "
-              "commit, machine) to a YAML file and commit it under `docs/`.")
+    d = (load_yaml(PENDULUM_FILE) or {}).get("ipmd_pendulum_v1")
+    if not isinstance(d, dict) or not d.get("settings"):
+        doc.p("**Not available from artefacts.** `docs/pendulum/ipmd_pendulum.yaml` is missing or holds no setting; "
+              "it is written by `ipmd_pendulum --steps 30000 --out docs/pendulum/ipmd_pendulum.yaml`.")
+        return
+    doc.p("A task whose true reward is known: a SAC expert's demonstrations, then IPMD trained on r_θ alone "
+          f"for {count(d.get('ipmd_steps_per_setting'))} steps per setting. On the same 10 evaluation episodes the "
+          f"expert scores {num(d.get('expert_return'), 1)} and a uniformly random policy "
+          f"{num(d.get('random_return'), 1)}; {count(d.get('demonstration_transitions'))} demonstration transitions. "
+          "\"Of the way\" places the IRL agent's true return (mean of its last three evaluations) between random "
+          "(0 %) and the expert (100 %); Pearson is r_θ against the true reward over the expert's and the agent's "
+          "state-actions (visited) and over state-actions uniform in the task's box.")
+    rows = []
+    for st in d["settings"]:
+        rows.append([str(st.get("name")), str(st.get("criterion")), f"{st.get('lr_reward'):g}",
+                     "yes" if st.get("state_only") else "no", str(st.get("reward_every")),
+                     num(st.get("irl_return"), 1), num(100 * st["progress"], 1, " %") if finite(st.get("progress"))
+                     else "n/a", num(st.get("pearson_visited"), 3), num(st.get("pearson_box"), 3),
+                     num(st.get("wall_seconds"), 0)])
+    doc.table("pendulum", "IPMD on the pendulum: the recovered reward against the true one, per setting.",
+              ["setting", "criterion", "reward lr", "state-only r_θ", "reward step every", "IRL return (true)",
+               "of the way", "Pearson, visited", "Pearson, box", "wall (s)"], rows,
+              prov(commit=d.get("commit"),
+                   samples=f"{count(d.get('ipmd_steps_per_setting'))} IPMD steps per setting, expert "
+                           f"{count(d.get('expert_sac_steps'))} SAC steps",
+                   seeds=d.get("seed"), machine=d.get("machine"), sources=[rel(PENDULUM_FILE)]),
+              notes=f"Command: `{d.get('command')}`, written {d.get('written')}.")
 
 
 def analysis_files():
@@ -1094,18 +1113,26 @@ def section_cost(doc, agents, pipeline_manifest=None):
     doc.h(2, "7. Benchmarks, cost and timing", "benchmarks")
     bench = sorted(glob.glob(os.path.join(ROOT, "docs", "bench", "*.yaml")))
     if bench:
+        doc.p("Each table is one benchmark run, written by the bench itself (`--out FILE.yaml`, "
+              "`bench/bench_record.h`; `scripts/record_benchmarks.sh` runs them all). The load average before and "
+              "after says whether anything else ran beside it.")
         for path in bench:
-            d = load_yaml(path) or {}
-            rows = [[k, str(v)] for k, v in flatten(d) if k not in ("commit", "machine")]
-            doc.table(f"bench_{os.path.basename(path)[:-5]}", f"Benchmark `{rel(path)}`.", ["key", "value"], rows,
-                      prov(commit=d.get("commit"), samples="n/a (a benchmark)", seeds=d.get("seed"),
-                           machine=d.get("machine"), sources=[rel(path)]))
+            d = (load_yaml(path) or {}).get("bench_record_v1")
+            name = os.path.basename(path)[:-5]
+            if not isinstance(d, dict) or not isinstance(d.get("figures"), dict):
+                doc.p(f"`{rel(path)}`: not a bench_record_v1 file; not shown.")
+                continue
+            units = d.get("units") or {}
+            rows = [[k, bench_value(v), str(units.get(k, ""))] for k, v in d["figures"].items()]
+            notes = " ".join([f"Command: `{d.get('command')}`, {d.get('date')}; load average {d.get('load_before')} "
+                              f"before, {d.get('load_after')} after."]
+                             + [f"{k}: {v}." for k, v in (d.get("notes") or {}).items()])
+            doc.table(f"bench_{name}", f"Benchmark `{d.get('bench')}` ({name}).", ["figure", "value", "unit"], rows,
+                      prov(commit=d.get("commit"), samples="n/a (a benchmark)", seeds="n/a", machine=d.get("machine"),
+                           sources=[rel(path)]), notes=notes)
     else:
-        doc.p("**No benchmark result is recorded in an artefact file.** The figures of `bench_sim`, `bench_env`, "
-              "`bench_sac` (and its PyTorch reference), `bench_policy`, `bench_graph`, `bench_driver` and "
-              "`bench_attribution` are printed to the console and exist only as text in the README; none is "
-              "reproduced here. What the artefacts do record is the cost of the runs they come from (below) and "
-              "the soak of the realtime graph.")
+        doc.p("**No benchmark result is recorded in an artefact file.** Run `scripts/record_benchmarks.sh` (each "
+              "bench with `--out docs/bench/NAME.yaml`) and commit `docs/bench/`.")
     rows = []
     for key, label, _, _, _, pv, pdoc, _ in agents:
         if pdoc:
@@ -1166,6 +1193,17 @@ def cost_row(label, d, source, wall=None):
     return [label, count(s), count(d.get("updates")), num(w, 1),
             f"{num(s / w, 1)} samples/s" if finite(s) and finite(w) and w else "n/a",
             str(d.get("commit", "unknown")), str(d.get("machine", "unknown")), source]
+
+
+def bench_value(v):
+    """a benchmark figure as printed: four significant digits, integers as they are"""
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return str(v)
+    if not finite(v):
+        return "n/a"
+    if float(v).is_integer() and abs(v) < 1e15:
+        return f"{int(v)}"
+    return f"{v:.4g}"
 
 
 def flatten(d, prefix=""):
@@ -1434,15 +1472,11 @@ def section_pipeline(doc, run):
 
 def gaps(args, agents):
     items = []
-    if not glob.glob(os.path.join(ROOT, "docs", "**", "*pendulum*"), recursive=True):
-        items.append("**IPMD on the pendulum**: no artefact file; its table exists only in the README. To fill: a "
-                     "YAML written by `ipmd_pendulum` (per setting: true return, share of the way, Pearson visited "
-                     "and box; commit, machine), committed under `docs/`.")
+    if not os.path.isfile(PENDULUM_FILE):
+        items.append("**IPMD on the pendulum**: `docs/pendulum/ipmd_pendulum.yaml` is missing. To fill: "
+                     "`ipmd_pendulum --steps 30000 --out docs/pendulum/ipmd_pendulum.yaml`.")
     if not glob.glob(os.path.join(ROOT, "docs", "bench", "*.yaml")):
-        items.append("**Benchmarks** (`bench_sim`, `bench_env`, `bench_sac` and the PyTorch reference, "
-                     "`bench_policy`, `bench_graph`, `bench_driver`, `bench_attribution`): console output only, "
-                     "figures in the README. To fill: an `--out FILE.yaml` on each bench (figures, commit, machine, "
-                     "load) and the files committed under `docs/bench/`.")
+        items.append("**Benchmarks**: no file under `docs/bench/`. To fill: `scripts/record_benchmarks.sh`.")
     single = [a[1] for a in agents if a[6] and not isinstance(a[6].get("seed"), list)]
     if single:
         items.append(f"**Seeds of stages one and two**: the shipped {', '.join(single)} are one training seed each, "

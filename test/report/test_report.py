@@ -384,10 +384,44 @@ def check_shipped(md, out):
     h, rows = t["soak_streams_15min"]
     for name, s in soak["streams"].items():
         close(row_by(rows, {0: name})[col(h, "mean rate (Hz)")], s["mean_hz"], f"soak {name}")
-    # gaps
-    check("IPMD on the pendulum" in md.split("## Gaps")[-1], "the pendulum is listed as a gap")
-    check("No benchmark result is recorded" in md or os.path.isdir(os.path.join(ROOT, "docs", "bench")),
-          "the missing benchmark artefacts are said")
+    # the pendulum's ground truth (docs/pendulum/ipmd_pendulum.yaml), or its gap said
+    pend = os.path.join(ROOT, "docs", "pendulum", "ipmd_pendulum.yaml")
+    gaps = md.split("## Gaps")[-1]
+    if os.path.isfile(pend):
+        d = yaml_file(pend)["ipmd_pendulum_v1"]
+        h, prow = t["pendulum"]
+        check(len(prow) == len(d["settings"]), f"pendulum: {len(prow)} rows for {len(d['settings'])} settings")
+        for st in d["settings"]:
+            r = row_by(prow, {0: st["name"]})
+            if not check(r is not None, f"pendulum row {st['name']}"):
+                continue
+            close(r[col(h, "IRL return (true)")], st["irl_return"], f"pendulum {st['name']} return")
+            close(r[col(h, "of the way")], 100 * st["progress"], f"pendulum {st['name']} progress")
+            close(r[col(h, "Pearson, visited")], st["pearson_visited"], f"pendulum {st['name']} Pearson visited")
+            close(r[col(h, "Pearson, box")], st["pearson_box"], f"pendulum {st['name']} Pearson box")
+        check("IPMD on the pendulum" not in gaps, "the pendulum is not listed as a gap")
+    else:
+        check("IPMD on the pendulum" in gaps, "the pendulum is listed as a gap")
+    # the benchmarks (docs/bench/*.yaml): every figure of every file in its table
+    bench = sorted(glob.glob(os.path.join(ROOT, "docs", "bench", "*.yaml")))
+    for path in bench:
+        d = yaml_file(path)["bench_record_v1"]
+        tid = "bench_" + os.path.basename(path)[:-5]
+        if not check(tid in t, f"benchmark table {tid}"):
+            continue
+        h, brows = t[tid]
+        check(len(brows) == len(d["figures"]), f"{tid}: {len(brows)} rows for {len(d['figures'])} figures")
+        for k, v in d["figures"].items():
+            r = row_by(brows, {0: k})
+            if not check(r is not None, f"{tid} row {k}"):
+                continue
+            if not math.isfinite(v):
+                check(r[col(h, "value")] == "n/a", f"{tid} {k}: a non-finite figure shows n/a")
+                continue
+            got = float(r[col(h, "value")])
+            check(abs(got - v) <= 5e-4 * abs(v) + 1e-12, f"{tid} {k}: table {got} vs artefact {v}")
+            check(r[col(h, "unit")] == str(d["units"][k]), f"{tid} {k} unit")
+    check(bool(bench) != ("Benchmarks" in gaps), "the benchmarks are listed as a gap exactly when docs/bench/ is empty")
 
 
 def check_adaptation(t, tag, study):
