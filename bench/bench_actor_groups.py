@@ -3,10 +3,14 @@
 learner in process with as many environments, measured one after the other in one run:
 
   bench/bench_actor_groups.py [--groups 1,2,4] [--seconds 60] [--warmup 40] [--config FILE]
-                              [--bin DIR] [--no-inprocess]
+                              [--bin DIR] [--no-inprocess] [--acting central,local]
+                              [--local-rate HZ]
 
 graph  N: roslaunch cassie_irl actor_groups.launch groups:=N (N lockstep sim_bridges, the
           sac_trainer acting for all in one batch; launch/actor_groups.launch)
+local  N: the same with acting:=local (each group's own policy node acts with the published actor,
+          refreshed every 1000 samples; --acting central,local measures both); --local-rate HZ
+          paces the groups to HZ steps/s in all (each group's policy node max_rate HZ / N)
 inproc N: train_sac on the same training file with num_envs N (the fast path)
 
 Both on the config's SAC and learner settings (default config/sac_imitation.yaml: batch 256,
@@ -97,7 +101,14 @@ def main():
     ap.add_argument("--config", default=os.path.join(ROOT, "config/sac_imitation.yaml"))
     ap.add_argument("--bin", default=os.path.join(ROOT, "catkin_ws/devel/lib/cassie_irl"))
     ap.add_argument("--no-inprocess", action="store_true")
+    ap.add_argument("--acting", default="central", help="central, local, or both (central,local)")
+    ap.add_argument("--local-rate", type=float, default=0.0,
+                    help="local acting: the groups' steps/s in all (0: free-running)")
     a = ap.parse_args()
+    actings = [x for x in a.acting.split(",") if x]
+    if not actings or any(x not in ("central", "local") for x in actings):
+        sys.exit("bench_actor_groups: --acting takes central, local or central,local")
+    kinds = [("graph" if x == "central" else "local") for x in actings]
     groups = [int(g) for g in a.groups.split(",")]
     if any(g < 1 or g > 4 for g in groups):
         sys.exit("bench_actor_groups: --groups takes 1 to 4 (actor_groups.launch starts at most 4 on one host)")
@@ -108,7 +119,7 @@ def main():
     try:
         for n in groups:
             row = {"groups": n}
-            for kind in ["graph"] + ([] if a.no_inprocess else ["inproc"]):
+            for kind in kinds + ([] if a.no_inprocess else ["inproc"]):
                 c = yaml.safe_load(yaml.safe_dump(base))
                 c["learner"].update({"total_steps": 100000000, "start_steps": 1000, "update_after": 1000,
                                      "eval_every": 0, "checkpoint_every": 0, "log_every": 200})
@@ -118,12 +129,12 @@ def main():
                     yaml.safe_dump(c, f)
                 run = os.path.join(work, "%s_%d_run" % (kind, n))
                 env = dict(os.environ)
-                if kind == "graph":
+                if kind in ("graph", "local"):
                     port = free_port()
                     env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % port, "ROS_IP": "127.0.0.1",
                                 "ROS_HOME": os.path.join(work, "ros_home")})
                     argv = ["roslaunch", "-p", str(port), "cassie_irl", "actor_groups.launch", "groups:=%d" % n,
-                            "config:=" + cfg, "out_dir:=" + run]
+                            "config:=" + cfg, "out_dir:=" + run] + (["acting:=local", "max_rate:=%g" % (a.local_rate / n)] if kind == "local" else [])
                 else:
                     argv = [os.path.join(a.bin, "train_sac"), cfg, "--out", run]
                 rate, ups = measure(argv, run, env, a.warmup, a.seconds, os.path.join(work, "%s_%d.log" % (kind, n)))
@@ -133,17 +144,19 @@ def main():
             results.append(row)
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    print("\n| groups | graph samples/s | graph updates/s | in-process samples/s (num_envs = groups) | "
+    print("\n| groups | acting | graph samples/s | graph updates/s | in-process samples/s (num_envs = groups) | "
           "graph / in-process | graph cost per transition |")
-    print("|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|")
     for r in results:
-        g = r["graph"]
-        if "inproc" in r:
-            i = r["inproc"]
-            print("| %d | %.0f | %.0f | %.0f | %.2f | %.0f us |" % (r["groups"], g[0], g[1], i[0], g[0] / i[0],
-                                                                      1e6 * (1.0 / g[0] - 1.0 / i[0])))
-        else:
-            print("| %d | %.0f | %.0f | - | - | - |" % (r["groups"], g[0], g[1]))
+        for kind in kinds:
+            g = r[kind]
+            acting = "central" if kind == "graph" else "local"
+            if "inproc" in r:
+                i = r["inproc"]
+                print("| %d | %s | %.0f | %.0f | %.0f | %.2f | %.0f us |" % (
+                    r["groups"], acting, g[0], g[1], i[0], g[0] / i[0], 1e6 * (1.0 / g[0] - 1.0 / i[0])))
+            else:
+                print("| %d | %s | %.0f | %.0f | - | - | - |" % (r["groups"], acting, g[0], g[1]))
     return 0
 
 

@@ -1,12 +1,18 @@
 <?xml version="1.0"?>
 <!-- One actor group: a lockstep sim_bridge in its own namespace, stepping the imitation MDP for a
      trainer that acts for every group at once (sac_trainer / ipmd_trainer with ~groups;
-     graph::GroupsSource). Included by launch/actor_groups.launch (this host) and
+     graph::GroupsSource), or, with acting:=local, the bridge and its own policy node, which
+     samples the stochastic actor the trainer publishes on actor_topic (the trainer's ~acting local)
+     while the trainer listens to the group's states and PD targets. Included by launch/actor_groups.launch (this host) and
      launch/actor_groups_hosts.launch (other hosts, machine:=NAME). Respawned when it dies: the
      trainer drops the group meanwhile and takes it back from its first new state.
      Each group's terrain, map and noise seeds are its own (diverse-terrain training). -->
 <launch>
   <arg name="ns" doc="the group's namespace, e.g. /g0 (the trainer's ~groups lists it)"/>
+  <arg name="acting" default="central" doc="central (the trainer acts) | local (this group's policy node acts)"/>
+  <arg name="actor_topic" default="/sac/actor_weights" doc="acting local: the trainer's exploring actor (NetworkWeights; ipmd_trainer: /ipmd/actor_weights)"/>
+  <arg name="explore_seed" default="1" doc="acting local: the policy node's random stream"/>
+  <arg name="max_rate" default="0" doc="acting local: steps/s at most (0: as fast as it can); on a host shared with the learner, about its rate / groups"/>
   <arg name="trainer" default="/sac_trainer" doc="the node whose PD targets the bridge applies"/>
   <arg name="machine" default="" doc="a machine declared by the including launch ('': this host)"/>
   <arg name="terrain" default="flat" doc="flat | random | gradual | gravel | sine"/>
@@ -34,7 +40,20 @@
       <param name="episode/fall_height" value="$(arg min_height)"/>
       <param name="publish_clock" value="false"/>
       <param name="publish_ecosystem" value="false"/>
-      <param name="accept_targets_from" value="$(arg trainer)"/>
+      <param name="accept_targets_from" value="$(eval arg('trainer') if arg('acting') == 'central' else arg('ns') + '/policy')"/>
+    </node>
+    <!-- acting local: the group's policy; damping until the trainer's first actor arrives -->
+    <node pkg="cassie_irl" type="policy" name="policy" output="log" machine="$(arg machine)"
+          respawn="true" respawn_delay="$(arg respawn_delay)" if="$(eval arg('acting') == 'local')">
+      <rosparam command="load" file="$(find cassie_irl)/config/policy.yaml"/>
+      <param name="mode" value="imitation"/>
+      <param name="policy_file" value=""/>
+      <param name="weights_topic" value="$(arg actor_topic)"/>
+      <param name="explore" value="true"/>
+      <param name="explore_seed" value="$(arg explore_seed)"/>
+      <param name="max_rate" value="$(arg max_rate)"/>
+      <!-- lockstep: a state waits for its answer, so staleness only means the bridge paused -->
+      <param name="stale_timeout" value="1.0"/>
     </node>
   </group>
 </launch>

@@ -22,6 +22,9 @@
   <arg name="steps" default="0"/>
   <arg name="drop_after" default="5.0"/>
   <arg name="terrain" default="flat"/>
+  <arg name="acting" default="central" doc="central (the trainer acts for every group) | local (each group's policy node acts with the published actor)"/>
+  <arg name="actor_topic" default="$(eval '/sac/actor_weights' if arg('trainer') == 'sac_trainer' else '/ipmd/actor_weights')"/>
+  <arg name="weights_every" default="1000" doc="acting local: samples between two publications of the actor"/>
 
   <machine name="actors" address="$(arg actor_host)" user="$(arg actor_user)" env-loader="$(arg env_loader)"
            timeout="30"/>
@@ -29,14 +32,17 @@
   <include file="$(find cassie_irl)/launch/actor_group.launch">
     <arg name="ns" value="/g0"/> <arg name="trainer" value="/$(arg trainer)"/>
     <arg name="terrain" value="$(arg terrain)"/> <arg name="terrain_seed" value="0"/> <arg name="noise_seed" value="1"/>
+    <arg name="acting" value="$(arg acting)"/> <arg name="explore_seed" value="1"/> <arg name="actor_topic" value="$(arg actor_topic)"/>
   </include>
   <include file="$(find cassie_irl)/launch/actor_group.launch">
     <arg name="ns" value="/g1"/> <arg name="trainer" value="/$(arg trainer)"/> <arg name="machine" value="actors"/>
     <arg name="terrain" value="$(arg terrain)"/> <arg name="terrain_seed" value="1"/> <arg name="noise_seed" value="2"/>
+    <arg name="acting" value="$(arg acting)"/> <arg name="explore_seed" value="2"/> <arg name="actor_topic" value="$(arg actor_topic)"/>
   </include>
   <include file="$(find cassie_irl)/launch/actor_group.launch">
     <arg name="ns" value="/g2"/> <arg name="trainer" value="/$(arg trainer)"/> <arg name="machine" value="actors"/>
     <arg name="terrain" value="$(arg terrain)"/> <arg name="terrain_seed" value="2"/> <arg name="noise_seed" value="3"/>
+    <arg name="acting" value="$(arg acting)"/> <arg name="explore_seed" value="3"/> <arg name="actor_topic" value="$(arg actor_topic)"/>
   </include>
 
   <node pkg="cassie_irl" type="$(arg trainer)" name="$(arg trainer)" output="screen" required="true">
@@ -46,6 +52,9 @@
     <param name="source" value="graph"/>
     <param name="groups" value="/g0,/g1,/g2"/>
     <param name="drop_after" value="$(arg drop_after)"/>
+    <param name="acting" value="$(arg acting)"/>
+    <param name="weights_every" value="$(arg weights_every)"/>
+    <param name="actor_topic" value="$(arg actor_topic)"/>
     <param name="demonstrations" value="$(arg bag)" if="$(eval arg('trainer') == 'ipmd_trainer')"/>
   </node>
 </launch>

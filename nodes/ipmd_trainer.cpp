@@ -13,8 +13,11 @@
 // source: inprocess (default, the fast path) | graph (the agent acts through a lockstep
 // sim_bridge at bridge_ns, graph::GraphSource; launch it as launch/sac_trainer.launch does; or
 // through actor groups on any hosts: groups, discover_wait, min_groups, drop_after, as
-// sac_trainer, graph::makeGraphSource).
+// sac_trainer, graph::makeGraphSource; acting: central (the trainer acts for the groups) | local (each
+// group's policy node samples the actor published on actor_topic, /ipmd/actor_weights, every
+// weights_every samples, as sac_trainer's).
 #include <memory>
+#include <sstream>
 
 #include "cassie_irl/common/provenance.h"
 #include "cassie_irl/env/imitation.h"
@@ -68,6 +71,18 @@ int main(int argc, char** argv) {
     if (source_kind == "graph") {
       gc.env_config = c.env_config;
       gc.start_phase = reader.start_phase;
+      graph::readActing(p, gc);
+      if (gc.local_acting) {
+        std::string actor_topic = "/ipmd/actor_weights";
+        int weights_every = 1000;
+        p.read("actor_topic", actor_topic);
+        p.read("weights_every", weights_every);
+        p.require(weights_every > 0, "weights_every", "> 0 samples");
+        std::ostringstream scale;
+        scale << reader.action_scale;
+        graph::publishActorForGroups(nh, actor_topic, weights_every, "ipmd_trainer", scale.str(),
+                                     "ipmd_trainer " + tp.config + " (commit " + gitCommit() + ")", c.learner);
+      }
       graph_source = graph::makeGraphSource(nh, p, gc, "ipmd_trainer");
     }
     ROS_INFO_STREAM("ipmd_trainer parameters:\n" << p.log());

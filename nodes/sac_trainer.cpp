@@ -9,7 +9,10 @@
 // resume (true; a folder holding a run is resumed, never overwritten), restart (false; true
 // removes the run first), bridge_ns (/cassie), start_phase (the bridge's episode/reference_phase),
 // policy_topic (/sac/policy_weights); groups, discover_wait, min_groups, drop_after: actor groups
-// on any hosts instead of the one bridge (graph::makeGraphSource, launch/actor_groups.launch). The bridge needs
+// on any hosts instead of the one bridge (graph::makeGraphSource, launch/actor_groups.launch); acting
+// (central: the learner acts for the groups | local: each group's policy node acts, sampling the
+// stochastic actor published on actor_topic (/sac/actor_weights) before the first sample and every
+// weights_every samples (1000); graph::publishActorForGroups). The bridge needs
 // episode/reference_trajectory set to the env config's trajectory, episode/max_steps to its episode_steps and
 // episode/fall_height to its min_height (launch/sac_trainer.launch sets them).
 #include <malloc.h>
@@ -36,6 +39,12 @@ int main(int argc, char** argv) {
     graph::readTrainerParams(p, tp);
     p.read("start_phase", gc.start_phase);
     p.read("policy_topic", policy_topic);
+    graph::readActing(p, gc);
+    std::string actor_topic = "/sac/actor_weights";
+    int weights_every = 1000;
+    p.read("actor_topic", actor_topic);
+    p.read("weights_every", weights_every);
+    p.require(weights_every > 0, "weights_every", "> 0 samples");
     const std::string config_path = sim::resolvePath(tp.config);
     rl::LearnerConfig lc = rl::loadLearnerConfig(config_path);
     const rl::SacConfig sc = rl::loadSacConfig(config_path);
@@ -58,15 +67,18 @@ int main(int argc, char** argv) {
     const std::string policy_file = lc.out_dir + "/policy_mlp.yaml";
     // a resumed run's versions go on from its last export (the policy node shows the newest)
     std::uint32_t version = lc.resume && !lc.restart ? rl::exportedVersion(policy_file, &std::cerr) : 0;
+    const std::string trained_by = "sac_trainer " + tp.config + " (commit " + gitCommit() + ")";
     auto publish = [&](long trained) {
       ++version;
       sac.exportPolicyMlp(policy_file, {{"observation", "cassie_irl_imitation_v1 (env/imitation.h)"},
                                         {"action_scale", scale.str()},
                                         {"version", std::to_string(version)},
                                         {"trained_steps", std::to_string(trained)},
-                                        {"trained_by", "sac_trainer " + tp.config + " (commit " + gitCommit() + ")"}});
+                                        {"trained_by", trained_by}});
       policy_pub.publish(version, static_cast<std::uint64_t>(trained), policy_file);
     };
+    if (gc.local_acting)
+      graph::publishActorForGroups(nh, actor_topic, weights_every, "sac_trainer", scale.str(), trained_by, lc);
     ROS_INFO_STREAM("sac_trainer: learning through the graph (" << source.numEnvs() << " bridge(s)) -> " << lc.out_dir);
     const rl::TrainResult r =
         rl::Learner(source, sac, lc)

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <random>
+#include <regex>
 #include "cassie_irl/rl/learner.h"
 
 using namespace cassie_irl;
@@ -251,4 +252,162 @@ TEST(Sac, ExportedPolicyRunsInTheImitationControllerAsInTheMdp) {
   rl::Sac small(3, 1, smallSac(5));
   small.exportPolicyMlp(path, {{"action_scale", "2"}});
   EXPECT_THROW(control::ImitationPolicyController{pc}, ConfigError);
+}
+
+TEST(Sac, StochasticExportActsAsTheMeanAndExploresLikeTheActor) {
+  // the whole actor (output: squashed_gaussian), as a trainer publishes it for actor groups
+  rl::Sac sac(env::kObsDim, env::kActDim, smallSac(6));
+  const std::string det = "/tmp/cassie_irl_test_actor_det.yaml", sto = "/tmp/cassie_irl_test_actor_sto.yaml";
+  sac.exportPolicyMlp(det, {{"action_scale", "0.25"}});
+  sac.exportPolicyMlp(sto, {{"action_scale", "0.25"}}, true);
+  control::ImitationPolicyConfig pc;
+  pc.policy_file = det;
+  control::ImitationPolicyController mean(pc);
+  pc.policy_file = sto;
+  control::ImitationPolicyController stochastic_mean(pc);  // no explore: tanh(mean)
+  EXPECT_FALSE(mean.stochastic());
+  EXPECT_TRUE(stochastic_mean.stochastic());
+  pc.explore = true;
+  pc.explore_seed = 3;
+  control::ImitationPolicyController explore_a(pc), explore_b(pc);
+  pc.explore_seed = 4;
+  control::ImitationPolicyController explore_c(pc);
+
+  env::ImitationEnvConfig ec = env::loadImitationEnvConfig("config/imitation.yaml");
+  ec.random_phase = false;
+  env::ImitationEnv e(ec);
+  std::vector<double> obs(env::kObsDim);
+  e.reset(obs.data());
+  const sim::SensorSnapshot state = e.sim().sensors();
+  const gait::ReferenceSample& next = e.nextReference();
+  const sim::MotorCommand m = mean.act(state), sm = stochastic_mean.act(state);
+  for (int k = 0; k < env::kActDim; ++k) EXPECT_NEAR(sm.q[k], m.q[k], 1e-5) << "motor " << k;
+  // exploring: the same seed the same stream, another seed another; the residuals spread around
+  // the mean as tanh(mean + std N(0, 1)) does (std = exp(log std) of a fresh actor: about 1)
+  double spread = 0.0;
+  int differ = 0;
+  const int n = 400;
+  for (int i = 0; i < n; ++i) {
+    const sim::MotorCommand a = explore_a.act(state), b = explore_b.act(state), c = explore_c.act(state);
+    for (int k = 0; k < env::kActDim; ++k) {
+      EXPECT_EQ(a.q[k], b.q[k]);
+      differ += a.q[k] != c.q[k];
+      const double residual = (a.q[k] - next.motor_target[k]) / 0.25;  // in [-1, 1]
+      EXPECT_LE(std::abs(residual), 1.0 + 1e-9);
+      spread += (a.q[k] - m.q[k]) * (a.q[k] - m.q[k]);
+    }
+  }
+  EXPECT_EQ(differ, n * env::kActDim);
+  const double rms = std::sqrt(spread / (n * env::kActDim)) / 0.25;  // in policy units
+  EXPECT_GT(rms, 0.2) << "the exploring policy does not spread around its mean";
+  EXPECT_LT(rms, 1.2);
+  // explore needs the stochastic file: the deterministic one is refused, naming why
+  pc.policy_file = det;
+  try {
+    control::ImitationPolicyController refused(pc);
+    FAIL() << "explore accepted a deterministic policy file";
+  } catch (const ConfigError& err) {
+    EXPECT_NE(std::string(err.what()).find("squashed_gaussian"), std::string::npos) << err.what();
+  }
+  // an unknown output kind, and a deterministic network that calls itself stochastic, are refused
+  auto text = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string bad = "/tmp/cassie_irl_test_actor_bad.yaml";
+  pc.explore = false;
+  pc.policy_file = bad;
+  std::ofstream(bad) << std::regex_replace(text(sto), std::regex("output: squashed_gaussian"), "output: gaussian");
+  EXPECT_THROW(control::ImitationPolicyController{pc}, ConfigError);
+  std::ofstream(bad) << "output: squashed_gaussian\n" << text(det);
+  try {
+    control::ImitationPolicyController refused(pc);
+    FAIL() << "a 69 -> 10 network accepted as a squashed Gaussian";
+  } catch (const ConfigError& err) {
+    EXPECT_NE(std::string(err.what()).find("20 outputs"), std::string::npos) << err.what();
+  }
+}
+
+namespace {
+// actors that act for themselves (graph::GroupsSource with acting local): the source ignores the
+// learner's actions and takes its own, sampled as an exploring policy node does from the
+// stochastic export of the learner's actor (output: squashed_gaussian), which the learner
+// refreshes through LearnerConfig::on_publish
+class SelfActingSource : public rl::SampleSource {
+ public:
+  explicit SelfActingSource(rl::SampleSource& inner) : inner_(inner), rng_(42) {}
+  void setActor(const std::string& file) { actor_ = control::loadPolicyNetwork(file); }
+  int numEnvs() const override { return inner_.numEnvs(); }
+  int obsDim() const override { return inner_.obsDim(); }
+  int actDim() const override { return inner_.actDim(); }
+  void reset() override { inner_.reset(); }
+  void step(const std::vector<double>& learner_actions) override {
+    taken_.resize(learner_actions.size());
+    std::normal_distribution<double> normal(0.0, 1.0);
+    Eigen::VectorXd o(obsDim()), out;
+    for (int i = 0; i < numEnvs(); ++i) {
+      for (int k = 0; k < obsDim(); ++k) o(k) = inner_.obs()[static_cast<std::size_t>(i * obsDim() + k)];
+      actor_->evaluate(o, out);  // the means, then the log std
+      for (int k = 0; k < actDim(); ++k) {
+        const double log_std = std::clamp(out(actDim() + k), control::kLogStdMin, control::kLogStdMax);
+        taken_[static_cast<std::size_t>(i * actDim() + k)] = std::tanh(out(k) + std::exp(log_std) * normal(rng_));
+      }
+    }
+    for (double a : taken_) log_.push_back(a);
+    inner_.step(taken_);
+  }
+  const std::vector<double>& obs() const override { return inner_.obs(); }
+  const std::vector<double>& finalObs() const override { return inner_.finalObs(); }
+  const std::vector<double>& rewards() const override { return inner_.rewards(); }
+  const std::vector<char>& terminated() const override { return inner_.terminated(); }
+  const std::vector<char>& truncated() const override { return inner_.truncated(); }
+  const std::vector<double>* actionsTaken() const override { return &taken_; }
+  const std::vector<double>& log() const { return log_; }
+
+ private:
+  rl::SampleSource& inner_;
+  std::unique_ptr<control::PolicyNetwork> actor_;
+  std::mt19937_64 rng_;
+  std::vector<double> taken_, log_;
+};
+}  // namespace
+
+TEST(Sac, LearnerStoresTheActionsTheActorsTookAndPublishesItsActor) {
+  // the swing-up of LearnsPendulumSwingUp (one pendulum, 12 000 samples), collected by the source
+  env::VecEnv vec(pendulums(1, 1), 1);
+  rl::VecEnvSource inner(vec);
+  SelfActingSource source(inner);
+  rl::Sac sac(3, 1, smallSac(1));
+  rl::LearnerConfig lc = pendulumLearner("/tmp/cassie_irl_test_sac_self_acting", 2000, 6000);
+  const std::string actor_file = lc.out_dir + "/actor_mlp.yaml";
+  std::vector<long> published;
+  lc.publish_every = 500;
+  lc.on_publish = [&](const rl::Sac& s, long steps) {
+    published.push_back(steps);
+    s.exportPolicyMlp(actor_file, {}, true);
+    source.setActor(actor_file);
+  };
+  env::PendulumEnv eval_env(env::PendulumConfig{"urdf/pendulum.xml", 200, 5, 99});
+  const rl::TrainResult r =
+      rl::Learner(source, sac, lc).run([&](rl::Sac& s) { return rl::evaluatePolicy(s, eval_env, 5); });
+  // the actor went out before the first sample and every 500 samples
+  ASSERT_FALSE(published.empty());
+  EXPECT_EQ(published.front(), 0);
+  EXPECT_EQ(static_cast<long>(published.size()), 1 + lc.total_steps / lc.publish_every);
+  // the buffer holds the actors' actions, in order (the last checkpoint's replay: every transition)
+  const rl::ReplayBuffer replay = rl::ReplayBuffer::fromFile(lc.out_dir + "/checkpoints/000000012000/replay.bin");
+  ASSERT_EQ(replay.size(), r.steps);
+  ASSERT_EQ(static_cast<long>(source.log().size()), r.steps);
+  for (long i = 0; i < replay.size(); ++i) {
+    ASSERT_FLOAT_EQ(replay.action(i)[0], static_cast<float>(source.log()[static_cast<std::size_t>(i)])) << i;
+  }
+  std::cout << "[ sac ] acting in the source, the actor refreshed every " << lc.publish_every << " samples ("
+            << published.size() << " publications); eval returns:";
+  for (const auto& e : r.evals) std::cout << " " << e.mean_return;
+  std::cout << "\n";
+  // and it learns from them as the learner acting itself does (LearnsPendulumSwingUp: -1524 -> -189;
+  // a random policy -976 on these episodes)
+  ASSERT_GE(r.evals.size(), 2u);
+  EXPECT_GT(r.evals.back().mean_return, -500.0);
+  EXPECT_GT(r.evals.back().mean_return, r.evals.front().mean_return);
 }

@@ -25,6 +25,8 @@ std::unique_ptr<Controller> makeController(const ControllerSpec& spec) {
     config.start_phase = spec.start_phase;
     config.model_path = spec.model_path;
     config.model_map = spec.model_map;
+    config.explore = spec.explore;
+    config.explore_seed = spec.explore_seed;
     return std::make_unique<ImitationPolicyController>(config);
   }
   if (spec.mode == "policy") {

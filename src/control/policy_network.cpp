@@ -338,8 +338,9 @@ std::unique_ptr<PolicyNetwork> readNetwork(const YAML::Node& root, const std::st
 }  // namespace
 
 // the top-level keys the loaders read; every other top-level key is metadata (trained_by, ...)
-const std::vector<std::string> kReadTopKeys = {"format", "layers",  "input_mean", "input_std", "action_scale", "kind",
-                                               "input",  "obs_dim", "act_dim",    "version",   "observation"};
+const std::vector<std::string> kReadTopKeys = {"format",       "layers",  "input_mean",  "input_std",
+                                               "action_scale", "kind",    "input",       "obs_dim",
+                                               "act_dim",      "version", "observation", "output"};
 
 std::unique_ptr<PolicyNetwork> loadPolicyNetwork(const std::string& path) {
   if (!std::filesystem::exists(path)) {
@@ -451,7 +452,7 @@ std::unique_ptr<PolicyNetwork> networkFromYaml(const YAML::Node& root, const std
 
 namespace {
 
-double actionScaleOf(const std::string& text, const std::string& source, bool is_file) {
+PolicyMetadata metadataOf(const std::string& text, const std::string& source, bool is_file) {
   YAML::Node meta;
   try {
     meta = is_file ? YAML::LoadFile(text) : YAML::Load(text);
@@ -463,10 +464,19 @@ double actionScaleOf(const std::string& text, const std::string& source, bool is
                       "' has no action_scale (rad per unit of output); export it with train_sac (policy_mlp.yaml) "
                       "or add action_scale: <the env config's action_scale>");
   }
-  double scale = 0.0;
-  readKey(meta, "action_scale", scale, source);
-  requireAbove(scale, 0.0, kMaxActionScale, source, "action_scale", "rad per unit of policy output");
-  return scale;
+  PolicyMetadata m;
+  readKey(meta, "action_scale", m.action_scale, source);
+  requireAbove(m.action_scale, 0.0, kMaxActionScale, source, "action_scale", "rad per unit of policy output");
+  std::string output = "tanh";
+  if (meta["output"]) readKey(meta, "output", output, source);
+  if (output == "squashed_gaussian") {
+    m.stochastic = true;
+  } else if (output != "tanh") {
+    throw ConfigError("policy file '" + source + "': output '" + output +
+                      "' is not one of tanh (the actions themselves, the default) | squashed_gaussian (mean and "
+                      "log std before tanh, as a trainer publishes for actors that explore)");
+  }
+  return m;
 }
 
 }  // namespace
@@ -475,9 +485,13 @@ double actionScaleOf(const std::string& text, const std::string& source, bool is
 
 namespace cassie_irl::control {
 
-double loadActionScale(const std::string& path) { return actionScaleOf(path, path, true); }
+double loadActionScale(const std::string& path) { return metadataOf(path, path, true).action_scale; }
 double parseActionScale(const std::string& text, const std::string& source) {
-  return actionScaleOf(text, source, false);
+  return metadataOf(text, source, false).action_scale;
+}
+PolicyMetadata loadPolicyMetadata(const std::string& path) { return metadataOf(path, path, true); }
+PolicyMetadata parsePolicyMetadata(const std::string& text, const std::string& source) {
+  return metadataOf(text, source, false);
 }
 
 ImitationPolicyFile loadImitationPolicyFile(const std::string& path, int obs_dim, int act_dim) {

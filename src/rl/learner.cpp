@@ -562,6 +562,10 @@ TrainResult Learner::run(const Evaluate& eval, const OnCheckpoint& on_checkpoint
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   std::vector<double> actions(static_cast<std::size_t>(n) * ad), prev_obs;
   EpisodeReturns returns(n);
+  if (c.on_publish) {  // the networks a run starts from (fresh or resumed), before any sample
+    const auto paused = updater.pause();
+    c.on_publish(sac_, st.steps);
+  }
   source_.reset();
   while (st.steps < c.total_steps && !(c.stop_requested && c.stop_requested())) {
     updater.waitWithinLag(st.steps);
@@ -574,6 +578,8 @@ TrainResult Learner::run(const Evaluate& eval, const OnCheckpoint& on_checkpoint
     }
     source_.step(actions);
     const std::vector<char>* valid = source_.valid();
+    const std::vector<double>* taken = source_.actionsTaken();
+    const double* acted = taken ? taken->data() : actions.data();
     auto real = [valid](int i) { return valid == nullptr || (*valid)[static_cast<std::size_t>(i)] != 0; };
     long added = 0;
     {
@@ -583,9 +589,8 @@ TrainResult Learner::run(const Evaluate& eval, const OnCheckpoint& on_checkpoint
         ++added;
         const bool done = source_.terminated()[i] || source_.truncated()[i];
         const double* next = (done ? source_.finalObs() : source_.obs()).data() + static_cast<std::size_t>(i) * od;
-        buffer.add(prev_obs.data() + static_cast<std::size_t>(i) * od,
-                   actions.data() + static_cast<std::size_t>(i) * ad, source_.rewards()[i], next,
-                   source_.terminated()[i]);
+        buffer.add(prev_obs.data() + static_cast<std::size_t>(i) * od, acted + static_cast<std::size_t>(i) * ad,
+                   source_.rewards()[i], next, source_.terminated()[i]);
       }
     }
     for (int i = 0; i < n; ++i) {
@@ -612,6 +617,10 @@ TrainResult Learner::run(const Evaluate& eval, const OnCheckpoint& on_checkpoint
       log.write(st, updater.updates(), returns.mean(), ev, updater.latest(), do_eval);
     }
     if (crossed(c.checkpoint_every)) checkpoint();
+    if (c.on_publish && crossed(c.publish_every)) {
+      const auto paused = updater.pause();
+      c.on_publish(sac_, st.steps);
+    }
   }
   updater.stop();
   failIfDiverged();

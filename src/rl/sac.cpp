@@ -533,9 +533,15 @@ void Sac::load(const std::string& path) {
   syncActor();
 }
 
-void Sac::exportPolicyMlp(const std::string& path,
-                          const std::vector<std::pair<std::string, std::string>>& metadata) const {
-  nn::exportMlpYaml(path, impl_->policy->meanLayers(), impl_->policy->activation(), "tanh", metadata);
+void Sac::exportPolicyMlp(const std::string& path, const std::vector<std::pair<std::string, std::string>>& metadata,
+                          bool stochastic) const {
+  if (!stochastic) {
+    nn::exportMlpYaml(path, impl_->policy->meanLayers(), impl_->policy->activation(), "tanh", metadata);
+    return;
+  }
+  auto meta = metadata;
+  meta.emplace_back("output", "squashed_gaussian");
+  nn::exportMlpYaml(path, impl_->policy->trunkLayers(), impl_->policy->activation(), "linear", meta);
 }
 
 bool Sac::finite() const {

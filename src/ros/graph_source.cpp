@@ -2,6 +2,8 @@
 
 #include <cassie_irl/ResetEpisode.h>
 
+#include <algorithm>
+
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/stream_view_factory.h"
 #include "cassie_irl/ros/conversions.h"
@@ -25,7 +27,15 @@ GraphSource::GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config) 
   rewards_.assign(1, 0.0);
   terminated_.assign(1, 0);
   truncated_.assign(1, 0);
-  target_pub_ = nh.advertise<PDTarget>(config.ns + "/pd_target", 10);
+  valid_.assign(1, 1);
+  taken_.assign(env::kActDim, 0.0);
+  if (config.local_acting) {
+    // the group's policy node answers the bridge; this source listens to both
+    target_sub_ =
+        nh.subscribe(config.ns + "/pd_target", 100, &GraphSource::onTarget, this, ::ros::TransportHints().tcpNoDelay());
+  } else {
+    target_pub_ = nh.advertise<PDTarget>(config.ns + "/pd_target", 10);
+  }
   state_sub_ =
       nh.subscribe(config.ns + "/state", 100, &GraphSource::onState, this, ::ros::TransportHints().tcpNoDelay());
   reset_client_ = nh.serviceClient<ResetEpisode>(config.ns + "/reset_episode");
@@ -46,8 +56,53 @@ void GraphSource::onState(const CassieState::ConstPtr& msg) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.push_back(std::move(r));
+    if (config_.local_acting && queue_.size() > config_.max_queue) {
+      // the learner is slower than the group: keep the newest half, join the stream again there
+      queue_.erase(queue_.begin(), queue_.begin() + static_cast<long>(queue_.size() / 2));
+      gap_ = true;
+      ROS_WARN_STREAM_THROTTLE(10.0, "graph source: " << config_.ns << " steps faster than the learner takes its "
+                                                      << "transitions; dropped the oldest states held");
+    }
   }
-  cv_.notify_one();
+  cv_.notify_all();
+}
+
+void GraphSource::onTarget(const PDTarget::ConstPtr& msg) {
+  Answer a;
+  a.episode = msg->episode;
+  a.step = msg->step;
+  a.damping = msg->mode != PDTarget::MODE_CONTROL;
+  if (!a.damping) {
+    sim::MotorCommand t;
+    std::string error;
+    if (!readPdTargetMsg(*msg, t, &error)) {
+      ROS_WARN_STREAM_THROTTLE(1.0, "graph source: rejected PD target on " << config_.ns << " (" << error << ")");
+      a.damping = true;  // an answer, but no action to learn from
+    } else {
+      a.q = t.q;
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    answers_.push_back(a);
+    while (answers_.size() > config_.max_queue) answers_.pop_front();
+  }
+  cv_.notify_all();
+}
+
+bool GraphSource::takeAnswer(std::uint64_t episode, std::uint64_t step, Answer& out) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  auto older = [&](const Answer& a) { return a.episode < episode || (a.episode == episode && a.step < step); };
+  auto found = [&] {
+    while (!answers_.empty() && older(answers_.front())) answers_.pop_front();
+    return !answers_.empty() && answers_.front().episode == episode && answers_.front().step == step;
+  };
+  // the next state is here already, so its answer went out before it: a short wait covers the
+  // two connections' different latencies
+  if (!cv_.wait_for(lock, std::chrono::duration<double>(config_.target_timeout), found)) return false;
+  out = answers_.front();
+  answers_.pop_front();
+  return true;
 }
 
 GraphSource::Received GraphSource::next() {
@@ -63,6 +118,7 @@ GraphSource::Received GraphSource::next() {
 }
 
 void GraphSource::answer(const Received& s, const sim::MotorCommand& t) {
+  if (config_.local_acting) return;  // the group's policy node answers
   PDTarget msg;
   createPdTargetMsg(t, s.header, s.episode, s.step, PDTarget::MODE_CONTROL, msg);
   target_pub_.publish(msg);
@@ -91,6 +147,7 @@ void GraphSource::reset() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.clear();
+    gap_ = false;
   }
   Received r = next();
   if (r.step != 0 || r.done) r = restart(r);
@@ -106,6 +163,7 @@ bool GraphSource::stateWaiting() {
 void GraphSource::forget() {
   std::lock_guard<std::mutex> lock(mutex_);
   queue_.clear();
+  gap_ = false;
 }
 
 bool GraphSource::rejoin() {
@@ -115,6 +173,7 @@ bool GraphSource::rejoin() {
     if (queue_.empty()) return false;
     r = std::move(queue_.back());  // the newest: the one the bridge waits on
     queue_.clear();
+    gap_ = false;
   }
   if (r.step != 0 || r.done) r = restart(r);
   current_ = r;
@@ -132,6 +191,7 @@ void GraphSource::step(const std::vector<double>& actions) {
 }
 
 void GraphSource::send(const double* actions) {
+  if (config_.local_acting) return;  // the group's policy node acts
   double delta[env::kActDim];
   for (int k = 0; k < env::kActDim; ++k) {
     if (!std::isfinite(actions[k])) throw InvalidArgument("graph source: the action holds a non-finite value");
@@ -145,7 +205,35 @@ void GraphSource::send(const double* actions) {
 void GraphSource::receive() {
   const double* applied = applied_;
   Received n = next();
+  bool gap = false;
+  if (config_.local_acting) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::swap(gap, gap_);
+  }
+  if (gap) {
+    // states were dropped: the stream goes on from here, the transition that led here is unknown
+    valid_[0] = last_valid_ = false;
+    std::copy(obs_.begin(), obs_.end(), final_obs_.begin());
+    rewards_[0] = 0.0;
+    terminated_[0] = 0;
+    truncated_[0] = 1;
+    current_ = n;
+    view_->observation(current_.snapshot, current_.step, obs_.data());
+    return;
+  }
   while (n.episode == current_.episode && n.step != current_.step + 1) n = next();  // left over: skip
+  last_valid_ = true;
+  if (config_.local_acting && n.episode == current_.episode) {
+    // the action the group's policy took: the target that answered the current state
+    Answer a;
+    if (!takeAnswer(current_.episode, current_.step, a) || a.damping) {
+      last_valid_ = false;
+    } else {
+      view_->action(a.q, current_.step, applied_);
+      for (int k = 0; k < env::kActDim; ++k) taken_[static_cast<std::size_t>(k)] = std::clamp(applied_[k], -1.0, 1.0);
+    }
+  }
+  valid_[0] = last_valid_;
   if (n.episode != current_.episode) {
     // someone else reset the bridge (a reset_episode call): the episode ends here, cut short
     ROS_WARN_STREAM_THROTTLE(5.0, "graph source: the bridge started episode "
@@ -154,6 +242,7 @@ void GraphSource::receive() {
     rewards_[0] = 0.0;
     terminated_[0] = 0;
     truncated_[0] = 1;
+    valid_[0] = last_valid_ = !config_.local_acting;  // local acting: the answer of a cut episode is not kept
     current_ = n;
     view_->observation(current_.snapshot, current_.step, obs_.data());
     return;

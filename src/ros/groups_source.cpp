@@ -56,6 +56,7 @@ GroupsSource::GroupsSource(::ros::NodeHandle nh, const GroupsSourceConfig& confi
   terminated_.assign(n, 0);
   truncated_.assign(n, 0);
   valid_.assign(n, 0);
+  taken_.assign(n * env::kActDim, 0.0);
   diagnostics_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
 }
 
@@ -68,6 +69,9 @@ void GroupsSource::copyOut(std::size_t g, bool with_step) {
   rewards_[g] = s.rewards()[0];
   terminated_[g] = s.terminated()[0];
   truncated_[g] = s.truncated()[0];
+  if (const std::vector<double>* taken = s.actionsTaken()) {
+    std::copy(taken->begin(), taken->end(), taken_.begin() + static_cast<std::ptrdiff_t>(g * env::kActDim));
+  }
 }
 
 void GroupsSource::drop(std::size_t g, const std::string& why) {
@@ -150,6 +154,10 @@ void GroupsSource::step(const std::vector<double>& actions) {
       continue;
     }
     copyOut(g, true);
+    if (!groups_[g]->lastValid()) {  // local acting: the policy did not answer that state
+      ++status_[g].unanswered;
+      continue;
+    }
     valid_[g] = 1;
     ++status_[g].transitions;
   }
@@ -188,6 +196,7 @@ void GroupsSource::publishDiagnostics(bool force) {
     kv("transitions", std::to_string(s.transitions));
     kv("drops", std::to_string(s.drops));
     kv("rejoins", std::to_string(s.rejoins));
+    if (config_.graph.local_acting) kv("unanswered", std::to_string(s.unanswered));
     msg.status.push_back(d);
   }
   diagnostics_.publish(msg);

@@ -34,6 +34,15 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
   p.read("weights_topic", c.weights_topic);
   p.require(c.weights_topic.empty() || c.mode == "imitation", "weights_topic", "empty unless mode is imitation");
   p.require(c.damping_kd_scale >= 0.0, "damping_kd_scale", ">= 0");
+  p.read("explore", c.explore);
+  p.read("explore_seed", c.explore_seed);
+  p.require(!c.explore || c.mode == "imitation", "explore", "false unless mode is imitation");
+  p.read("max_rate", c.max_rate);
+  p.require(c.max_rate >= 0.0, "max_rate", ">= 0 Hz (0: off)");
+  p.require(c.max_rate == 0.0 || c.explore, "max_rate",
+            "0 unless explore is set: it delays answers, for actor groups in lockstep, never for a robot");
+  p.require(c.mode != "imitation" || !c.policy_file.empty() || !c.weights_topic.empty(), "policy_file",
+            "a policy file (mode imitation), or weights_topic set to wait for a trainer's weights");
   ROS_INFO_STREAM("policy parameters (" << pnh.getNamespace() << "):\n" << p.log());
   return c;
 }
@@ -47,8 +56,14 @@ PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh) : config_(lo
   spec.phase_period = config_.phase_period;
   spec.trajectory = config_.trajectory;
   spec.start_phase = config_.start_phase;
-  controller_ = control::makeController(spec);
-  controller_->reset();
+  spec.explore = config_.explore;
+  spec.explore_seed = static_cast<std::uint64_t>(config_.explore_seed);
+  if (spec.mode == "imitation" && spec.policy_file.empty()) {
+    ROS_INFO_STREAM("policy: no policy_file; damping until the first weights arrive on " << config_.weights_topic);
+  } else {
+    controller_ = control::makeController(spec);
+    controller_->reset();
+  }
 
   // joint limits of the motor joints, from the robot description
   const model::UrdfModel urdf(sim::resolvePath(config_.urdf));
@@ -57,7 +72,8 @@ PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh) : config_(lo
     lower_[m] = lo;
     upper_[m] = hi;
   }
-  ROS_INFO_STREAM("policy: controller " << controller_->name() << "; stale timeout " << config_.stale_timeout << " s");
+  ROS_INFO_STREAM("policy: controller " << (controller_ ? controller_->name() : "none yet") << "; stale timeout "
+                                        << config_.stale_timeout << " s" << (config_.explore ? "; exploring" : ""));
 
   target_pub_ = nh.advertise<PDTarget>("pd_target", 10);
   state_sub_ = nh.subscribe("state", 10, &PolicyNode::onState, this, ::ros::TransportHints().tcpNoDelay());
@@ -72,12 +88,16 @@ void PolicyNode::onWeights(const NetworkWeights::ConstPtr& msg) {
   if (msg->kind != "policy") return;
   control::ControllerSpec spec = spec_;
   spec.policy_text = msg->yaml;
+  // every version its own random stream, not the first one's again
+  spec.explore_seed = static_cast<std::uint64_t>(config_.explore_seed) * 1000003ULL + msg->version;
   std::unique_ptr<control::Controller> next;
   try {
     next = control::makeController(spec);  // built outside the lock: the control loop never waits on parsing
   } catch (const std::exception& e) {
-    ROS_WARN_STREAM("policy: refused policy weights version " << msg->version << ": " << e.what() << " (keeping "
-                                                              << controller_->name() << ")");
+    std::lock_guard<std::mutex> lock(mutex_);
+    ROS_WARN_STREAM("policy: refused policy weights version "
+                    << msg->version << ": " << e.what() << " (keeping "
+                    << (controller_ ? controller_->name() : "the damping command") << ")");
     return;
   }
   next->reset();
@@ -96,6 +116,12 @@ void PolicyNode::sendDamping(const std_msgs::Header& header, std::uint64_t episo
 }
 
 void PolicyNode::onState(const CassieState::ConstPtr& msg) {
+  if (config_.max_rate > 0.0) {  // an actor group paced for its host (outside the lock: the watchdog goes on)
+    const ::ros::WallTime due = last_answer_ + ::ros::WallDuration(1.0 / config_.max_rate);
+    const ::ros::WallTime now = ::ros::WallTime::now();
+    if (now < due) (due - now).sleep();
+    last_answer_ = std::max(now, due);
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   std::string error;
   if (!readStateMsg(*msg, snapshot_, &error)) {
@@ -114,6 +140,11 @@ void PolicyNode::onState(const CassieState::ConstPtr& msg) {
   if (stale_) {
     ROS_INFO("policy: states are back; controller output resumes");
     stale_ = false;
+  }
+  if (!controller_) {  // no policy yet (waiting for a trainer's weights)
+    ROS_INFO_STREAM_THROTTLE(5.0, "policy: waiting for policy weights on " << config_.weights_topic << "; damping");
+    sendDamping(msg->header, msg->episode, msg->step);
+    return;
   }
   if (msg->step == 0) controller_->reset();
   sim::MotorCommand t = controller_->act(snapshot_);

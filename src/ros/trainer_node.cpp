@@ -37,6 +37,14 @@ void applyTrainerParams(const TrainerParams& t, rl::LearnerConfig& lc, const std
   lc.stop_requested = trainerStopRequested;
 }
 
+void readActing(ParamReader& p, GraphSourceConfig& gc) {
+  std::string acting = "central";
+  p.read("acting", acting);
+  p.require(acting == "central" || acting == "local", "acting",
+            "central (the learner acts for the groups) | local (each group's policy node acts)");
+  gc.local_acting = acting == "local";
+}
+
 std::unique_ptr<rl::SampleSource> makeGraphSource(ros::NodeHandle& nh, ParamReader& p, const GraphSourceConfig& gc,
                                                   const std::string& node) {
   std::string groups, bridge_ns = gc.ns;

@@ -39,6 +39,7 @@ class Diagnostics:
     def __init__(self):
         self.lock = threading.Lock()
         self.latest = {}
+        self.values = {}  # ns -> every count the status carries
         self.sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self.on, queue_size=50)
 
     def on(self, msg):
@@ -48,10 +49,15 @@ class Diagnostics:
                     continue
                 v = {kv.key: int(kv.value) for kv in s.values}
                 self.latest[s.hardware_id] = (s.level, v["transitions"], v["drops"], v["rejoins"])
+                self.values[s.hardware_id] = dict(v, level=s.level)
 
     def get(self, ns):
         with self.lock:
             return self.latest.get(ns)
+
+    def counts(self, ns):
+        with self.lock:
+            return dict(self.values.get(ns, {}))
 
 
 def rows(run_dir):

@@ -2,6 +2,7 @@
 // makeController().
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ struct ControllerSpec {
   int start_phase = 0;                               // mode imitation: the reference sample episodes start on
   std::string model_path = "urdf/cassie.xml";        // mode imitation: the robot (ImitationPolicyConfig)
   std::string model_map;                             // mode imitation: its name map when not the project's model
+  bool explore = false;            // mode imitation: sample the stochastic actor (ImitationPolicyConfig::explore)
+  std::uint64_t explore_seed = 0;  // mode imitation: its random stream
 };
 
 std::vector<std::string> controllerModes();

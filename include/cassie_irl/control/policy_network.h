@@ -122,4 +122,17 @@ constexpr double kMaxActionScale = 2.0;
 double loadActionScale(const std::string& path);
 double parseActionScale(const std::string& text, const std::string& source);
 
+// what an imitation policy file says about its outputs: action_scale as above, and `output`:
+// tanh (the default: the network's outputs are the actions in [-1, 1]) or squashed_gaussian (the
+// SAC actor whole: act_dim means then act_dim log standard deviations, before tanh, clamped to
+// [kLogStdMin, kLogStdMax]; Sac::exportPolicyMlp(..., stochastic), which a trainer publishes for
+// actor groups whose policy node explores). ConfigError names the file and the bad value.
+struct PolicyMetadata {
+  double action_scale = 0.0;
+  bool stochastic = false;  // output: squashed_gaussian
+};
+constexpr double kLogStdMin = -5.0, kLogStdMax = 2.0;  // as the trained actor clamps (nn/networks.cpp)
+PolicyMetadata loadPolicyMetadata(const std::string& path);
+PolicyMetadata parsePolicyMetadata(const std::string& text, const std::string& source);
+
 }  // namespace cassie_irl::control

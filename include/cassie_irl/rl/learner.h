@@ -38,6 +38,11 @@ class SampleSource {
   // marks the others 0, and the learner skips them and does not count them as samples.
   // nullptr (the default): every environment's transition is real
   virtual const std::vector<char>* valid() const { return nullptr; }
+  // the actions the environments really took in the last step (numEnvs x actDim, in [-1, 1]) when
+  // they are not the learner's: actors that act for themselves (graph::GroupsSource with acting
+  // local: each group's policy node samples the published actor); the learner stores these.
+  // nullptr (the default): the learner's own actions were taken
+  virtual const std::vector<double>* actionsTaken() const { return nullptr; }
 };
 
 // the fast path: a VecEnv on worker threads, actions scaled to each env's units
@@ -92,6 +97,11 @@ struct LearnerConfig {
   // save_extra writes its files into the generation's folder, load_extra reads them back on resume
   // and throws ConfigError when they are unusable (the previous generation is tried then)
   std::function<void(const std::string&dir)> save_extra, load_extra;
+  // called before the first sample and every publish_every samples (not from YAML; 0: only then)
+  // with the updates paused, so that it may read the networks: sac_trainer publishes the actor for
+  // actor groups that act themselves
+  long publish_every = 0;
+  std::function<void(const Sac& sac, long steps)> on_publish;
 };
 
 // reads the `learner:` keys of a YAML file; every key optional; throws ConfigError

@@ -79,9 +79,11 @@ class Sac {
   // the deterministic policy, tanh(mean), as a cassie_irl_mlp_v1 YAML network the policy node
   // evaluates with Eigen, no LibTorch needed (control/policy_network.h); `metadata` entries are
   // written as top-level keys (e.g. observation, action_scale, provenance). Throws ConfigError
-  // for an activation that format lacks (elu) or an unwritable file.
-  void exportPolicyMlp(const std::string& path,
-                       const std::vector<std::pair<std::string, std::string>>& metadata = {}) const;
+  // for an activation that format lacks (elu) or an unwritable file. With stochastic, the whole
+  // actor instead: its last layer linear, the means then the raw log std (`output:
+  // squashed_gaussian`), which an exploring policy node samples (actor groups, acting: local).
+  void exportPolicyMlp(const std::string& path, const std::vector<std::pair<std::string, std::string>>& metadata = {},
+                       bool stochastic = false) const;
   int obsDim() const;
   int actDim() const;
 

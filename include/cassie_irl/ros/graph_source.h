@@ -13,6 +13,15 @@
 //
 // One bridge = one environment. step() blocks until the bridge answers (lockstep), so the
 // learner's pace is the graph's.
+//
+// With local_acting the bridge's own policy node acts (an actor group: sim_bridge + policy with
+// ~explore, sampling the actor the trainer publishes) and this source only listens: it takes each
+// state and the PD target that answered it from the group's topics, and gives the transition with
+// the action that target holds, (target - a-hat) / action_scale (actionsTaken(); the learner
+// stores it in place of its own). A state answered by the damping command (the node has no weights
+// yet, or lost the stream) gives an invalid transition (lastValid()). The group runs at its own
+// pace: states not taken yet wait (up to max_queue, then the oldest are dropped and the stream is
+// joined again at the newest, an invalid transition).
 #pragma once
 
 #include <cassie_irl/CassieState.h>
@@ -34,6 +43,9 @@ struct GraphSourceConfig {
   std::string env_config = "config/imitation.yaml";  // action_scale, min_reward, episode_steps, r_I
   int start_phase = 0;                               // the bridge's episode/reference_phase
   double state_timeout = 10.0;                       // s (wall) to wait for a state before failing
+  bool local_acting = false;                         // the group's policy node acts; this source listens (above)
+  double target_timeout = 1.0;   // local acting: s (wall) to wait for the target answering a state already followed
+  std::size_t max_queue = 4000;  // local acting: states held before the oldest are dropped
 };
 
 class GraphSource : public rl::SampleSource {
@@ -65,6 +77,11 @@ class GraphSource : public rl::SampleSource {
   // false when no state is waiting. Throws SimulationError as reset() does
   bool rejoin();
   void setStateTimeout(double seconds) { config_.state_timeout = seconds; }
+  // local acting: the action the group's policy took in the last step, and whether that step's
+  // transition is real (false: answered by damping, no target seen, or a gap in the stream)
+  const std::vector<double>* actionsTaken() const override { return config_.local_acting ? &taken_ : nullptr; }
+  bool lastValid() const { return last_valid_; }
+  const std::vector<char>* valid() const override { return config_.local_acting ? &valid_ : nullptr; }
   const std::string& ns() const { return config_.ns; }
   const std::vector<double>& obs() const override { return obs_; }
   const std::vector<double>& finalObs() const override { return final_obs_; }
@@ -85,7 +102,15 @@ class GraphSource : public rl::SampleSource {
     std::uint8_t reason = 0;
     std_msgs::Header header;
   };
+  struct Answer {
+    std::uint64_t episode = 0, step = 0;
+    bool damping = false;
+    sim::MotorArray q{};
+  };
   void onState(const CassieState::ConstPtr& msg);
+  void onTarget(const PDTarget::ConstPtr& msg);  // local acting
+  // local acting: the target that answered (episode, step), waiting up to target_timeout
+  bool takeAnswer(std::uint64_t episode, std::uint64_t step, Answer& out);
   Received next();  // the next state received (blocks)
   void answer(const Received& s, const sim::MotorCommand& t);
   // requests a new episode and returns its first state, answering any state met meanwhile
@@ -96,15 +121,19 @@ class GraphSource : public rl::SampleSource {
   std::unique_ptr<env::ImitationStreamView> view_;
   sim::MotorArray lower_{}, upper_{};
   ::ros::Publisher target_pub_;
-  ::ros::Subscriber state_sub_;
+  ::ros::Subscriber state_sub_, target_sub_;
   ::ros::ServiceClient reset_client_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Received> queue_;
+  std::deque<Answer> answers_;  // local acting
+  bool gap_ = false;            // local acting: states were dropped since the last receive
   Received current_;
   double applied_[env::kActDim] = {};  // the action the robot received, between send and receive
   std::vector<double> obs_, final_obs_, rewards_;
-  std::vector<char> terminated_, truncated_;
+  std::vector<char> terminated_, truncated_, valid_;
+  std::vector<double> taken_;
+  bool last_valid_ = true;
   env::ImitationTerms terms_;
   std::unique_ptr<env::RewardSum> sum_;
   env::RewardBreakdown last_rewards_;

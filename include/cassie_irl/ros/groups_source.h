@@ -13,6 +13,11 @@
 //
 // Each group's terrain, seeds and physics are its bridge's own parameters; the rewards are the
 // env config's (GraphSource). Per-group counts go out as diagnostic_msgs on /diagnostics.
+//
+// With graph.local_acting each group's own policy node acts instead (sampling the actor the
+// trainer publishes; GraphSource above): the groups step at their own pace, each step takes every
+// group's next transition with the action its policy took (actionsTaken()), and a transition the
+// policy did not answer (damping before the first weights, a gap) is invalid.
 #pragma once
 
 #include <ros/ros.h>
@@ -41,6 +46,7 @@ struct GroupStatus {
   std::string ns;
   bool active = false;
   std::uint64_t transitions = 0;  // valid transitions taken from this group
+  std::uint64_t unanswered = 0;   // local acting: transitions without the policy's action (damping, gaps)
   std::uint64_t drops = 0, rejoins = 0;
 };
 
@@ -63,6 +69,7 @@ class GroupsSource : public rl::SampleSource {
   const std::vector<char>& terminated() const override { return terminated_; }
   const std::vector<char>& truncated() const override { return truncated_; }
   const std::vector<char>* valid() const override { return &valid_; }
+  const std::vector<double>* actionsTaken() const override { return config_.graph.local_acting ? &taken_ : nullptr; }
 
   std::vector<GroupStatus> status() const { return status_; }
 
@@ -75,7 +82,7 @@ class GroupsSource : public rl::SampleSource {
   GroupsSourceConfig config_;
   std::vector<std::unique_ptr<GraphSource>> groups_;
   std::vector<GroupStatus> status_;
-  std::vector<double> obs_, final_obs_, rewards_;
+  std::vector<double> obs_, final_obs_, rewards_, taken_;
   std::vector<char> terminated_, truncated_, valid_;
   ::ros::Publisher diagnostics_;
   ::ros::WallTime last_diagnostics_;

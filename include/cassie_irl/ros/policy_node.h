@@ -8,7 +8,13 @@
 // Topics: state (CassieState, in), pd_target (PDTarget). Parameters: config/policy.yaml.
 // With ~weights_topic set (mode imitation), NetworkWeights of kind `policy` arriving there (a
 // trainer's, latched) replace the network between two control steps; weights that do not parse
-// or have other sizes are refused with a warning and the running network is kept.
+// or have other sizes are refused with a warning and the running network is kept. Without a
+// policy_file it waits for the first weights, answering every state with the damping command.
+// With ~explore (an actor group's policy node, launch/actor_group.launch acting:=local) it samples
+// the stochastic actor the trainer publishes (output: squashed_gaussian) with seed ~explore_seed,
+// so that the trainer learns from the transitions it collects. ~max_rate (Hz, 0: off; only with
+// ~explore) holds each answer until 1/max_rate after the previous one: a lockstep actor group then
+// steps no faster than that, and leaves the cores of its host to the learner.
 #pragma once
 
 #include <ros/ros.h>
@@ -38,6 +44,9 @@ struct PolicyNodeConfig {
   double watchdog_rate = 200.0;  // Hz: how often staleness is checked / damping re-sent
   double damping_kd_scale = 1.0;
   std::string weights_topic;  // mode imitation: NetworkWeights (kind policy) to pick up; empty: off
+  bool explore = false;       // mode imitation: sample the stochastic actor (an actor group's policy)
+  int explore_seed = 0;       // its random stream (each weights version draws its own from it)
+  double max_rate = 0.0;      // Hz, answers at most this often (0: off; actor groups only, needs explore)
 };
 
 PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh);
@@ -69,6 +78,7 @@ class PolicyNode {
   std::uint64_t last_episode_ = 0, last_step_ = 0;
   std_msgs::Header last_header_;
   std::uint64_t rejected_ = 0;
+  ::ros::WallTime last_answer_;  // max_rate
 };
 
 }  // namespace cassie_irl::graph

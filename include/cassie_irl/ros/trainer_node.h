@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <string>
 
@@ -40,10 +41,22 @@ void applyTrainerParams(const TrainerParams& t, rl::LearnerConfig& lc, const std
 // CassieState `state` topic, looked up for ~discover_wait s until ~min_groups are seen);
 // ~drop_after (5 s) without a group's next state drops it until it steps again. gc holds the
 // env config and start phase; throws ConfigError naming a bad parameter
+//
+// ~acting: central (the default: the learner acts for every group, its actions go out as PD
+// targets) | local (each group's policy node acts with the actor the trainer publishes; the
+// trainer listens: GraphSourceConfig::local_acting). readActing reads it into gc.
+void readActing(ParamReader& p, GraphSourceConfig& gc);
 std::unique_ptr<rl::SampleSource> makeGraphSource(ros::NodeHandle& nh, ParamReader& p, const GraphSourceConfig& gc,
                                                   const std::string& node);
 // true once SIGINT or SIGTERM reached a node run by runTrainerNode, or ROS is shutting down
 bool trainerStopRequested();
+
+// acting local: the learner's actor, stochastic (Sac::exportPolicyMlp(..., true), `output:
+// squashed_gaussian`, written to lc.out_dir/actor_mlp.yaml), published versioned and latched on
+// topic before the first sample and every `every` samples, for the groups' exploring policy nodes
+// (LearnerConfig::on_publish, the updates paused). Versions go on from the run's actor_mlp.yaml.
+// Defined at the end of this header: it calls into the learning library, which only the trainer
+// nodes link (cassie_irl_ros does not).
 
 // main() of a trainer node: ros::init without roscpp's SIGINT handler; SIGINT and SIGTERM
 // (roslaunch's escalation) end the run with a checkpoint; a file-size limit is an error, not a
@@ -64,5 +77,30 @@ class WeightsPublisher {
   ros::Publisher pub_;
   std::string topic_, kind_, node_;
 };
+
+inline void publishActorForGroups(ros::NodeHandle& nh, const std::string& topic, long every, const std::string& node,
+                                  const std::string& action_scale, const std::string& trained_by,
+                                  rl::LearnerConfig& lc) {
+  struct State {
+    WeightsPublisher pub;
+    std::uint32_t version = 0;
+  };
+  auto state = std::make_shared<State>(State{WeightsPublisher(nh, topic, "policy", node)});
+  const std::string file = lc.out_dir + "/actor_mlp.yaml";
+  state->version = lc.resume && !lc.restart ? rl::exportedVersion(file, &std::cerr) : 0;
+  lc.publish_every = every;
+  lc.on_publish = [state, file, action_scale, trained_by](const rl::Sac& sac, long trained) {
+    ++state->version;
+    sac.exportPolicyMlp(file,
+                        {{"observation", "cassie_irl_imitation_v1 (env/imitation.h)"},
+                         {"action_scale", action_scale},
+                         {"version", std::to_string(state->version)},
+                         {"trained_steps", std::to_string(trained)},
+                         {"trained_by", trained_by}},
+                        /*stochastic=*/true);
+    state->pub.publish(state->version, static_cast<std::uint64_t>(trained), file);
+  };
+  ROS_INFO_STREAM(node << ": acting local: the actor goes out on " << topic << " every " << every << " samples");
+}
 
 }  // namespace cassie_irl::graph
