@@ -15,54 +15,8 @@
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/step_pairer.h"
-#include "cassie_irl/ros/wire_layout.h"
+#include "cassie_irl/ros/wire_checked.h"
 #include "cassie_irl/sim/sim_config.h"
-
-namespace cassie_irl::graph::wire {
-// A message read from a bag through its wire-layout check (wire_layout.h) first: roscpp would
-// size an array from a garbled length prefix before it looks whether the bytes are there
-// (gigabytes). rosbag deserializes it in place from the chunk, as it does the message itself, so
-// nothing of the record's stated size is copied.
-template <class Message>
-struct WireChecked {
-  Message msg;
-  std::string problem;  // empty when the bytes fit the layout
-};
-
-std::string wireProblem(const CassieState*, const std::uint8_t* data, std::size_t size) {
-  return cassieStateWireProblem(data, size);
-}
-std::string wireProblem(const PDTarget*, const std::uint8_t* data, std::size_t size) {
-  return pdTargetWireProblem(data, size);
-}
-
-}  // namespace cassie_irl::graph::wire
-
-// the checked message has the message's type on the wire; reading it walks the layout over the
-// bytes rosbag hands over, then deserializes the message from them when they fit
-namespace ros::message_traits {
-template <class M>
-struct MD5Sum<cassie_irl::graph::wire::WireChecked<M>> {
-  static const char* value() { return MD5Sum<M>::value(); }
-  static const char* value(const cassie_irl::graph::wire::WireChecked<M>&) { return value(); }
-};
-template <class M>
-struct DataType<cassie_irl::graph::wire::WireChecked<M>> {
-  static const char* value() { return DataType<M>::value(); }
-  static const char* value(const cassie_irl::graph::wire::WireChecked<M>&) { return value(); }
-};
-}  // namespace ros::message_traits
-
-namespace ros::serialization {
-template <class M>
-struct Serializer<cassie_irl::graph::wire::WireChecked<M>> {
-  template <typename Stream>
-  static void read(Stream& stream, cassie_irl::graph::wire::WireChecked<M>& m) {
-    m.problem = cassie_irl::graph::wire::wireProblem(&m.msg, stream.getData(), stream.getLength());
-    if (m.problem.empty()) deserialize(stream, m.msg);
-  }
-};
-}  // namespace ros::serialization
 
 namespace cassie_irl::graph {
 namespace {

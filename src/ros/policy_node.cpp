@@ -115,7 +115,12 @@ void PolicyNode::sendDamping(const std_msgs::Header& header, std::uint64_t episo
   target_pub_.publish(out);
 }
 
-void PolicyNode::onState(const CassieState::ConstPtr& msg) {
+void PolicyNode::onState(const boost::shared_ptr<const wire::WireChecked<CassieState>>& checked) {
+  if (!checked->problem.empty()) {  // not a CassieState: nothing to answer (the watchdog damps if states stop)
+    ROS_WARN_STREAM_THROTTLE(1.0, "policy: refused a malformed state: " << checked->problem);
+    return;
+  }
+  const CassieState* msg = &checked->msg;
   if (config_.max_rate > 0.0) {  // an actor group paced for its host (outside the lock: the watchdog goes on)
     const ::ros::WallTime due = last_answer_ + ::ros::WallDuration(1.0 / config_.max_rate);
     const ::ros::WallTime now = ::ros::WallTime::now();

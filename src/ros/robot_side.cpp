@@ -105,9 +105,19 @@ void RobotSide::setRobot(hw::RobotInterface* robot) {
   robot_ = robot;
 }
 
-void RobotSide::onTarget(const ::ros::MessageEvent<PDTarget const>& event) {
+void RobotSide::onTarget(const ::ros::MessageEvent<wire::WireChecked<PDTarget> const>& event) {
   const ::ros::WallTime now = ::ros::WallTime::now();
   const std::string& publisher = event.getPublisherName();
+  const wire::WireChecked<PDTarget>& checked = *event.getConstMessage();
+  if (!checked.problem.empty()) {  // bytes that are no PDTarget: nothing was allocated for them
+    {
+      std::lock_guard<std::mutex> s(stats_mutex_);
+      ++rejected_;
+    }
+    ROS_WARN_STREAM_THROTTLE(1.0, who_ << ": refused a malformed PD target from " << publisher << ": "
+                                       << checked.problem << "; the last valid target stays");
+    return;
+  }
   if (!config_.accept_targets_from.empty() && publisher != config_.accept_targets_from) {
     {
       std::lock_guard<std::mutex> s(stats_mutex_);
@@ -118,7 +128,7 @@ void RobotSide::onTarget(const ::ros::MessageEvent<PDTarget const>& event) {
                   << "'s are applied (~accept_targets_from); stop that node or change the parameter");
     return;
   }
-  const PDTarget& msg = *event.getConstMessage();
+  const PDTarget& msg = checked.msg;
   sim::MotorCommand t;
   std::string error;
   if (!readPdTargetMsg(msg, t, &error) || !sim::checkMotorCommand(t, config_.target_limits, &error)) {

@@ -28,6 +28,7 @@
 #include "cassie_irl/control/controller.h"
 #include "cassie_irl/control/controller_factory.h"
 #include "cassie_irl/ros/conversions.h"
+#include "cassie_irl/ros/wire_checked.h"
 
 namespace cassie_irl::graph {
 
@@ -56,7 +57,8 @@ class PolicyNode {
   PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh);
 
  private:
-  void onState(const CassieState::ConstPtr& msg);
+  // through the wire-layout check (ros/wire_checked.h): a garbled state is refused unallocated
+  void onState(const boost::shared_ptr<const wire::WireChecked<CassieState>>& checked);
   void onWatchdog(const ::ros::WallTimerEvent&);
   void onWeights(const NetworkWeights::ConstPtr& msg);
   void sendDamping(const std_msgs::Header& header, std::uint64_t episode, std::uint64_t step);

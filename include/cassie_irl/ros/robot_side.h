@@ -32,6 +32,7 @@
 #include "cassie_irl/hw/robot_interface.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/params.h"
+#include "cassie_irl/ros/wire_checked.h"
 #include "cassie_irl/sim/motor_command_limits.h"
 
 namespace cassie_irl::graph {
@@ -114,7 +115,9 @@ class RobotSide {
   void setRobot(hw::RobotInterface* robot);
 
  private:
-  void onTarget(const ::ros::MessageEvent<PDTarget const>& event);
+  // through the wire-layout check (ros/wire_checked.h): a garbled length prefix is refused before
+  // roscpp would allocate for it
+  void onTarget(const ::ros::MessageEvent<wire::WireChecked<PDTarget> const>& event);
   void publishFigures();
 
   ::ros::NodeHandle nh_, pnh_;
