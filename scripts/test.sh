@@ -14,9 +14,12 @@ set -u
 export ROS_HOME="$root/catkin_ws/build/ros_home"
 mkdir -p "$ROS_HOME"
 rm -rf build/test_results
-# run_tests exits 0 even when a test fails; catkin_test_results gives the verdict
-catkin_make run_tests -j"${CASSIE_IRL_JOBS:-2}" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-  -DPython3_EXECUTABLE=/usr/bin/python3
+# the test binaries on every core; then the tests one at a time: several are realtime loops (the
+# UDP driver at 2 kHz, tf against the simulator, a lockstep graph bit for bit) that fail when two
+# heavy tests share the two cores of a small machine. run_tests exits 0 even when a test fails;
+# catkin_test_results gives the verdict
+catkin_make tests -j"${CASSIE_IRL_JOBS:-2}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3
+catkin_make run_tests -j1 -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3
 rc=0
 catkin_test_results build/test_results --verbose || rc=$?
 # the whole pipeline at the smoke budget, end to end (scripts/reproduce.py: a second run skips

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest (actor_groups_local.test): actor groups whose own policy nodes act (issue 18).
 
-Starts launch/actor_groups.launch with groups:=2 acting:=local: each group is a lockstep sim_bridge
+Starts launch/actor_groups.launch with groups:=2 acting:=local max_rate:=150 (each group paced to
+150 steps/s, so that the test leaves CPU to whatever runs beside it): each group is a lockstep sim_bridge
 and a policy node (mode imitation, no policy file, ~explore) in /g0 and /g1; sac_trainer (~acting
 local) publishes its stochastic actor before the first sample and every weights_every samples, and
 learns from the groups' states and PD targets. The test checks:
@@ -83,7 +84,7 @@ class ActorGroupsLocal(unittest.TestCase):
         diag, watch = Diagnostics(), Watch()
         log = open(os.path.join(work, "launch.log"), "w")
         proc = subprocess.Popen(["roslaunch", "cassie_irl", "actor_groups.launch", "groups:=2", "acting:=local",
-                                 "weights_every:=500", "config:=" + cfg, "out_dir:=" + run],
+                                 "weights_every:=500", "max_rate:=150", "config:=" + cfg, "out_dir:=" + run],
                                 stdout=log, stderr=subprocess.STDOUT)
         t0 = time.time()
         try:
