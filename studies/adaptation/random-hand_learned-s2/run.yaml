@@ -1,0 +1,24 @@
+run: random-hand_learned-s2
+hash: 82fbe44ab2b005e6
+terrain: random
+reward: hand_learned
+reward_terms:
+  hand:
+    weight: 1.0
+  learned:
+    weight: 0.02
+    file: config/rewards/reward_mlp.yaml
+seed: 2
+samples: 300000
+evaluation:
+  episodes: 10
+  first_map: 0
+  extra_terrains:
+  - sine
+study: studies/adaptation.yaml
+train_seconds_this_sitting: 3850.5
+commands:
+- /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/random-hand_learned-s2/env.yaml
+  --seed 2 --steps 300000 --out results/studies/adaptation/random-hand_learned-s2
+  --no-resume
+finished: '2026-12-15 19:45:20'
