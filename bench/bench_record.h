@@ -14,13 +14,11 @@
 //     notes: {...}
 #pragma once
 
-#include <cmath>
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
 #include <cstring>
-#include <ctime>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,26 +59,29 @@ class Record {
   // writes the file when --out was given; a failure is printed (naming the path) and returns false
   bool write() const {
     if (path_.empty()) return true;
-    std::ostringstream y;
-    y.precision(6);
-    y << "bench_record_v1:\n"
-      << "  bench: " << quote(name_) << "\n"
-      << "  command: " << quote(command_) << "\n"
-      << "  commit: " << quote(commit_) << "\n"
-      << "  machine: " << quote(machineDescription()) << "\n"
-      << "  date: " << quote(utcNow()) << "\n"
-      << "  load_before: " << load_before_ << "\n"
-      << "  load_after: " << loadAverage() << "\n"
-      << "  figures:\n";
-    for (const auto& [k, v] : figures_) y << "    " << k << ": " << number(v) << "\n";
-    y << "  units:\n";
-    for (const auto& [k, u] : units_) y << "    " << k << ": " << quote(u) << "\n";
+    YAML::Emitter y;
+    y.SetDoublePrecision(6);
+    y << YAML::BeginMap << YAML::Key << "bench_record_v1" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "bench" << YAML::Value << YAML::DoubleQuoted << name_;
+    y << YAML::Key << "command" << YAML::Value << YAML::DoubleQuoted << command_;
+    y << YAML::Key << "commit" << YAML::Value << YAML::DoubleQuoted << commit_;
+    y << YAML::Key << "machine" << YAML::Value << YAML::DoubleQuoted << machineDescription();
+    y << YAML::Key << "date" << YAML::Value << YAML::DoubleQuoted << utcTimestamp();
+    y << YAML::Key << "load_before" << YAML::Value << load_before_;
+    y << YAML::Key << "load_after" << YAML::Value << loadAverage();
+    y << YAML::Key << "figures" << YAML::Value << YAML::BeginMap;
+    for (const auto& [k, v] : figures_) y << YAML::Key << k << YAML::Value << v;
+    y << YAML::EndMap << YAML::Key << "units" << YAML::Value << YAML::BeginMap;
+    for (const auto& [k, u] : units_) y << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << u;
+    y << YAML::EndMap;
     if (!notes_.empty()) {
-      y << "  notes:\n";
-      for (const auto& [k, t] : notes_) y << "    " << k << ": " << quote(t) << "\n";
+      y << YAML::Key << "notes" << YAML::Value << YAML::BeginMap;
+      for (const auto& [k, t] : notes_) y << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << t;
+      y << YAML::EndMap;
     }
+    y << YAML::EndMap << YAML::EndMap;
     try {
-      writeFileAtomic(path_, y.str());
+      writeFileAtomic(path_, std::string(y.c_str()) + "\n");
     } catch (const std::exception& e) {
       std::cerr << name_ << ": could not write --out " << path_ << ": " << e.what() << "\n";
       return false;
@@ -97,39 +98,6 @@ class Record {
       std::fclose(f);
     }
     return one;
-  }
-  static std::string utcNow() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-  }
-  static std::string number(double v) {
-    if (std::isnan(v)) return ".nan";
-    if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-  }
-  // a YAML double-quoted scalar
-  static std::string quote(const std::string& s) {
-    std::string out = "\"";
-    for (const char c : s) {
-      if (c == '"' || c == '\\') {
-        out += '\\';
-        out += c;
-      } else if (c == '\n') {
-        out += "\\n";
-      } else if (static_cast<unsigned char>(c) < 0x20) {
-        out += ' ';
-      } else {
-        out += c;
-      }
-    }
-    return out + "\"";
   }
 
   std::string name_, command_, commit_, path_;

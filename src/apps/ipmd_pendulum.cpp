@@ -17,7 +17,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <ctime>
 #include <iomanip>
 #include <iostream>
 
@@ -29,15 +28,6 @@
 using namespace cassie_irl;
 
 namespace {
-
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 struct Table {
   std::string command, commit, machine, started;
@@ -52,8 +42,8 @@ void writeTable(const std::string& path, const Table& t) {
   y << YAML::BeginMap << YAML::Key << "ipmd_pendulum_v1" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "command" << YAML::Value << t.command << YAML::Key << "commit" << YAML::Value << t.commit
     << YAML::Key << "machine" << YAML::Value << t.machine << YAML::Key << "started" << YAML::Value << t.started
-    << YAML::Key << "written" << YAML::Value << utcNow() << YAML::Key << "seed" << YAML::Value << t.seed << YAML::Key
-    << "ipmd_steps_per_setting" << YAML::Value << t.steps << YAML::Key << "expert_sac_steps" << YAML::Value
+    << YAML::Key << "written" << YAML::Value << utcTimestamp() << YAML::Key << "seed" << YAML::Value << t.seed
+    << YAML::Key << "ipmd_steps_per_setting" << YAML::Value << t.steps << YAML::Key << "expert_sac_steps" << YAML::Value
     << t.expert_steps << YAML::Key << "expert_return" << YAML::Value << t.expert->expert_return << YAML::Key
     << "random_return" << YAML::Value << t.expert->random_return << YAML::Key << "demonstration_transitions"
     << YAML::Value << t.expert->demonstrations->size() << YAML::Key << "evaluation" << YAML::Value
@@ -120,8 +110,15 @@ int main(int argc, char** argv) {
               << "  setting                               | IRL return | of the way | Pearson expert+agent | Pearson "
                  "box | wall s | evaluations\n";
     if (only >= 0) settings = {settings.at(only)};
-    Table table{
-        commandLine(argc, argv), gitCommit(), machineDescription(), utcNow(), steps, expert_steps, seed, &expert, {}};
+    Table table{commandLine(argc, argv),
+                gitCommit(),
+                machineDescription(),
+                utcTimestamp(),
+                steps,
+                expert_steps,
+                seed,
+                &expert,
+                {}};
     for (const rl::PendulumIrlSetting& s : settings) {
       const rl::PendulumIrlResult r = rl::runPendulumIrl(expert, s, steps, seed);
       std::cout << "  " << std::left << std::setw(38) << s.name << std::right << "| " << std::setw(10) << r.irl_return

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <ctime>
 #include <vector>
 
 #include "cassie_irl/sim/sim_config.h"
@@ -74,6 +75,15 @@ std::string commandLine(int argc, char** argv) {
 #include <thread>
 
 namespace cassie_irl {
+
+std::string utcTimestamp() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
 
 std::string machineDescription() {
   std::string model = "unknown CPU";

@@ -16,4 +16,6 @@ std::string commandLine(int argc, char** argv);
 namespace cassie_irl {
 // "N cores, M GiB, <cpu model>" of this machine (from /proc)
 std::string machineDescription();
+// now, in UTC, as 2026-12-15T18:30:00Z
+std::string utcTimestamp();
 }  // namespace cassie_irl
