@@ -202,6 +202,16 @@ void GraphSource::send(const double* actions) {
   view_->action(command.q, current_.step, applied_);  // as ImitationEnv's rewards see it
 }
 
+void GraphSource::cutShort(const Received& n, bool valid) {
+  std::copy(obs_.begin(), obs_.end(), final_obs_.begin());
+  rewards_[0] = 0.0;
+  terminated_[0] = 0;
+  truncated_[0] = 1;
+  valid_[0] = valid;
+  current_ = n;
+  view_->observation(current_.snapshot, current_.step, obs_.data());
+}
+
 void GraphSource::receive() {
   const double* applied = applied_;
   Received n = next();
@@ -212,39 +222,26 @@ void GraphSource::receive() {
   }
   if (gap) {
     // states were dropped: the stream goes on from here, the transition that led here is unknown
-    valid_[0] = last_valid_ = false;
-    std::copy(obs_.begin(), obs_.end(), final_obs_.begin());
-    rewards_[0] = 0.0;
-    terminated_[0] = 0;
-    truncated_[0] = 1;
-    current_ = n;
-    view_->observation(current_.snapshot, current_.step, obs_.data());
+    cutShort(n, false);
     return;
   }
   while (n.episode == current_.episode && n.step != current_.step + 1) n = next();  // left over: skip
-  last_valid_ = true;
+  valid_[0] = 1;
   if (config_.local_acting && n.episode == current_.episode) {
     // the action the group's policy took: the target that answered the current state
     Answer a;
     if (!takeAnswer(current_.episode, current_.step, a) || a.damping) {
-      last_valid_ = false;
+      valid_[0] = 0;
     } else {
       view_->action(a.q, current_.step, applied_);
       for (int k = 0; k < env::kActDim; ++k) taken_[static_cast<std::size_t>(k)] = std::clamp(applied_[k], -1.0, 1.0);
     }
   }
-  valid_[0] = last_valid_;
   if (n.episode != current_.episode) {
     // someone else reset the bridge (a reset_episode call): the episode ends here, cut short
     ROS_WARN_STREAM_THROTTLE(5.0, "graph source: the bridge started episode "
                                       << n.episode << " unasked; the current episode counts as truncated");
-    std::copy(obs_.begin(), obs_.end(), final_obs_.begin());
-    rewards_[0] = 0.0;
-    terminated_[0] = 0;
-    truncated_[0] = 1;
-    valid_[0] = last_valid_ = !config_.local_acting;  // local acting: the answer of a cut episode is not kept
-    current_ = n;
-    view_->observation(current_.snapshot, current_.step, obs_.data());
+    cutShort(n, !config_.local_acting);  // local acting: the answer of a cut episode is not kept
     return;
   }
   terms_ = view_->reward(n.snapshot, current_.step);

@@ -80,7 +80,7 @@ class GraphSource : public rl::SampleSource {
   // local acting: the action the group's policy took in the last step, and whether that step's
   // transition is real (false: answered by damping, no target seen, or a gap in the stream)
   const std::vector<double>* actionsTaken() const override { return config_.local_acting ? &taken_ : nullptr; }
-  bool lastValid() const { return last_valid_; }
+  bool lastValid() const { return valid_[0] != 0; }
   const std::vector<char>* valid() const override { return config_.local_acting ? &valid_ : nullptr; }
   const std::string& ns() const { return config_.ns; }
   const std::vector<double>& obs() const override { return obs_; }
@@ -109,6 +109,9 @@ class GraphSource : public rl::SampleSource {
   };
   void onState(const CassieState::ConstPtr& msg);
   void onTarget(const PDTarget::ConstPtr& msg);  // local acting
+  // the episode ends at the step before n, truncated with no reward (dropped states, or a reset the
+  // source did not ask for), and goes on from n; valid: whether that cut transition is stored
+  void cutShort(const Received& n, bool valid);
   // local acting: the target that answered (episode, step), waiting up to target_timeout
   bool takeAnswer(std::uint64_t episode, std::uint64_t step, Answer& out);
   Received next();  // the next state received (blocks)
@@ -133,7 +136,6 @@ class GraphSource : public rl::SampleSource {
   std::vector<double> obs_, final_obs_, rewards_;
   std::vector<char> terminated_, truncated_, valid_;
   std::vector<double> taken_;
-  bool last_valid_ = true;
   env::ImitationTerms terms_;
   std::unique_ptr<env::RewardSum> sum_;
   env::RewardBreakdown last_rewards_;
