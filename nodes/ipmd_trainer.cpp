@@ -73,15 +73,11 @@ int main(int argc, char** argv) {
       gc.start_phase = reader.start_phase;
       graph::readActing(p, gc);
       if (gc.local_acting) {
-        std::string actor_topic = "/ipmd/actor_weights";
-        int weights_every = 1000;
-        p.read("actor_topic", actor_topic);
-        p.read("weights_every", weights_every);
-        p.require(weights_every > 0, "weights_every", "> 0 samples");
         std::ostringstream scale;
         scale << reader.action_scale;
-        graph::publishActorForGroups(nh, actor_topic, weights_every, "ipmd_trainer", scale.str(),
-                                     "ipmd_trainer " + tp.config + " (commit " + gitCommit() + ")", c.learner);
+        graph::publishActorForGroups(nh, graph::readActorPublication(p, "/ipmd/actor_weights"), "ipmd_trainer",
+                                     scale.str(), "ipmd_trainer " + tp.config + " (commit " + gitCommit() + ")",
+                                     c.learner);
       }
       graph_source = graph::makeGraphSource(nh, p, gc, "ipmd_trainer");
     }

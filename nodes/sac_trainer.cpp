@@ -40,11 +40,7 @@ int main(int argc, char** argv) {
     p.read("start_phase", gc.start_phase);
     p.read("policy_topic", policy_topic);
     graph::readActing(p, gc);
-    std::string actor_topic = "/sac/actor_weights";
-    int weights_every = 1000;
-    p.read("actor_topic", actor_topic);
-    p.read("weights_every", weights_every);
-    p.require(weights_every > 0, "weights_every", "> 0 samples");
+    const graph::ActorPublication actor = graph::readActorPublication(p, "/sac/actor_weights");
     const std::string config_path = sim::resolvePath(tp.config);
     rl::LearnerConfig lc = rl::loadLearnerConfig(config_path);
     const rl::SacConfig sc = rl::loadSacConfig(config_path);
@@ -77,8 +73,7 @@ int main(int argc, char** argv) {
                                         {"trained_by", trained_by}});
       policy_pub.publish(version, static_cast<std::uint64_t>(trained), policy_file);
     };
-    if (gc.local_acting)
-      graph::publishActorForGroups(nh, actor_topic, weights_every, "sac_trainer", scale.str(), trained_by, lc);
+    if (gc.local_acting) graph::publishActorForGroups(nh, actor, "sac_trainer", scale.str(), trained_by, lc);
     ROS_INFO_STREAM("sac_trainer: learning through the graph (" << source.numEnvs() << " bridge(s)) -> " << lc.out_dir);
     const rl::TrainResult r =
         rl::Learner(source, sac, lc)

@@ -53,7 +53,7 @@ bool trainerStopRequested();
 
 // acting local: the learner's actor, stochastic (Sac::exportPolicyMlp(..., true), `output:
 // squashed_gaussian`, written to lc.out_dir/actor_mlp.yaml), published versioned and latched on
-// topic before the first sample and every `every` samples, for the groups' exploring policy nodes
+// where.topic before the first sample and every where.every samples, for the groups' exploring policy nodes
 // (LearnerConfig::on_publish, the updates paused). Versions go on from the run's actor_mlp.yaml.
 // Defined at the end of this header: it calls into the learning library, which only the trainer
 // nodes link (cassie_irl_ros does not).
@@ -78,9 +78,25 @@ class WeightsPublisher {
   std::string topic_, kind_, node_;
 };
 
-inline void publishActorForGroups(ros::NodeHandle& nh, const std::string& topic, long every, const std::string& node,
+// ~actor_topic (default_topic) and ~weights_every (1000, > 0): where and how often
+// publishActorForGroups publishes; throws ConfigError naming a bad parameter
+struct ActorPublication {
+  std::string topic;
+  int every = 1000;
+};
+inline ActorPublication readActorPublication(ParamReader& p, const std::string& default_topic) {
+  ActorPublication a{default_topic};
+  p.read("actor_topic", a.topic);
+  p.read("weights_every", a.every);
+  p.require(a.every > 0, "weights_every", "> 0 samples");
+  return a;
+}
+
+inline void publishActorForGroups(ros::NodeHandle& nh, const ActorPublication& where, const std::string& node,
                                   const std::string& action_scale, const std::string& trained_by,
                                   rl::LearnerConfig& lc) {
+  const std::string& topic = where.topic;
+  const long every = where.every;
   struct State {
     WeightsPublisher pub;
     std::uint32_t version = 0;
