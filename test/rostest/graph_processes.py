@@ -1,7 +1,9 @@
 """Helpers the rostests that kill nodes share (test_respawn, test_node_restart, test_trainer_restart,
-test_actor_groups, test_actor_hosts): a node's pid from the master, polling for a condition, and a
-small endless SAC training file."""
+test_actor_groups, test_actor_groups_local, test_actor_hosts): a node's pid from the master, polling
+for a condition, stopping a launch, and a small endless SAC training file."""
 import os
+import signal
+import subprocess
 import time
 import xmlrpc.client
 
@@ -28,6 +30,18 @@ def wait_for(predicate, timeout, poll=0.05):
             return True
         time.sleep(poll)
     return False
+
+
+def stop_launch(proc, timeout):
+    """ends a roslaunch as Ctrl-C does (its trainers checkpoint), and kills it when it has not exited
+    within timeout seconds"""
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+    try:
+        proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
 
 
 def long_sac_run(pkg, dst, replay_capacity):

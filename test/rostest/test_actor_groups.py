@@ -130,13 +130,7 @@ class ActorGroups(unittest.TestCase):
             self.assertTrue(wait_for(lambda: len([r for r in rows(run) if r["step"] > steps_back + 3000]) > 0, 180.0),
                             "the learner logged nothing 3000 samples after the rejoin")
         finally:
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGINT)
-            try:
-                proc.wait(timeout=60)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
+            graph_processes.stop_launch(proc, 60)
             log.close()
         m = rows(run)
         after = [r for r in m if r["step"] > steps_back]

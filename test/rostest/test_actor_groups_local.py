@@ -20,7 +20,6 @@ learns from the groups' states and PD targets. The test checks:
 import os
 import re
 import shutil
-import signal
 import subprocess
 import tempfile
 import threading
@@ -97,13 +96,7 @@ class ActorGroupsLocal(unittest.TestCase):
             self.assertTrue(wait_for(lambda: len([r for r in rows(run) if r["step"] >= 7000]) > 0, 180.0),
                             "the learner logged nothing past 7000 samples")
         finally:
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGINT)
-            try:
-                proc.wait(timeout=60)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
+            graph_processes.stop_launch(proc, 60)
             log.close()
         wall = time.time() - t0
         with watch.lock:

@@ -107,13 +107,7 @@ class TrainerRestart(unittest.TestCase):
         return subprocess.Popen(["roslaunch"] + args, stdout=log, stderr=subprocess.STDOUT), log
 
     def stop(self, proc, timeout=30.0):
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        graph_processes.stop_launch(proc, timeout)
 
     def run_case(self, name, node, args, topics, run_dir):
         log_name = name + ".log"
