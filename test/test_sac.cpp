@@ -115,15 +115,30 @@ TEST(Sac, LearnsPendulumWithConcurrentUpdates) {
 }
 
 namespace {
-// environment 1 away every other 50 steps, as an actor group that dropped out
-// (graph::GroupsSource): its slot marked invalid, holding a NaN reward the learner must not take
-class DropOutSource : public rl::SampleSource {
+// a source that hands everything to an inner one; the test sources below change what they need
+class ForwardingSource : public rl::SampleSource {
  public:
-  explicit DropOutSource(rl::SampleSource& inner) : inner_(inner), valid_(inner.numEnvs(), 1) {}
+  explicit ForwardingSource(rl::SampleSource& inner) : inner_(inner) {}
   int numEnvs() const override { return inner_.numEnvs(); }
   int obsDim() const override { return inner_.obsDim(); }
   int actDim() const override { return inner_.actDim(); }
   void reset() override { inner_.reset(); }
+  void step(const std::vector<double>& actions) override { inner_.step(actions); }
+  const std::vector<double>& obs() const override { return inner_.obs(); }
+  const std::vector<double>& finalObs() const override { return inner_.finalObs(); }
+  const std::vector<double>& rewards() const override { return inner_.rewards(); }
+  const std::vector<char>& terminated() const override { return inner_.terminated(); }
+  const std::vector<char>& truncated() const override { return inner_.truncated(); }
+
+ protected:
+  rl::SampleSource& inner_;
+};
+
+// environment 1 away every other 50 steps, as an actor group that dropped out
+// (graph::GroupsSource): its slot marked invalid, holding a NaN reward the learner must not take
+class DropOutSource : public ForwardingSource {
+ public:
+  explicit DropOutSource(rl::SampleSource& inner) : ForwardingSource(inner), valid_(inner.numEnvs(), 1) {}
   void step(const std::vector<double>& actions) override {
     inner_.step(actions);
     ++t_;
@@ -132,16 +147,11 @@ class DropOutSource : public rl::SampleSource {
     if (!valid_[1]) rewards_[1] = NAN;
     real_ += std::count(valid_.begin(), valid_.end(), 1);
   }
-  const std::vector<double>& obs() const override { return inner_.obs(); }
-  const std::vector<double>& finalObs() const override { return inner_.finalObs(); }
   const std::vector<double>& rewards() const override { return rewards_; }
-  const std::vector<char>& terminated() const override { return inner_.terminated(); }
-  const std::vector<char>& truncated() const override { return inner_.truncated(); }
   const std::vector<char>* valid() const override { return &valid_; }
   long real() const { return real_; }
 
  private:
-  rl::SampleSource& inner_;
   std::vector<double> rewards_;
   std::vector<char> valid_;
   long t_ = 0, real_ = 0;
@@ -333,14 +343,10 @@ namespace {
 // learner's actions and takes its own, sampled as an exploring policy node does from the
 // stochastic export of the learner's actor (output: squashed_gaussian), which the learner
 // refreshes through LearnerConfig::on_publish
-class SelfActingSource : public rl::SampleSource {
+class SelfActingSource : public ForwardingSource {
  public:
-  explicit SelfActingSource(rl::SampleSource& inner) : inner_(inner), rng_(42) {}
+  explicit SelfActingSource(rl::SampleSource& inner) : ForwardingSource(inner), rng_(42) {}
   void setActor(const std::string& file) { actor_ = control::loadPolicyNetwork(file); }
-  int numEnvs() const override { return inner_.numEnvs(); }
-  int obsDim() const override { return inner_.obsDim(); }
-  int actDim() const override { return inner_.actDim(); }
-  void reset() override { inner_.reset(); }
   void step(const std::vector<double>& learner_actions) override {
     taken_.resize(learner_actions.size());
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -356,16 +362,10 @@ class SelfActingSource : public rl::SampleSource {
     for (double a : taken_) log_.push_back(a);
     inner_.step(taken_);
   }
-  const std::vector<double>& obs() const override { return inner_.obs(); }
-  const std::vector<double>& finalObs() const override { return inner_.finalObs(); }
-  const std::vector<double>& rewards() const override { return inner_.rewards(); }
-  const std::vector<char>& terminated() const override { return inner_.terminated(); }
-  const std::vector<char>& truncated() const override { return inner_.truncated(); }
   const std::vector<double>* actionsTaken() const override { return &taken_; }
   const std::vector<double>& log() const { return log_; }
 
  private:
-  rl::SampleSource& inner_;
   std::unique_ptr<control::PolicyNetwork> actor_;
   std::mt19937_64 rng_;
   std::vector<double> taken_, log_;
