@@ -69,14 +69,9 @@ for entry in "${benches[@]}"; do
   if [[ "$cmd" == roslaunch* ]]; then
     # the graph bench: its own master on a free loopback port, the figures through ~out
     (
-      unset ROS_MASTER_URI ROS_IP ROS_HOSTNAME
-      set +u
-      # shellcheck disable=SC1090
-      source "$setup"
-      set -u
-      port="$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
-      export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="${TMPDIR:-/tmp}/record_benchmarks_ros"
-      mkdir -p "$ROS_HOME"
+      # shellcheck source=scripts/own_master.sh
+      source "$root/scripts/own_master.sh"
+      own_master "$setup" "${TMPDIR:-/tmp}/record_benchmarks_ros"
       # shellcheck disable=SC2086
       timeout 300 $cmd out:="$new" -p "$port"
     ) || true

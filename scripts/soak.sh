@@ -25,14 +25,9 @@ setup="$root/catkin_ws/devel/setup.bash"
 [ -f "$setup" ] || { echo "soak: $setup is missing: build first (scripts/build.sh)" >&2; exit 1; }
 mkdir -p "$out/fit"
 out="$(cd "$out" && pwd)"
-unset ROS_MASTER_URI ROS_IP ROS_HOSTNAME
-set +u
-# shellcheck disable=SC1090
-source "$setup"
-set -u
-port="$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
-export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOME="$out/ros_home"
-mkdir -p "$ROS_HOME"
+# shellcheck source=scripts/own_master.sh
+source "$root/scripts/own_master.sh"
+own_master "$setup" "$out/ros_home"
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
