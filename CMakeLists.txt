@@ -18,6 +18,9 @@ find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # CRC-32 of checkpoint files (common/files.h)
 find_package(tinyxml2 REQUIRED)  # the model adapter reads and writes MJCF (model/model_adapter.h)
+# the bag check decompresses chunks as rosbag_storage does (ros/bag_structure.h)
+find_package(BZip2 REQUIRED)
+find_library(ROSLZ4_LIBRARY roslz4 REQUIRED)
 
 # ---------------------------------------------------------------- messages and services
 add_message_files(FILES CassieState.msg PDTarget.msg BridgeStats.msg NetworkWeights.msg RewardTerms.msg
@@ -182,6 +185,7 @@ add_library(cassie_irl_ros
   src/ros/sim_bridge.cpp
   src/ros/policy_node.cpp
   src/ros/demonstrations.cpp
+  src/ros/bag_structure.cpp
   src/ros/wire_layout.cpp
   src/ros/reward_node.cpp
   src/ros/graph_source.cpp
@@ -190,7 +194,8 @@ add_library(cassie_irl_ros
   src/ros/trainer_node.cpp
 )
 target_include_directories(cassie_irl_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
-target_link_libraries(cassie_irl_ros PUBLIC ${CASSIE_IRL_LOOPBACK_LINK} cassie_irl_core ${catkin_LIBRARIES})
+target_link_libraries(cassie_irl_ros PUBLIC ${CASSIE_IRL_LOOPBACK_LINK} cassie_irl_core ${catkin_LIBRARIES}
+  PRIVATE BZip2::BZip2 ${ROSLZ4_LIBRARY})
 add_dependencies(cassie_irl_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_library(cassie_irl_nodelets src/ros/nodelets.cpp)

@@ -83,11 +83,13 @@ find_library(ROSTIME rostime)
 find_library(ROSCPP roscpp)
 find_library(ROSBAG_STORAGE rosbag_storage)
 find_library(ROSBAG rosbag)
+find_library(ROSLZ4 roslz4)
+find_library(BZ2 bz2)
 find_library(CPP_COMMON cpp_common)
 find_library(ROSCONSOLE rosconsole)
 if(EXISTS "${MSG_INCLUDE}/cassie_irl/CassieState.h" AND ROSCPP_SERIALIZATION AND ROSBAG_STORAGE)
   add_library(fuzz_ros STATIC ${ROOT}/src/ros/conversions.cpp ${ROOT}/src/ros/demonstrations.cpp
-    ${ROOT}/src/ros/step_pairer.cpp ${ROOT}/src/ros/wire_layout.cpp)
+    ${ROOT}/src/ros/bag_structure.cpp ${ROOT}/src/ros/step_pairer.cpp ${ROOT}/src/ros/wire_layout.cpp)
   # Debian installs pluginlib, class_loader and what they include (rosbag/bag.h needs them) one
   # folder deeper, as catkin's include list has them
   target_include_directories(fuzz_ros PUBLIC ${MSG_INCLUDE})
@@ -96,7 +98,7 @@ if(EXISTS "${MSG_INCLUDE}/cassie_irl/CassieState.h" AND ROSCPP_SERIALIZATION AND
   endforeach()
   target_compile_definitions(fuzz_ros PUBLIC ROSCONSOLE_BACKEND_LOG4CXX ROS_PACKAGE_NAME="cassie_irl")
   target_link_libraries(fuzz_ros PUBLIC fuzz_core ${ROSBAG} ${ROSBAG_STORAGE} ${ROSCPP}
-    ${ROSCPP_SERIALIZATION} ${ROSTIME} ${ROSCONSOLE} ${CPP_COMMON})
+    ${ROSCPP_SERIALIZATION} ${ROSTIME} ${ROSCONSOLE} ${CPP_COMMON} ${ROSLZ4} ${BZ2})
   foreach(h state_msg pd_target_msg reset_episode_msg network_weights demonstration_bag)
     add_executable(fuzz_${h} ${h}.cpp)
     target_link_libraries(fuzz_${h} fuzz_ros)

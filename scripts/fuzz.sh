@@ -58,19 +58,16 @@ if [ -x "$build/fuzz_demonstration_bag" ] && [ -z "$(ls -A "$corpus/demonstratio
 fi
 
 # ---- run each harness
-# Debian's rosbag_storage allocates a record header's stated length (up to 4 GiB) before reading
-# it: a garbled bag asks for ~2.3 GB and is then refused (ConfigError). Not the reader's to fix;
-# the bag harness gets the room for it, every other one 2 GB.
-mem_limit() {
-  case "$1" in
-    demonstration_bag) echo 4096 ;;
-    *) echo 2048 ;;
-  esac
-}
+# 2 GB each. (The bag harness once needed 4: rosbag_storage allocates a record header's stated
+# length before reading it; the bag check, ros/bag_structure.h, now refuses a length past the
+# file's end first, and a chunk that says it holds more than 256 MiB.)
+mem_limit() { echo 2048; }
 max_len() {
   case "$1" in
     policy_mlp|reward_mlp|trajectory|network_weights) echo 16384 ;;
-    replay_file|demonstration_bag) echo 16384 ;;
+    replay_file) echo 16384 ;;
+    # the seed bag (4 states, 3 targets) is 21.7 KB: a shorter limit cuts its index off
+    demonstration_bag) echo 32768 ;;
     *) echo 4096 ;;
   esac
 }

@@ -20,6 +20,8 @@ packages=(
   ros-nav-msgs ros-rosgraph-msgs ros-message-generation ros-message-runtime
   libvisualization-msgs-dev ros-visualization-msgs
   libtf2-ros-dev liburdf-dev liburdfdom-dev librosbag-dev librostest-dev libgtest-dev
+  # the bag check decompresses chunks as rosbag_storage does (ros/bag_structure.h)
+  libbz2-dev libroslz4-dev
   libnodeletlib-dev libnodeletlib-tools rosout python3-roslaunch python3-rostopic
   python3-rosbag python3-rostest python3-rosnode python3-rosservice python3-rosmsg
   python3-tf2-msgs rosbash ros-robot-state-publisher rviz

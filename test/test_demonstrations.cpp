@@ -12,6 +12,7 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/ros/bag_structure.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/demonstrations.h"
 #include "cassie_irl/ros/wire_layout.h"
@@ -206,6 +207,90 @@ TEST(Demonstrations, GarbledAndTruncatedBagsAreRefusedWithTheBagAndTheFix) {
     EXPECT_NE(m.find(path), std::string::npos) << m;
     EXPECT_NE(m.find("rosbag reindex " + path), std::string::npos) << m;
   }
+}
+
+namespace {
+// where `needle` first (or last) occurs in `bytes`: a field of a record header
+std::size_t find(const std::string& bytes, const std::string& needle, bool last = false) {
+  const std::size_t at = last ? bytes.rfind(needle) : bytes.find(needle);
+  EXPECT_NE(at, std::string::npos) << "no '" << needle << "' in the bag";
+  return at;
+}
+std::string withU32(std::string bytes, std::size_t at, std::uint32_t value) {
+  std::memcpy(bytes.data() + at, &value, 4);
+  return bytes;
+}
+}  // namespace
+
+// rosbag_storage reads lengths and offsets of a bag unchecked: each damage below made it read out
+// of bounds (the fuzz harness demonstration_bag under ASan). The check names it instead, and the
+// reader refuses the bag with the check's reason and the fix.
+TEST(Demonstrations, TheBagCheckNamesDamageRosbagWouldReadPast) {
+  const std::string good = "/tmp/cassie_irl_test_structure_src.bag";
+  {
+    rosbag::Bag bag(good, rosbag::bagmode::Write);
+    recordEpisode(6, 0, bag);
+  }
+  const std::string bytes = fileBytes(good);
+  EXPECT_EQ(graph::bagStructureProblem(good), "");
+  // record headers' fields sort by name: an index record is conn, count, op=4, ver, then its data
+  // length and entries (sec, nsec, offset); a message is conn, op=2, time, then its data length
+  const std::size_t index_op = find(bytes, std::string("op=\x04", 4));
+  const std::size_t first_entry = index_op + 4 + 4 + 8 + 4;
+  const std::size_t message_op = find(bytes, std::string("op=\x02", 4));
+  const std::size_t message_length = message_op + 4 + 4 + 5 + 8;
+  const std::size_t index_conn = find(bytes.substr(0, index_op), "conn=", true) + 5;
+  const std::size_t connection_op = find(bytes, std::string("op=\x07", 4), true);
+  struct Damage {
+    std::string what, bytes, expected;
+  };
+  const std::vector<Damage> damages = {
+      {"an index entry's offset past its chunk", withU32(bytes, first_entry + 8, 0xfffffff0u),
+       "starts past the chunk's end"},
+      {"a message's length past its chunk", withU32(bytes, message_length, 0x7fffffffu), "run past the chunk's end"},
+      {"a header field longer than its header", withU32(bytes, connection_op - 4, 5000), "runs past the header's end"},
+      {"an index for a connection the bag does not list", withU32(bytes, index_conn, 99), "does not list"},
+      {"the index position past the file's end", withU32(bytes, find(bytes, "index_pos=") + 10, 0x7fffffffu),
+       "past the file's end"},
+  };
+  const std::string path = "/tmp/cassie_irl_test_structure.bag";
+  for (const Damage& d : damages) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << d.bytes;
+    const std::string why = graph::bagStructureProblem(path);
+    EXPECT_NE(why.find(d.expected), std::string::npos) << d.what << ": '" << why << "'";
+    try {
+      graph::readDemonstrations(path, {});
+      ADD_FAILURE() << d.what << ": the bag was read";
+    } catch (const ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("is damaged: " + why), std::string::npos) << m;
+      EXPECT_NE(m.find("rosbag check " + path), std::string::npos) << m;
+    }
+  }
+  // compressed bags are checked through their decompressed chunks; a garbled lz4 stream is refused
+  for (const auto compression : {rosbag::compression::LZ4, rosbag::compression::BZ2}) {
+    {
+      rosbag::Bag bag(path, rosbag::bagmode::Write);
+      bag.setCompression(compression);
+      recordEpisode(6, 0, bag);
+    }
+    EXPECT_EQ(graph::bagStructureProblem(path), "") << "compression " << compression;
+    EXPECT_EQ(graph::readDemonstrations(path, {}).size(), 6u);
+  }
+  {
+    std::string packed = fileBytes(path);
+    // the chunk header: compression, op (8 bytes), size (13 bytes), then the data length
+    const std::size_t data = find(packed, "compression=bz2") + 15 + 8 + 13 + 4;
+    for (std::size_t i = 0; i < 16; ++i) packed[data + 8 + i] = static_cast<char>(0x5a);
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << packed;
+    EXPECT_NE(graph::bagStructureProblem(path).find("does not decompress"), std::string::npos)
+        << graph::bagStructureProblem(path);
+  }
+  // a bag without an index passes: rosbag refuses it itself, safely, and the reader says reindex
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      << withU32(withU32(bytes, find(bytes, "index_pos=") + 10, 0), find(bytes, "index_pos=") + 14, 0);
+  EXPECT_EQ(graph::bagStructureProblem(path), "");
+  EXPECT_EQ(graph::bagStructureProblem("/tmp/cassie_irl_no_such.bag"), "it cannot be opened for reading");
 }
 
 namespace {

@@ -13,6 +13,7 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/env/imitation.h"
+#include "cassie_irl/ros/bag_structure.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/step_pairer.h"
 #include "cassie_irl/ros/wire_checked.h"
@@ -80,6 +81,14 @@ void requireFloat(const std::vector<double>& v, const std::string& what, const e
 std::vector<env::ControlStep> readRecordedSteps(const std::string& bag_path, const DemonstrationReaderConfig& c,
                                                 DemonstrationStats* stats) {
   auto fail = [&](const std::string& what) { throw ConfigError("demonstration bag '" + bag_path + "': " + what); };
+  if (!std::filesystem::exists(bag_path)) {
+    fail("cannot be read: there is no such file; record one with launch/demonstrations.launch");
+  }
+  // rosbag_storage reads a damaged bag's lengths and offsets unchecked (bag_structure.h)
+  if (const std::string problem = bagStructureProblem(bag_path); !problem.empty()) {
+    fail("is damaged: " + problem + "; check the file with `rosbag check " + bag_path + "`, try `rosbag reindex " +
+         bag_path + "` if its recording was cut off, else record it again");
+  }
   rosbag::Bag bag;
   try {
     bag.open(bag_path, rosbag::bagmode::Read);
@@ -87,11 +96,6 @@ std::vector<env::ControlStep> readRecordedSteps(const std::string& bag_path, con
     fail(std::string("has no index (") + e.what() + "): its recording was cut off; repair it with `rosbag reindex " +
          bag_path + "` (which keeps the original as .orig.bag) and read it again");
   } catch (const rosbag::BagException& e) {
-    if (!std::filesystem::exists(bag_path)) {
-      fail(std::string("cannot be read (") + e.what() +
-           "): there is no such file; record one with "
-           "launch/demonstrations.launch");
-    }
     // a recording cut off (killed, disk full) leaves a bag without its index at the end
     fail(std::string("cannot be read (") + e.what() + "); check it with `rosbag check " + bag_path +
          "`; a bag whose recording was cut off is repaired with `rosbag reindex " + bag_path + "`");
