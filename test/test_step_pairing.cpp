@@ -5,6 +5,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/demonstrations.h"
 #include "cassie_irl/ros/step_pairer.h"
+#include "cassie_irl/ros/wire_checked.h"
 
 using namespace cassie_irl;
 using Key = env::StepPairer::Key;
@@ -353,4 +355,69 @@ TEST(StepPairing, TheBagReaderGivesThePairersStepsOnARecordedSequence) {
   EXPECT_EQ(stats.episodes, 2);
   EXPECT_EQ(stats.states, 12);   // 7 + 5, the duplicate once
   EXPECT_EQ(stats.targets, 10);  // 6 (state 2's lost, the damping one skipped) + 4
+}
+
+namespace {
+// `m`'s wire bytes read as roscpp's subscription reads them, into the checked type
+template <class M>
+graph::wire::CheckedPtr<M> received(const std::vector<std::uint8_t>& bytes) {
+  auto out = boost::make_shared<graph::wire::WireChecked<M>>();
+  std::vector<std::uint8_t> copy = bytes;
+  ::ros::serialization::IStream in(copy.data(), static_cast<std::uint32_t>(copy.size()));
+  ::ros::serialization::deserialize(in, *out);
+  return out;
+}
+template <class M>
+std::vector<std::uint8_t> wireBytes(const M& m) {
+  std::vector<std::uint8_t> bytes(::ros::serialization::serializationLength(m));
+  ::ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  ::ros::serialization::serialize(out, m);
+  return bytes;
+}
+}  // namespace
+
+// reward_net and feature_attribution take their states and targets through the wire check: a
+// message whose first array's length prefix says 5e7 elements (400 MB that roscpp would allocate)
+// is dropped and counted, and the steps around it pair as before
+TEST(StepPairing, TheScoringNodesStreamDropsGarbledMessagesAndGoesOn) {
+  ::ros::Time::init();  // the throttled warning reads the clock
+  std::vector<env::ControlStep> steps;
+  graph::StepStream stream("test", [&](const env::ControlStep& k) { steps.push_back(k); });
+  auto stateMsg = [](std::uint64_t step) {
+    graph::StateMeta meta;
+    meta.stamp = ::ros::Time(1.0 + 0.03 * static_cast<double>(step));
+    meta.step = step;
+    CassieState msg;
+    graph::createStateMsg(state(0, step).snapshot, meta, msg);
+    return msg;
+  };
+  auto stateBytes = [&](std::uint64_t step) { return wireBytes(stateMsg(step)); };
+  auto targetBytes = [](std::uint64_t step) {
+    std_msgs::Header h;
+    PDTarget msg;
+    graph::createPdTargetMsg(target(0, step).command, h, 0, step, PDTarget::MODE_CONTROL, msg);
+    return wireBytes(msg);
+  };
+  // the garbled copies: cut after the first array's length prefix, which says 5e7
+  auto garbled = [](std::vector<std::uint8_t> bytes, std::size_t prefix_at) {
+    const std::uint32_t huge = 50'000'000u;
+    std::memcpy(bytes.data() + prefix_at, &huge, 4);
+    bytes.resize(prefix_at + 4);
+    return bytes;
+  };
+  // a state: header (seq, stamp, frame id), episode, step, episode_time; a target: header (an
+  // empty frame id), episode, step
+  const std::size_t state_prefix = 12 + 4 + stateMsg(0).header.frame_id.size() + 24;
+  const auto bad_state = received<CassieState>(garbled(stateBytes(0), state_prefix));
+  const auto bad_target = received<PDTarget>(garbled(targetBytes(0), 16 + 16));
+  EXPECT_NE(bad_state->problem.find("50000000 elements"), std::string::npos) << bad_state->problem;
+  EXPECT_NE(bad_target->problem.find("50000000 elements"), std::string::npos) << bad_target->problem;
+  stream.onState(received<CassieState>(stateBytes(0)));
+  stream.onState(bad_state);
+  stream.onTarget(bad_target);
+  stream.onTarget(received<PDTarget>(targetBytes(0)));
+  stream.onState(received<CassieState>(stateBytes(1)));
+  EXPECT_EQ(stream.rejected(), 2u);
+  ASSERT_EQ(steps.size(), 1u);
+  EXPECT_EQ(steps[0].step, 0u);
 }

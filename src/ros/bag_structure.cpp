@@ -16,8 +16,8 @@ namespace cassie_irl::graph {
 namespace {
 
 // the record kinds of the bag format 2.0 (the 'op' field of a record's header)
-constexpr std::uint8_t kOpMessageDefinition = 0x01, kOpMessageData = 0x02, kOpFileHeader = 0x03,
-                       kOpIndexData = 0x04, kOpChunk = 0x05, kOpChunkInfo = 0x06, kOpConnection = 0x07;
+constexpr std::uint8_t kOpMessageDefinition = 0x01, kOpMessageData = 0x02, kOpFileHeader = 0x03, kOpIndexData = 0x04,
+                       kOpChunk = 0x05, kOpChunkInfo = 0x06, kOpConnection = 0x07;
 // ros::Header::parse refuses a longer field
 constexpr std::uint32_t kMaxFieldBytes = 1000000;
 const std::string kVersionLine = "#ROSBAG V2.0\n";
@@ -95,8 +95,8 @@ class BagFile {
 
   std::string bytes(std::uint64_t pos, std::uint64_t n, const std::string& what) {
     if (pos > size_ || n > size_ - pos) {
-      problem(what + at(pos) + " needs " + std::to_string(n) + " bytes, past the file's end (" +
-              std::to_string(size_) + " bytes)");
+      problem(what + at(pos) + " needs " + std::to_string(n) + " bytes, past the file's end (" + std::to_string(size_) +
+              " bytes)");
     }
     std::string s(n, '\0');
     in_.seekg(static_cast<std::streamoff>(pos));
@@ -184,14 +184,13 @@ void checkMessage(const std::string& chunk, std::uint32_t offset, const std::set
 }
 
 // ros::TIME_MIN <= t <= ros::TIME_MAX: rosbag_storage keeps only such index entries
-bool validTime(std::uint32_t sec, std::uint32_t nsec) {
-  return (sec > 0 || nsec >= 1) && nsec <= 999999999u;
-}
+bool validTime(std::uint32_t sec, std::uint32_t nsec) { return (sec > 0 || nsec >= 1) && nsec <= 999999999u; }
 
 void checkBag(BagFile& f) {
   if (f.size() < kVersionLine.size() || f.bytes(0, kVersionLine.size(), "the version line") != kVersionLine) {
-    problem("it does not start with '#ROSBAG V2.0' (not a bag, or a bag of the format 1.2 of before 2010: "
-            "rewrite that with a current rosbag, e.g. `rosbag filter OLD.bag NEW.bag True`)");
+    problem(
+        "it does not start with '#ROSBAG V2.0' (not a bag, or a bag of the format 1.2 of before 2010: "
+        "rewrite that with a current rosbag, e.g. `rosbag filter OLD.bag NEW.bag True`)");
   }
   std::uint64_t pos = kVersionLine.size();
   const Fields file_header = f.header(pos, "the file header record");
@@ -237,7 +236,8 @@ void checkBag(BagFile& f) {
     pos += entries.size();
     std::set<std::uint32_t> ids;
     for (std::uint32_t k = 0; k < count; ++k) ids.insert(u32(entries.data() + 8 * k));
-    if (chunk_pos < kVersionLine.size()) problem(what + " points to byte " + std::to_string(chunk_pos) + ", inside the version line");
+    if (chunk_pos < kVersionLine.size())
+      problem(what + " points to byte " + std::to_string(chunk_pos) + ", inside the version line");
     chunks.push_back({chunk_pos, ids.size()});
   }
 

@@ -41,10 +41,11 @@ GraphSource::GraphSource(::ros::NodeHandle nh, const GraphSourceConfig& config) 
   reset_client_ = nh.serviceClient<ResetEpisode>(config.ns + "/reset_episode");
 }
 
-void GraphSource::onState(const CassieState::ConstPtr& msg) {
+void GraphSource::onState(const wire::CheckedPtr<CassieState>& checked) {
   Received r;
-  std::string error;
-  if (!readStateMsg(*msg, r.snapshot, &error)) {
+  std::string error = checked->problem;
+  const CassieState* msg = &checked->msg;
+  if (!error.empty() || !readStateMsg(*msg, r.snapshot, &error)) {
     ROS_WARN_STREAM_THROTTLE(1.0, "graph source: rejected state (" << error << ")");
     return;
   }
@@ -67,7 +68,13 @@ void GraphSource::onState(const CassieState::ConstPtr& msg) {
   cv_.notify_all();
 }
 
-void GraphSource::onTarget(const PDTarget::ConstPtr& msg) {
+void GraphSource::onTarget(const wire::CheckedPtr<PDTarget>& checked) {
+  if (!checked->problem.empty()) {  // no PD target: not an answer of any step
+    ROS_WARN_STREAM_THROTTLE(
+        1.0, "graph source: refused a malformed PD target on " << config_.ns << ": " << checked->problem);
+    return;
+  }
+  const PDTarget* msg = &checked->msg;
   Answer a;
   a.episode = msg->episode;
   a.step = msg->step;

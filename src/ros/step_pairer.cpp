@@ -24,10 +24,10 @@ bool readStreamTarget(const PDTarget& msg, env::StreamTarget& t, std::string* er
 StepStream::StepStream(std::string who, std::function<void(const env::ControlStep&)> on_step)
     : who_(std::move(who)), pairer_(std::move(on_step)) {}
 
-void StepStream::onState(const CassieState::ConstPtr& msg) {
+void StepStream::onState(const wire::CheckedPtr<CassieState>& checked) {
   env::StreamState s;
-  std::string error;
-  if (!readStreamState(*msg, s, &error)) {
+  std::string error = checked->problem;
+  if (!error.empty() || !readStreamState(checked->msg, s, &error)) {
     ROS_WARN_STREAM_THROTTLE(1.0, who_ << ": rejected state (" << error << "), " << ++rejected_ << " so far");
     return;
   }
@@ -40,11 +40,11 @@ void StepStream::onState(const CassieState::ConstPtr& msg) {
   }
 }
 
-void StepStream::onTarget(const PDTarget::ConstPtr& msg) {
-  if (msg->mode == PDTarget::MODE_DAMPING) return;
+void StepStream::onTarget(const wire::CheckedPtr<PDTarget>& checked) {
   env::StreamTarget t;
-  std::string error;
-  if (!readStreamTarget(*msg, t, &error)) {
+  std::string error = checked->problem;
+  if (error.empty() && checked->msg.mode == PDTarget::MODE_DAMPING) return;
+  if (!error.empty() || !readStreamTarget(checked->msg, t, &error)) {
     ROS_WARN_STREAM_THROTTLE(1.0, who_ << ": rejected PD target (" << error << "), " << ++rejected_ << " so far");
     return;
   }

@@ -35,6 +35,7 @@
 
 #include "cassie_irl/env/imitation.h"
 #include "cassie_irl/rl/learner.h"
+#include "cassie_irl/ros/wire_checked.h"
 
 namespace cassie_irl::graph {
 
@@ -107,8 +108,8 @@ class GraphSource : public rl::SampleSource {
     bool damping = false;
     sim::MotorArray q{};
   };
-  void onState(const CassieState::ConstPtr& msg);
-  void onTarget(const PDTarget::ConstPtr& msg);  // local acting
+  void onState(const wire::CheckedPtr<CassieState>& checked);
+  void onTarget(const wire::CheckedPtr<PDTarget>& checked);  // local acting
   // the episode ends at the step before n, truncated with no reward (dropped states, or a reset the
   // source did not ask for), and goes on from n; valid: whether that cut transition is stored
   void cutShort(const Received& n, bool valid);

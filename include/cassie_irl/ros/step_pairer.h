@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cassie_irl/env/step_pairing.h"
+#include "cassie_irl/ros/wire_checked.h"
 
 namespace cassie_irl::graph {
 
@@ -29,8 +30,9 @@ class StepStream {
   // `who` names the node in warnings
   StepStream(std::string who, std::function<void(const env::ControlStep&)> on_step);
 
-  void onState(const CassieState::ConstPtr& msg);
-  void onTarget(const PDTarget::ConstPtr& msg);
+  // bytes that are no message of the type (wire_checked.h) are dropped and counted as rejected
+  void onState(const wire::CheckedPtr<CassieState>& checked);
+  void onTarget(const wire::CheckedPtr<PDTarget>& checked);
   std::uint64_t rejected() const { return rejected_; }
   const env::StepPairingStats& stats() const { return pairer_.stats(); }
 

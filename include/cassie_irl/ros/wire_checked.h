@@ -3,8 +3,10 @@
 // garbled prefix asks for gigabytes (the fuzz finding of demonstration_bag; on a live topic, any
 // publisher that reaches the master can send one). WireChecked<M> has M's type on the wire (its
 // md5sum and datatype), so it is what a bag reader instantiates (ros/demonstrations.cpp) and what
-// the driver-facing nodes subscribe to (ros/robot_side.cpp: sim_bridge's and the UDP driver's PD
-// targets; ros/policy_node.cpp: the policy's states). Reading one walks the layout over the bytes
+// every subscriber to states and PD targets takes: the driver-facing nodes (ros/robot_side.cpp:
+// sim_bridge's and the UDP driver's PD targets; ros/policy_node.cpp: the policy's states), the
+// scoring nodes (ros/step_pairer.h: reward_net, feature_attribution) and the trainers' sources
+// (ros/graph_source.h). Reading one walks the layout over the bytes
 // and deserializes the message only when they fit; otherwise `problem` names the field. A
 // publisher in the same process (nodelets) then reaches it serialized, not by pointer.
 #pragma once
@@ -27,6 +29,9 @@ struct WireChecked {
   Message msg;
   std::string problem;  // empty when the bytes fit the layout (msg then holds them)
 };
+// what a subscriber's callback takes
+template <class Message>
+using CheckedPtr = boost::shared_ptr<const WireChecked<Message>>;
 
 inline std::string wireProblem(const CassieState*, const std::uint8_t* data, std::size_t size) {
   return cassieStateWireProblem(data, size);
