@@ -4,7 +4,8 @@
 //         episodes 0-1, steps 0-4 (and any), in any order, with random field values and sizes,
 //         some on a topic of the other type;
 //   odd:  the rest of the input is the bag file itself (damaged, truncated, garbled bags).
-// Set CASSIE_IRL_FUZZ_WRITE_BAG=PATH to have the harness write a valid seed bag there and exit.
+// Set CASSIE_IRL_FUZZ_WRITE_BAG=PATH to have the harness write a valid seed bag there and exit
+// (CASSIE_IRL_FUZZ_BAG_LZ4=1: with lz4 chunks).
 #include <rosbag/bag.h>
 
 #include <cstdlib>
@@ -19,6 +20,11 @@ const graph::DemonstrationReaderConfig kConfig;
 
 void writeBag(FuzzedDataProvider& in, const std::string& path) {
   rosbag::Bag bag(path, rosbag::bagmode::Write);
+  // uncompressed, bz2 or lz4 chunks (the bag check decompresses the latter two as rosbag does)
+  const int compression = in.ConsumeIntegralInRange<int>(0, 2);
+  bag.setCompression(compression == 0   ? rosbag::compression::Uncompressed
+                     : compression == 1 ? rosbag::compression::BZ2
+                                        : rosbag::compression::LZ4);
   const int n = in.ConsumeIntegralInRange<int>(0, 12);
   for (int i = 0; i < n; ++i) {
     const ros::Time stamp(1.0 + 0.03 * i);
@@ -53,6 +59,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     FuzzedDataProvider in(bytes.data(), bytes.size());
     fuzz::awkwardOdds() = 1 << 30;
     rosbag::Bag bag(out, rosbag::bagmode::Write);
+    if (std::getenv("CASSIE_IRL_FUZZ_BAG_LZ4")) bag.setCompression(rosbag::compression::LZ4);
     for (std::uint64_t k = 0; k < 4; ++k) {
       CassieState s;
       fuzz::fillState(in, s);

@@ -54,6 +54,8 @@ if [ -x "$build/fuzz_demonstration_bag" ] && [ -z "$(ls -A "$corpus/demonstratio
   CASSIE_IRL_FUZZ_WRITE_BAG="$build/seed.bag" "$build/fuzz_demonstration_bag" >/dev/null 2>&1
   # odd first byte: the rest is the bag file itself; even: a bag the harness writes from the rest
   { printf '\001'; cat "$build/seed.bag"; } >"$corpus/demonstration_bag/episode_4_states.bag.bin"
+  CASSIE_IRL_FUZZ_BAG_LZ4=1 CASSIE_IRL_FUZZ_WRITE_BAG="$build/seed_lz4.bag" "$build/fuzz_demonstration_bag" >/dev/null 2>&1
+  { printf '\001'; cat "$build/seed_lz4.bag"; } >"$corpus/demonstration_bag/episode_4_states_lz4.bag.bin"
   { printf '\000'; head -c 2048 /dev/zero | tr '\0' '\200'; } >"$corpus/demonstration_bag/written_ordinary.bin"
 fi
 
