@@ -1,0 +1,32 @@
+policy: /work/main/results/studies/adaptation/gradual-hand-s1/policy_mlp.yaml
+env: /work/main/results/studies/adaptation/gradual-hand-s1/env.yaml
+terrain: sine
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: 7c0abe9+dirty
+summary:
+  falls: 10
+  length: {mean: 96.900000000000006, ci95: 19.579189299866325, n: 10}
+  mean_speed: {mean: 0.11858796333100696, ci95: 0.022627890852893084, n: 10}
+  mean_speed_walking: {mean: 0.73805866375126217, ci95: 0.02876317843478168, n: 10}
+  travel: {mean: 2.1286668435425247, ci95: 0.40849339982921024, n: 10}
+  drift_final: {mean: 0.08163327714944825, ci95: 0.053167354383088207, n: 10}
+  drift_max: {mean: 0.096424741860168556, ci95: 0.043155244950945443, n: 10}
+  lateral_velocity_std: {mean: 0.10881949828723847, ci95: 0.017343745891247948, n: 10}
+  flight_fraction: {mean: 0.051841010747180269, ci95: 0.016044641186614254, n: 10}
+  return: {mean: 36.244875427389154, ci95: 6.8353980280985001, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 78, fell: true, mean_speed: 0.093639097259303458, mean_speed_walking: 0.7203007481484881, travel: 1.6799314169436972, drift_final: 0.01397309933417077, drift_max: 0.045392027368560739, lateral_velocity_std: 0.090520810129965171, flight_fraction: 0.064102564102564097, return: 30.265276437913283, r_imitation: 0.7229634764101136, r_hand: 0.38801636458863181, r_theta: .nan, r_regulariser: 2.547018698063976}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 73, fell: true, mean_speed: 0.096095743091265937, mean_speed_walking: 0.78982802540766517, travel: 1.7242110599960181, drift_final: 0.029075622041220661, drift_max: 0.063311371263354288, lateral_velocity_std: 0.085873592364241594, flight_fraction: 0.054794520547945202, return: 25.7209504778248, r_imitation: 0.7267983150261168, r_hand: 0.35234178736746302, r_theta: .nan, r_regulariser: 2.5843877947589395}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 83, fell: true, mean_speed: 0.10394064578883749, mean_speed_walking: 0.75137816232894583, travel: 1.8594206802942956, drift_final: 0.046132596617735763, drift_max: 0.046132596617735763, lateral_velocity_std: 0.083719258146937439, flight_fraction: 0.048192771084337352, return: 34.107953324918228, r_imitation: 0.73790357848025434, r_hand: 0.41093919668576179, r_theta: .nan, r_regulariser: 2.5722268613818127}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 87, fell: true, mean_speed: 0.11781957947713231, mean_speed_walking: 0.81254882398022277, travel: 2.1076522173258763, drift_final: 0.011482598220267225, drift_max: 0.051796747212597652, lateral_velocity_std: 0.094231046172065014, flight_fraction: 0.10344827586206896, return: 33.524586638880223, r_imitation: 0.7140194756871544, r_hand: 0.3853400763089681, r_theta: .nan, r_regulariser: 2.4455174486107585}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 93, fell: true, mean_speed: 0.11272611579379437, mean_speed_walking: 0.72726526318577012, travel: 2.0257633182473813, drift_final: 0.092062076327177028, drift_max: 0.092062076327177028, lateral_velocity_std: 0.10857884358596215, flight_fraction: 0.064516129032258063, return: 32.097968236351811, r_imitation: 0.70914991896837754, r_hand: 0.34513944340163238, r_theta: .nan, r_regulariser: 2.5064989320350746}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 146, fell: true, mean_speed: 0.18298922950328478, mean_speed_walking: 0.75201053220527991, travel: 3.2899044069671244, drift_final: 0.19848785981651307, drift_max: 0.19848785981651307, lateral_velocity_std: 0.13377027092712049, flight_fraction: 0.034246575342465752, return: 49.666407874952618, r_imitation: 0.70204582446333208, r_hand: 0.34018087585583984, r_theta: .nan, r_regulariser: 2.5915422136478994}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 117, fell: true, mean_speed: 0.13900576849126473, mean_speed_walking: 0.71285009482699857, travel: 2.4989954530571183, drift_final: 0.14181897778421346, drift_max: 0.14181897778421346, lateral_velocity_std: 0.12733356274429267, flight_fraction: 0.034188034188034191, return: 46.594942477092459, r_imitation: 0.71717431400400655, r_hand: 0.39824737159908086, r_theta: .nan, r_regulariser: 2.586857872290004}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 63, fell: true, mean_speed: 0.077120741345505492, mean_speed_walking: 0.73448325090957611, travel: 1.3802177242248888, drift_final: 0.00042231190795218032, drift_max: 0.042368132766301123, lateral_velocity_std: 0.10185126458822322, flight_fraction: 0.031746031746031744, return: 24.769214953218246, r_imitation: 0.72613967370017773, r_hand: 0.39316214211457534, r_theta: .nan, r_regulariser: 2.5653021513830825}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 136, fell: true, mean_speed: 0.15388508609957827, mean_speed_walking: 0.67890479161578643, travel: 2.7686799921822747, drift_final: 0.1917654706029415, drift_max: 0.1917654706029415, lateral_velocity_std: 0.15921975585555814, flight_fraction: 0.029411764705882353, return: 51.215443149409154, r_imitation: 0.68515626421166076, r_hand: 0.37658414080447905, r_theta: .nan, r_regulariser: 2.5491349366104168}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 93, fell: true, mean_speed: 0.10865762646010284, mean_speed_walking: 0.70101694490388933, travel: 1.9518921661865762, drift_final: 0.091112158842290875, drift_max: 0.091112158842290875, lateral_velocity_std: 0.10309657835801882, flight_fraction: 0.053763440860215055, return: 34.486010703330692, r_imitation: 0.70735366234079733, r_hand: 0.3708173193906526, r_theta: .nan, r_regulariser: 2.5406311084556221}
