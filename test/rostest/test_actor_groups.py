@@ -36,8 +36,9 @@ wait_for = graph_processes.wait_for
 class Diagnostics:
     """the newest per-group status the trainer published: ns -> (level, transitions, drops, rejoins)"""
 
-    def __init__(self):
+    def __init__(self, trainer="sac_trainer"):
         self.lock = threading.Lock()
+        self.prefix = trainer + ": actor group "
         self.latest = {}
         self.values = {}  # ns -> every count the status carries
         self.sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self.on, queue_size=50)
@@ -45,7 +46,7 @@ class Diagnostics:
     def on(self, msg):
         with self.lock:
             for s in msg.status:
-                if not s.name.startswith("sac_trainer: actor group "):
+                if not s.name.startswith(self.prefix):
                     continue
                 v = {kv.key: int(kv.value) for kv in s.values}
                 self.latest[s.hardware_id] = (s.level, v["transitions"], v["drops"], v["rejoins"])

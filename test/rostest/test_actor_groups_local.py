@@ -16,6 +16,9 @@ learns from the groups' states and PD targets. The test checks:
     version (several episodes share a version), yet the first targets of the episodes all differ,
     within a group and between the groups;
   - the learner learns from them: the training return of the last metrics rows above the first.
+A second case runs stage two so: ipmd_trainer (acting local, on a demonstration bag the test records
+first) publishes its actor on /ipmd/actor_weights, both policy nodes keep switching to it, and the
+trainer takes both groups' transitions to the end of a 4000-sample run.
 """
 import os
 import re
@@ -44,15 +47,20 @@ class Watch:
     """the policy nodes' switches (from /rosout), the trainer's published versions, and each group's
     PD targets answering the first state of an episode"""
 
-    def __init__(self):
+    def __init__(self, actor_topic="/sac/actor_weights"):
         self.lock = threading.Lock()
         self.switched = {g: [] for g in GROUPS}
         self.published = []
         self.first = {g: [] for g in GROUPS}
-        rospy.Subscriber("/rosout", Log, self.on_log, queue_size=200)
-        rospy.Subscriber("/sac/actor_weights", NetworkWeights, self.on_weights, queue_size=10)
+        self.subs = [rospy.Subscriber("/rosout", Log, self.on_log, queue_size=200),
+                     rospy.Subscriber(actor_topic, NetworkWeights, self.on_weights, queue_size=10)]
         for g in GROUPS:
-            rospy.Subscriber(g + "/pd_target", PDTarget, self.on_target, callback_args=g, queue_size=2000)
+            self.subs.append(rospy.Subscriber(g + "/pd_target", PDTarget, self.on_target, callback_args=g,
+                                              queue_size=2000))
+
+    def close(self):
+        for sub in self.subs:
+            sub.unregister()
 
     def on_log(self, msg):
         m = re.search(r"switched to policy weights version (\d+)", msg.msg)
@@ -74,8 +82,11 @@ class Watch:
 
 
 class ActorGroupsLocal(unittest.TestCase):
-    def test_policy_nodes_act(self):
+    @classmethod
+    def setUpClass(cls):
         rospy.init_node("test_actor_groups_local")
+
+    def test_policy_nodes_act(self):
         pkg = rospkg.RosPack().get_path("cassie_irl")
         work = tempfile.mkdtemp(prefix="cassie_actor_groups_local_")
         cfg, run = os.path.join(work, "sac.yaml"), os.path.join(work, "run")
@@ -136,6 +147,57 @@ class ActorGroupsLocal(unittest.TestCase):
               % (len(published), {g: len(v) for g, v in switched.items()}, {g: v[-1] for g, v in switched.items()},
                  {g: c["transitions"] for g, c in final.items()}, {g: c.get("unanswered") for g, c in final.items()},
                  len(starts), m[-1]["step"], wall, first_return, last_return), flush=True)
+        watch.close()
+        diag.sub.unregister()
+        shutil.rmtree(work, ignore_errors=True)
+
+    def test_stage_two_policy_nodes_act(self):
+        """ipmd_trainer acting local (stage two): the policy nodes act with the actor it publishes on
+        /ipmd/actor_weights, and the trainer takes every group's transitions. On a demonstration bag
+        the test records first; a short run (its learning is the stage-two tests' business)"""
+        work = tempfile.mkdtemp(prefix="cassie_actor_groups_local_ipmd_")
+        bag, run = os.path.join(work, "demos.bag"), os.path.join(work, "run")
+        log = open(os.path.join(work, "launch.log"), "w")
+        rec = subprocess.Popen(["roslaunch", "cassie_irl", "demonstrations.launch", "bag:=" + bag, "episodes:=2",
+                                "episode_steps:=150", "policy_file:=config/policies/expert_mlp.yaml"],
+                               stdout=log, stderr=subprocess.STDOUT)
+        try:
+            self.assertTrue(wait_for(lambda: os.path.exists(bag), 180.0), "no demonstration bag (see %s)" % work)
+        finally:
+            graph_processes.stop_launch(rec, 60)
+        diag, watch = Diagnostics("ipmd_trainer"), Watch("/ipmd/actor_weights")
+        proc = subprocess.Popen(["roslaunch", "cassie_irl", "actor_groups.launch", "trainer:=ipmd_trainer",
+                                 "bag:=" + bag, "groups:=2", "acting:=local", "weights_every:=500", "max_rate:=150",
+                                 "steps:=4000", "out_dir:=" + run], stdout=log, stderr=subprocess.STDOUT)
+        t0 = time.time()
+        try:
+            self.assertTrue(wait_for(lambda: proc.poll() is not None, 300.0),
+                            "ipmd_trainer did not finish its 4000 samples (see %s/launch.log)" % work)
+        finally:
+            graph_processes.stop_launch(proc, 60)
+            log.close()
+        wall = time.time() - t0
+        with watch.lock:
+            switched = {g: list(v) for g, v in watch.switched.items()}
+            published = list(watch.published)
+        final = {g: diag.counts(g) for g in GROUPS}
+        self.assertTrue(published and all(s for _, _, s in published),
+                        "ipmd_trainer published no actor with its stochastic head: %s" % published[:3])
+        for g in GROUPS:
+            self.assertGreaterEqual(len(switched[g]), 4, "%s did not keep switching to ipmd's actors: %s"
+                                    % (g, switched[g]))
+            self.assertEqual(switched[g], sorted(switched[g]))
+            self.assertGreater(final[g].get("transitions", 0), 500, "%s delivered too few transitions: %s"
+                               % (g, final[g]))
+        m = rows(run)
+        self.assertTrue(m and m[-1]["step"] == 4000, "metrics.csv does not reach 4000 samples: %s" % m[-1:])
+        print("[actor_groups_local] ipmd_trainer: %d actor versions published, policy nodes switched %s times; "
+              "transitions %s, unanswered %s; %d samples in %.0f s"
+              % (len(published), {g: len(v) for g, v in switched.items()},
+                 {g: c.get("transitions") for g, c in final.items()}, {g: c.get("unanswered") for g, c in final.items()},
+                 m[-1]["step"], wall), flush=True)
+        watch.close()
+        diag.sub.unregister()
         shutil.rmtree(work, ignore_errors=True)
 
 
