@@ -1,0 +1,32 @@
+policy: /work/main/results/studies/adaptation/gradual-hand-s2/policy_mlp.yaml
+env: /work/main/results/studies/adaptation/gradual-hand-s2/env.yaml
+terrain: sine
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: 1256818+dirty
+summary:
+  falls: 10
+  length: {mean: 103.40000000000001, ci95: 20.32502069470041, n: 10}
+  mean_speed: {mean: 0.13967681954834277, ci95: 0.040164236899022578, n: 10}
+  mean_speed_walking: {mean: 0.79190425583917678, ci95: 0.081637067590311474, n: 10}
+  travel: {mean: 2.5033942823525166, ci95: 0.71778739149630233, n: 10}
+  drift_final: {mean: 0.10683960090415023, ci95: 0.057055356683898828, n: 10}
+  drift_max: {mean: 0.13198324605464401, ci95: 0.04650390198381249, n: 10}
+  lateral_velocity_std: {mean: 0.16207662065017037, ci95: 0.042890255987278594, n: 10}
+  flight_fraction: {mean: 0.056417500104460686, ci95: 0.016824063959833845, n: 10}
+  return: {mean: 35.919878291484991, ci95: 7.1674209684738415, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 82, fell: true, mean_speed: 0.091529228512402069, mean_speed_walking: 0.66972606228586884, travel: 1.646325001776636, drift_final: 0.14080740774939993, drift_max: 0.14080740774939993, lateral_velocity_std: 0.16246306453230316, flight_fraction: 0.085365853658536592, return: 28.444922796091223, r_imitation: 0.65414715782372701, r_hand: 0.3468893023913564, r_theta: .nan, r_regulariser: 2.5389462634636297}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 77, fell: true, mean_speed: 0.10147864634145339, mean_speed_walking: 0.79074269876457193, travel: 1.8198236968572119, drift_final: 0.026568500271234398, drift_max: 0.050275564797952886, lateral_velocity_std: 0.10973195727152671, flight_fraction: 0.064935064935064929, return: 27.527365073731794, r_imitation: 0.7071265466386224, r_hand: 0.35749824771080252, r_theta: .nan, r_regulariser: 2.5581491462313504}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 79, fell: true, mean_speed: 0.10065462171856014, mean_speed_walking: 0.76446548140678594, travel: 1.7969338349503483, drift_final: 0.052162570394565053, drift_max: 0.052162570394565053, lateral_velocity_std: 0.10367660748286996, flight_fraction: 0.025316455696202531, return: 28.980718627727747, r_imitation: 0.70050554417913691, r_hand: 0.36684453959149044, r_theta: .nan, r_regulariser: 2.5752448641533472}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 115, fell: true, mean_speed: 0.18154357719481878, mean_speed_walking: 0.94718388101644591, travel: 3.2485235739438179, drift_final: 0.22602867507911989, drift_max: 0.22602867507911989, lateral_velocity_std: 0.31736260422396639, flight_fraction: 0.034782608695652174, return: 39.637546960158808, r_imitation: 0.65935441713714382, r_hand: 0.34467432139268528, r_theta: .nan, r_regulariser: 2.4835616025027538}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 102, fell: true, mean_speed: 0.11870872728325409, mean_speed_walking: 0.69828663107796529, travel: 2.1331429824860755, drift_final: 0.055641940685972113, drift_max: 0.1461043114601924, lateral_velocity_std: 0.15665059640106291, flight_fraction: 0.078431372549019607, return: 30.477658635182106, r_imitation: 0.64253507180730995, r_hand: 0.29880057485472655, r_theta: .nan, r_regulariser: 2.465356271030994}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 137, fell: true, mean_speed: 0.19298972560155669, mean_speed_walking: 0.84521047708710961, travel: 3.4599371176433031, drift_final: 0.0069722284425885288, drift_max: 0.14423924464658763, lateral_velocity_std: 0.15090576552416021, flight_fraction: 0.043795620437956206, return: 45.622161707745825, r_imitation: 0.6732999365058977, r_hand: 0.33300847961858265, r_theta: .nan, r_regulariser: 2.4966365109226221}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 106, fell: true, mean_speed: 0.12839289286340363, mean_speed_walking: 0.72675222375511483, travel: 2.3101176441886531, drift_final: 0.081922457714171087, drift_max: 0.081922457714171087, lateral_velocity_std: 0.13056759532449377, flight_fraction: 0.075471698113207544, return: 37.228003236674915, r_imitation: 0.68248453889008365, r_hand: 0.35120757770448036, r_theta: .nan, r_regulariser: 2.5463063823365255}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 63, fell: true, mean_speed: 0.076391475986572782, mean_speed_walking: 0.72753786653878838, travel: 1.3672516759366582, drift_final: 0.077352074940377311, drift_max: 0.077352074940377311, lateral_velocity_std: 0.17100338574406052, flight_fraction: 0.047619047619047616, return: 23.344789098999517, r_imitation: 0.69778773261899096, r_hand: 0.37055220792062726, r_theta: .nan, r_regulariser: 2.5315178215965859}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 151, fell: true, mean_speed: 0.25733209242905569, mean_speed_walking: 1.0225116255459166, travel: 4.6021374867004639, drift_final: 0.22106821146864519, drift_max: 0.22106821146864519, lateral_velocity_std: 0.13858918951197355, flight_fraction: 0.026490066225165563, return: 55.722031844962189, r_imitation: 0.67172414515750123, r_hand: 0.36902007844345819, r_theta: .nan, r_regulariser: 2.503959998726335}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 122, fell: true, mean_speed: 0.14774720755235046, mean_speed_walking: 0.72662561091319899, travel: 2.649749809042, drift_final: 0.17987194229542891, drift_max: 0.17987194229542891, lateral_velocity_std: 0.17981544048528658, flight_fraction: 0.081967213114754092, return: 42.213584933575746, r_imitation: 0.63747690140992885, r_hand: 0.34601299125881757, r_theta: .nan, r_regulariser: 2.4835142057377411}
