@@ -1,0 +1,32 @@
+policy: /work/main/results/studies/adaptation/gradual-hand-s3/policy_mlp.yaml
+env: /work/main/results/studies/adaptation/gradual-hand-s3/env.yaml
+terrain: sine
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: 77d0f66+dirty
+summary:
+  falls: 10
+  length: {mean: 94.599999999999994, ci95: 17.025046180260421, n: 10}
+  mean_speed: {mean: 0.11338055447158475, ci95: 0.018561312005543132, n: 10}
+  mean_speed_walking: {mean: 0.72313584907320361, ci95: 0.033898594363428423, n: 10}
+  travel: {mean: 2.0328761147189076, ci95: 0.33489921850565757, n: 10}
+  drift_final: {mean: 0.11077795812628158, ci95: 0.078765164938128782, n: 10}
+  drift_max: {mean: 0.13583308359502547, ci95: 0.073263227965335687, n: 10}
+  lateral_velocity_std: {mean: 0.13908976685124125, ci95: 0.023899735518687213, n: 10}
+  flight_fraction: {mean: 0.0482105148862738, ci95: 0.013851795568856755, n: 10}
+  return: {mean: 34.699451582760005, ci95: 5.2007992069386342, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 81, fell: true, mean_speed: 0.095638376749993537, mean_speed_walking: 0.7084324203703225, travel: 1.7138744723849482, drift_final: 0.074195800969434414, drift_max: 0.089093108929847981, lateral_velocity_std: 0.11364301132312873, flight_fraction: 0.07407407407407407, return: 29.225268130765386, r_imitation: 0.7040146181892607, r_hand: 0.36080577939216524, r_theta: .nan, r_regulariser: 2.5764478191638434}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 82, fell: true, mean_speed: 0.1015310142746249, mean_speed_walking: 0.74290986054603581, travel: 1.8203800103414296, drift_final: 0.071570223683127543, drift_max: 0.071570223683127543, lateral_velocity_std: 0.11621754195773602, flight_fraction: 0.06097560975609756, return: 31.642498801692998, r_imitation: 0.73373164624706144, r_hand: 0.38588413172796338, r_theta: .nan, r_regulariser: 2.572644366014464}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 82, fell: true, mean_speed: 0.10077135878936096, mean_speed_walking: 0.73735140577581182, travel: 1.8040940841916091, drift_final: 0.0065342098547196354, drift_max: 0.042639136500183833, lateral_velocity_std: 0.12486053204240342, flight_fraction: 0.04878048780487805, return: 33.160204460332558, r_imitation: 0.73702854686795105, r_hand: 0.40439273732112874, r_theta: .nan, r_regulariser: 2.5871277099545904}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 81, fell: true, mean_speed: 0.10463796947717553, mean_speed_walking: 0.77509607020130022, travel: 1.8753902591757152, drift_final: 0.18098119423749767, drift_max: 0.18098119423749767, lateral_velocity_std: 0.14694827683413139, flight_fraction: 0.061728395061728392, return: 30.017552921675964, r_imitation: 0.69988415071902599, r_hand: 0.37058707310711064, r_theta: .nan, r_regulariser: 2.5199827592040709}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 91, fell: true, mean_speed: 0.10532078836893015, mean_speed_walking: 0.69442278045448447, travel: 1.8881132396974438, drift_final: 0.1181303780995884, drift_max: 0.12721991763108553, lateral_velocity_std: 0.124755016018542, flight_fraction: 0.043956043956043959, return: 31.920803692235594, r_imitation: 0.69665806602915537, r_hand: 0.35077806255203953, r_theta: .nan, r_regulariser: 2.5123167425381583}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 143, fell: true, mean_speed: 0.14791113359176689, mean_speed_walking: 0.62060615493049043, travel: 2.664601474488288, drift_final: 0.38484631320930263, drift_max: 0.38484631320930263, lateral_velocity_std: 0.21415304628721304, flight_fraction: 0.04195804195804196, return: 43.758731595883532, r_imitation: 0.64587110198823749, r_hand: 0.30600511605512959, r_theta: .nan, r_regulariser: 2.4494396718677023}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 115, fell: true, mean_speed: 0.13729588091161762, mean_speed_walking: 0.71632633519104849, travel: 2.4642453159139581, drift_final: 0.087454579013946904, drift_max: 0.087454579013946904, lateral_velocity_std: 0.13600948928236364, flight_fraction: 0.060869565217391307, return: 45.360065633849381, r_imitation: 0.70806713650141262, r_hand: 0.3944353533378207, r_theta: .nan, r_regulariser: 2.5794051166359071}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 64, fell: true, mean_speed: 0.075860471188292547, mean_speed_walking: 0.71119191739024257, travel: 1.355634836154251, drift_final: 0.0015571448624426237, drift_max: 0.042755631922494326, lateral_velocity_std: 0.11698327025452217, flight_fraction: 0.015625, return: 24.59312227860352, r_imitation: 0.72243570913314914, r_hand: 0.38426753560318, r_theta: .nan, r_regulariser: 2.5582733076725148}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 120, fell: true, mean_speed: 0.15894700804582576, mean_speed_walking: 0.79473504022912889, travel: 2.8482036343379979, drift_final: 0.059226642333072746, drift_max: 0.20111837695284501, lateral_velocity_std: 0.18099617569792295, flight_fraction: 0.016666666666666666, return: 44.792015860820385, r_imitation: 0.67503520976029663, r_hand: 0.37326679884016989, r_theta: .nan, r_regulariser: 2.5287239823380316}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 87, fell: true, mean_speed: 0.10589154331825976, mean_speed_walking: 0.73028650564317077, travel: 1.8942238205034327, drift_final: 0.12328309499968312, drift_max: 0.13065235386992305, lateral_velocity_std: 0.11633130881444902, flight_fraction: 0.057471264367816091, return: 32.524252451740729, r_imitation: 0.71201316184714725, r_hand: 0.3738419822039164, r_theta: .nan, r_regulariser: 2.5252467630264701}

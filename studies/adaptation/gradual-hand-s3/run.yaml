@@ -1,0 +1,20 @@
+run: gradual-hand-s3
+hash: 56b26381164355cd
+terrain: gradual
+reward: hand
+reward_terms:
+  hand:
+    weight: 1.0
+seed: 3
+samples: 300000
+evaluation:
+  episodes: 10
+  first_map: 0
+  extra_terrains:
+  - sine
+study: studies/adaptation.yaml
+train_seconds_this_sitting: 935.1
+commands:
+- /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/gradual-hand-s3/env.yaml
+  --seed 3 --steps 300000 --out results/studies/adaptation/gradual-hand-s3 --no-resume
+finished: '2026-12-15 22:53:23'
