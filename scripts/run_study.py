@@ -201,6 +201,11 @@ def main():
                 cmd.append("--no-resume")  # train_sac's older spelling of --restart: binaries of every age take it
             sh(cmd, log)
             commands.append(" ".join(cmd[0:1] + [os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd[1:]]))
+        # train_sac stopped by a signal (SIGINT, SIGTERM) saves a checkpoint and exits 0: that run is
+        # not finished, and neither evaluated nor recorded as done
+        if trained_samples(wd) < run["samples"]:
+            die("%s: train_sac stopped at %d of %d samples (interrupted?); run the study again to resume it "
+                "from its checkpoint in %s" % (run["name"], trained_samples(wd), run["samples"], wd))
         t_train = time.time() - t0
         policy = os.path.join(wd, "policy_mlp.yaml")
         # the run's own terrain, then the study's extra (zero-shot) terrains; a mixed-terrain run's
