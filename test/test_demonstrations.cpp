@@ -107,6 +107,7 @@ TEST(Demonstrations, BadBagsAreRefusedWithTheReason) {
     }
   };
   expectError("/nonexistent/demo.bag", "cannot be read");
+  expectError("/tmp", "is a folder, not a bag file");
   const std::string path = "/tmp/cassie_irl_test_bad_demo.bag";
   {  // states only
     rosbag::Bag bag(path, rosbag::bagmode::Write);

@@ -89,7 +89,9 @@ class BagFile {
   explicit BagFile(const std::string& path) : in_(path, std::ios::binary) {
     if (!in_) problem("it cannot be opened for reading");
     in_.seekg(0, std::ios::end);
-    size_ = static_cast<std::uint64_t>(in_.tellg());
+    const std::streamoff size = in_.tellg();
+    if (!in_ || size < 0) problem("its size cannot be read (not a regular file?)");
+    size_ = static_cast<std::uint64_t>(size);
   }
   std::uint64_t size() const { return size_; }
 

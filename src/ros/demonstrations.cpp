@@ -84,6 +84,7 @@ std::vector<env::ControlStep> readRecordedSteps(const std::string& bag_path, con
   if (!std::filesystem::exists(bag_path)) {
     fail("cannot be read: there is no such file; record one with launch/demonstrations.launch");
   }
+  if (std::filesystem::is_directory(bag_path)) fail("is a folder, not a bag file: name the .bag file in it");
   // rosbag_storage reads a damaged bag's lengths and offsets unchecked (bag_structure.h)
   if (const std::string problem = bagStructureProblem(bag_path); !problem.empty()) {
     fail("is damaged: " + problem + "; check the file with `rosbag check " + bag_path + "`, try `rosbag reindex " +
