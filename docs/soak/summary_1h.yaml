@@ -91,3 +91,6 @@ sim_bridge:
   round_trip_median_us: 4073.8
   round_trip_p99_us_worst_window: 6561543.8
 bag_mb: 184.1
+# added by hand when committing (soak_monitor.py does not write them):
+commit: 1256818 (the checkout when the soak started; its nodes built from the sources of 7c0abe9, which it shares)
+machine: 2 vCPUs (AMD EPYC), 23 GiB, Debian 12; beside the adaptation study's training at nice 19
