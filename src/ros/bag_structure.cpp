@@ -116,6 +116,17 @@ class BagFile {
     return parseHeader(h.data(), h.size(), what);
   }
 
+  // a record's header, its 4-byte data length and its kind, read in rosbag's order; pos moves to
+  // the record's data
+  Fields record(std::uint64_t& pos, std::uint8_t op, const std::string& what, std::uint32_t* data_len = nullptr) {
+    const Fields fields = header(pos, what);
+    const std::uint32_t len = u32At(pos, what + "'s data length");
+    pos += 4;
+    requireOp(fields, op, what);
+    if (data_len) *data_len = len;
+    return fields;
+  }
+
  private:
   std::ifstream in_;
   std::uint64_t size_ = 0;
@@ -195,13 +206,11 @@ void checkBag(BagFile& f) {
         "rewrite that with a current rosbag, e.g. `rosbag filter OLD.bag NEW.bag True`)");
   }
   std::uint64_t pos = kVersionLine.size();
-  const Fields file_header = f.header(pos, "the file header record");
-  requireOp(file_header, kOpFileHeader, "the file header record");
+  const Fields file_header = f.record(pos, kOpFileHeader, "the file header record");
   const auto index_pos = fixedField<std::uint64_t>(file_header, "index_pos", "the file header record");
   if (index_pos == 0) return;  // no index: rosbag_storage refuses the bag before reading further
   const auto connection_count = fixedField<std::uint32_t>(file_header, "conn_count", "the file header record");
   const auto chunk_count = fixedField<std::uint32_t>(file_header, "chunk_count", "the file header record");
-  f.u32At(pos, "the file header record's data length");
   if (index_pos >= f.size()) {
     problem("its index" + at(index_pos) + " lies past the file's end (" + std::to_string(f.size()) +
             " bytes): the file was cut short");
@@ -225,10 +234,7 @@ void checkBag(BagFile& f) {
   std::vector<ChunkInfo> chunks;
   for (std::uint32_t i = 0; i < chunk_count; ++i) {
     const std::string what = "chunk-info record " + std::to_string(i) + at(pos);
-    const Fields c = f.header(pos, what);
-    f.u32At(pos, what + "'s data length");
-    pos += 4;
-    requireOp(c, kOpChunkInfo, what);
+    const Fields c = f.record(pos, kOpChunkInfo, what);
     if (fixedField<std::uint32_t>(c, "ver", what) != 1) problem(what + " is not of version 1");
     const auto chunk_pos = fixedField<std::uint64_t>(c, "chunk_pos", what);
     fixedField<std::uint64_t>(c, "start_time", what);
@@ -247,19 +253,14 @@ void checkBag(BagFile& f) {
   for (const ChunkInfo& info : chunks) {
     const std::string what = "the chunk" + at(info.pos);
     std::uint64_t p = info.pos;
-    const Fields c = f.header(p, what);
-    const std::uint32_t stored = f.u32At(p, what + "'s data length");
-    p += 4;
-    requireOp(c, kOpChunk, what);
+    std::uint32_t stored = 0;
+    const Fields c = f.record(p, kOpChunk, what, &stored);
     const std::uint64_t data_pos = p;
     p += stored;
     std::vector<std::uint32_t> offsets;
     for (std::size_t k = 0; k < info.connections; ++k) {
       const std::string index_what = "index record " + std::to_string(k) + " of " + what;
-      const Fields x = f.header(p, index_what);
-      f.u32At(p, index_what + "'s data length");
-      p += 4;
-      requireOp(x, kOpIndexData, index_what);
+      const Fields x = f.record(p, kOpIndexData, index_what);
       if (fixedField<std::uint32_t>(x, "ver", index_what) != 1) problem(index_what + " is not of version 1");
       const auto connection = fixedField<std::uint32_t>(x, "conn", index_what);
       if (!connections.count(connection)) {
