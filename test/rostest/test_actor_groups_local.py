@@ -58,6 +58,12 @@ class Watch:
             self.subs.append(rospy.Subscriber(g + "/pd_target", PDTarget, self.on_target, callback_args=g,
                                               queue_size=2000))
 
+    def snapshot(self):
+        """copies of what was seen so far: switched versions and first targets per group, published actors"""
+        with self.lock:
+            return ({g: list(v) for g, v in self.switched.items()}, list(self.published),
+                    {g: list(v) for g, v in self.first.items()})
+
     def close(self):
         for sub in self.subs:
             sub.unregister()
@@ -110,10 +116,7 @@ class ActorGroupsLocal(unittest.TestCase):
             graph_processes.stop_launch(proc, 60)
             log.close()
         wall = time.time() - t0
-        with watch.lock:
-            switched = {g: list(v) for g, v in watch.switched.items()}
-            published = list(watch.published)
-            first = {g: list(v) for g, v in watch.first.items()}
+        switched, published, first = watch.snapshot()
         versions = [v for v, _, _ in published]
         self.assertTrue(published and all(s for _, _, s in published),
                         "the trainer published an actor without its stochastic head: %s" % published[:3])
@@ -177,9 +180,7 @@ class ActorGroupsLocal(unittest.TestCase):
             graph_processes.stop_launch(proc, 60)
             log.close()
         wall = time.time() - t0
-        with watch.lock:
-            switched = {g: list(v) for g, v in watch.switched.items()}
-            published = list(watch.published)
+        switched, published, _ = watch.snapshot()
         final = {g: diag.counts(g) for g in GROUPS}
         self.assertTrue(published and all(s for _, _, s in published),
                         "ipmd_trainer published no actor with its stochastic head: %s" % published[:3])
@@ -190,7 +191,9 @@ class ActorGroupsLocal(unittest.TestCase):
             self.assertGreater(final[g].get("transitions", 0), 500, "%s delivered too few transitions: %s"
                                % (g, final[g]))
         m = rows(run)
-        self.assertTrue(m and m[-1]["step"] == 4000, "metrics.csv does not reach 4000 samples: %s" % m[-1:])
+        # the last step of the groups arrives together: a run may end up to one sample per other group past its budget
+        self.assertTrue(m and 4000 <= m[-1]["step"] < 4000 + len(GROUPS),
+                        "metrics.csv does not end at 4000 samples: %s" % m[-1:])
         print("[actor_groups_local] ipmd_trainer: %d actor versions published, policy nodes switched %s times; "
               "transitions %s, unanswered %s; %d samples in %.0f s"
               % (len(published), {g: len(v) for g, v in switched.items()},
