@@ -6,7 +6,11 @@ uint64 control_steps           # total since start
 uint64 missed_steps            # lockstep: PD target not in time (the last target was applied)
 uint64 stale_targets           # targets dropped because their step/episode did not match
 uint64 watchdog_trips          # realtime: times the command stream went stale (no valid target for
-                               # realtime/command_timeout) and the damping command took over
+                               # realtime/command_timeout) and the damping command took over; the
+                               # damping before the first target ever came is not a trip
+uint64 states_unanswered       # realtime: states whose PD target had not come when the next state
+                               # went out, counted from the first answered state on (a done state,
+                               # followed at once by the next episode's first, is not counted)
 uint64 rejected_targets        # targets refused by the intake check (wrong size, non-finite, out of
                                # range, unknown mode): never applied, the last valid target stays
 uint64 foreign_targets         # targets dropped because their publisher is not ~accept_targets_from

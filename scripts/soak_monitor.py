@@ -142,13 +142,15 @@ def main():
         100.0 * max(abs(st["min_hz"] - NOMINAL_HZ), abs(st["max_hz"] - NOMINAL_HZ)) / NOMINAL_HZ, 3)
     windows = [m for _, m in stats]
     if windows:
-        unanswered = sum(max(0, int(round(m.control_rate_hz * m.window_s)) - m.round_trip_samples) for m in windows)
-        states = sum(int(round(m.control_rate_hz * m.window_s)) for m in windows)
-        last = windows[-1]
+        first, last = windows[0], windows[-1]
         summary["sim_bridge"] = {
             "control_steps": last.control_steps, "physics_steps": last.physics_steps,
-            "states_unanswered": unanswered, "states_in_windows": states,
-            "watchdog_trips": last.watchdog_trips, "rejected_targets": last.rejected_targets,
+            # counted by sim_bridge itself, state by state: the answer had not come when the next
+            # state went out (from the first answered state on; a done state is followed at once by
+            # the next episode's first and not counted), over the states of the sampled windows
+            "states_unanswered": last.states_unanswered - first.states_unanswered,
+            "states_in_windows": last.control_steps - first.control_steps,
+            "watchdog_trips": last.watchdog_trips - first.watchdog_trips, "rejected_targets": last.rejected_targets,
             "foreign_targets": last.foreign_targets, "episodes": last.episode,
             "physics_rate_hz_mean": round(sum(m.physics_rate_hz for m in windows) / len(windows), 2),
             "tick_late_max_us": round(max(m.tick_late_max_us for m in windows), 1),

@@ -428,6 +428,7 @@ TEST(Conversions, BridgeStatsAreTheWindowsRatesAndPercentilesAndTheCounts) {
   f.missed_steps = 1;
   f.stale_targets = 2;
   f.watchdog_trips = 3;
+  f.states_unanswered = 12;
   f.rejected_targets = 4;
   f.foreign_targets = 5;
   f.physics_steps = 60000;
@@ -455,6 +456,7 @@ TEST(Conversions, BridgeStatsAreTheWindowsRatesAndPercentilesAndTheCounts) {
   EXPECT_EQ(msg.missed_steps, 1u);
   EXPECT_EQ(msg.stale_targets, 2u);
   EXPECT_EQ(msg.watchdog_trips, 3u);
+  EXPECT_EQ(msg.states_unanswered, 12u);
   EXPECT_EQ(msg.rejected_targets, 4u);
   EXPECT_EQ(msg.foreign_targets, 5u);
   EXPECT_EQ(msg.physics_steps, 60000u);
@@ -496,6 +498,7 @@ TEST(Conversions, DiagnosticsSayWhatIsWrongFirstAndCarryTheFigures) {
   f.window_s = 1.0;
   f.window_controls = 33;
   f.watchdog_trips = 2;
+  f.states_unanswered = 1;
   f.robot_values = {{"estimator", "ok"}, {"battery_v", "48.5"}};
   BridgeStats stats;
   createBridgeStatsMsg(f, stats);
@@ -524,9 +527,11 @@ TEST(Conversions, DiagnosticsSayWhatIsWrongFirstAndCarryTheFigures) {
     EXPECT_EQ(st.level, c.level) << c.message;
     EXPECT_EQ(st.message, c.message);
     const std::vector<std::pair<std::string, std::string>> want = {
-        {"control_rate_hz", "33"}, {"physics_rate_hz", "0"},       {"tick_jitter_us", "0"},  {"tick_work_p99_us", "0"},
-        {"watchdog_trips", "2"},   {"rejected_targets", "0"},      {"foreign_targets", "0"}, {"robot_silent", "0"},
-        {"faulty_readings", "0"},  {"motors_disabled_ticks", "0"}, {"estimator", "ok"},      {"battery_v", "48.5"}};
+        {"control_rate_hz", "33"}, {"physics_rate_hz", "0"},       {"tick_jitter_us", "0"},
+        {"tick_work_p99_us", "0"}, {"watchdog_trips", "2"},        {"states_unanswered", "1"},
+        {"rejected_targets", "0"}, {"foreign_targets", "0"},       {"robot_silent", "0"},
+        {"faulty_readings", "0"},  {"motors_disabled_ticks", "0"}, {"estimator", "ok"},
+        {"battery_v", "48.5"}};
     ASSERT_EQ(st.values.size(), want.size());
     for (std::size_t i = 0; i < want.size(); ++i) {
       EXPECT_EQ(st.values[i].key, want[i].first);

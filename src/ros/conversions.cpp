@@ -529,6 +529,7 @@ void createBridgeStatsMsg(const RobotSideFigures& f, BridgeStats& msg) {
   msg.missed_steps = f.missed_steps;
   msg.stale_targets = f.stale_targets;
   msg.watchdog_trips = f.watchdog_trips;
+  msg.states_unanswered = f.states_unanswered;
   msg.rejected_targets = f.rejected_targets;
   msg.foreign_targets = f.foreign_targets;
   msg.physics_steps = f.physics_steps;
@@ -565,6 +566,7 @@ void createDiagnosticsMsg(const RobotSideFigures& f, const BridgeStats& stats, d
   st.values.push_back(keyValue("tick_jitter_us", number(stats.tick_jitter_us)));
   st.values.push_back(keyValue("tick_work_p99_us", number(stats.tick_work_p99_us)));
   st.values.push_back(keyValue("watchdog_trips", std::to_string(stats.watchdog_trips)));
+  st.values.push_back(keyValue("states_unanswered", std::to_string(stats.states_unanswered)));
   st.values.push_back(keyValue("rejected_targets", std::to_string(stats.rejected_targets)));
   st.values.push_back(keyValue("foreign_targets", std::to_string(stats.foreign_targets)));
   st.values.push_back(keyValue("robot_silent", std::to_string(stats.robot_silent)));

@@ -150,6 +150,7 @@ void RobotSide::onTarget(const ::ros::MessageEvent<wire::WireChecked<PDTarget> c
   target_fresh_ = true;
   if (!answered_ && msg.episode == sent_episode_ && msg.step == sent_step_) {
     answered_ = true;
+    ever_answered_ = true;
     std::lock_guard<std::mutex> s(stats_mutex_);
     window_rtt_us_.push_back((now - sent_at_).toSec() * 1e6);
   }
@@ -169,8 +170,13 @@ const CassieState& RobotSide::publishState(const sim::SensorSnapshot& s, const S
   createStateMsg(s, meta, *state_msg_);
   {
     std::lock_guard<std::mutex> lock(target_mutex_);
+    if (ever_answered_ && !answered_ && !sent_done_) {  // the last state's answer did not come in time
+      std::lock_guard<std::mutex> st(stats_mutex_);
+      ++unanswered_;
+    }
     sent_episode_ = meta.episode;
     sent_step_ = meta.step;
+    sent_done_ = meta.done;
     sent_at_ = ::ros::WallTime::now();
     answered_ = false;
   }
@@ -253,6 +259,7 @@ void RobotSide::runRealtime(hw::RobotInterface& robot, const std::atomic<bool>& 
   double last_tick = -1.0;
   double last_valid = monotonicUs();  // the watchdog: when a valid target was last taken
   bool damping = false;
+  bool ever_valid = false;  // before the first target there is no stream to lose: damping, not a trip
   ROS_INFO_STREAM(who_ << ": PD loop of " << robot.describe() << " at " << 1e6 / tick_us << " Hz, a state every "
                        << period_ticks << " ticks, damping after " << config_.command_timeout
                        << " s without a valid PD target");
@@ -307,19 +314,24 @@ void RobotSide::runRealtime(hw::RobotInterface& robot, const std::atomic<bool>& 
     if (takeTarget(target)) {
       robot.command(target);
       last_valid = now;
-      if (damping) ROS_INFO_STREAM(who_ << ": PD targets are back; damping ends");
+      if (damping) ROS_INFO_STREAM(who_ << ": PD targets " << (ever_valid ? "are back" : "arrive") << "; damping ends");
       damping = false;
+      ever_valid = true;
     }
     if (!damping && now - last_valid > config_.command_timeout * 1e6) {
       // the command stream went stale (the policy died or stalled): never hold an old target
       robot.command(sim::MotorCommand::damping());
       damping = true;
-      {
-        std::lock_guard<std::mutex> s(stats_mutex_);
-        ++watchdog_trips_;
+      if (ever_valid) {
+        {
+          std::lock_guard<std::mutex> s(stats_mutex_);
+          ++watchdog_trips_;
+        }
+        ROS_WARN_STREAM_THROTTLE(
+            1.0, who_ << ": no valid PD target for " << config_.command_timeout << " s; damping until targets return");
+      } else {
+        ROS_INFO_STREAM(who_ << ": no PD target yet; damping until the first arrives");
       }
-      ROS_WARN_STREAM_THROTTLE(
-          1.0, who_ << ": no valid PD target for " << config_.command_timeout << " s; damping until targets return");
     }
     damping_ = damping;
     if (hooks.before_write && hooks.before_write()) {
@@ -380,6 +392,7 @@ void RobotSide::publishFigures() {
     f.missed_steps = missed_;
     f.stale_targets = stale_;
     f.watchdog_trips = watchdog_trips_;
+    f.states_unanswered = unanswered_;
     f.rejected_targets = rejected_;
     f.foreign_targets = foreign_;
     f.physics_steps = physics_steps_;

@@ -135,8 +135,8 @@ struct RobotSideFigures {
   std::string status_name;  // the diagnostic status' name ("<node namespace>: robot")
   std::uint64_t episode = 0;
   // counts since the start
-  std::uint64_t control_steps = 0, missed_steps = 0, stale_targets = 0, watchdog_trips = 0, rejected_targets = 0,
-                foreign_targets = 0, physics_steps = 0, robot_silent = 0, faulty_readings = 0,
+  std::uint64_t control_steps = 0, missed_steps = 0, stale_targets = 0, watchdog_trips = 0, states_unanswered = 0,
+                rejected_targets = 0, foreign_targets = 0, physics_steps = 0, robot_silent = 0, faulty_readings = 0,
                 motors_disabled_ticks = 0;
   // the window: its length, the control periods and PD ticks in it, the samples of its figures (us)
   double window_s = 0.0;

@@ -140,6 +140,8 @@ class RobotSide {
   std::uint64_t sent_episode_ = 0, sent_step_ = 0;
   ::ros::WallTime sent_at_;
   bool answered_ = true;
+  bool sent_done_ = false;      // the state sent last ends its episode (the next one follows at once)
+  bool ever_answered_ = false;  // a state has been answered: from then on an unanswered one counts
 
   hw::RobotInterface* robot_ = nullptr;
   std::atomic<bool> damping_{false};
@@ -147,7 +149,7 @@ class RobotSide {
   // figures
   std::mutex stats_mutex_;
   std::uint64_t control_steps_ = 0, missed_ = 0, stale_ = 0, physics_steps_ = 0, watchdog_trips_ = 0;
-  std::uint64_t rejected_ = 0, foreign_ = 0, silent_ = 0, faulty_ = 0, disabled_ticks_ = 0;
+  std::uint64_t rejected_ = 0, foreign_ = 0, silent_ = 0, faulty_ = 0, disabled_ticks_ = 0, unanswered_ = 0;
   std::uint64_t window_controls_ = 0, window_physics_ = 0;
   std::vector<double> window_rtt_us_, window_tick_us_, window_work_us_;
   double window_late_max_us_ = 0.0;
