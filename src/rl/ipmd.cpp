@@ -39,27 +39,39 @@ struct Ipmd::Impl {
     return net->forward(input(obs, act));
   }
 
-  // the loss's gradient by hand, one backward per batch, one Adam pass (update "fused"); false
-  // (and broken set, the weights kept) when the loss is not finite
-  bool fusedStep(const torch::Tensor& agent_in, const torch::Tensor& expert_in) {
+  // the loss's gradient by hand (update "fused"): the agent's na rows and the expert's after them
+  // in x go through r_theta in one pass, so each layer is one GEMM forward and one backward for both
+  // batches, and the backward sums their weight gradients; one Adam pass. False (and broken set,
+  // the weights kept) when the loss is not finite
+  bool fusedStep(const torch::Tensor& x, long na) {
     torch::NoGradGuard no_grad;
-    fused::Trace ta, te;
-    const torch::Tensor ra = fused::forward(view, agent_in, &ta), re = fused::forward(view, expert_in, &te);
-    const double na = static_cast<double>(ra.size(0)), ne = static_cast<double>(re.size(0)), n = na + ne;
-    const double square = (ra.pow(2).sum().item<double>() + re.pow(2).sum().item<double>()) / n;
+    fused::Trace trace;
+    const torch::Tensor r = fused::forward(view, x, &trace).contiguous();
+    const long n_all = r.size(0), ne = n_all - na;
+    const float* pr = r.data_ptr<float>();
+    double sum_agent = 0.0, sum_expert = 0.0, square_sum = 0.0;
+    for (long i = 0; i < n_all; ++i) {
+      (i < na ? sum_agent : sum_expert) += pr[i];
+      square_sum += static_cast<double>(pr[i]) * pr[i];
+    }
+    const double n = static_cast<double>(n_all);
+    const double square = square_sum / n;
     const bool rms = config.reward_penalty != "square";
     const double penalty = rms ? std::sqrt(square) : square;
-    last_loss = ra.mean().item<double>() - re.mean().item<double>() + config.reward_l2 * penalty;
+    last_loss = sum_agent / na - sum_expert / ne + config.reward_l2 * penalty;
     if (!std::isfinite(last_loss)) {  // keep the last good weights; the learner stops (hooks.healthy)
       broken = true;
       return false;
     }
-    // d penalty / d r_k = r_k / (n sqrt(mean r^2)) (rms) or 2 r_k / n (square)
+    // dL/dr_k = +1/na (agent) or -1/ne (expert), plus d penalty / d r_k = r_k / (n sqrt(mean r^2))
+    // (rms) or 2 r_k / n (square)
     const double k = config.reward_l2 * (rms ? 1.0 / (n * std::sqrt(square)) : 2.0 / n);
-    std::vector<torch::Tensor> grads(2 * view.layers.size()), expert_grads(grads.size());
-    fused::backward(view, ta, ra * k + 1.0 / na, &grads);
-    fused::backward(view, te, re * k - 1.0 / ne, &expert_grads);
-    for (std::size_t i = 0; i < grads.size(); ++i) grads[i] += expert_grads[i];
+    torch::Tensor dy = torch::empty_like(r);
+    float* pd = dy.data_ptr<float>();
+    const float kf = static_cast<float>(k), up = static_cast<float>(1.0 / na), down = static_cast<float>(-1.0 / ne);
+    for (long i = 0; i < n_all; ++i) pd[i] = pr[i] * kf + (i < na ? up : down);
+    std::vector<torch::Tensor> grads(2 * view.layers.size());
+    fused::backward(view, trace, dy, &grads);
     fused::adamStep(opt, fused::parameters(view), grads);
     return true;
   }
@@ -68,6 +80,32 @@ struct Ipmd::Impl {
   void step(const torch::Tensor& agent_obs, const torch::Tensor& agent_act) {
     std::uniform_int_distribution<long> pick(0, expert.size() - 1);
     const int b = config.reward_batch;
+    const long na = std::min<long>(agent_obs.size(0), b);
+    if (fused) {
+      // r_theta's input rows, the agent's then the expert's, written in place
+      const int in = config.state_only ? obs_dim : obs_dim + act_dim;
+      torch::Tensor x = torch::empty({na + b, in});
+      float* px = x.data_ptr<float>();
+      const torch::Tensor ao = agent_obs.slice(0, 0, na).cpu().contiguous();
+      const torch::Tensor aa = agent_act.slice(0, 0, na).cpu().contiguous();
+      const float* pao = ao.data_ptr<float>();
+      const float* paa = aa.data_ptr<float>();
+      for (long i = 0; i < na; ++i) {
+        float* row = px + i * in;
+        std::copy_n(pao + i * obs_dim, obs_dim, row);
+        if (!config.state_only) std::copy_n(paa + i * act_dim, act_dim, row + obs_dim);
+      }
+      for (int i = 0; i < b; ++i) {
+        const long e = pick(rng);
+        float* row = px + (na + i) * in;
+        std::copy_n(expert.obs(e), obs_dim, row);
+        if (!config.state_only) std::copy_n(expert.action(e), act_dim, row + obs_dim);
+      }
+      if (!fusedStep(x, na)) return;
+      if (!nn::allFinite(*net)) broken = true;
+      ++steps;
+      return;
+    }
     torch::Tensor eo = torch::empty({b, obs_dim}), ea = torch::empty({b, act_dim});
     float* po = eo.data_ptr<float>();
     float* pa = ea.data_ptr<float>();
@@ -75,13 +113,6 @@ struct Ipmd::Impl {
       const long k = pick(rng);
       std::copy_n(expert.obs(k), obs_dim, po + static_cast<long>(i) * obs_dim);
       std::copy_n(expert.action(k), act_dim, pa + static_cast<long>(i) * act_dim);
-    }
-    const long na = std::min<long>(agent_obs.size(0), b);
-    if (fused) {
-      if (!fusedStep(input(agent_obs.slice(0, 0, na).cpu(), agent_act.slice(0, 0, na).cpu()), input(eo, ea))) return;
-      if (!nn::allFinite(*net)) broken = true;
-      ++steps;
-      return;
     }
     const torch::Tensor r_agent = r(agent_obs.slice(0, 0, na).cpu(), agent_act.slice(0, 0, na).cpu());
     const torch::Tensor r_expert = r(eo, ea);
