@@ -44,6 +44,7 @@ add_library(cassie_irl_core
   src/common/provenance.cpp
   src/common/files.cpp
   src/common/checkpoint_store.cpp
+  src/common/realtime.cpp
   src/model/mujoco_model.cpp
   src/model/model_adapter.cpp
   src/model/cassie_index.cpp
@@ -264,6 +265,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_provenance.cpp
     test/test_model_adapter.cpp
     test/test_perturbation.cpp
+    test/test_realtime.cpp
     WORKING_DIRECTORY ${CASSIE_IRL_ROOT})
   target_link_libraries(test_core cassie_irl_core)
   # the adaptation study runner end to end (scripts/run_study.py driving train_sac and eval_adaptation)

@@ -10,4 +10,5 @@ start_phase: 0                 # mode imitation: the reference sample episodes s
 stale_timeout: 0.05            # s wall clock without a state -> damping command
 watchdog_rate: 200.0           # Hz: staleness check and damping re-send rate
 damping_kd_scale: 1.0          # damping command: kd = scale x published kd, kp = 0
+realtime_priority: 0           # 1-99: every thread of the node under SCHED_FIFO (a robot's computer, a shared machine); 0: off
 weights_topic: ""             # mode imitation: NetworkWeights (kind policy) to pick up, e.g. /ipmd/policy_weights; empty: off

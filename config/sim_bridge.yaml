@@ -20,6 +20,7 @@ realtime:
   physics_rate: 2000.0         # Hz, wall clock: the PD loop of Cassie's motor drives
   command_timeout: 0.05        # s, wall clock, without a valid PD target -> damping until targets return
   priority: false              # true: the PD loop under SCHED_FIFO 80 (needs CAP_SYS_NICE / rtprio; warned when refused)
+  io_priority: 0               # 1-79: the node's other threads (roscpp's target intake, timers) under SCHED_FIFO; 0: off
 # target intake (both modes): a PD target is applied only when it comes from accept_targets_from and
 # every value lies within these bounds; any other is dropped, counted in ~stats (foreign_targets,
 # rejected_targets) and never applied: the last valid target stays (realtime: the command watchdog

@@ -17,6 +17,7 @@ announce_period: 0.01          # s between zero-torque packets while the robot i
 restart_silence: 0.5           # s: a silence this long means the robot restarted: a new episode (step 0)
                                # and a fresh estimate; a shorter one (a stall) continues the episode
 realtime_priority: false       # SCHED_FIFO 80 for the loop (needs rtprio for the user)
+io_priority: 0                 # 1-79: the node's other threads (roscpp's target intake, timers) under SCHED_FIFO; 0: off
 wait_for_policy: true          # send nothing (the robot's heartbeat keeps its torque at zero) until a
                                # policy subscribes to the state and publishes PD targets
 # the robot side (include/cassie_irl/ros/robot_side.h), as sim_bridge's

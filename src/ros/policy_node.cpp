@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cassie_irl/common/realtime.h"
 #include "cassie_irl/control/controller_factory.h"
 #include "cassie_irl/model/urdf_model.h"
 #include "cassie_irl/ros/params.h"
@@ -41,6 +42,9 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
   p.require(c.max_rate >= 0.0, "max_rate", ">= 0 Hz (0: off)");
   p.require(c.max_rate == 0.0 || c.explore, "max_rate",
             "0 unless explore is set: it delays answers, for actor groups in lockstep, never for a robot");
+  p.read("realtime_priority", c.realtime_priority);
+  p.require(c.realtime_priority >= 0 && c.realtime_priority <= 99, "realtime_priority",
+            "0 (normal scheduling) or a SCHED_FIFO priority 1-99");
   p.require(c.mode != "imitation" || !c.policy_file.empty() || !c.weights_topic.empty(), "policy_file",
             "a policy file (mode imitation), or weights_topic set to wait for a trainer's weights");
   ROS_INFO_STREAM("policy parameters (" << pnh.getNamespace() << "):\n" << p.log());
@@ -48,6 +52,14 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
 }
 
 PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh) : config_(loadPolicyNodeConfig(pnh)) {
+  if (config_.realtime_priority > 0) {
+    std::string why;
+    if (setProcessRealtimePriority(config_.realtime_priority, &why)) {
+      ROS_INFO_STREAM("policy: every thread under SCHED_FIFO " << config_.realtime_priority);
+    } else {
+      ROS_WARN_STREAM("policy: SCHED_FIFO refused (" << why << "); the node runs at normal priority");
+    }
+  }
   control::ControllerSpec& spec = spec_;
   spec.mode = config_.mode;
   spec.policy_file = config_.policy_file.empty() ? "" : sim::resolvePath(config_.policy_file);

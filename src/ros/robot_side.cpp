@@ -1,7 +1,5 @@
 #include "cassie_irl/ros/robot_side.h"
 
-#include <pthread.h>
-#include <sched.h>
 #include <time.h>
 
 #include <algorithm>
@@ -21,14 +19,6 @@ double monotonicUs() {
 }
 
 }  // namespace
-
-bool setRealtimePriority(int priority, std::string* error) {
-  sched_param sp{};
-  sp.sched_priority = priority;
-  const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
-  if (rc != 0 && error) *error = std::strerror(rc);
-  return rc == 0;
-}
 
 void readRobotSideConfig(ParamReader& p, const std::string& command_timeout_key, RobotSideConfig& c) {
   p.read(command_timeout_key, c.command_timeout);

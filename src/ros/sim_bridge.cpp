@@ -51,6 +51,9 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.read("realtime/physics_rate", c.physics_rate);
   p.require(c.physics_rate > 0.0 && c.physics_rate <= 20000.0, "realtime/physics_rate", "in (0, 20000]");
   p.read("realtime/priority", c.realtime_priority);
+  p.read("realtime/io_priority", c.io_priority);
+  p.require(c.io_priority >= 0 && c.io_priority < 80, "realtime/io_priority",
+            "0 (normal scheduling) or a SCHED_FIFO priority 1-79 (below the loop's 80)");
   c.robot.mode = c.mode;
   readRobotSideConfig(p, "realtime/command_timeout", c.robot);
   int max_steps = 0;
@@ -411,6 +414,14 @@ void SimBridge::realtimeLoop() {
   restarted_ = false;
   publishState(::ros::Time(::ros::WallTime::now().toSec()));
   std::string why;
+  if (config_.io_priority > 0) {
+    if (setProcessRealtimePriority(config_.io_priority, &why)) {
+      ROS_INFO_STREAM("sim_bridge: the node's threads under SCHED_FIFO " << config_.io_priority);
+    } else {
+      ROS_WARN_STREAM("sim_bridge: SCHED_FIFO " << config_.io_priority << " for the node's threads refused (" << why
+                                                << "); they run at normal priority");
+    }
+  }
   if (config_.realtime_priority && !setRealtimePriority(80, &why)) {
     ROS_WARN_STREAM("sim_bridge: SCHED_FIFO refused (" << why << "); the realtime loop runs at normal priority");
   }

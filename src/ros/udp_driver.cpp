@@ -38,6 +38,9 @@ UdpDriverConfig loadUdpDriverConfig(const ::ros::NodeHandle& pnh) {
   p.read("restart_silence", r.restart_silence);
   p.require(r.restart_silence > 0.0, "restart_silence", "> 0 (s)");
   p.read("realtime_priority", c.realtime_priority);
+  p.read("io_priority", c.io_priority);
+  p.require(c.io_priority >= 0 && c.io_priority < 80, "io_priority",
+            "0 (normal scheduling) or a SCHED_FIFO priority 1-79 (below the loop's 80)");
   p.read("wait_for_policy", c.wait_for_policy);
   c.side.mode = "hardware";
   readRobotSideConfig(p, "command_timeout", c.side);
@@ -61,6 +64,11 @@ UdpDriver::~UdpDriver() { stop(); }
 void UdpDriver::start() {
   if (running_) return;
   running_ = true;
+  std::string io_why;
+  if (config_.io_priority > 0 && !setProcessRealtimePriority(config_.io_priority, &io_why)) {
+    ROS_WARN_STREAM("cassie_udp_driver: SCHED_FIFO " << config_.io_priority << " for the node's threads refused ("
+                                                     << io_why << "); they run at normal priority");
+  }
   thread_ = std::thread([this] {
     std::string why;
     if (config_.realtime_priority && !setRealtimePriority(80, &why)) {

@@ -15,6 +15,9 @@
 // so that the trainer learns from the transitions it collects. ~max_rate (Hz, 0: off; only with
 // ~explore) holds each answer until 1/max_rate after the previous one: a lockstep actor group then
 // steps no faster than that, and leaves the cores of its host to the learner.
+// ~realtime_priority (1-99, 0: off) puts every thread of the node - roscpp's receive and spinner
+// threads too - under SCHED_FIFO, so that a training job or a build on the same machine cannot
+// delay an answer (as nodelets, the whole manager's); warned and ignored when the system refuses.
 #pragma once
 
 #include <ros/ros.h>
@@ -48,6 +51,7 @@ struct PolicyNodeConfig {
   bool explore = false;       // mode imitation: sample the stochastic actor (an actor group's policy)
   int explore_seed = 0;       // its random stream (each weights version draws its own from it)
   double max_rate = 0.0;      // Hz, answers at most this often (0: off; actor groups only, needs explore)
+  int realtime_priority = 0;  // 1-99: every thread of the node under SCHED_FIFO at this priority (0: off)
 };
 
 PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh);

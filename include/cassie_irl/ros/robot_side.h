@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "cassie_irl/common/realtime.h"  // setRealtimePriority: the PD loop under SCHED_FIFO
 #include "cassie_irl/hw/robot_interface.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/params.h"
@@ -48,10 +49,6 @@ struct RobotSideConfig {
   bool publish_ecosystem = true;  // joint_states, imu, odom, wrenches, tf, CoM marker
   int ecosystem_decimation = 1;   // publish those every n-th state
 };
-
-// puts the calling thread under SCHED_FIFO at this priority (a robot's loop); false with the
-// reason in *error when the system refuses (no CAP_SYS_NICE / rtprio for the user)
-bool setRealtimePriority(int priority, std::string* error);
 
 // reads the robot side's parameters into c (keeping c's values as defaults); command_timeout_key
 // names the watchdog's parameter (sim_bridge: realtime/command_timeout); throws ConfigError

@@ -59,6 +59,8 @@ struct SimBridgeConfig {
   double realtime_factor = 0.0;         // lockstep: pace simulated time at this x wall time (0: flat out)
   double physics_rate = 2000.0;         // realtime: PD-loop ticks per second (wall clock)
   bool realtime_priority = false;       // realtime: the loop under SCHED_FIFO 80 (needs CAP_SYS_NICE)
+  int io_priority = 0;                  // realtime: 1-79, the node's other threads (roscpp's target
+                                        // intake, timers) under SCHED_FIFO at this priority (0: off)
   std::uint64_t max_episode_steps = 0;  // 0: no time limit
   double fall_height = 0.55;            // m: pelvis this low above the terrain under it ends the episode
                                         // (not on the gantry)

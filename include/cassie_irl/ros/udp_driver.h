@@ -25,6 +25,7 @@ struct UdpDriverConfig {
   hw::UdpRobotConfig robot;
   RobotSideConfig side;
   bool realtime_priority = false;  // try SCHED_FIFO for the loop thread (needs CAP_SYS_NICE / rtprio)
+  int io_priority = 0;  // 1-79: the node's other threads (roscpp's target intake, timers) under SCHED_FIFO (0: off)
   // true: the driver takes the robot (sends its first packet) only once a policy subscribes to the
   // state and publishes PD targets; until then the robot's own heartbeat keeps its torque at zero
   bool wait_for_policy = true;

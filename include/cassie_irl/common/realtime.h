@@ -1,0 +1,22 @@
+// Realtime scheduling for the robot-side processes (sim_bridge's PD loop, the UDP driver, the
+// policy node): SCHED_FIFO, as on a robot's computer, so that a training job or a build on the same
+// machine cannot delay a state or its answer. Both need CAP_SYS_NICE or an rtprio limit; when the
+// system refuses they return false with the reason and change nothing.
+#pragma once
+
+#include <string>
+
+namespace cassie_irl {
+
+// the calling thread under SCHED_FIFO at this priority (1-99)
+bool setRealtimePriority(int priority, std::string* error);
+
+// every thread of this process under SCHED_FIFO at this priority (1-99): roscpp's receive, spinner
+// and timer threads included, and threads started later, which inherit it. On a refusal part way
+// (a thread that ended meanwhile is skipped) the threads already changed keep the priority.
+bool setProcessRealtimePriority(int priority, std::string* error);
+
+// the scheduling policy of every thread of this process is SCHED_FIFO (for tests and diagnostics)
+bool allThreadsFifo();
+
+}  // namespace cassie_irl
