@@ -1180,6 +1180,12 @@ def section_cost(doc, agents, pipeline_manifest=None):
         rows = [[k, num(v, 1) if isinstance(v, float) else str(v)] for k, v in (d.get("sim_bridge") or {}).items()]
         doc.table(f"soak_bridge_{os.path.basename(path)[8:-5]}", "Soak: sim_bridge's counters and timing.",
                   ["figure", "value"], rows, sp)
+        if isinstance(d.get("bag_check"), dict):
+            rows = [[k, num(v, 3) if isinstance(v, float) else str(v)] for k, v in d["bag_check"].items()
+                    if not isinstance(v, list)]
+            doc.table(f"soak_bag_check_{os.path.basename(path)[8:-5]}", "Soak: the unanswered states counted again "
+                      "from the bag (`scripts/soak_bag_check.py`; latencies as the recorder received them).",
+                      ["figure", "value"], rows, sp)
         png = path.replace("summary_", "soak_").replace(".yaml", ".png")
         sp = dict(sp, sources=sp["sources"] + [rel(png)])
         if os.path.isfile(png):

@@ -2,9 +2,12 @@
 # The soak (issue 15): the realtime graph of launch/soak.launch - sim_bridge at 2 kHz, the policy
 # node with the shipped expert, reward_net, feature_attribution and a bag recording - left running
 # for --seconds, sampled by scripts/soak_monitor.py: each node's resident memory and CPU, the
-# streams' rates, sim_bridge's figures. Writes OUT/soak.csv, OUT/summary.yaml, OUT/soak.png.
+# streams' rates, sim_bridge's figures; then scripts/soak_bag_check.py counts the unanswered states
+# again from the bag. Writes OUT/soak.csv, OUT/summary.yaml (bag_check: the bag's count), OUT/soak.png.
 #   scripts/soak.sh --seconds 3600                 the README's hour
 #   scripts/soak.sh --seconds 120 --out DIR        the suite's two minutes (test_soak)
+#   scripts/soak.sh --seconds 3600 --fifo          the policy node and sim_bridge's target intake under
+#                                                  SCHED_FIFO too (policy 70, intake 60; the loop is at 80)
 # feature_attribution needs a value decomposition of r_theta: the script fits one first (a short
 # lockstep recording of the expert at realtime pace - faster, rosbag drops states -, analyse_reward)
 # into OUT/fit/ unless it is there. Its own
@@ -12,12 +15,13 @@
 # Exit status: 0 when the run completed (the verdict is the summary's), 1 on a failure to run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-seconds=3600 out="$root/results/soak" fit_seconds=25
+seconds=3600 out="$root/results/soak" fit_seconds=25 fifo=()
 while (($#)); do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --fit-seconds) fit_seconds="$2"; shift 2 ;;
+    --fifo) fifo=(policy_priority:=70 io_priority:=60); shift ;;
     *) echo "soak: unknown option $1 (see the comment at the top of $0)" >&2; exit 2 ;;
   esac
 done
@@ -56,13 +60,18 @@ fi
 
 echo "[soak] the graph for ${seconds} s (log: $out/graph.log)"
 rm -f "$out/soak.bag" "$out/soak.bag.active"
-roslaunch cassie_irl soak.launch vdn_file:="$out/fit/vdn.pt" bag:="$out/soak.bag" > "$out/graph.log" 2>&1 &
-pids+=($!)
+roslaunch cassie_irl soak.launch vdn_file:="$out/fit/vdn.pt" bag:="$out/soak.bag" "${fifo[@]}" > "$out/graph.log" 2>&1 &
+graph=$!
+pids+=("$graph")
 # the graph up: a state and an attribution stream
 for _ in $(seq 150); do
   rostopic list 2>/dev/null | grep -q /cassie/feature_attribution/attribution && break
   sleep 0.2
 done
 sleep 5
-/usr/bin/python3 "$root/scripts/soak_monitor.py" --seconds "$seconds" --out "$out" --bag "$out/soak.bag" \
+/usr/bin/python3 "$root/scripts/soak_monitor.py" --seconds "$seconds" --out "$out" --bag "$out/soak.bag" ${fifo[0]:+--fifo} \
   --period "$([ "${seconds%.*}" -ge 600 ] && echo 10 || echo 5)"
+# the graph stopped (the recorder closes the bag), then the bag's own count of unanswered states
+kill -INT "$graph" 2>/dev/null || true
+for _ in $(seq 150); do kill -0 "$graph" 2>/dev/null || break; sleep 0.2; done
+/usr/bin/python3 "$root/scripts/soak_bag_check.py" "$out/soak.bag" --summary "$out/summary.yaml"

@@ -60,6 +60,8 @@ def main():
     ap.add_argument("--period", type=float, default=5.0, help="s between samples")
     ap.add_argument("--warmup", type=float, default=0.2, help="share of the run before memory counts as warm")
     ap.add_argument("--bag", default="", help="the recording, whose size is reported")
+    ap.add_argument("--fifo", action="store_true", help="recorded in the summary: the policy node and sim_bridge's "
+                    "intake ran under SCHED_FIFO (soak.sh --fifo)")
     a = ap.parse_args(rospy.myargv()[1:])
     os.makedirs(a.out, exist_ok=True)
     rospy.init_node("soak_monitor", disable_signals=True)
@@ -118,7 +120,7 @@ def main():
     duration = rows[-1]["t"]
     warm = [r for r in rows if r["t"] >= a.warmup * duration] or rows
     summary = {"seconds": duration, "period_s": a.period, "samples": len(rows), "warmup_share": a.warmup,
-               "nominal_state_hz": NOMINAL_HZ, "nodes": {}, "streams": {}}
+               "nominal_state_hz": NOMINAL_HZ, "fifo": a.fifo, "nodes": {}, "streams": {}}
     for n in NODES:
         key = n.strip("/").replace("/", "_")
         rss = [r[key + "_rss_mb"] for r in warm if not math.isnan(r[key + "_rss_mb"])]

@@ -40,7 +40,14 @@ TEST(Soak, TheRealtimeGraphKeepsItsRatesAndItsMemoryForTwoMinutes) {
   EXPECT_GT(s["streams"]["attribution"]["mean_hz"].as<double>(), 0.97 * state_hz);
   const YAML::Node b = s["sim_bridge"];
   ASSERT_TRUE(b) << "no BridgeStats from sim_bridge";
+  // sim_bridge's own count (the README's quiet hour: none of 120 166); 2 % here for a loaded machine
+  EXPECT_GT(b["states_in_windows"].as<double>(), 3000.0);
   EXPECT_LE(b["states_unanswered"].as<double>(), 0.02 * b["states_in_windows"].as<double>());
   EXPECT_EQ(b["rejected_targets"].as<int>(), 0);
   EXPECT_EQ(b["foreign_targets"].as<int>(), 0);
+  // and the bag's: every recorded state with its recorded answer, counted again
+  const YAML::Node bag = s["bag_check"];
+  ASSERT_TRUE(bag) << "scripts/soak_bag_check.py added no figures";
+  EXPECT_GT(bag["checked"].as<double>(), 3000.0);
+  EXPECT_LE(bag["unanswered"].as<double>(), 0.02 * bag["checked"].as<double>());
 }

@@ -78,7 +78,7 @@ state_rate_worst_window_error_pct: 41.269
 sim_bridge:
   control_steps: 120474
   physics_steps: 7216142
-  states_unanswered: 661
+  states_unanswered: 661   # the old estimate (nominal rate x window minus round-trip samples per 1-s window, negatives clipped): it counts rounding as unanswered states; superseded by sim_bridge's own count (BridgeStats.states_unanswered, 20eae53)
   states_in_windows: 120103
   watchdog_trips: 40
   rejected_targets: 0
