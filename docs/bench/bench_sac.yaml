@@ -128,3 +128,4 @@ bench_record_v1:
     ipmd_every10_t2_fused_over_pytorch: "x (aim <= 0.75)"
   notes:
     reference: "/usr/bin/python3, torch 1.13.0a0"
+    blas: "OpenBLAS, Haswell (AVX2) kernels (OPENBLAS_CORETYPE=Haswell, set by this VM's environment; added by hand: bench_sac prints it since the next commit)"
