@@ -7,7 +7,6 @@
 // 1 and 2 torch threads, the two measured in alternating rounds in one run.
 //
 //   bench_sac [--updates N] [--threads T] [--reference | --no-reference] [--rounds R] [--python PATH]
-#include <dlfcn.h>
 #include <malloc.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -541,15 +540,8 @@ int main(int argc, char** argv) {
   }
   // which kernels OpenBLAS runs: its own choice for the CPU, or the one OPENBLAS_CORETYPE forces (the
   // figures of two kernels differ up to 2x: README, training speed)
-  {
-    using CoreName = char* (*)();
-    const auto core = reinterpret_cast<CoreName>(dlsym(RTLD_DEFAULT, "openblas_get_corename"));
-    const char* forced = std::getenv("OPENBLAS_CORETYPE");
-    const std::string blas = std::string(core ? std::string("OpenBLAS, ") + core() + " kernels" : "not OpenBLAS") +
-                             " (OPENBLAS_CORETYPE" + (forced ? std::string("=") + forced : std::string(" unset")) + ")";
-    std::cout << "bench_sac: BLAS " << blas << "\n";
-    record.note("blas", blas);
-  }
+  std::cout << "bench_sac: BLAS " << blasDescription() << "\n";
+  record.note("blas", blasDescription());
   if (!figures) {
     referenceTable(updates, rounds, python, record);
     return record.write() ? 0 : 1;

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <random>
 
 #include "cassie_irl/common/errors.h"
+#include "cassie_irl/common/provenance.h"
 #include "cassie_irl/rl/ipmd.h"
 #include "cassie_irl/rl/sac.h"
 #include "nn/networks.h"
@@ -230,6 +233,21 @@ TEST(SacFused, IpmdRewardStepMatchesAutograd) {
       EXPECT_LT((hf - hp).abs().max().item<double>(), 1e-5);
     }
   }
+}
+
+// the learners' provenance names the BLAS kernels the updates run on (their speed depends on them)
+TEST(SacFused, ProvenanceNamesTheBlasKernelsTheUpdatesRunOn) {
+  const torch::Tensor a = torch::randn({64, 64});
+  EXPECT_TRUE(torch::allclose(torch::mm(a, torch::eye(64)), a));  // a product: BLAS is loaded and used
+  const std::string blas = cassie_irl::blasDescription();
+  std::cout << "[sac_fused] BLAS: " << blas << "\n";
+  // scripts/install_deps.sh points libblas.so.3 at OpenBLAS
+  EXPECT_EQ(blas.rfind("OpenBLAS, ", 0), 0u) << blas;
+  EXPECT_NE(blas.find(" kernels"), std::string::npos) << blas;
+  const char* forced = std::getenv("OPENBLAS_CORETYPE");
+  EXPECT_NE(blas.find(forced ? std::string("OPENBLAS_CORETYPE=") + forced : std::string("OPENBLAS_CORETYPE unset")),
+            std::string::npos)
+      << blas;
 }
 
 TEST(SacFused, RefusesAnUnknownUpdate) {

@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
     rl::Sac sac(source.obsDim(), source.actDim(), sc);
     std::cout << "[train_sac] " << task << ": " << num_envs << " envs on " << threads << " threads, " << lc.total_steps
               << " steps -> " << lc.out_dir << "\n";
+    std::cout << "[train_sac] BLAS: " << blasDescription() << "\n";
     const rl::TrainResult r = rl::Learner(source, sac, lc).run([&](rl::Sac& s) {
       return rl::evaluatePolicy(s, *eval_env, lc.eval_episodes);
     });
@@ -162,6 +163,7 @@ int main(int argc, char** argv) {
     y << YAML::Key << "wall_seconds_total" << YAML::Value << r.total_wall_seconds;
     y << YAML::Key << "wall_seconds_this_sitting" << YAML::Value << r.wall_seconds;
     y << YAML::Key << "machine" << YAML::Value << machineDescription();
+    y << YAML::Key << "blas" << YAML::Value << blasDescription();
     y << YAML::Key << "resumed" << YAML::Value << r.resumed;
     y << YAML::Key << "final_eval_10_episodes" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
       << "mean_return" << YAML::Value << final_eval.mean_return << YAML::Key << "std_return" << YAML::Value

@@ -1,11 +1,13 @@
 #include "cassie_irl/common/provenance.h"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <ctime>
 #include <vector>
 
@@ -83,6 +85,14 @@ std::string utcTimestamp() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
+}
+
+std::string blasDescription() {
+  using CoreName = char* (*)();
+  const auto core = reinterpret_cast<CoreName>(dlsym(RTLD_DEFAULT, "openblas_get_corename"));
+  const char* forced = std::getenv("OPENBLAS_CORETYPE");
+  const std::string what = core ? std::string("OpenBLAS, ") + core() + " kernels" : "no OpenBLAS in this process";
+  return what + " (OPENBLAS_CORETYPE" + (forced ? std::string("=") + forced : std::string(" unset")) + ")";
 }
 
 std::string machineDescription() {

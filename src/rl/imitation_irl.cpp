@@ -94,6 +94,7 @@ ImitationIrlResult trainImitationIrl(const ImitationIrlConfig& c, const ReplayBu
   y << YAML::Key << "weights_version" << YAML::Value << version;
   y << YAML::Key << "wall_seconds_total" << YAML::Value << r.train.total_wall_seconds;
   y << YAML::Key << "machine" << YAML::Value << machineDescription();
+  y << YAML::Key << "blas" << YAML::Value << blasDescription();
   y << YAML::Key << "final_eval_10_episodes_true_r_I" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "mean_return" << YAML::Value << r.final_eval.mean_return << YAML::Key << "std_return" << YAML::Value
     << r.final_eval.std_return << YAML::Key << "mean_length" << YAML::Value << r.final_eval.mean_length << YAML::EndMap;
