@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -119,4 +120,34 @@ TEST(StudyRunner, ResumesAKilledRunSkipsAFinishedOneAndWritesItsArtefacts) {
   EXPECT_NE(slurp((t / "bad.log").string()).find("reward 'handy'"), std::string::npos)
       << slurp((t / "bad.log").string());
   fs::remove_all(t);
+}
+
+// A shipped adapted policy, evaluated again by today's eval_adaptation on the same held-out maps
+// and start phases, gives its recorded figures (as ShippedExpert does for the stage-1 expert):
+// gradual terrain, r_h, seed 1, which walks 5 of its 10 episodes to the end. Every episode's
+// length, fall, speed, drift and return must match, and the summary too.
+TEST(ShippedAdaptedPolicy, ReproducesItsRecordedEvaluationOnTheHeldOutMaps) {
+  const fs::path run_dir = fs::path("studies/adaptation/gradual-hand-s1");
+  const fs::path out = fs::temp_directory_path() / ("cassie_irl_reeval_" + std::to_string(::getpid()) + ".yaml");
+  const std::string cmd = std::string(CASSIE_IRL_BIN_DIR) + "/eval_adaptation " +
+                          (run_dir / "policy_mlp.yaml").string() + " --env " + (run_dir / "env.yaml").string() +
+                          " --episodes 10 --out " + out.string() + " > /dev/null";
+  ASSERT_EQ(run(cmd), 0) << cmd;
+  const YAML::Node now = YAML::LoadFile(out.string()),
+                   recorded = YAML::LoadFile((run_dir / "evaluation.yaml").string());
+  ASSERT_EQ(now["per_episode"].size(), 10u);
+  ASSERT_EQ(recorded["per_episode"].size(), 10u);
+  for (std::size_t e = 0; e < 10; ++e) {
+    const YAML::Node a = now["per_episode"][e], b = recorded["per_episode"][e];
+    EXPECT_EQ(a["length"].as<int>(), b["length"].as<int>()) << "episode " << e;
+    EXPECT_EQ(a["fell"].as<bool>(), b["fell"].as<bool>()) << "episode " << e;
+    for (const char* k : {"mean_speed", "travel", "drift_final", "lateral_velocity_std", "return"}) {
+      const double want = b[k].as<double>();
+      EXPECT_NEAR(a[k].as<double>(), want, 1e-9 * (1.0 + std::abs(want))) << "episode " << e << " " << k;
+    }
+  }
+  EXPECT_EQ(now["summary"]["falls"].as<int>(), recorded["summary"]["falls"].as<int>());
+  EXPECT_NEAR(now["summary"]["mean_speed"]["mean"].as<double>(), recorded["summary"]["mean_speed"]["mean"].as<double>(),
+              1e-9);
+  fs::remove(out);
 }
