@@ -1,0 +1,32 @@
+policy: /work/main/results/studies/adaptation/mixed-hand-s1/policy_mlp.yaml
+env: /work/main/results/studies/adaptation/mixed-hand-s1/env.yaml
+terrain: sine
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: cd79fd7
+summary:
+  falls: 10
+  length: {mean: 103.8, ci95: 27.300214932487247, n: 10}
+  mean_speed: {mean: 0.13569053956984531, ci95: 0.043598147726486125, n: 10}
+  mean_speed_walking: {mean: 0.77098268378310475, ci95: 0.073539293138412093, n: 10}
+  travel: {mean: 2.4318343850823751, ci95: 0.78115330756247714, n: 10}
+  drift_final: {mean: 0.17181503038119825, ci95: 0.07950926797037218, n: 10}
+  drift_max: {mean: 0.19333194285693173, ci95: 0.093366216498165122, n: 10}
+  lateral_velocity_std: {mean: 0.13892244527786562, ci95: 0.029343281026667126, n: 10}
+  flight_fraction: {mean: 0.051785303544167903, ci95: 0.018852319482559225, n: 10}
+  return: {mean: 36.488634816005153, ci95: 8.8993579912897633, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 88, fell: true, mean_speed: 0.097116855574586297, mean_speed_walking: 0.6621603789176338, travel: 1.7441748741015264, drift_final: 0.13781103974667513, drift_max: 0.13781103974667513, lateral_velocity_std: 0.1724220525959452, flight_fraction: 0.068181818181818177, return: 31.16194902858556, r_imitation: 0.7063585843604161, r_hand: 0.35411305714301772, r_theta: .nan, r_regulariser: 2.5361162866719846}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 82, fell: true, mean_speed: 0.10347764176621223, mean_speed_walking: 0.75715347633813823, travel: 1.8569903476321117, drift_final: 0.099861555611706954, drift_max: 0.099861555611706954, lateral_velocity_std: 0.10044808772414639, flight_fraction: 0.085365853658536592, return: 28.494989505237424, r_imitation: 0.72749965041335896, r_hand: 0.34749987201509053, r_theta: .nan, r_regulariser: 2.5600010366795716}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 81, fell: true, mean_speed: 0.10215921664502213, mean_speed_walking: 0.75673493811127512, travel: 1.824760477199435, drift_final: 0.030107548267022503, drift_max: 0.030107548267022503, lateral_velocity_std: 0.092123823167280183, flight_fraction: 0.012345679012345678, return: 30.517332775331884, r_imitation: 0.74742774748284213, r_hand: 0.37675719475718372, r_theta: .nan, r_regulariser: 2.6009626716003487}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 100, fell: true, mean_speed: 0.15500381818660142, mean_speed_walking: 0.93002290911960861, travel: 2.7643344914533778, drift_final: 0.3695346259314336, drift_max: 0.3695346259314336, lateral_velocity_std: 0.19399847957719754, flight_fraction: 0.050000000000000003, return: 36.629888974588532, r_imitation: 0.70436189557116147, r_hand: 0.36629888974588531, r_theta: .nan, r_regulariser: 2.418853977912677}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 94, fell: true, mean_speed: 0.10335217477339213, mean_speed_walking: 0.65969473259611999, travel: 1.8605309253708646, drift_final: 0.21823507937846881, drift_max: 0.21823507937846881, lateral_velocity_std: 0.12239140094325994, flight_fraction: 0.074468085106382975, return: 30.698154618939654, r_imitation: 0.67418962461445509, r_hand: 0.3265761129674431, r_theta: .nan, r_regulariser: 2.4822275363948338}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 202, fell: true, mean_speed: 0.28651594985316142, mean_speed_walking: 0.8510374748113706, travel: 5.1375073689690725, drift_final: 0.26750553099626817, drift_max: 0.43524157924362405, lateral_velocity_std: 0.17579350085442877, flight_fraction: 0.019801980198019802, return: 68.02675953425225, r_imitation: 0.64888555920772462, r_hand: 0.33676613630817948, r_theta: .nan, r_regulariser: 2.5147953910963063}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 127, fell: true, mean_speed: 0.1580139231231871, mean_speed_walking: 0.74652247144812811, travel: 2.8344506217135055, drift_final: 0.22762331020450674, drift_max: 0.22762331020450674, lateral_velocity_std: 0.18889725432608145, flight_fraction: 0.07874015748031496, return: 44.518584228446137, r_imitation: 0.7077063973065969, r_hand: 0.35054003329485145, r_theta: .nan, r_regulariser: 2.551667863856462}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 66, fell: true, mean_speed: 0.07738964125415583, mean_speed_walking: 0.70354219321959854, travel: 1.3836147318849297, drift_final: 0.0061025079318015986, drift_max: 0.053535584441780436, lateral_velocity_std: 0.10815114800265392, flight_fraction: 0.030303030303030304, return: 24.211471785017903, r_imitation: 0.73007108165336387, r_hand: 0.36684048159118032, r_theta: .nan, r_regulariser: 2.5371257620085177}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 106, fell: true, mean_speed: 0.16623758526271074, mean_speed_walking: 0.94096746375119278, travel: 2.9764293645303672, drift_final: 0.22337693298647418, drift_max: 0.22337693298647418, lateral_velocity_std: 0.14323070337462865, flight_fraction: 0.066037735849056603, return: 38.393707595270797, r_imitation: 0.71332923145258564, r_hand: 0.36220478863463018, r_theta: .nan, r_regulariser: 2.513943924788574}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 92, fell: true, mean_speed: 0.10763858925942386, mean_speed_walking: 0.70199079951798171, travel: 1.9355506479685614, drift_final: 0.13799217275762501, drift_max: 0.13799217275762501, lateral_velocity_std: 0.091768002213034022, flight_fraction: 0.032608695652173912, return: 32.233510114381396, r_imitation: 0.70597048159349018, r_hand: 0.35036424037371083, r_theta: .nan, r_regulariser: 2.5351494645767003}

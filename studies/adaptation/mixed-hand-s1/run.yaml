@@ -1,0 +1,20 @@
+run: mixed-hand-s1
+hash: d5ce233aa60a7650
+terrain: mixed
+reward: hand
+reward_terms:
+  hand:
+    weight: 1.0
+seed: 1
+samples: 300000
+evaluation:
+  episodes: 10
+  first_map: 0
+  extra_terrains:
+  - sine
+study: studies/adaptation.yaml
+train_seconds_this_sitting: 827.6
+commands:
+- /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/mixed-hand-s1/env.yaml
+  --seed 1 --steps 300000 --out results/studies/adaptation/mixed-hand-s1 --no-resume
+finished: '2026-12-24 09:57:04'
