@@ -1,0 +1,32 @@
+policy: /work/main/results/studies/adaptation/mixed-hand-s2/policy_mlp.yaml
+env: /work/main/results/studies/adaptation/mixed-hand-s2/env.yaml
+terrain: sine
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: 1b0a146
+summary:
+  falls: 10
+  length: {mean: 86.900000000000006, ci95: 14.196240236062504, n: 10}
+  mean_speed: {mean: 0.1175620374207558, ci95: 0.021452352129553948, n: 10}
+  mean_speed_walking: {mean: 0.80917621883482782, ci95: 0.032876029591648169, n: 10}
+  travel: {mean: 2.1088890260465161, ci95: 0.38507474718073259, n: 10}
+  drift_final: {mean: 0.074304318908241324, ci95: 0.038243169867191229, n: 10}
+  drift_max: {mean: 0.090298526433706811, ci95: 0.026886066877573778, n: 10}
+  lateral_velocity_std: {mean: 0.10724882792640085, ci95: 0.010302852895743718, n: 10}
+  flight_fraction: {mean: 0.063005486236641942, ci95: 0.020039469896385012, n: 10}
+  return: {mean: 35.129306185454062, ci95: 5.1790157876564624, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 73, fell: true, mean_speed: 0.099964541353996572, mean_speed_walking: 0.82162636729312255, travel: 1.79421453741609, drift_final: 0.067577393515534753, drift_max: 0.067577393515534753, lateral_velocity_std: 0.10093488973132263, flight_fraction: 0.095890410958904104, return: 31.811214604656314, r_imitation: 0.72629099207643955, r_hand: 0.43577006307748373, r_theta: .nan, r_regulariser: 2.5682558138131051}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 74, fell: true, mean_speed: 0.10071013513137639, mean_speed_walking: 0.81656866322737609, travel: 1.8082927364938979, drift_final: 0.020458176024527604, drift_max: 0.042092908670184594, lateral_velocity_std: 0.080697400504727568, flight_fraction: 0.067567567567567571, return: 30.157534292318804, r_imitation: 0.71462384258228917, r_hand: 0.40753424719349735, r_theta: .nan, r_regulariser: 2.5530888343430429}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 74, fell: true, mean_speed: 0.09953673239266525, mean_speed_walking: 0.80705458696755605, travel: 1.7835277377498191, drift_final: 0.090058761873715976, drift_max: 0.090058761873715976, lateral_velocity_std: 0.11589378362088734, flight_fraction: 0.040540540540540543, return: 30.602946848819748, r_imitation: 0.72266182531964862, r_hand: 0.41355333579486148, r_theta: .nan, r_regulariser: 2.5862638939098583}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 80, fell: true, mean_speed: 0.11373439101156142, mean_speed_walking: 0.85300793258671059, travel: 2.038295905244996, drift_final: 0.1361690649214409, drift_max: 0.1361690649214409, lateral_velocity_std: 0.11328510416526417, flight_fraction: 0.125, return: 32.435855697320683, r_imitation: 0.69676793339642207, r_hand: 0.40544819621650852, r_theta: .nan, r_regulariser: 2.4412078455152111}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 87, fell: true, mean_speed: 0.1049452470632375, mean_speed_walking: 0.72376032457405171, travel: 1.8864121545688683, drift_final: 0.12166190361880458, drift_max: 0.12166190361880458, lateral_velocity_std: 0.11366674963058275, flight_fraction: 0.045977011494252873, return: 31.844682571157644, r_imitation: 0.70522045405630784, r_hand: 0.36603083415123727, r_theta: .nan, r_regulariser: 2.5025739654648045}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 125, fell: true, mean_speed: 0.17704729867481583, mean_speed_walking: 0.84982703363911594, travel: 3.1779332190797498, drift_final: 0.00094172959047942803, drift_max: 0.074329365141239362, lateral_velocity_std: 0.10065732663357911, flight_fraction: 0.048000000000000001, return: 48.206868290027906, r_imitation: 0.70024774568905823, r_hand: 0.38565494632022324, r_theta: .nan, r_regulariser: 2.5311927898759228}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 108, fell: true, mean_speed: 0.14437245149192834, mean_speed_walking: 0.8020691749551575, travel: 2.5902692333806208, drift_final: 0.15220429197049126, drift_max: 0.15220429197049126, lateral_velocity_std: 0.13600382576174433, flight_fraction: 0.046296296296296294, return: 44.222054524642388, r_imitation: 0.72662593664159991, r_hand: 0.40946346782076287, r_theta: .nan, r_regulariser: 2.5778117006296557}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 59, fell: true, mean_speed: 0.078914875169683874, mean_speed_walking: 0.80252415426797163, travel: 1.4152434195847461, drift_final: 0.0086020663554716176, drift_max: 0.038359255517854143, lateral_velocity_std: 0.097775287426226001, flight_fraction: 0.067796610169491525, return: 25.634963060416325, r_imitation: 0.72169617068723002, r_hand: 0.43449089932909024, r_theta: .nan, r_regulariser: 2.5126777510572023}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 104, fell: true, mean_speed: 0.15083909423688319, mean_speed_walking: 0.87022554367432603, travel: 2.7046339385040086, drift_final: 0.054107778794200659, drift_max: 0.089270296690056247, lateral_velocity_std: 0.10895976401181022, flight_fraction: 0.057692307692307696, return: 42.370185508177521, r_imitation: 0.70646010426811379, r_hand: 0.40740562988632234, r_theta: .nan, r_regulariser: 2.5452566745761867}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 85, fell: true, mean_speed: 0.10555560768140945, mean_speed_walking: 0.74509840716289022, travel: 1.8900673784423601, drift_final: 0.09126202241774628, drift_max: 0.09126202241774628, lateral_velocity_std: 0.10461414777786453, flight_fraction: 0.035294117647058823, return: 34.006756457003256, r_imitation: 0.71083455619031699, r_hand: 0.40007948772945007, r_theta: .nan, r_regulariser: 2.4820072079638349}
