@@ -76,47 +76,44 @@ struct Ipmd::Impl {
     return true;
   }
 
-  // one reward step on the agent's batch and an expert batch
-  void step(const torch::Tensor& agent_obs, const torch::Tensor& agent_act) {
+  // r_theta's input rows for one reward step: the agent's first na, then reward_batch expert
+  // transitions drawn at random, each row (s) or (s, a), written in place
+  torch::Tensor stepInput(const torch::Tensor& agent_obs, const torch::Tensor& agent_act, long na) {
     std::uniform_int_distribution<long> pick(0, expert.size() - 1);
     const int b = config.reward_batch;
-    const long na = std::min<long>(agent_obs.size(0), b);
+    const int in = config.state_only ? obs_dim : obs_dim + act_dim;
+    torch::Tensor x = torch::empty({na + b, in});
+    float* px = x.data_ptr<float>();
+    const torch::Tensor ao = agent_obs.slice(0, 0, na).cpu().contiguous();
+    const torch::Tensor aa = agent_act.slice(0, 0, na).cpu().contiguous();
+    const float* pao = ao.data_ptr<float>();
+    const float* paa = aa.data_ptr<float>();
+    for (long i = 0; i < na; ++i) {
+      float* row = px + i * in;
+      std::copy_n(pao + i * obs_dim, obs_dim, row);
+      if (!config.state_only) std::copy_n(paa + i * act_dim, act_dim, row + obs_dim);
+    }
+    for (int i = 0; i < b; ++i) {
+      const long e = pick(rng);
+      float* row = px + (na + i) * in;
+      std::copy_n(expert.obs(e), obs_dim, row);
+      if (!config.state_only) std::copy_n(expert.action(e), act_dim, row + obs_dim);
+    }
+    return x;
+  }
+
+  // one reward step on the agent's batch and an expert batch
+  void step(const torch::Tensor& agent_obs, const torch::Tensor& agent_act) {
+    const long na = std::min<long>(agent_obs.size(0), config.reward_batch);
+    const torch::Tensor x = stepInput(agent_obs, agent_act, na);
     if (fused) {
-      // r_theta's input rows, the agent's then the expert's, written in place
-      const int in = config.state_only ? obs_dim : obs_dim + act_dim;
-      torch::Tensor x = torch::empty({na + b, in});
-      float* px = x.data_ptr<float>();
-      const torch::Tensor ao = agent_obs.slice(0, 0, na).cpu().contiguous();
-      const torch::Tensor aa = agent_act.slice(0, 0, na).cpu().contiguous();
-      const float* pao = ao.data_ptr<float>();
-      const float* paa = aa.data_ptr<float>();
-      for (long i = 0; i < na; ++i) {
-        float* row = px + i * in;
-        std::copy_n(pao + i * obs_dim, obs_dim, row);
-        if (!config.state_only) std::copy_n(paa + i * act_dim, act_dim, row + obs_dim);
-      }
-      for (int i = 0; i < b; ++i) {
-        const long e = pick(rng);
-        float* row = px + (na + i) * in;
-        std::copy_n(expert.obs(e), obs_dim, row);
-        if (!config.state_only) std::copy_n(expert.action(e), act_dim, row + obs_dim);
-      }
       if (!fusedStep(x, na)) return;
       if (!nn::allFinite(*net)) broken = true;
       ++steps;
       return;
     }
-    torch::Tensor eo = torch::empty({b, obs_dim}), ea = torch::empty({b, act_dim});
-    float* po = eo.data_ptr<float>();
-    float* pa = ea.data_ptr<float>();
-    for (int i = 0; i < b; ++i) {
-      const long k = pick(rng);
-      std::copy_n(expert.obs(k), obs_dim, po + static_cast<long>(i) * obs_dim);
-      std::copy_n(expert.action(k), act_dim, pa + static_cast<long>(i) * act_dim);
-    }
-    const torch::Tensor r_agent = r(agent_obs.slice(0, 0, na).cpu(), agent_act.slice(0, 0, na).cpu());
-    const torch::Tensor r_expert = r(eo, ea);
-    const torch::Tensor all = torch::cat({r_agent, r_expert}, 0);
+    const torch::Tensor all = net->forward(x);
+    const torch::Tensor r_agent = all.slice(0, 0, na), r_expert = all.slice(0, na);
     const torch::Tensor square = all.pow(2).mean();
     const torch::Tensor penalty = config.reward_penalty == "square" ? square : square.sqrt();
     const torch::Tensor loss = r_agent.mean() - r_expert.mean() + config.reward_l2 * penalty;
