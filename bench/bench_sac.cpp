@@ -540,8 +540,9 @@ int main(int argc, char** argv) {
   }
   // which kernels OpenBLAS runs: its own choice for the CPU, or the one OPENBLAS_CORETYPE forces (the
   // figures of two kernels differ up to 2x: README, training speed)
-  std::cout << "bench_sac: BLAS " << blasDescription() << "\n";
-  record.note("blas", blasDescription());
+  const std::string blas = blasDescription();
+  std::cout << "bench_sac: BLAS " << blas << "\n";
+  record.note("blas", blas);
   if (!figures) {
     referenceTable(updates, rounds, python, record);
     return record.write() ? 0 : 1;

@@ -1,15 +1,14 @@
 // common/realtime.h: SCHED_FIFO for a robot-side process's every thread (the policy node's
 // ~realtime_priority, sim_bridge's realtime/io_priority).
-#include <dirent.h>
 #include <gtest/gtest.h>
 #include <sched.h>
 
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cassie_irl/common/realtime.h"
 
@@ -17,14 +16,10 @@ namespace {
 
 // every thread of this process back to normal scheduling (the rest of the suite runs as before)
 void allThreadsNormal() {
-  DIR* dir = opendir("/proc/self/task");
-  ASSERT_NE(dir, nullptr);
+  const std::vector<pid_t> tids = cassie_irl::threadsOfThisProcess();
+  ASSERT_FALSE(tids.empty()) << "cannot list /proc/self/task";
   sched_param sp{};
-  while (const dirent* e = readdir(dir)) {
-    const long tid = std::strtol(e->d_name, nullptr, 10);
-    if (tid > 0) sched_setscheduler(static_cast<pid_t>(tid), SCHED_OTHER, &sp);
-  }
-  closedir(dir);
+  for (const pid_t tid : tids) sched_setscheduler(tid, SCHED_OTHER, &sp);
 }
 
 }  // namespace

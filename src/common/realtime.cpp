@@ -13,6 +13,14 @@
 namespace cassie_irl {
 namespace {
 
+bool validPriority(int priority, std::string* error) {
+  if (priority >= sched_get_priority_min(SCHED_FIFO) && priority <= sched_get_priority_max(SCHED_FIFO)) return true;
+  if (error) *error = "SCHED_FIFO priority " + std::to_string(priority) + " is outside 1-99";
+  return false;
+}
+
+}  // namespace
+
 std::vector<pid_t> threadsOfThisProcess() {
   std::vector<pid_t> tids;
   DIR* dir = opendir("/proc/self/task");
@@ -24,14 +32,6 @@ std::vector<pid_t> threadsOfThisProcess() {
   closedir(dir);
   return tids;
 }
-
-bool validPriority(int priority, std::string* error) {
-  if (priority >= sched_get_priority_min(SCHED_FIFO) && priority <= sched_get_priority_max(SCHED_FIFO)) return true;
-  if (error) *error = "SCHED_FIFO priority " + std::to_string(priority) + " is outside 1-99";
-  return false;
-}
-
-}  // namespace
 
 bool setRealtimePriority(int priority, std::string* error) {
   if (!validPriority(priority, error)) return false;

@@ -4,7 +4,10 @@
 // system refuses they return false with the reason and change nothing.
 #pragma once
 
+#include <sys/types.h>
+
 #include <string>
+#include <vector>
 
 namespace cassie_irl {
 
@@ -18,5 +21,8 @@ bool setProcessRealtimePriority(int priority, std::string* error);
 
 // the scheduling policy of every thread of this process is SCHED_FIFO (for tests and diagnostics)
 bool allThreadsFifo();
+
+// the thread ids of this process (/proc/self/task); empty when it cannot be read
+std::vector<pid_t> threadsOfThisProcess();
 
 }  // namespace cassie_irl
