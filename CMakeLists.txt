@@ -183,6 +183,7 @@ set(CASSIE_IRL_LOOPBACK_LINK "-Wl,--push-state,--no-as-needed" cassie_irl_loopba
 add_library(cassie_irl_ros
   src/ros/conversions.cpp
   src/ros/robot_side.cpp
+  src/ros/node_priority.cpp
   src/ros/sim_bridge.cpp
   src/ros/policy_node.cpp
   src/ros/demonstrations.cpp

@@ -12,6 +12,8 @@
   <arg name="bind_address" default="" doc="non-empty: this computer's address on the robot's network (overrides)"/>
   <arg name="policy" default="" doc="empty: the driver only; expert | irl | a policy_mlp.yaml: also the policy node (mode imitation)"/>
   <arg name="phase" default="0" doc="the policy's start_phase"/>
+  <arg name="policy_priority" default="60" doc="SCHED_FIFO priority of the policy node's every thread (1-99; 0: normal scheduling); warned and ignored without rtprio"/>
+  <arg name="io_priority" default="70" doc="SCHED_FIFO priority of the driver's threads besides its loop (the PD-target intake; 1-79, below the loop's 80; 0: normal)"/>
 
   <arg name="policy_file" value="$(eval 'config/policies/expert_mlp.yaml' if policy == 'expert' else ('config/policies/irl_policy_mlp.yaml' if policy == 'irl' else policy))"/>
   <param name="use_sim_time" value="false"/>
@@ -23,6 +25,7 @@
       <rosparam if="$(arg robot)" command="load" file="$(find cassie_irl)/config/hardware/cassie_robot.yaml"/>
       <param if="$(eval robot_address != '')" name="robot_address" value="$(arg robot_address)"/>
       <param if="$(eval bind_address != '')" name="bind_address" value="$(arg bind_address)"/>
+      <param name="io_priority" value="$(arg io_priority)"/>
     </node>
     <!-- respawned: while it is gone the driver's 50 ms command watchdog damps the motors -->
     <node if="$(eval policy != '')" pkg="cassie_irl" type="policy" name="policy" output="screen" respawn="true" respawn_delay="0.5">
@@ -30,6 +33,7 @@
       <param name="mode" value="imitation"/>
       <param name="policy_file" value="$(arg policy_file)"/>
       <param name="start_phase" value="$(arg phase)"/>
+      <param name="realtime_priority" value="$(arg policy_priority)"/>
     </node>
     <!-- respawned: it only turns joint_states into /tf for viewers, nothing in the control loop waits on it -->
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" respawn="true" respawn_delay="1.0"/>

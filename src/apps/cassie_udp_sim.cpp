@@ -3,7 +3,7 @@
 // loopback exactly as it would face the robot.
 //
 //   cassie_udp_sim [--config config/udp_sim.yaml] [--bind ADDR] [--port N] [--mode lockstep|realtime]
-//                  [--loss P] [--delay-ticks N] [--sim-config FILE] [--start gantry|ground|reference]
+//                  [--loss P] [--loss-seed N] [--delay-ticks N] [--sim-config FILE] [--start gantry|ground|reference]
 //                  [--release-after S] [--sto-off]
 //
 // Arguments roslaunch appends to a <node> (__name:=..., __log:=...) are ignored, so a launch
@@ -12,8 +12,6 @@
 // configuration or socket error.
 #include <signal.h>
 
-#include <pthread.h>
-#include <sched.h>
 #include <atomic>
 #include <chrono>
 
@@ -27,6 +25,7 @@
 #include "cassie_irl/common/cli.h"
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/files.h"
+#include "cassie_irl/common/realtime.h"
 #include "cassie_irl/hw/udp_robot_sim.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -51,8 +50,9 @@ void writeSummary(const std::string& path, const hw::UdpRobotSim& robot, double 
     << "\nout_of_order: " << c.out_of_order << "\nresyncs: " << c.resyncs << "\nlost_in: " << c.lost_in
     << "\nlost_out: " << c.lost_out << "\nheartbeat_trips: " << c.heartbeat_trips
     << "\nheartbeat_ticks: " << c.heartbeat_ticks << "\nsto_ticks: " << c.sto_ticks
-    << "\nnan_commands: " << c.nan_commands << "\nlate_ticks: " << c.late_ticks << "\nresets: " << c.resets
-    << "\npelvis: [" << c.pelvis_x << ", " << c.pelvis_y << ", " << c.pelvis_z
+    << "\nnan_commands: " << c.nan_commands << "\nlate_ticks: " << c.late_ticks << "\nstalls: " << c.stalls
+    << "\nworst_late_s: " << c.worst_late << "\nresets: " << c.resets << "\npelvis: [" << c.pelvis_x << ", "
+    << c.pelvis_y << ", " << c.pelvis_z
     << "]\nmin_pelvis_height: " << (c.min_pelvis_height > 1e8 ? -1.0 : c.min_pelvis_height)
     << "\nfell_at_s: " << c.fell_at << "\n";
   try {
@@ -68,9 +68,9 @@ void printCounters(const hw::UdpRobotSim& robot, double seconds) {
             << " s)  in " << c.packets_in << "  out " << c.packets_out << "  ticks " << c.ticks << "  wrong_length "
             << c.wrong_length << "  out_of_order " << c.out_of_order << "  lost_in " << c.lost_in << "  lost_out "
             << c.lost_out << "  heartbeat_trips " << c.heartbeat_trips << "  sto_ticks " << c.sto_ticks << "  nan "
-            << c.nan_commands << "  late " << c.late_ticks << "  resets " << c.resets << "  motors "
-            << (robot.motorsEnabled() ? "on" : "STO") << "  peer " << robot.lastSender().toString() << "  pelvis "
-            << c.pelvis_x << " " << c.pelvis_y << " " << c.pelvis_z << "  min height "
+            << c.nan_commands << "  late " << c.late_ticks << "  stalls " << c.stalls << "  resets " << c.resets
+            << "  motors " << (robot.motorsEnabled() ? "on" : "STO") << "  peer " << robot.lastSender().toString()
+            << "  pelvis " << c.pelvis_x << " " << c.pelvis_y << " " << c.pelvis_z << "  min height "
             << (c.min_pelvis_height > 1e8 ? 0.0 : c.min_pelvis_height) << std::endl;
 }
 
@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
   std::string config_path = "config/udp_sim.yaml";
   std::string bind, mode, sim_config, start;
   int port = -1, delay_ticks = -1;
+  long long loss_seed = -1;
   double loss = -1.0, release_after = -1.0;
   bool sto_off = false, wait_for_driver = false, realtime_priority = false;
   std::string summary, model, model_map;
@@ -100,6 +101,8 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode, "lockstep (one 0.5 ms step per packet) or realtime (2 kHz)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--loss", loss, "injected packet loss probability, each direction")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--loss-seed", loss_seed, "seed of the injected losses (default: the config's loss_seed, 1)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--delay-ticks", delay_ticks, "injected delay in 0.5 ms ticks, each direction")
       ->check(CLI::Range(0, 2000));
   app.add_option("--sim-config", sim_config, "CassieSim config (hence the model) to simulate");
@@ -134,6 +137,7 @@ int main(int argc, char** argv) {
     if (port >= 0) config.port = port;
     if (!mode.empty()) config.mode = hw::parseRobotSimMode(mode);
     if (loss >= 0.0) config.loss = loss;
+    if (loss_seed >= 0) config.loss_seed = static_cast<decltype(config.loss_seed)>(loss_seed);
     if (delay_ticks >= 0) config.delay_ticks = delay_ticks;
     if (!sim_config.empty()) config.sim_config = sim::resolvePath(sim_config);
     if (!start.empty()) config.start = hw::parseRobotSimStart(start);
@@ -159,14 +163,9 @@ int main(int argc, char** argv) {
     sigaction(SIGUSR1, &sa, nullptr);
 
     std::thread loop([&] {
-      if (realtime_priority) {
-        sched_param sp{};
-        sp.sched_priority = 80;
-        const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
-        if (rc != 0) {
-          std::cerr << "[cassie_udp_sim] SCHED_FIFO refused (" << std::strerror(rc)
-                    << "): the loop runs at normal priority\n";
-        }
+      std::string why;
+      if (realtime_priority && !setRealtimePriority(80, &why)) {
+        std::cerr << "[cassie_udp_sim] SCHED_FIFO refused (" << why << "): the loop runs at normal priority\n";
       }
       robot.run(g_stop);
     });

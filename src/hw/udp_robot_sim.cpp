@@ -353,8 +353,10 @@ void UdpRobotSim::run(const std::atomic<bool>& stop) {
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
     const long long behind = diffNanos(now, next);
+    counters_.worst_late = std::max(counters_.worst_late, static_cast<double>(behind) * 1e-9);
     if (behind > kSkipAheadTicks * kTickNanos) {
       counters_.late_ticks += static_cast<std::uint64_t>(behind / kTickNanos);
+      ++counters_.stalls;
       next = now;
     } else if (behind > kTickNanos) {
       ++counters_.late_ticks;

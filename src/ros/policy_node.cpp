@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "cassie_irl/common/realtime.h"
 #include "cassie_irl/control/controller_factory.h"
 #include "cassie_irl/model/urdf_model.h"
+#include "cassie_irl/ros/node_priority.h"
 #include "cassie_irl/ros/params.h"
 
 namespace cassie_irl::graph {
@@ -52,14 +52,7 @@ PolicyNodeConfig loadPolicyNodeConfig(const ::ros::NodeHandle& pnh) {
 }
 
 PolicyNode::PolicyNode(::ros::NodeHandle nh, ::ros::NodeHandle pnh) : config_(loadPolicyNodeConfig(pnh)) {
-  if (config_.realtime_priority > 0) {
-    std::string why;
-    if (setProcessRealtimePriority(config_.realtime_priority, &why)) {
-      ROS_INFO_STREAM("policy: every thread under SCHED_FIFO " << config_.realtime_priority);
-    } else {
-      ROS_WARN_STREAM("policy: SCHED_FIFO refused (" << why << "); the node runs at normal priority");
-    }
-  }
+  raiseProcessPriority("policy", "every thread", config_.realtime_priority);
   control::ControllerSpec& spec = spec_;
   spec.mode = config_.mode;
   spec.policy_file = config_.policy_file.empty() ? "" : sim::resolvePath(config_.policy_file);

@@ -9,6 +9,7 @@
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/gait/reference_start.h"
+#include "cassie_irl/ros/node_priority.h"
 #include "cassie_irl/ros/params.h"
 
 namespace cassie_irl::graph {
@@ -413,18 +414,8 @@ void SimBridge::realtimeLoop() {
   startEpisode({});
   restarted_ = false;
   publishState(::ros::Time(::ros::WallTime::now().toSec()));
-  std::string why;
-  if (config_.io_priority > 0) {
-    if (setProcessRealtimePriority(config_.io_priority, &why)) {
-      ROS_INFO_STREAM("sim_bridge: the node's threads under SCHED_FIFO " << config_.io_priority);
-    } else {
-      ROS_WARN_STREAM("sim_bridge: SCHED_FIFO " << config_.io_priority << " for the node's threads refused (" << why
-                                                << "); they run at normal priority");
-    }
-  }
-  if (config_.realtime_priority && !setRealtimePriority(80, &why)) {
-    ROS_WARN_STREAM("sim_bridge: SCHED_FIFO refused (" << why << "); the realtime loop runs at normal priority");
-  }
+  raiseProcessPriority("sim_bridge", "the node's threads", config_.io_priority);
+  raiseThreadPriority("sim_bridge", "the PD loop", config_.realtime_priority ? 80 : 0);
   hw::SimRobot robot(*sim_, config_.physics_rate);
   RobotSide::Hooks hooks;
   hooks.before_write = [&] {

@@ -5,6 +5,7 @@
 
 #include "cassie_irl/model/cassie_index.h"
 #include "cassie_irl/model/mujoco_model.h"
+#include "cassie_irl/ros/node_priority.h"
 #include "cassie_irl/ros/params.h"
 #include "cassie_irl/sim/sim_config.h"
 
@@ -64,18 +65,9 @@ UdpDriver::~UdpDriver() { stop(); }
 void UdpDriver::start() {
   if (running_) return;
   running_ = true;
-  std::string io_why;
-  if (config_.io_priority > 0 && !setProcessRealtimePriority(config_.io_priority, &io_why)) {
-    ROS_WARN_STREAM("cassie_udp_driver: SCHED_FIFO " << config_.io_priority << " for the node's threads refused ("
-                                                     << io_why << "); they run at normal priority");
-  }
+  raiseProcessPriority("cassie_udp_driver", "the node's threads", config_.io_priority);
   thread_ = std::thread([this] {
-    std::string why;
-    if (config_.realtime_priority && !setRealtimePriority(80, &why)) {
-      ROS_WARN_STREAM("cassie_udp_driver: SCHED_FIFO refused (" << why
-                                                                << "); the loop runs at normal priority (give "
-                                                                   "the user rtprio in /etc/security/limits.conf)");
-    }
+    raiseThreadPriority("cassie_udp_driver", "the PD loop", config_.realtime_priority ? 80 : 0);
     if (config_.wait_for_policy) {
       ROS_INFO_STREAM(
           "cassie_udp_driver: waiting for a policy (a state subscriber and a pd_target publisher) "

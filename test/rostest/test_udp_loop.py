@@ -43,21 +43,33 @@ class UdpLoop(unittest.TestCase):
                 break
             time.sleep(0.5)
         self.assertGreaterEqual(s.get("sim_s", 0.0), self.seconds, "the simulated robot did not run %s s: %s" % (self.seconds, s))
-        print("[udp_loop] %s" % s, file=sys.stderr)
+        # the driver's figures (~stats, once a second): whether a PD target came late (the
+        # watchdog's damping), the robot went silent, or the link's round trip grew
+        wait = time.time() + 3.0
+        while not self.stats and time.time() < wait:
+            time.sleep(0.1)
+        self.assertTrue(self.stats, "no BridgeStats from the driver")
+        d = self.stats[-1]
+        driver = {k: getattr(d, k) for k in ("watchdog_trips", "states_unanswered", "robot_silent", "faulty_readings",
+                                             "round_trip_p99_us", "tick_late_max_us", "link_round_trip_p99_us")}
+        print("[udp_loop] %s, driver %s" % (s, driver), file=sys.stderr)
+        context = "%s, driver %s" % (s, driver)
+        # a fall after this computer stalled (the simulated robot's own 2 kHz loop fell more than
+        # the heartbeat's 10 ms behind, which no injected loss or delay and no driver can cause:
+        # every process froze, and the driver's wall-clock watchdog damped on waking) is not the
+        # condition under test: skipped with the figures, visibly, rather than passed or failed
+        if s["min_pelvis_height"] <= 0.6 and s.get("stalls", 0) > 0:
+            self.skipTest("the robot fell after this machine stalled %d times (worst %.0f ms behind): %s"
+                          % (s["stalls"], 1e3 * s.get("worst_late_s", 0.0), context))
         # the simulator's truth: never below 0.6 m (a fall ends below 0.4), and it walked
-        self.assertGreater(s["min_pelvis_height"], 0.6, "the robot fell: %s" % s)
-        self.assertGreater(s["pelvis"][0], 0.35 * self.seconds, "the robot did not walk: %s" % s)
+        self.assertGreater(s["min_pelvis_height"], 0.6, "the robot fell: %s" % context)
+        self.assertGreater(s["pelvis"][0], 0.35 * self.seconds, "the robot did not walk: %s" % context)
         self.assertEqual(s["resets"], 0)
         self.assertGreater(s["packets_in"], 0.8 * 2000 * self.seconds * (1.0 - self.loss))
         if self.loss > 0.0:
             self.assertGreater(s["lost_in"] + s["lost_out"], 0, "no loss was injected")
-        # the driver's figures reached ~stats
-        wait = time.time() + 3.0  # ~stats comes once a second
-        while not self.stats and time.time() < wait:
-            time.sleep(0.1)
-        self.assertTrue(self.stats, "no BridgeStats from the driver")
-        self.assertEqual(self.stats[-1].mode, "hardware")
-        self.assertGreater(self.stats[-1].link_packets_in, 0)
+        self.assertEqual(d.mode, "hardware")
+        self.assertGreater(d.link_packets_in, 0)
         self.assertGreater(self.states, 20 * self.seconds)
 
 

@@ -86,7 +86,11 @@ struct UdpRobotSimCounters {
   std::uint64_t nan_commands = 0;     // packets whose non-finite torque was replaced by zero
   std::uint64_t send_errors = 0;
   std::uint64_t late_ticks = 0;  // realtime ticks started more than one period late
-  std::uint64_t resets = 0;      // episode restarts (start, unstable physics)
+  // realtime: times the loop fell more than 10 ms (the heartbeat) behind its clock and skipped
+  // ahead - this computer stalled (not the network, not the driver) - and the worst lateness (s)
+  std::uint64_t stalls = 0;
+  double worst_late = 0.0;
+  std::uint64_t resets = 0;  // episode restarts (start, unstable physics)
   // the simulator's ground truth (never sent to the driver): the pelvis position (m) and its
   // lowest height above the terrain since the start (m; below 0.4: a fall)
   double pelvis_x = 0.0, pelvis_y = 0.0, pelvis_z = 0.0;

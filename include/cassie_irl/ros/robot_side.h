@@ -29,7 +29,6 @@
 #include <string>
 #include <vector>
 
-#include "cassie_irl/common/realtime.h"  // setRealtimePriority: the PD loop under SCHED_FIFO
 #include "cassie_irl/hw/robot_interface.h"
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/params.h"
