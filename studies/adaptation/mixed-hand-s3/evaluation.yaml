@@ -1,0 +1,32 @@
+policy: /work/main/results/studies/adaptation/mixed-hand-s3/policy_mlp.yaml
+env: /work/main/results/studies/adaptation/mixed-hand-s3/env.yaml
+terrain: sine
+reward: 1*r_h
+episodes: 10
+episode_steps: 600
+first_map: 0
+seed: 30000
+flight_force: 10
+commit: 7c18bdb+dirty
+summary:
+  falls: 10
+  length: {mean: 106.2, ci95: 31.182800159062044, n: 10}
+  mean_speed: {mean: 0.13506358965435827, ci95: 0.043408310459987144, n: 10}
+  mean_speed_walking: {mean: 0.75566420708246196, ci95: 0.048887235600743387, n: 10}
+  travel: {mean: 2.4240200921276114, ci95: 0.78085401856069792, n: 10}
+  drift_final: {mean: 0.13254136993091531, ci95: 0.095100481514823407, n: 10}
+  drift_max: {mean: 0.15773021915564187, ci95: 0.087272976697310961, n: 10}
+  lateral_velocity_std: {mean: 0.13392738152590761, ci95: 0.030077826522181106, n: 10}
+  flight_fraction: {mean: 0.052142341590825217, ci95: 0.013701103313050444, n: 10}
+  return: {mean: 41.593947282675465, ci95: 10.089185069383744, n: 10}
+per_episode:
+  - {map_index: 0, map: 9223372036854775808, phase: 14, length: 77, fell: true, mean_speed: 0.09310336995280126, mean_speed_walking: 0.72548080482702282, travel: 1.6714696300388816, drift_final: 0.0074609806502477054, drift_max: 0.037521532165788393, lateral_velocity_std: 0.094132615965259125, flight_fraction: 0.064935064935064929, return: 32.386118050153257, r_imitation: 0.71106290218927437, r_hand: 0.42059893571627605, r_theta: .nan, r_regulariser: 2.5642860838747819}
+  - {map_index: 1, map: 9223372036854775809, phase: 3, length: 87, fell: true, mean_speed: 0.101605992738607, mean_speed_walking: 0.70073098440418624, travel: 1.826575014329946, drift_final: 0.18592434432727153, drift_max: 0.18592434432727153, lateral_velocity_std: 0.13492009586067452, flight_fraction: 0.057471264367816091, return: 34.612313539914034, r_imitation: 0.70759148145454698, r_hand: 0.39784268436682796, r_theta: .nan, r_regulariser: 2.5598814340754132}
+  - {map_index: 2, map: 9223372036854775810, phase: 0, length: 85, fell: true, mean_speed: 0.10295192111987142, mean_speed_walking: 0.72671944319909232, travel: 1.8464502835881589, drift_final: 0.024390998671419261, drift_max: 0.046579708194491067, lateral_velocity_std: 0.096491917910940875, flight_fraction: 0.047058823529411764, return: 35.220604212760172, r_imitation: 0.7158427773860675, r_hand: 0.41436004956188438, r_theta: .nan, r_regulariser: 2.5798109418088782}
+  - {map_index: 3, map: 9223372036854775811, phase: 11, length: 101, fell: true, mean_speed: 0.1563537235572463, mean_speed_walking: 0.92883400133017613, travel: 2.7902760405936768, drift_final: 0.45510269008031745, drift_max: 0.45510269008031745, lateral_velocity_std: 0.23083933539947477, flight_fraction: 0.059405940594059403, return: 41.468783484878912, r_imitation: 0.69061549634215513, r_hand: 0.41058201470177141, r_theta: .nan, r_regulariser: 2.4191200695042538}
+  - {map_index: 4, map: 9223372036854775812, phase: 6, length: 88, fell: true, mean_speed: 0.10289333593935242, mean_speed_walking: 0.70154547231376652, travel: 1.8506395689296768, drift_final: 0.17018857533126247, drift_max: 0.17018857533126247, lateral_velocity_std: 0.12573990716910224, flight_fraction: 0.068181818181818177, return: 34.514629410519738, r_imitation: 0.72088589447444751, r_hand: 0.3922116978468152, r_theta: .nan, r_regulariser: 2.5445433363029215}
+  - {map_index: 5, map: 9223372036854775813, phase: 6, length: 143, fell: true, mean_speed: 0.18874647271404305, mean_speed_walking: 0.79194324215682399, travel: 3.3946942533789675, drift_final: 0.17340422957254828, drift_max: 0.17340422957254828, lateral_velocity_std: 0.15136154380451211, flight_fraction: 0.076923076923076927, return: 53.35800319009239, r_imitation: 0.70015938816940737, r_hand: 0.37313288944120554, r_theta: .nan, r_regulariser: 2.5810147997804007}
+  - {map_index: 6, map: 9223372036854775814, phase: 0, length: 117, fell: true, mean_speed: 0.14085865032626896, mean_speed_walking: 0.72235205295522542, travel: 2.5299386877532166, drift_final: 0.12590746606562891, drift_max: 0.12590746606562891, lateral_velocity_std: 0.11528012239297541, flight_fraction: 0.05128205128205128, return: 47.889941043380546, r_imitation: 0.70156619012444288, r_hand: 0.40931573541350896, r_theta: .nan, r_regulariser: 2.5608104431573184}
+  - {map_index: 7, map: 9223372036854775815, phase: 12, length: 63, fell: true, mean_speed: 0.078365633518140229, mean_speed_walking: 0.7463393668394307, travel: 1.3993191733884756, drift_final: 0.015420994173501052, drift_max: 0.046279728975325007, lateral_velocity_std: 0.1070489878221567, flight_fraction: 0.015873015873015872, return: 25.449776613231155, r_imitation: 0.71475135768433007, r_hand: 0.40396470814652624, r_theta: .nan, r_regulariser: 2.5549137640590502}
+  - {map_index: 8, map: 9223372036854775816, phase: 23, length: 213, fell: true, mean_speed: 0.27927642157453797, mean_speed_walking: 0.78669414528038872, travel: 5.0198903358719926, drift_final: 0.043513674427883224, drift_max: 0.21229417083471258, lateral_velocity_std: 0.1731309086654767, flight_fraction: 0.023474178403755867, return: 74.750922116341783, r_imitation: 0.67026714551680411, r_hand: 0.35094329632085347, r_theta: .nan, r_regulariser: 2.5827277186431705}
+  - {map_index: 9, map: 9223372036854775817, phase: 10, length: 88, fell: true, mean_speed: 0.10648037510271419, mean_speed_walking: 0.72600255751850584, travel: 1.9109479334031174, drift_final: 0.12409974600907323, drift_max: 0.12409974600907323, lateral_velocity_std: 0.11032838026850354, flight_fraction: 0.056818181818181816, return: 36.288381165482654, r_imitation: 0.71143054906329783, r_hand: 0.41236796778957563, r_theta: .nan, r_regulariser: 2.5203014457581738}
