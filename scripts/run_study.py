@@ -5,7 +5,7 @@ finished one, and copies each finished run's small artefacts into the repository
 accumulates across sittings and machines.
 
   scripts/run_study.py studies/adaptation.yaml [--only PATTERN] [--list] [--max-runs N]
-                       [--samples N] [--bin DIR]
+                       [--samples N] [--bin DIR] [--reevaluate]
 
 Per run (name TERRAIN-REWARD-sSEED):
   work/NAME/       train_sac's out folder: checkpoints/<step>/, metrics.csv, ... (never committed)
@@ -16,6 +16,12 @@ Per run (name TERRAIN-REWARD-sSEED):
                    content hash, commands and wall times)
 A run is finished when artefacts/NAME/run.yaml carries the hash of its inputs (env config, SAC
 config, budget, evaluation settings); a run whose inputs changed is run again from scratch.
+
+--reevaluate trains nothing: it evaluates every finished run (of --only) again with --bin's
+eval_adaptation on its committed policy_mlp.yaml and env.yaml, replaces its evaluation files and
+traces, and appends the date, commit and commands to run.yaml's `reevaluations` (the evaluation of
+a shipped policy after a change to the simulator or the inference, with the old figures beside
+the new in the output).
 """
 import argparse
 import fnmatch
@@ -127,6 +133,68 @@ def trained_samples(work):
         return 0
 
 
+def evaluations(run, evaluation):
+    """(terrain, output, trace) of a run: its own terrain, then the study's extra (zero-shot)
+    terrains; a mixed-terrain run's own evaluation is on the first extra terrain"""
+    extra = [t for t in evaluation["extra_terrains"] if t != run["terrain"]]
+    own = run["terrain"] if run["terrain"] != "mixed" else (extra[0] if extra else None)
+    if own is None:
+        die("run %s trains on mixed terrain: list a terrain under evaluation.extra_terrains" % run["name"])
+    return [(own, "evaluation.yaml", "trace.csv")] + [(t, "eval_%s.yaml" % t, "trace_%s.csv" % t) for t in extra]
+
+
+def evaluate(bin_dir, policy, env_path, evals, evaluation, out_dir, log):
+    """runs eval_adaptation for each of evals, writing into out_dir; returns the commands"""
+    commands = []
+    for terrain, out, trace in evals:
+        cmd = [os.path.join(bin_dir, "eval_adaptation"), policy, "--env", env_path, "--terrain", terrain,
+               "--episodes", str(evaluation["episodes"]), "--first-map", str(evaluation["first_map"]),
+               "--out", os.path.join(out_dir, out), "--trace", os.path.join(out_dir, trace)]
+        sh(cmd, log)
+        commands.append(" ".join(cmd[0:1] + [os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd[1:]]))
+    return commands
+
+
+def summary_of(path):
+    try:
+        with open(path) as f:
+            return (yaml.safe_load(f) or {}).get("summary", {})
+    except (OSError, yaml.YAMLError):
+        return {}
+
+
+def git_commit():
+    try:
+        out = subprocess.check_output(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], stderr=subprocess.DEVNULL)
+        dirty = subprocess.call(["git", "-C", ROOT, "diff", "--quiet", "HEAD"], stderr=subprocess.DEVNULL) != 0
+        return out.decode().strip() + ("+dirty" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def reevaluate(run, evaluation, art, wd, bin_dir, index, count):
+    """evaluates a finished run again on its committed artefacts (see --reevaluate)"""
+    done_file = os.path.join(art, "run.yaml")
+    policy, env_path = os.path.join(art, "policy_mlp.yaml"), os.path.join(art, "env.yaml")
+    for f in (policy, env_path):
+        if not os.path.exists(f):
+            die("%s: %s is missing; a run's artefacts need it to be evaluated again" % (run["name"], f))
+    evals = evaluations(run, evaluation)
+    before = {out: summary_of(os.path.join(art, out)) for _, out, _ in evals}
+    os.makedirs(wd, exist_ok=True)
+    print("[run_study] %d/%d %s: evaluating again" % (index + 1, count, run["name"]), flush=True)
+    commands = evaluate(bin_dir, policy, env_path, evals, evaluation, art, os.path.join(wd, "reevaluate.log"))
+    with open(done_file) as f:
+        record = yaml.safe_load(f) or {}
+    record.setdefault("reevaluations", []).append(
+        {"date": time.strftime("%Y-%m-%d %H:%M:%S"), "commit": git_commit(), "commands": commands})
+    atomic_write(done_file, yaml.safe_dump(record, sort_keys=False))
+    for _, out, _ in evals:
+        old, new = before[out], summary_of(os.path.join(art, out))
+        fmt = lambda s: "falls %s, mean speed %.3f" % (s.get("falls"), s.get("mean_speed", {}).get("mean", float("nan")))
+        print("[run_study]   %s: was %s, now %s" % (out, fmt(old), fmt(new)), flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study")
@@ -136,6 +204,8 @@ def main():
     ap.add_argument("--samples", type=int, help="override the study's sample budget (tests, smoke runs)")
     ap.add_argument("--bin", default=os.path.join(ROOT, "catkin_ws/devel/lib/cassie_irl"),
                     help="folder of train_sac and eval_adaptation")
+    ap.add_argument("--reevaluate", action="store_true",
+                    help="train nothing: evaluate every finished run again on its committed artefacts")
     a = ap.parse_args()
 
     study = load_yaml(path_of(a.study), "study file")
@@ -146,7 +216,7 @@ def main():
         study["samples"] = a.samples
     evaluation = {"episodes": 10, "first_map": 0, "extra_terrains": []}
     evaluation.update(study.get("evaluation") or {})
-    for tool in ("train_sac", "eval_adaptation"):
+    for tool in ("eval_adaptation",) if a.reevaluate else ("train_sac", "eval_adaptation"):
         if not os.access(os.path.join(a.bin, tool), os.X_OK):
             die("%s not found in %s; build first (scripts/build.sh) or pass --bin" % (tool, a.bin))
     artefacts, work = path_of(study["artefacts"]), path_of(study["work"])
@@ -173,6 +243,12 @@ def main():
             state = "partial"
         if a.list:
             print("%-40s %s" % (run["name"], state))
+            continue
+        if a.reevaluate:
+            if state == "done":
+                reevaluate(run, evaluation, art, wd, a.bin, i, len(runs))
+            else:
+                print("[run_study] %d/%d %s: %s, not evaluated" % (i + 1, len(runs), run["name"], state), flush=True)
             continue
         if state == "done":
             print("[run_study] %d/%d %s: finished, skipped" % (i + 1, len(runs), run["name"]), flush=True)
@@ -208,18 +284,8 @@ def main():
                 "from its checkpoint in %s" % (run["name"], trained_samples(wd), run["samples"], wd))
         t_train = time.time() - t0
         policy = os.path.join(wd, "policy_mlp.yaml")
-        # the run's own terrain, then the study's extra (zero-shot) terrains; a mixed-terrain run's
-        # own evaluation is on the first extra terrain
-        extra = [t for t in evaluation["extra_terrains"] if t != run["terrain"]]
-        own = run["terrain"] if run["terrain"] != "mixed" else (extra[0] if extra else None)
-        if own is None:
-            die("run %s trains on mixed terrain: list a terrain under evaluation.extra_terrains" % run["name"])
-        evals = [(own, "evaluation.yaml", "trace.csv")] + [(t, "eval_%s.yaml" % t, "trace_%s.csv" % t) for t in extra]
-        for terrain, out, trace in evals:
-            cmd = [os.path.join(a.bin, "eval_adaptation"), policy, "--env", env_path, "--terrain", terrain,
-                   "--episodes", str(evaluation["episodes"]), "--first-map", str(evaluation["first_map"]),
-                   "--out", os.path.join(wd, out), "--trace", os.path.join(wd, trace)]
-            sh(cmd, log)
+        evals = evaluations(run, evaluation)
+        commands += evaluate(a.bin, policy, env_path, evals, evaluation, wd, log)
         os.makedirs(art, exist_ok=True)
         for name in ["env.yaml", "policy_mlp.yaml", "metrics.csv", "provenance.yaml"] + [o for _, o, _ in evals] + \
                 [t for _, _, t in evals]:

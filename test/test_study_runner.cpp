@@ -108,6 +108,27 @@ TEST(StudyRunner, ResumesAKilledRunSkipsAFinishedOneAndWritesItsArtefacts) {
   const std::string third = slurp((t / "third.log").string());
   EXPECT_NE(third.find("finished, skipped"), std::string::npos) << third;
   EXPECT_EQ(third.find("train_sac"), std::string::npos) << third;
+  // --reevaluate: no training, the evaluations again on the committed artefacts, recorded in
+  // run.yaml; the same binary on the same maps gives the same episodes
+  const std::string evaluated_before = slurp((art / "evaluation.yaml").string());
+  ASSERT_EQ(run(runner + " --reevaluate > " + (t / "fourth.log").string() + " 2>&1"), 0)
+      << slurp((t / "fourth.log").string());
+  const std::string fourth = slurp((t / "fourth.log").string());
+  EXPECT_NE(fourth.find("evaluating again"), std::string::npos) << fourth;
+  EXPECT_NE(fourth.find("evaluation.yaml: was falls"), std::string::npos) << fourth;
+  EXPECT_EQ(fourth.find("train_sac"), std::string::npos) << fourth;
+  const YAML::Node again = YAML::LoadFile((art / "run.yaml").string());
+  ASSERT_EQ(again["reevaluations"].size(), 1u);
+  EXPECT_EQ(again["reevaluations"][0]["commands"].size(), 2u);  // gravel, then sine
+  EXPECT_EQ(again["hash"].as<std::string>(), rec["hash"].as<std::string>());
+  const YAML::Node ev_again = YAML::LoadFile((art / "evaluation.yaml").string());
+  ASSERT_EQ(ev_again["per_episode"].size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(ev_again["per_episode"][k]["length"].as<int>(), ev["per_episode"][k]["length"].as<int>());
+    EXPECT_EQ(ev_again["per_episode"][k]["return"].as<double>(), ev["per_episode"][k]["return"].as<double>());
+  }
+  // evaluated on the artefacts' policy (what the repository ships), no longer the work folder's
+  EXPECT_EQ(ev_again["policy"].as<std::string>(), (art / "policy_mlp.yaml").string()) << evaluated_before;
   // a study that names an unknown reward is refused by name
   {
     std::string text = slurp((t / "study.yaml").string());
