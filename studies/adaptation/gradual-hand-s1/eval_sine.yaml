@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/gradual-hand-s1/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/gradual-hand-s1/env.yaml
+policy: /work/main/studies/adaptation/gradual-hand-s1/policy_mlp.yaml
+env: /work/main/studies/adaptation/gradual-hand-s1/env.yaml
 terrain: sine
 reward: 1*r_h
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: 7c0abe9+dirty
+commit: 8d1438b+dirty
 summary:
   falls: 10
   length: {mean: 96.900000000000006, ci95: 19.579189299866325, n: 10}

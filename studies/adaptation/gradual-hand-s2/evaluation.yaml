@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/gradual-hand-s2/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/gradual-hand-s2/env.yaml
+policy: /work/main/studies/adaptation/gradual-hand-s2/policy_mlp.yaml
+env: /work/main/studies/adaptation/gradual-hand-s2/env.yaml
 terrain: gradual
 reward: 1*r_h
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: 1256818+dirty
+commit: 8d1438b+dirty
 summary:
   falls: 5
   length: {mean: 347.60000000000002, ci95: 190.37901269793372, n: 10}

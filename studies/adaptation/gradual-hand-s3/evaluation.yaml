@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/gradual-hand-s3/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/gradual-hand-s3/env.yaml
+policy: /work/main/studies/adaptation/gradual-hand-s3/policy_mlp.yaml
+env: /work/main/studies/adaptation/gradual-hand-s3/env.yaml
 terrain: gradual
 reward: 1*r_h
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: 77d0f66+dirty
+commit: 8d1438b+dirty
 summary:
   falls: 7
   length: {mean: 246.19999999999999, ci95: 174.72762023263522, n: 10}

@@ -22,3 +22,15 @@ commands:
   --seed 1 --steps 300000 --out results/studies/adaptation/gradual-hand_learned-s1
   --no-resume
 finished: '2026-12-15 23:11:54'
+reevaluations:
+- date: '2026-12-24 11:11:35'
+  commit: 8d1438b+dirty
+  commands:
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/gradual-hand_learned-s1/policy_mlp.yaml
+    --env studies/adaptation/gradual-hand_learned-s1/env.yaml --terrain gradual --episodes
+    10 --first-map 0 --out studies/adaptation/gradual-hand_learned-s1/evaluation.yaml
+    --trace studies/adaptation/gradual-hand_learned-s1/trace.csv
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/gradual-hand_learned-s1/policy_mlp.yaml
+    --env studies/adaptation/gradual-hand_learned-s1/env.yaml --terrain sine --episodes
+    10 --first-map 0 --out studies/adaptation/gradual-hand_learned-s1/eval_sine.yaml
+    --trace studies/adaptation/gradual-hand_learned-s1/trace_sine.csv

@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/gradual-hand_learned-s3/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/gradual-hand_learned-s3/env.yaml
+policy: /work/main/studies/adaptation/gradual-hand_learned-s3/policy_mlp.yaml
+env: /work/main/studies/adaptation/gradual-hand_learned-s3/env.yaml
 terrain: sine
 reward: 1*r_h + 0.02*r_theta(config/rewards/reward_mlp.yaml)
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: 1a5e9e0
+commit: 8d1438b+dirty
 summary:
   falls: 10
   length: {mean: 93.799999999999997, ci95: 10.614006338795923, n: 10}

@@ -25,3 +25,15 @@ commands:
   --seed 1 --steps 300000 --out results/studies/adaptation/gravel-hand_learned_reg-s1
   --no-resume
 finished: '2026-12-15 05:00:28'
+reevaluations:
+- date: '2026-12-24 11:09:42'
+  commit: 8d1438b+dirty
+  commands:
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/gravel-hand_learned_reg-s1/policy_mlp.yaml
+    --env studies/adaptation/gravel-hand_learned_reg-s1/env.yaml --terrain gravel
+    --episodes 10 --first-map 0 --out studies/adaptation/gravel-hand_learned_reg-s1/evaluation.yaml
+    --trace studies/adaptation/gravel-hand_learned_reg-s1/trace.csv
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/gravel-hand_learned_reg-s1/policy_mlp.yaml
+    --env studies/adaptation/gravel-hand_learned_reg-s1/env.yaml --terrain sine --episodes
+    10 --first-map 0 --out studies/adaptation/gravel-hand_learned_reg-s1/eval_sine.yaml
+    --trace studies/adaptation/gravel-hand_learned_reg-s1/trace_sine.csv

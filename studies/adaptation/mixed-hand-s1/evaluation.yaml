@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/mixed-hand-s1/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/mixed-hand-s1/env.yaml
+policy: /work/main/studies/adaptation/mixed-hand-s1/policy_mlp.yaml
+env: /work/main/studies/adaptation/mixed-hand-s1/env.yaml
 terrain: sine
 reward: 1*r_h
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: cd79fd7
+commit: 8d1438b+dirty
 summary:
   falls: 10
   length: {mean: 103.8, ci95: 27.300214932487247, n: 10}

@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/mixed-hand-s3/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/mixed-hand-s3/env.yaml
+policy: /work/main/studies/adaptation/mixed-hand-s3/policy_mlp.yaml
+env: /work/main/studies/adaptation/mixed-hand-s3/env.yaml
 terrain: sine
 reward: 1*r_h
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: 7c18bdb+dirty
+commit: 8d1438b+dirty
 summary:
   falls: 10
   length: {mean: 106.2, ci95: 31.182800159062044, n: 10}

@@ -18,3 +18,13 @@ commands:
 - /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/mixed-hand-s3/env.yaml
   --seed 3 --steps 300000 --out results/studies/adaptation/mixed-hand-s3
 finished: '2026-12-24 11:06:06'
+reevaluations:
+- date: '2026-12-24 11:12:05'
+  commit: 8d1438b+dirty
+  commands:
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/mixed-hand-s3/policy_mlp.yaml
+    --env studies/adaptation/mixed-hand-s3/env.yaml --terrain sine --episodes 10 --first-map
+    0 --out studies/adaptation/mixed-hand-s3/evaluation.yaml --trace studies/adaptation/mixed-hand-s3/trace.csv
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/mixed-hand-s3/policy_mlp.yaml
+    --env studies/adaptation/mixed-hand-s3/env.yaml --terrain sine --episodes 10 --first-map
+    0 --out studies/adaptation/mixed-hand-s3/eval_sine.yaml --trace studies/adaptation/mixed-hand-s3/trace_sine.csv

@@ -18,3 +18,14 @@ commands:
 - /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/random-hand-s1/env.yaml
   --seed 1 --steps 300000 --out results/studies/adaptation/random-hand-s1 --no-resume
 finished: '2026-12-15 10:46:24'
+reevaluations:
+- date: '2026-12-24 11:10:32'
+  commit: 8d1438b+dirty
+  commands:
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/random-hand-s1/policy_mlp.yaml
+    --env studies/adaptation/random-hand-s1/env.yaml --terrain random --episodes 10
+    --first-map 0 --out studies/adaptation/random-hand-s1/evaluation.yaml --trace
+    studies/adaptation/random-hand-s1/trace.csv
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/random-hand-s1/policy_mlp.yaml
+    --env studies/adaptation/random-hand-s1/env.yaml --terrain sine --episodes 10
+    --first-map 0 --out studies/adaptation/random-hand-s1/eval_sine.yaml --trace studies/adaptation/random-hand-s1/trace_sine.csv

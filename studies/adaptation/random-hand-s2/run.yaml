@@ -18,3 +18,14 @@ commands:
 - /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/random-hand-s2/env.yaml
   --seed 2 --steps 300000 --out results/studies/adaptation/random-hand-s2 --no-resume
 finished: '2026-12-15 11:17:43'
+reevaluations:
+- date: '2026-12-24 11:10:37'
+  commit: 8d1438b+dirty
+  commands:
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/random-hand-s2/policy_mlp.yaml
+    --env studies/adaptation/random-hand-s2/env.yaml --terrain random --episodes 10
+    --first-map 0 --out studies/adaptation/random-hand-s2/evaluation.yaml --trace
+    studies/adaptation/random-hand-s2/trace.csv
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/random-hand-s2/policy_mlp.yaml
+    --env studies/adaptation/random-hand-s2/env.yaml --terrain sine --episodes 10
+    --first-map 0 --out studies/adaptation/random-hand-s2/eval_sine.yaml --trace studies/adaptation/random-hand-s2/trace_sine.csv

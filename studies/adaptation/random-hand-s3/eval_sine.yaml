@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/random-hand-s3/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/random-hand-s3/env.yaml
+policy: /work/main/studies/adaptation/random-hand-s3/policy_mlp.yaml
+env: /work/main/studies/adaptation/random-hand-s3/env.yaml
 terrain: sine
 reward: 1*r_h
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: a7c4cf7
+commit: 8d1438b+dirty
 summary:
   falls: 10
   length: {mean: 83.900000000000006, ci95: 21.180422338565393, n: 10}

@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/random-hand_learned-s1/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/random-hand_learned-s1/env.yaml
+policy: /work/main/studies/adaptation/random-hand_learned-s1/policy_mlp.yaml
+env: /work/main/studies/adaptation/random-hand_learned-s1/env.yaml
 terrain: sine
 reward: 1*r_h + 0.02*r_theta(config/rewards/reward_mlp.yaml)
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: aa4abaa+dirty
+commit: 8d1438b+dirty
 summary:
   falls: 10
   length: {mean: 74.799999999999997, ci95: 11.498438196555215, n: 10}

@@ -21,3 +21,15 @@ commands:
 - /work/study_bin/train_sac config/adaptation/sac_adaptation.yaml --env-config results/studies/adaptation/random-hand_learned-s1/env.yaml
   --seed 1 --steps 300000 --out results/studies/adaptation/random-hand_learned-s1
 finished: '2026-12-15 18:41:03'
+reevaluations:
+- date: '2026-12-24 11:10:48'
+  commit: 8d1438b+dirty
+  commands:
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/random-hand_learned-s1/policy_mlp.yaml
+    --env studies/adaptation/random-hand_learned-s1/env.yaml --terrain random --episodes
+    10 --first-map 0 --out studies/adaptation/random-hand_learned-s1/evaluation.yaml
+    --trace studies/adaptation/random-hand_learned-s1/trace.csv
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/random-hand_learned-s1/policy_mlp.yaml
+    --env studies/adaptation/random-hand_learned-s1/env.yaml --terrain sine --episodes
+    10 --first-map 0 --out studies/adaptation/random-hand_learned-s1/eval_sine.yaml
+    --trace studies/adaptation/random-hand_learned-s1/trace_sine.csv

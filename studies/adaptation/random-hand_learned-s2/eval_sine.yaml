@@ -1,5 +1,5 @@
-policy: /work/main/results/studies/adaptation/random-hand_learned-s2/policy_mlp.yaml
-env: /work/main/results/studies/adaptation/random-hand_learned-s2/env.yaml
+policy: /work/main/studies/adaptation/random-hand_learned-s2/policy_mlp.yaml
+env: /work/main/studies/adaptation/random-hand_learned-s2/env.yaml
 terrain: sine
 reward: 1*r_h + 0.02*r_theta(config/rewards/reward_mlp.yaml)
 episodes: 10
@@ -7,7 +7,7 @@ episode_steps: 600
 first_map: 0
 seed: 30000
 flight_force: 10
-commit: 4149fe8
+commit: 8d1438b+dirty
 summary:
   falls: 10
   length: {mean: 76.700000000000003, ci95: 8.0508700871396499, n: 10}

@@ -22,3 +22,15 @@ commands:
   --seed 2 --steps 300000 --out results/studies/adaptation/random-hand_learned-s2
   --no-resume
 finished: '2026-12-15 19:45:20'
+reevaluations:
+- date: '2026-12-24 11:10:53'
+  commit: 8d1438b+dirty
+  commands:
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/random-hand_learned-s2/policy_mlp.yaml
+    --env studies/adaptation/random-hand_learned-s2/env.yaml --terrain random --episodes
+    10 --first-map 0 --out studies/adaptation/random-hand_learned-s2/evaluation.yaml
+    --trace studies/adaptation/random-hand_learned-s2/trace.csv
+  - /work/main/catkin_ws/devel/lib/cassie_irl/eval_adaptation studies/adaptation/random-hand_learned-s2/policy_mlp.yaml
+    --env studies/adaptation/random-hand_learned-s2/env.yaml --terrain sine --episodes
+    10 --first-map 0 --out studies/adaptation/random-hand_learned-s2/eval_sine.yaml
+    --trace studies/adaptation/random-hand_learned-s2/trace_sine.csv
