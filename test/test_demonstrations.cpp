@@ -16,6 +16,7 @@
 #include "cassie_irl/ros/conversions.h"
 #include "cassie_irl/ros/demonstrations.h"
 #include "cassie_irl/ros/wire_layout.h"
+#include "wire_bytes.h"
 
 using namespace cassie_irl;
 
@@ -295,13 +296,6 @@ TEST(Demonstrations, TheBagCheckNamesDamageRosbagWouldReadPast) {
 }
 
 namespace {
-template <class M>
-std::vector<std::uint8_t> serialized(const M& m) {
-  std::vector<std::uint8_t> bytes(::ros::serialization::serializationLength(m));
-  ::ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
-  ::ros::serialization::serialize(out, m);
-  return bytes;
-}
 
 // the imitation MDP's reset state as sim_bridge publishes it
 CassieState resetStateMsg(const graph::StateMeta& meta) {
@@ -328,7 +322,7 @@ TEST(Demonstrations, WireLayoutWalkConsumesExactlyARealMessage) {
   PDTarget target;
   target.position.assign(10, 0.1), target.velocity.assign(10, 0.0), target.kp.assign(10, 100.0);
   target.kd.assign(10, 5.0), target.torque.assign(10, 0.0);
-  const std::vector<std::uint8_t> s = serialized(state), t = serialized(target);
+  const std::vector<std::uint8_t> s = cassie_irl::test::wireBytes(state), t = cassie_irl::test::wireBytes(target);
   EXPECT_EQ(graph::cassieStateWireProblem(s.data(), s.size()), "");
   EXPECT_EQ(graph::pdTargetWireProblem(t.data(), t.size()), "");
   // one byte short, one byte over, or the other type: refused
@@ -362,7 +356,7 @@ TEST(Demonstrations, AGarbledArrayLengthIsRefusedWithoutAllocatingIt) {
   }
   const std::string bytes = fileBytes(good);
   // the message's own bytes in the bag, and its joint_position count in them
-  const std::vector<std::uint8_t> message = serialized(state);
+  const std::vector<std::uint8_t> message = cassie_irl::test::wireBytes(state);
   const std::size_t at = bytes.find(std::string(message.begin(), message.end()));
   ASSERT_NE(at, std::string::npos);
   const std::size_t count_at = at + jointPositionCountOffset(state);

@@ -16,6 +16,7 @@
 #include "cassie_irl/ros/demonstrations.h"
 #include "cassie_irl/ros/step_pairer.h"
 #include "cassie_irl/ros/wire_checked.h"
+#include "wire_bytes.h"
 
 using namespace cassie_irl;
 using Key = env::StepPairer::Key;
@@ -367,13 +368,6 @@ graph::wire::CheckedPtr<M> received(const std::vector<std::uint8_t>& bytes) {
   ::ros::serialization::deserialize(in, *out);
   return out;
 }
-template <class M>
-std::vector<std::uint8_t> wireBytes(const M& m) {
-  std::vector<std::uint8_t> bytes(::ros::serialization::serializationLength(m));
-  ::ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
-  ::ros::serialization::serialize(out, m);
-  return bytes;
-}
 }  // namespace
 
 // reward_net and feature_attribution take their states and targets through the wire check: a
@@ -391,12 +385,12 @@ TEST(StepPairing, TheScoringNodesStreamDropsGarbledMessagesAndGoesOn) {
     graph::createStateMsg(state(0, step).snapshot, meta, msg);
     return msg;
   };
-  auto stateBytes = [&](std::uint64_t step) { return wireBytes(stateMsg(step)); };
+  auto stateBytes = [&](std::uint64_t step) { return cassie_irl::test::wireBytes(stateMsg(step)); };
   auto targetBytes = [](std::uint64_t step) {
     std_msgs::Header h;
     PDTarget msg;
     graph::createPdTargetMsg(target(0, step).command, h, 0, step, PDTarget::MODE_CONTROL, msg);
-    return wireBytes(msg);
+    return cassie_irl::test::wireBytes(msg);
   };
   // the garbled copies: cut after the first array's length prefix, which says 5e7
   auto garbled = [](std::vector<std::uint8_t> bytes, std::size_t prefix_at) {

@@ -10,6 +10,8 @@
 #include <map>
 #include <mutex>
 
+#include "../wire_bytes.h"
+
 namespace {
 
 struct StreamRun {
@@ -44,10 +46,7 @@ struct StreamRun {
 
 std::vector<std::uint8_t> bytes(cassie_irl::CassieState m) {
   m.header.seq = 0;
-  std::vector<std::uint8_t> buf(ros::serialization::serializationLength(m));
-  ros::serialization::OStream out(buf.data(), static_cast<std::uint32_t>(buf.size()));
-  ros::serialization::serialize(out, m);
-  return buf;
+  return cassie_irl::test::wireBytes(m);
 }
 
 StreamRun run_a, run_b;
