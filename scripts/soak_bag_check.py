@@ -16,9 +16,7 @@ import sys
 import rosbag
 import yaml
 
-
-def percentile(sorted_values, q):
-    return sorted_values[int(q * (len(sorted_values) - 1))] if sorted_values else float("nan")
+from soak_monitor import pct  # the soak's one percentile (nearest rank), as in its summary
 
 
 def check(bag_path, state_topic="/cassie/state", target_topic="/cassie/pd_target", end_margin_s=0.5):
@@ -50,9 +48,9 @@ def check(bag_path, state_topic="/cassie/state", target_topic="/cassie/pd_target
                     episode, step, "no answer" if answer is None else "answered %.1f ms after" % (1e3 * (answer - t))))
     latencies.sort()
     out = {"states": len(states), "checked": checked, "unanswered": unanswered,
-           "answer_latency_ms_median": round(1e3 * percentile(latencies, 0.5), 3),
-           "answer_latency_ms_p99": round(1e3 * percentile(latencies, 0.99), 3),
-           "answer_latency_ms_p999": round(1e3 * percentile(latencies, 0.999), 3),
+           "answer_latency_ms_median": round(1e3 * pct(latencies, 0.5), 3),
+           "answer_latency_ms_p99": round(1e3 * pct(latencies, 0.99), 3),
+           "answer_latency_ms_p999": round(1e3 * pct(latencies, 0.999), 3),
            "answer_latency_ms_max": round(1e3 * (latencies[-1] if latencies else float("nan")), 3)}
     if examples:
         out["unanswered_examples"] = examples
