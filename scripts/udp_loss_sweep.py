@@ -3,7 +3,7 @@
 estimated state through cassie_udp_sim in realtime, falls with datagram loss and extra delay.
 
     scripts/udp_loss_sweep.py [--seeds 1-20] [--loss 0.02] [--delay-ticks 2] [--port 25110]
-                              [--out sweep.csv]
+                              [--out sweep.csv] [--logs DIR]
 
 Each seed is one run of `rostest cassie_irl udp_loop.test loss:=... delay_ticks:=... loss_seed:=N`
 (10 s of robot time, judged on the simulator's ground truth). One CSV row per seed: the test's
@@ -56,6 +56,7 @@ def main():
     ap.add_argument("--delay-ticks", type=int, default=2, help="extra delay in 0.5 ms ticks, each direction")
     ap.add_argument("--port", type=int, default=25110, help="cassie_udp_sim's port (the driver takes port + 1)")
     ap.add_argument("--out", default="udp_loss_sweep.csv", help="the CSV to write")
+    ap.add_argument("--logs", default="/tmp/udp_loss_sweep_logs", help="each seed's rostest output, seed_N.log")
     a = ap.parse_args()
     if not (0.0 <= a.loss < 1.0) or a.delay_ticks < 0:
         sys.stderr.write("udp_loss_sweep: --loss must be in [0, 1) and --delay-ticks >= 0\n")
@@ -73,6 +74,7 @@ def main():
     ros_home = os.environ.get("ROS_HOME", os.path.join(os.path.expanduser("~"), ".ros"))
     summary = "/tmp/cassie_irl_udp_loop_%d.yaml" % a.port
     results_xml = os.path.join(ros_home, "test_results", "cassie_irl", "rosunit-udp_loop_%d.xml" % a.port)
+    os.makedirs(a.logs, exist_ok=True)
     rows = []
     for seed in seeds:
         for f in (summary, results_xml):
@@ -82,6 +84,8 @@ def main():
         cmd = ["rostest", "cassie_irl", "udp_loop.test", "port:=%d" % a.port, "loss:=%g" % a.loss,
                "delay_ticks:=%d" % a.delay_ticks, "loss_seed:=%d" % seed]
         log = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
+        with open(os.path.join(a.logs, "seed_%d.log" % seed), "w") as f:
+            f.write(log)
         try:
             with open(summary) as f:
                 s = yaml.safe_load(f) or {}

@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <thread>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/gait/reference_trajectory.h"
@@ -192,6 +195,54 @@ TEST(UdpRobotSimTest, SilenceOfMoreThanTenMillisecondsZeroesTheTorqueUntilPacket
   robot.tick();
   EXPECT_EQ(robot.appliedTorque()[kLeftKneeMotor], 15.0);
   EXPECT_EQ(robot.counters().heartbeat_trips, 1u);
+}
+
+// a power cycle in the realtime loop (cassie_udp_sim's SIGUSR2): the robot sends nothing while
+// it is off, comes back at its start (the reference's standing height, time 0) for the driver's
+// next packet, and counts a power cycle, not a reset
+TEST(UdpRobotSimTest, APowerCycleGoesSilentThenStartsAgainForTheDriver) {
+  UdpRobotSimConfig config = testConfig(RobotSimMode::kRealtime);
+  config.start = RobotSimStart::kReference;
+  config.wait_for_driver = true;
+  UdpRobotSim robot(config);
+  Client client(robot);
+  std::atomic<bool> stop{false};
+  std::thread loop([&] { robot.run(stop); });
+  client.send(MotorArray{});  // the driver's first packet starts the robot's clock
+  CassieOut out;
+  PacketHeader header;
+  ASSERT_TRUE(client.receive(out, header));
+  // zero torque: the robot sags for 0.3 s, and its lowest height goes down with it
+  for (int i = 0; i < 60; ++i) {
+    client.send(MotorArray{});
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const UdpRobotSimCounters before = robot.counters();
+  ASSERT_GT(robot.simTime(), 0.2);
+  ASSERT_LT(before.min_pelvis_height, 1e8);
+  robot.powerCycle(0.5);
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  client.drain(20);  // what was in flight when it went off
+  // off: no state packet for the rest of the 0.5 s, whatever the driver sends
+  const auto off_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(150);
+  int while_off = 0;
+  while (std::chrono::steady_clock::now() < off_until) {
+    client.send(MotorArray{});
+    while_off += client.drain(5);
+  }
+  EXPECT_EQ(while_off, 0);
+  // on again: the next packet gets answers, from a robot back at its start
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  client.send(MotorArray{});
+  EXPECT_TRUE(client.receive(out, header, 500));
+  const UdpRobotSimCounters after = robot.counters();
+  stop = true;
+  loop.join();
+  EXPECT_EQ(after.power_cycles, 1u);
+  EXPECT_EQ(after.resets, before.resets);  // a power cycle is not an unstable episode
+  EXPECT_LT(robot.simTime(), 0.2);         // time starts again
+  EXPECT_GT(after.ticks, before.ticks);
+  EXPECT_GT(after.min_pelvis_height, before.min_pelvis_height);  // the lowest height starts again
 }
 
 TEST(UdpRobotSimTest, NonFiniteTorqueBecomesZero) {

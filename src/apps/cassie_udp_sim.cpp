@@ -8,9 +8,12 @@
 //
 // Arguments roslaunch appends to a <node> (__name:=..., __log:=...) are ignored, so a launch
 // file can start it. Prints the counters once per print_period and exits cleanly on SIGINT /
-// SIGTERM; SIGUSR1 toggles the SA switch (STO). Exit status 0 on a clean stop, 1 on a usage,
-// configuration or socket error.
+// SIGTERM; SIGUSR1 toggles the SA switch (STO); SIGUSR2 (realtime) power-cycles the robot: 1 s
+// off, then on again at its start, as a fallen robot is rebooted and set up again (the driver
+// starts a new episode). Exit status 0 on a clean stop, 1 on a usage, configuration or socket
+// error.
 #include <signal.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -38,6 +41,9 @@ std::atomic<int> g_toggle_sto{0};
 
 void onStop(int) { g_stop.store(true); }
 void onToggle(int) { g_toggle_sto.fetch_add(1); }
+std::atomic<int> g_power_cycles{0};
+void onPowerCycle(int) { g_power_cycles.fetch_add(1); }
+constexpr double kPowerCycleOffSeconds = 1.0;  // longer than a driver's restart_silence (0.5 s)
 
 // the counters and the simulator's ground truth as YAML (a test or a monitor reads it; the driver
 // never sees the truth)
@@ -45,14 +51,14 @@ void writeSummary(const std::string& path, const hw::UdpRobotSim& robot, double 
   if (path.empty()) return;
   const hw::UdpRobotSimCounters c = robot.counters();
   std::ostringstream o;
-  o << std::setprecision(9) << "wall_s: " << seconds << "\nsim_s: " << robot.simTime() << "\nticks: " << c.ticks
-    << "\npackets_in: " << c.packets_in << "\npackets_out: " << c.packets_out << "\nwrong_length: " << c.wrong_length
-    << "\nout_of_order: " << c.out_of_order << "\nresyncs: " << c.resyncs << "\nlost_in: " << c.lost_in
-    << "\nlost_out: " << c.lost_out << "\nheartbeat_trips: " << c.heartbeat_trips
+  o << std::setprecision(9) << "pid: " << ::getpid() << "\nwall_s: " << seconds << "\nsim_s: " << robot.simTime()
+    << "\nticks: " << c.ticks << "\npackets_in: " << c.packets_in << "\npackets_out: " << c.packets_out
+    << "\nwrong_length: " << c.wrong_length << "\nout_of_order: " << c.out_of_order << "\nresyncs: " << c.resyncs
+    << "\nlost_in: " << c.lost_in << "\nlost_out: " << c.lost_out << "\nheartbeat_trips: " << c.heartbeat_trips
     << "\nheartbeat_ticks: " << c.heartbeat_ticks << "\nsto_ticks: " << c.sto_ticks
     << "\nnan_commands: " << c.nan_commands << "\nlate_ticks: " << c.late_ticks << "\nstalls: " << c.stalls
-    << "\nworst_late_s: " << c.worst_late << "\nresets: " << c.resets << "\npelvis: [" << c.pelvis_x << ", "
-    << c.pelvis_y << ", " << c.pelvis_z
+    << "\nworst_late_s: " << c.worst_late << "\nresets: " << c.resets << "\npower_cycles: " << c.power_cycles
+    << "\npelvis: [" << c.pelvis_x << ", " << c.pelvis_y << ", " << c.pelvis_z
     << "]\nmin_pelvis_height: " << (c.min_pelvis_height > 1e8 ? -1.0 : c.min_pelvis_height)
     << "\nfell_at_s: " << c.fell_at << "\n";
   try {
@@ -161,6 +167,8 @@ int main(int argc, char** argv) {
     sigaction(SIGTERM, &sa, nullptr);
     sa.sa_handler = onToggle;
     sigaction(SIGUSR1, &sa, nullptr);
+    sa.sa_handler = onPowerCycle;
+    sigaction(SIGUSR2, &sa, nullptr);
 
     std::thread loop([&] {
       std::string why;
@@ -171,9 +179,16 @@ int main(int argc, char** argv) {
     });
     const auto t0 = std::chrono::steady_clock::now();
     auto next_print = t0 + std::chrono::duration<double>(config.print_period);
-    int toggles_seen = 0;
+    int toggles_seen = 0, power_cycles_seen = 0;
     while (!g_stop.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      const int cycles = g_power_cycles.load();
+      if (cycles != power_cycles_seen) {
+        power_cycles_seen = cycles;
+        robot.powerCycle(kPowerCycleOffSeconds);
+        std::cout << "[cassie_udp_sim] power cycle: off for " << kPowerCycleOffSeconds
+                  << " s, then on again at the start" << std::endl;
+      }
       const int toggles = g_toggle_sto.load();
       if (toggles != toggles_seen) {
         if ((toggles - toggles_seen) % 2 != 0) robot.setMotorsEnabled(!robot.motorsEnabled());

@@ -348,6 +348,24 @@ void UdpRobotSim::run(const std::atomic<bool>& stop) {
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);
   while (!stop.load()) {
+    const double off_s = power_cycle_s_.exchange(0.0);
+    if (off_s > 0.0) {
+      // switched off: nothing is sent and what arrives is dropped, then the robot starts again
+      const auto on_at = std::chrono::steady_clock::now() + std::chrono::duration<double>(off_s);
+      while (!stop.load() && std::chrono::steady_clock::now() < on_at) receiveAll(10);
+      restart();
+      --counters_.resets;  // a power cycle, not an unstable episode
+      ++counters_.power_cycles;
+      counters_.min_pelvis_height = 1e9;
+      counters_.fell_at = -1.0;
+      publishCounters();
+      if (config_.wait_for_driver) {
+        while (!stop.load() && !receiveAll(50)) {
+        }
+      }
+      clock_gettime(CLOCK_MONOTONIC, &next);
+      continue;
+    }
     tick();
     addNanos(next, kTickNanos);
     timespec now{};

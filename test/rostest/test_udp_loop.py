@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The expert walks through the UDP loop (udp_loop.test): judged on cassie_udp_sim's ground truth."""
 import os
+import signal
 import sys
 import time
 import unittest
@@ -31,47 +32,71 @@ class UdpLoop(unittest.TestCase):
         except (OSError, yaml.YAMLError):
             return {}
 
-    def test_the_expert_walks_on_estimated_state_through_udp(self):
-        # a summary of an earlier run (the simulator rewrites it every second) must not count
-        if os.path.exists(self.summary):
-            os.remove(self.summary)
-        deadline = time.time() + 100.0
+    def walk(self, cycles, deadline):
+        """the summary once the robot, power-cycled `cycles` times, has run self.seconds"""
         s = {}
         while time.time() < deadline and not rospy.is_shutdown():
             s = self.read()
-            if s.get("sim_s", 0.0) >= self.seconds:
+            if s.get("power_cycles", 0) == cycles and s.get("sim_s", 0.0) >= self.seconds:
                 break
             time.sleep(0.5)
-        self.assertGreaterEqual(s.get("sim_s", 0.0), self.seconds, "the simulated robot did not run %s s: %s" % (self.seconds, s))
-        # the driver's figures (~stats, once a second): whether a PD target came late (the
-        # watchdog's damping), the robot went silent, or the link's round trip grew
+        return s
+
+    def driver_figures(self):
+        """the driver's latest ~stats (once a second): whether a PD target came late (the
+        watchdog's damping), the robot went silent, or the link's round trip grew"""
         wait = time.time() + 3.0
         while not self.stats and time.time() < wait:
             time.sleep(0.1)
         self.assertTrue(self.stats, "no BridgeStats from the driver")
         d = self.stats[-1]
-        driver = {k: getattr(d, k) for k in ("watchdog_trips", "states_unanswered", "robot_silent", "faulty_readings",
-                                             "round_trip_p99_us", "tick_late_max_us", "link_round_trip_p99_us")}
-        print("[udp_loop] %s, driver %s" % (s, driver), file=sys.stderr)
-        context = "%s, driver %s" % (s, driver)
+        return d, {k: getattr(d, k) for k in ("episode", "watchdog_trips", "states_unanswered", "robot_silent",
+                                              "faulty_readings", "round_trip_p99_us", "tick_late_max_us",
+                                              "link_round_trip_p99_us")}
+
+    def test_the_expert_walks_on_estimated_state_through_udp(self):
+        # a summary of an earlier run (the simulator rewrites it every second) must not count
+        if os.path.exists(self.summary):
+            os.remove(self.summary)
+        # ~attempts walks of self.seconds at most: the expert on estimated state falls in a few per
+        # cent of its 10-s walks through a lossy link (scripts/udp_loss_sweep.py measures how
+        # many); after a fall the robot is power-cycled (SIGUSR2: off 1 s, on at its start), the
+        # driver starts a new episode and a fresh estimate, and the policy walks again
+        attempts = rospy.get_param("~attempts", 1)
+        deadline = time.time() + 45.0 * attempts
+        falls = []
+        for attempt in range(attempts):
+            s = self.walk(attempt, deadline)
+            self.assertGreaterEqual(s.get("sim_s", 0.0), self.seconds,
+                                    "the simulated robot did not run %s s (attempt %d): %s" % (self.seconds, attempt + 1, s))
+            d, driver = self.driver_figures()
+            context = "%s, driver %s" % (s, driver)
+            print("[udp_loop] attempt %d: %s" % (attempt + 1, context), file=sys.stderr)
+            if s["min_pelvis_height"] > 0.6 or attempt + 1 == attempts:
+                break
+            falls.append(context)
+            print("[udp_loop] attempt %d fell; power-cycling the robot for another" % (attempt + 1), file=sys.stderr)
+            os.kill(int(s["pid"]), signal.SIGUSR2)
         # a fall after this computer stalled (the simulated robot's own 2 kHz loop fell more than
         # the heartbeat's 10 ms behind, which no injected loss or delay and no driver can cause:
         # every process froze, and the driver's wall-clock watchdog damped on waking) is not the
         # condition under test: skipped with the figures, visibly, rather than passed or failed
         if s["min_pelvis_height"] <= 0.6 and s.get("stalls", 0) > 0:
-            self.skipTest("the robot fell after this machine stalled %d times (worst %.0f ms behind): %s"
-                          % (s["stalls"], 1e3 * s.get("worst_late_s", 0.0), context))
+            self.skipTest("the robot fell after this machine stalled %d times (worst %.0f ms behind): %s; earlier "
+                          "falls: %s" % (s["stalls"], 1e3 * s.get("worst_late_s", 0.0), context, falls))
         # the simulator's truth: never below 0.6 m (a fall ends below 0.4), and it walked
-        self.assertGreater(s["min_pelvis_height"], 0.6, "the robot fell: %s" % context)
+        self.assertGreater(s["min_pelvis_height"], 0.6, "the robot fell in each of %d attempts: %s; earlier: %s"
+                           % (attempts, context, falls))
         self.assertGreater(s["pelvis"][0], 0.35 * self.seconds, "the robot did not walk: %s" % context)
         self.assertEqual(s["resets"], 0)
         self.assertGreater(s["packets_in"], 0.8 * 2000 * self.seconds * (1.0 - self.loss))
         if self.loss > 0.0:
             self.assertGreater(s["lost_in"] + s["lost_out"], 0, "no loss was injected")
+        # after a power cycle the driver went on in a new episode
+        self.assertEqual(d.episode, len(falls), "the driver's episode after %d power cycles: %s" % (len(falls), context))
         self.assertEqual(d.mode, "hardware")
         self.assertGreater(d.link_packets_in, 0)
         self.assertGreater(self.states, 20 * self.seconds)
-
 
 if __name__ == "__main__":
     rospy.init_node("test_udp_loop")

@@ -90,9 +90,10 @@ struct UdpRobotSimCounters {
   // ahead - this computer stalled (not the network, not the driver) - and the worst lateness (s)
   std::uint64_t stalls = 0;
   double worst_late = 0.0;
-  std::uint64_t resets = 0;  // episode restarts (start, unstable physics)
+  std::uint64_t resets = 0;        // episode restarts (start, unstable physics)
+  std::uint64_t power_cycles = 0;  // powerCycle()s done: the robot switched off and on again
   // the simulator's ground truth (never sent to the driver): the pelvis position (m) and its
-  // lowest height above the terrain since the start (m; below 0.4: a fall)
+  // lowest height above the terrain since the start or the last power cycle (m; below 0.4: a fall)
   double pelvis_x = 0.0, pelvis_y = 0.0, pelvis_z = 0.0;
   double min_pelvis_height = 1e9;
   double fell_at = -1.0;  // s of simulated time when the pelvis first went below 0.4 m (< 0: never)
@@ -124,6 +125,13 @@ class UdpRobotSim {
   // the mode's loop until stop is set (realtime: absolute CLOCK_MONOTONIC deadlines every
   // 0.5 ms; after falling more than 20 ticks behind it skips ahead instead of racing)
   void run(const std::atomic<bool>& stop);
+
+  // realtime: switch the robot off for silence_s (no state packets, commands ignored), then on
+  // again at its start (gantry / ground / reference) as after a reboot, waiting for the driver
+  // when wait_for_driver is set: a driver with a restart_silence below silence_s starts a new
+  // episode and a fresh estimate. The lowest height and the fall time start again; the other
+  // counters are kept. Thread-safe, done at the next tick
+  void powerCycle(double silence_s) { power_cycle_s_.store(silence_s); }
 
   // the SA switch; thread-safe, takes effect at the next tick
   void setMotorsEnabled(bool enabled) { motors_enabled_.store(enabled); }
@@ -158,8 +166,9 @@ class UdpRobotSim {
   PacketFilter filter_{kCassieUserInBytes};
   std::mt19937_64 loss_rng_;
   std::atomic<bool> motors_enabled_{true};
-  UdpRobotSimCounters counters_;   // the loop's own
-  UdpRobotSimCounters published_;  // a copy for other threads, under counters_mutex_
+  std::atomic<double> power_cycle_s_{0.0};  // > 0: a power cycle of this many seconds is asked for
+  UdpRobotSimCounters counters_;            // the loop's own
+  UdpRobotSimCounters published_;           // a copy for other threads, under counters_mutex_
   mutable std::mutex counters_mutex_;
   Endpoint peer_;
 
