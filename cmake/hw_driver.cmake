@@ -25,8 +25,8 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   # the whole loop in realtime through ROS and UDP (the expert on estimated state), and with 2 %
   # loss and 1 ms (2 ticks) of extra delay each way. The expert falls in a few per cent of its 10-s
-  # walks there (scripts/udp_loss_sweep.py: 1 of 20 seeds without a stall of the machine): a fall
-  # power-cycles the simulated robot for a second walk, and the test fails when both fall
+  # walks there (scripts/udp_loss_sweep.py: 1 of 40 seeds, and one CI run): a fall power-cycles the
+  # simulated robot for a second walk, and the test fails when both fall
   add_rostest(test/rostest/udp_loop.test ARGS port:=25100 DEPENDENCIES cassie_udp_sim cassie_udp_driver policy)
   add_rostest(test/rostest/udp_loop.test ARGS port:=25110 loss:=0.02 delay_ticks:=2 attempts:=2
     DEPENDENCIES cassie_udp_sim cassie_udp_driver policy)
