@@ -185,9 +185,15 @@ int main(int argc, char** argv) {
       const int cycles = g_power_cycles.load();
       if (cycles != power_cycles_seen) {
         power_cycles_seen = cycles;
-        robot.powerCycle(kPowerCycleOffSeconds);
-        std::cout << "[cassie_udp_sim] power cycle: off for " << kPowerCycleOffSeconds
-                  << " s, then on again at the start" << std::endl;
+        if (config.mode == hw::RobotSimMode::kRealtime) {
+          robot.powerCycle(kPowerCycleOffSeconds);
+          std::cout << "[cassie_udp_sim] power cycle: off for " << kPowerCycleOffSeconds
+                    << " s, then on again at the start" << std::endl;
+        } else {
+          std::cout << "[cassie_udp_sim] SIGUSR2 ignored: a power cycle needs --mode realtime (in lockstep "
+                       "the driver sets the pace)"
+                    << std::endl;
+        }
       }
       const int toggles = g_toggle_sto.load();
       if (toggles != toggles_seen) {
