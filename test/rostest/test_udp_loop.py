@@ -65,6 +65,7 @@ class UdpLoop(unittest.TestCase):
         attempts = rospy.get_param("~attempts", 1)
         deadline = time.time() + 45.0 * attempts
         falls = []
+        stalls_before = 0  # the simulator's stall count is cumulative: the last walk's are the difference
         for attempt in range(attempts):
             s = self.walk(attempt, deadline)
             self.assertGreaterEqual(s.get("sim_s", 0.0), self.seconds,
@@ -75,15 +76,17 @@ class UdpLoop(unittest.TestCase):
             if s["min_pelvis_height"] > 0.6 or attempt + 1 == attempts:
                 break
             falls.append(context)
+            stalls_before = s.get("stalls", 0)
             print("[udp_loop] attempt %d fell; power-cycling the robot for another" % (attempt + 1), file=sys.stderr)
             os.kill(int(s["pid"]), signal.SIGUSR2)
         # a fall after this computer stalled (the simulated robot's own 2 kHz loop fell more than
         # the heartbeat's 10 ms behind, which no injected loss or delay and no driver can cause:
         # every process froze, and the driver's wall-clock watchdog damped on waking) is not the
         # condition under test: skipped with the figures, visibly, rather than passed or failed
-        if s["min_pelvis_height"] <= 0.6 and s.get("stalls", 0) > 0:
+        stalls = s.get("stalls", 0) - stalls_before
+        if s["min_pelvis_height"] <= 0.6 and stalls > 0:
             self.skipTest("the robot fell after this machine stalled %d times (worst %.0f ms behind): %s; earlier "
-                          "falls: %s" % (s["stalls"], 1e3 * s.get("worst_late_s", 0.0), context, falls))
+                          "falls: %s" % (stalls, 1e3 * s.get("worst_late_s", 0.0), context, falls))
         # the simulator's truth: never below 0.6 m (a fall ends below 0.4), and it walked
         self.assertGreater(s["min_pelvis_height"], 0.6, "the robot fell in each of %d attempts: %s; earlier: %s"
                            % (attempts, context, falls))
