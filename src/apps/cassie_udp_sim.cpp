@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
 
     std::thread loop([&] {
       std::string why;
-      if (realtime_priority && !setRealtimePriority(80, &why)) {
+      if (realtime_priority && !setRealtimePriority(kLoopPriority, &why)) {
         std::cerr << "[cassie_udp_sim] SCHED_FIFO refused (" << why << "): the loop runs at normal priority\n";
       }
       robot.run(g_stop);

@@ -2,8 +2,6 @@
 
 #include <ros/console.h>
 
-#include "cassie_irl/common/realtime.h"
-
 namespace cassie_irl::graph {
 
 namespace {
@@ -20,6 +18,13 @@ bool report(bool ok, const std::string& node, const std::string& what, int prior
 }
 
 }  // namespace
+
+void readIoPriority(ParamReader& p, const std::string& key, int& value) {
+  p.read(key, value);
+  p.require(value >= 0 && value < kLoopPriority, key,
+            "0 (normal scheduling) or a SCHED_FIFO priority 1-" + std::to_string(kLoopPriority - 1) +
+                " (below the loop's " + std::to_string(kLoopPriority) + ")");
+}
 
 bool raiseProcessPriority(const std::string& node, const std::string& what, int priority) {
   if (priority <= 0) return false;

@@ -52,9 +52,7 @@ SimBridgeConfig loadSimBridgeConfig(const ::ros::NodeHandle& pnh) {
   p.read("realtime/physics_rate", c.physics_rate);
   p.require(c.physics_rate > 0.0 && c.physics_rate <= 20000.0, "realtime/physics_rate", "in (0, 20000]");
   p.read("realtime/priority", c.realtime_priority);
-  p.read("realtime/io_priority", c.io_priority);
-  p.require(c.io_priority >= 0 && c.io_priority < 80, "realtime/io_priority",
-            "0 (normal scheduling) or a SCHED_FIFO priority 1-79 (below the loop's 80)");
+  readIoPriority(p, "realtime/io_priority", c.io_priority);
   c.robot.mode = c.mode;
   readRobotSideConfig(p, "realtime/command_timeout", c.robot);
   int max_steps = 0;
@@ -415,7 +413,7 @@ void SimBridge::realtimeLoop() {
   restarted_ = false;
   publishState(::ros::Time(::ros::WallTime::now().toSec()));
   raiseProcessPriority("sim_bridge", "the node's threads", config_.io_priority);
-  raiseThreadPriority("sim_bridge", "the PD loop", config_.realtime_priority ? 80 : 0);
+  raiseThreadPriority("sim_bridge", "the PD loop", config_.realtime_priority ? kLoopPriority : 0);
   hw::SimRobot robot(*sim_, config_.physics_rate);
   RobotSide::Hooks hooks;
   hooks.before_write = [&] {

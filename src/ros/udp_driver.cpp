@@ -39,9 +39,7 @@ UdpDriverConfig loadUdpDriverConfig(const ::ros::NodeHandle& pnh) {
   p.read("restart_silence", r.restart_silence);
   p.require(r.restart_silence > 0.0, "restart_silence", "> 0 (s)");
   p.read("realtime_priority", c.realtime_priority);
-  p.read("io_priority", c.io_priority);
-  p.require(c.io_priority >= 0 && c.io_priority < 80, "io_priority",
-            "0 (normal scheduling) or a SCHED_FIFO priority 1-79 (below the loop's 80)");
+  readIoPriority(p, "io_priority", c.io_priority);
   p.read("wait_for_policy", c.wait_for_policy);
   c.side.mode = "hardware";
   readRobotSideConfig(p, "command_timeout", c.side);
@@ -67,7 +65,7 @@ void UdpDriver::start() {
   running_ = true;
   raiseProcessPriority("cassie_udp_driver", "the node's threads", config_.io_priority);
   thread_ = std::thread([this] {
-    raiseThreadPriority("cassie_udp_driver", "the PD loop", config_.realtime_priority ? 80 : 0);
+    raiseThreadPriority("cassie_udp_driver", "the PD loop", config_.realtime_priority ? kLoopPriority : 0);
     if (config_.wait_for_policy) {
       ROS_INFO_STREAM(
           "cassie_udp_driver: waiting for a policy (a state subscriber and a pd_target publisher) "

@@ -11,6 +11,10 @@
 
 namespace cassie_irl {
 
+// the SCHED_FIFO priority of a robot's 2 kHz loop (sim_bridge's, the UDP driver's, cassie_udp_sim's);
+// a node's other threads (its PD-target intake) go below it
+constexpr int kLoopPriority = 80;
+
 // the calling thread under SCHED_FIFO at this priority (1-99)
 bool setRealtimePriority(int priority, std::string* error);
 

@@ -5,7 +5,14 @@
 
 #include <string>
 
+#include "cassie_irl/common/realtime.h"  // kLoopPriority
+#include "cassie_irl/ros/params.h"
+
 namespace cassie_irl::graph {
+
+// reads a node's io priority (its threads besides the loop) from key into value: 0 (normal
+// scheduling) or a SCHED_FIFO priority below the loop's kLoopPriority; a ConfigError otherwise
+void readIoPriority(ParamReader& p, const std::string& key, int& value);
 
 // what names the threads in the log ("every thread", "the node's threads", "the PD loop"). When
 // the system refuses (no CAP_SYS_NICE or rtprio) the refusal is warned with its reason and the fix,
