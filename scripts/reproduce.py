@@ -52,7 +52,7 @@ import time
 
 import yaml
 
-from run_study import atomic_write  # scripts/run_study.py, beside this file
+from run_study import atomic_write, git_commit  # scripts/run_study.py, beside this file
 
 ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 STAGES = ["gait", "expert", "expert_eval", "demos", "ipmd", "irl_eval", "irl_bags", "analysis", "adaptation",
@@ -224,17 +224,6 @@ def spearman(a, b):
     cov = sum((x - ma) * (y - mb) for x, y in zip(ra, rb))
     va, vb = sum((x - ma) ** 2 for x in ra), sum((y - mb) ** 2 for y in rb)
     return cov / math.sqrt(va * vb) if va > 0 and vb > 0 else None
-
-
-def git_commit():
-    try:
-        h = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                           timeout=10).stdout.strip()
-        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, timeout=10).stdout.strip() != ""
-        return h or "unknown", dirty
-    except (OSError, subprocess.SubprocessError):
-        return "unknown", False
 
 
 def machine():

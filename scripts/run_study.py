@@ -164,12 +164,15 @@ def summary_of(path):
 
 
 def git_commit():
+    """(the checkout's short commit, whether tracked files differ from it); ("unknown", False) without git"""
     try:
-        out = subprocess.check_output(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], stderr=subprocess.DEVNULL)
-        dirty = subprocess.call(["git", "-C", ROOT, "diff", "--quiet", "HEAD"], stderr=subprocess.DEVNULL) != 0
-        return out.decode().strip() + ("+dirty" if dirty else "")
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
+        h = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                           timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10).stdout.strip() != ""
+        return h or "unknown", dirty
+    except (OSError, subprocess.SubprocessError):
+        return "unknown", False
 
 
 def reevaluate(run, evaluation, art, wd, bin_dir, index, count):
@@ -186,8 +189,10 @@ def reevaluate(run, evaluation, art, wd, bin_dir, index, count):
     commands = evaluate(bin_dir, policy, env_path, evals, evaluation, art, os.path.join(wd, "reevaluate.log"))
     with open(done_file) as f:
         record = yaml.safe_load(f) or {}
+    commit, dirty = git_commit()
     record.setdefault("reevaluations", []).append(
-        {"date": time.strftime("%Y-%m-%d %H:%M:%S"), "commit": git_commit(), "commands": commands})
+        {"date": time.strftime("%Y-%m-%d %H:%M:%S"), "commit": commit + ("+dirty" if dirty else ""),
+         "commands": commands})
     atomic_write(done_file, yaml.safe_dump(record, sort_keys=False))
     for _, out, _ in evals:
         old, new = before[out], summary_of(os.path.join(art, out))
