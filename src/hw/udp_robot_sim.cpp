@@ -156,14 +156,18 @@ UdpRobotSim::UdpRobotSim(const UdpRobotSimConfig& config, std::ostream* log)
   if (!config_.calibration.empty()) {
     calibration_ = loadCalibration(sim::resolvePackagePath(config_.calibration), log);
   }
-  restart();
-  counters_.resets = 0;  // the first start is not a restart
+  placeAtStart();  // the first start is not a restart
   publishCounters();
 }
 
 UdpRobotSim::~UdpRobotSim() = default;
 
 void UdpRobotSim::restart() {
+  placeAtStart();
+  ++counters_.resets;
+}
+
+void UdpRobotSim::placeAtStart() {
   sim::ResetOptions options;
   options.on_gantry = config_.start == RobotSimStart::kGantry;
   sim_->reset(options);
@@ -186,7 +190,6 @@ void UdpRobotSim::restart() {
   fillCassieOut(sim_->sensors(), status, calibration_, out_);
   writeDatagram(PacketHeader{}, out_, datagram_);
   out_line_.assign(static_cast<std::size_t>(config_.delay_ticks), datagram_);
-  ++counters_.resets;
 }
 
 double UdpRobotSim::simTime() const { return sim_->sensors().time; }
@@ -332,6 +335,13 @@ ServeResult UdpRobotSim::tick() noexcept {
   return stepOnce(got);
 }
 
+bool UdpRobotSim::awaitDriver(const std::atomic<bool>& stop) noexcept {
+  while (!stop.load()) {
+    if (receiveAll(50)) return true;
+  }
+  return false;
+}
+
 void UdpRobotSim::run(const std::atomic<bool>& stop) {
   if (config_.mode == RobotSimMode::kLockstep) {
     while (!stop.load()) serveOnce(50);
@@ -340,9 +350,7 @@ void UdpRobotSim::run(const std::atomic<bool>& stop) {
   if (config_.wait_for_driver) {
     // the robot's clock starts with the driver's first packet: a robot started on a walking
     // state of the reference does not fall before anyone commands it
-    while (!stop.load() && !receiveAll(50)) {
-    }
-    if (stop.load()) return;
+    if (!awaitDriver(stop)) return;
     stepOnce(true);
   }
   timespec next{};
@@ -353,16 +361,12 @@ void UdpRobotSim::run(const std::atomic<bool>& stop) {
       // switched off: nothing is sent and what arrives is dropped, then the robot starts again
       const auto on_at = std::chrono::steady_clock::now() + std::chrono::duration<double>(off_s);
       while (!stop.load() && std::chrono::steady_clock::now() < on_at) receiveAll(10);
-      restart();
-      --counters_.resets;  // a power cycle, not an unstable episode
+      placeAtStart();  // a power cycle, not an unstable episode's reset
       ++counters_.power_cycles;
       counters_.min_pelvis_height = 1e9;
       counters_.fell_at = -1.0;
       publishCounters();
-      if (config_.wait_for_driver) {
-        while (!stop.load() && !receiveAll(50)) {
-        }
-      }
+      if (config_.wait_for_driver) awaitDriver(stop);
       clock_gettime(CLOCK_MONOTONIC, &next);
       continue;
     }

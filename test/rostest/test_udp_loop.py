@@ -101,6 +101,7 @@ class UdpLoop(unittest.TestCase):
         self.assertGreater(d.link_packets_in, 0)
         self.assertGreater(self.states, 20 * self.seconds)
 
+
 if __name__ == "__main__":
     rospy.init_node("test_udp_loop")
     rostest.rosrun("cassie_irl", "udp_loop", UdpLoop)

@@ -110,7 +110,8 @@ class UdpRobotSim {
   explicit UdpRobotSim(const UdpRobotSimConfig& config, std::ostream* log = nullptr);
   ~UdpRobotSim();
 
-  // back to the configured start (gantry / ground / reference), motors idle, counters kept
+  // back to the configured start (gantry / ground / reference), motors idle, counters kept (one
+  // more reset counted)
   void restart();
 
   // lockstep: waits up to timeout_ms for a valid user packet; with one, applies its torque,
@@ -150,6 +151,11 @@ class UdpRobotSim {
   double simTime() const;
 
  private:
+  // the robot placed at the configured start, motors idle, nothing counted (the first start, a
+  // restart, a power cycle)
+  void placeAtStart();
+  // wait_for_driver: takes packets until the driver's first valid one (true) or stop (false)
+  bool awaitDriver(const std::atomic<bool>& stop) noexcept;
   // reads datagrams (the first waiting up to timeout_ms, then what is queued); true when a valid
   // packet was taken into latest_
   bool receiveAll(int timeout_ms) noexcept;
