@@ -132,6 +132,10 @@ add_library(cassie_irl_learn
 # src/), so the tools and nodes linking the learners build without its include path
 target_include_directories(cassie_irl_learn PRIVATE src)
 target_link_libraries(cassie_irl_learn PUBLIC cassie_irl_core PRIVATE ${TORCH_LIBRARIES})
+# ATen's parallel_for is inline and runs serially in a translation unit built without OpenMP: the
+# fused update's tasks and elementwise loops need it to use more than one of torch's threads
+find_package(OpenMP REQUIRED)
+target_link_libraries(cassie_irl_learn PRIVATE OpenMP::OpenMP_CXX)
 # one precompiled <torch/torch.h> for the LibTorch translation units of both libraries
 # (bench/bench_torch_build.sh: 335 s -> 160 s for the five of them, the header's 56 s included)
 option(CASSIE_IRL_TORCH_PCH "precompile <torch/torch.h> for the learners' translation units" ON)

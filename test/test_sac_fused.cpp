@@ -9,6 +9,11 @@
 #include <filesystem>
 #include <iostream>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ATen/Parallel.h>
 
 #include "cassie_irl/common/errors.h"
 #include "cassie_irl/common/provenance.h"
@@ -126,13 +131,41 @@ void expectSameNetworks(rl::Sac& x, rl::Sac& y, const rl::SacConfig& c) {
 
 TEST(SacFused, MatchesTheAutogradUpdate) {
   const rl::ReplayBuffer buffer = randomBuffer();
-  for (const std::string activation : {"relu", "tanh", "elu"}) {
-    SCOPED_TRACE(activation);
-    rl::Sac fused(kObs, kAct, config("fused", activation));
-    rl::Sac plain(kObs, kAct, config("autograd", activation));
-    stepBoth(fused, plain, buffer, 8, nullptr, 100);
-    expectSameNetworks(fused, plain, config("fused", activation));
+  // two threads: the fused update's passes then run as tasks side by side (fused::tasks)
+  for (const int threads : {1, 2}) {
+    for (const std::string activation : {"relu", "tanh", "elu"}) {
+      SCOPED_TRACE(activation + ", " + std::to_string(threads) + " thread(s)");
+      rl::SacConfig fused_config = config("fused", activation), plain_config = config("autograd", activation);
+      fused_config.torch_threads = plain_config.torch_threads = threads;
+      rl::Sac fused(kObs, kAct, fused_config);
+      rl::Sac plain(kObs, kAct, plain_config);
+      stepBoth(fused, plain, buffer, 8, nullptr, 100);
+      expectSameNetworks(fused, plain, fused_config);
+    }
   }
+  at::set_num_threads(1);
+}
+
+TEST(SacFused, TasksRunOncePerThreadSideBySide) {
+  at::set_num_threads(2);
+  std::vector<int> ran(2, 0), thread(2, -1);
+  std::vector<bool> nested_parallel(2, true);
+  rl::fused::tasks(2, [&](int i) {
+    ++ran[i];
+    thread[i] = at::get_thread_num();
+    nested_parallel[i] = !at::in_parallel_region();  // the tasks' own ops then run serially
+  });
+  EXPECT_EQ(ran, std::vector<int>({1, 1}));
+  EXPECT_NE(thread[0], thread[1]) << "two threads, but both tasks ran on one";
+  EXPECT_EQ(nested_parallel, std::vector<bool>({false, false}));
+  at::set_num_threads(1);
+  rl::fused::tasks(2, [&](int i) { thread[i] = at::get_thread_num(); });
+  EXPECT_EQ(thread, std::vector<int>({0, 0}));
+  EXPECT_THROW(rl::fused::tasks(2,
+                                [](int i) {
+                                  if (i == 1) throw std::runtime_error("task 1");
+                                }),
+               std::runtime_error);
 }
 
 TEST(SacFused, MatchesTheAutogradUpdateWithIpmdHooks) {
@@ -206,7 +239,15 @@ TEST(SacFused, IpmdRewardStepMatchesAutograd) {
       c.update = "autograd";
       rl::Ipmd plain(kObs, kAct, c, expert);
       for (int i = 0; i < 20; ++i) {
-        torch::Tensor o = torch::randn({64, kObs}), a = torch::tanh(torch::randn({64, kAct}));
+        // as Sac::update calls them: the TD target's reward of the batch, then the step. A batch
+        // of at most reward_batch rows is the step's whole agent batch: the fused learner then
+        // keeps the TD target's pass for the step (a larger one falls back to a pass of its own)
+        const long rows = i % 2 ? 64 : 40;
+        torch::Tensor o = torch::randn({rows, kObs}), a = torch::tanh(torch::randn({rows, kAct}));
+        if (i % 4 != 3) {
+          const torch::Tensor rf = fused.hooks().reward(o, a), rp = plain.hooks().reward(o, a);
+          EXPECT_LT((rf - rp).abs().max().item<double>(), 1e-5);
+        }
         fused.hooks().after_update(o, a);
         plain.hooks().after_update(o, a);
         expectNear(fused.lastRewardLoss(), plain.lastRewardLoss(), "reward loss");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 
 #include "cassie_irl/common/errors.h"
@@ -46,7 +47,13 @@ struct Ipmd::Impl {
   bool fusedStep(const torch::Tensor& x, long na) {
     torch::NoGradGuard no_grad;
     fused::Trace trace;
-    const torch::Tensor r = fused::forward(view, x, &trace).contiguous();
+    fused::forward(view, x, &trace);
+    return fusedStep(trace, na);
+  }
+  // the same from the pass of r_theta over the step's rows
+  bool fusedStep(const fused::Trace& trace, long na) {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor r = trace.out.back().contiguous();
     const long n_all = r.size(0), ne = n_all - na;
     const float* pr = r.data_ptr<float>();
     double sum_agent = 0.0, sum_expert = 0.0, square_sum = 0.0;
@@ -102,9 +109,36 @@ struct Ipmd::Impl {
     return x;
   }
 
+  // r_theta of an update's batch for its TD target. With update "fused", when the update ends in
+  // a reward step and its batch is the step's whole agent batch, the pass also takes the step's
+  // expert rows (drawn now: the same draws the step would make) and is kept, so the step does not
+  // run the agent's rows through r_theta again (r_theta does not change in between)
+  torch::Tensor batchReward(const torch::Tensor& obs, const torch::Tensor& act) {
+    torch::NoGradGuard no_grad;
+    kept.reset();
+    const bool step_due = (calls + 1) % config.reward_every == 0;
+    if (!fused || !step_due || !obs.is_cpu() || obs.size(0) > config.reward_batch)
+      return r(obs.cpu(), act.cpu()).to(obs.device());
+    const long na = obs.size(0);
+    Pass pass{obs, act, {}};
+    fused::forward(view, stepInput(obs, act, na), &pass.trace);
+    torch::Tensor batch_reward = pass.trace.out.back().slice(0, 0, na);
+    kept = std::move(pass);
+    return batch_reward;
+  }
+
   // one reward step on the agent's batch and an expert batch
   void step(const torch::Tensor& agent_obs, const torch::Tensor& agent_act) {
     const long na = std::min<long>(agent_obs.size(0), config.reward_batch);
+    if (kept && kept->obs.is_same(agent_obs) && kept->act.is_same(agent_act) && agent_obs.size(0) == na) {
+      const Pass pass = std::move(*kept);
+      kept.reset();
+      if (!fusedStep(pass.trace, na)) return;
+      if (!nn::allFinite(*net)) broken = true;
+      ++steps;
+      return;
+    }
+    kept.reset();
     const torch::Tensor x = stepInput(agent_obs, agent_act, na);
     if (fused) {
       if (!fusedStep(x, na)) return;
@@ -137,6 +171,12 @@ struct Ipmd::Impl {
   fused::Mlp view;  // the fused update's view of net's layers
   torch::optim::Adam opt;
   std::mt19937_64 rng;
+  // batchReward's pass over a batch and the next step's expert rows, until that step takes it
+  struct Pass {
+    torch::Tensor obs, act;  // the batch it was made for
+    fused::Trace trace;
+  };
+  std::optional<Pass> kept;
   UpdateHooks hooks;
   double last_loss = 0.0, running_rho = 0.0;
   bool rho_started = false, broken = false;
@@ -167,10 +207,7 @@ Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffe
   s->hooks.average_reward = config.average_reward;
   s->hooks.mirror_eta = config.mirror_eta;
   s->hooks.mirror_period = config.mirror_period;
-  s->hooks.reward = [s](const torch::Tensor& obs, const torch::Tensor& act) {
-    torch::NoGradGuard no_grad;
-    return s->r(obs.cpu(), act.cpu()).to(obs.device());
-  };
+  s->hooks.reward = [s](const torch::Tensor& obs, const torch::Tensor& act) { return s->batchReward(obs, act); };
   s->hooks.rho = [s](const torch::Tensor& r) {
     const double mean = r.mean().item<double>();
     if (s->config.rho == "batch_mean") return mean;
@@ -181,7 +218,10 @@ Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffe
   };
   s->hooks.healthy = [s] { return !s->broken; };
   s->hooks.after_update = [s](const torch::Tensor& obs, const torch::Tensor& act) {
-    if (++s->calls % s->config.reward_every == 0) s->step(obs, act);
+    if (++s->calls % s->config.reward_every == 0)
+      s->step(obs, act);
+    else
+      s->kept.reset();
   };
 }
 

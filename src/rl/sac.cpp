@@ -2,6 +2,7 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include <cstdio>
 #include <fstream>
@@ -186,15 +187,30 @@ nn::SquashedGaussianPolicy& previousPolicy(Sac::Impl& s, const UpdateHooks& hook
 namespace {
 
 constexpr float kLogStdMin = -5.0f, kLogStdMax = 2.0f;  // SquashedGaussianPolicy's clamp
-float clampLogStd(float raw) { return raw < kLogStdMin ? kLogStdMin : (raw > kLogStdMax ? kLogStdMax : raw); }
-bool insideClamp(float raw) { return raw >= kLogStdMin && raw <= kLogStdMax; }
+
+// the batch's elementwise work below as Eigen array expressions: one vectorised pass each (the
+// scalar loops spent most of their time in libm's tanhf, log1pf and expf)
+using Array = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using ConstHalf = Eigen::Map<const Array, 0, Eigen::OuterStride<>>;  // means or raw log-stds of a trunk output
+using Half = Eigen::Map<Array, 0, Eigen::OuterStride<>>;
+using ConstBlock = Eigen::Map<const Array>;
+
+ConstHalf means(const torch::Tensor& out, int act_dim) {
+  return {out.data_ptr<float>(), out.size(0), act_dim, Eigen::OuterStride<>(2 * act_dim)};
+}
+ConstHalf rawLogStds(const torch::Tensor& out, int act_dim) {
+  return {out.data_ptr<float>() + act_dim, out.size(0), act_dim, Eigen::OuterStride<>(2 * act_dim)};
+}
+ConstBlock block(const torch::Tensor& t) { return {t.data_ptr<float>(), t.size(0), t.size(1)}; }
+// the clamp of the log-stds; a NaN stays NaN
+template <class X>
+auto clampLogStd(const X& raw) {
+  return (raw < kLogStdMin).select(kLogStdMin, (raw > kLogStdMax).select(kLogStdMax, raw));
+}
 // softplus with torch's default threshold (20)
-float softplus(float x) { return x > 20.0f ? x : std::log1p(std::exp(x)); }
-// d softplus(x) / dx as torch's softplus_backward forms it
-float softplusGrad(float x) {
-  if (x > 20.0f) return 1.0f;
-  const float z = std::exp(x);
-  return z / (z + 1.0f);
+template <class X>
+auto softplus(const X& x) {
+  return (x > 20.0f).select(x, x.exp().log1p());
 }
 
 // a reparameterised sample of SquashedGaussianPolicy from its trunk's output (batch x 2 act: the
@@ -206,24 +222,15 @@ struct SquashedSample {
 SquashedSample sampleSquashed(const torch::Tensor& out, int act_dim) {
   const long batch = out.size(0);
   SquashedSample r{torch::empty({batch, act_dim}), torch::empty({batch, 1}), torch::randn({batch, act_dim})};
-  const float* o = out.data_ptr<float>();
-  const float* e = r.eps.data_ptr<float>();
-  float* a = r.a.data_ptr<float>();
-  float* logp = r.logp.data_ptr<float>();
   const float log2 = static_cast<float>(std::log(2.0)), half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * M_PI));
-  for (long b = 0; b < batch; ++b) {
-    float sum = 0.0f;
-    for (int j = 0; j < act_dim; ++j) {
-      const float m = o[b * 2 * act_dim + j], l = clampLogStd(o[b * 2 * act_dim + act_dim + j]);
-      const float u = m + std::exp(l) * e[b * act_dim + j];
-      const float z = (u - m) * std::exp(-l);
-      const float gauss = -0.5f * (z * z) - l - half_log_2pi;
-      const float log_det = 2.0f * (log2 - u - softplus(-2.0f * u));
-      sum += gauss - log_det;
-      a[b * act_dim + j] = std::tanh(u);
-    }
-    logp[b] = sum;
-  }
+  const ConstHalf m = means(out, act_dim);
+  const Array l = clampLogStd(rawLogStds(out, act_dim));
+  const Array u = m + l.exp() * block(r.eps);
+  const Array z = (u - m) * (-l).exp();
+  const Array gauss = -0.5f * z.square() - l - half_log_2pi;
+  const Array log_det = 2.0f * (log2 - u - softplus((-2.0f * u).eval()));
+  Eigen::Map<Eigen::ArrayXf>(r.logp.data_ptr<float>(), batch) = (gauss - log_det).rowwise().sum();
+  Eigen::Map<Array>(r.a.data_ptr<float>(), batch, act_dim) = u.tanh();
   return r;
 }
 
@@ -234,49 +241,37 @@ torch::Tensor policyOutputGrad(const torch::Tensor& out, const SquashedSample& s
   const long batch = out.size(0);
   const int act_dim = static_cast<int>(smp.a.size(1));
   torch::Tensor d = torch::empty_like(out);
-  const float* o = out.data_ptr<float>();
-  const float* e = smp.eps.data_ptr<float>();
-  const float* a = smp.a.data_ptr<float>();
-  const float* ga = grad_a.data_ptr<float>();
-  const float* po = eta > 0.0f ? previous_out.data_ptr<float>() : nullptr;
-  float* g = d.data_ptr<float>();
   const float k = alpha / static_cast<float>(batch), kl_k = eta / static_cast<float>(batch);
-  for (long b = 0; b < batch; ++b) {
-    for (int j = 0; j < act_dim; ++j) {
-      const long mi = b * 2 * act_dim + j, li = mi + act_dim, ai = b * act_dim + j;
-      const float m = o[mi], raw = o[li], l = clampLogStd(raw), sd = std::exp(l), inv_sd = std::exp(-l);
-      const float u = m + sd * e[ai], z = (u - m) * inv_sd;
-      // through u: the critics via tanh, the squashing's log-determinant and the Gaussian's density
-      const float du = ga[ai] * (1.0f - a[ai] * a[ai]) + k * ((2.0f - 4.0f * softplusGrad(-2.0f * u)) - z * inv_sd);
-      float dm = du + k * z * inv_sd;
-      float dl = du * sd * e[ai] + k * (z * z - 1.0f);
-      if (po) {
-        const float m2 = po[mi], l2 = clampLogStd(po[li]);
-        const float var1 = std::exp(2.0f * l), var2 = std::exp(2.0f * l2);
-        dm += kl_k * (m - m2) / var2;
-        dl += kl_k * (var1 / var2 - 1.0f);
-      }
-      g[mi] = dm;
-      g[li] = insideClamp(raw) ? dl : 0.0f;
-    }
+  const ConstHalf m = means(out, act_dim), raw = rawLogStds(out, act_dim);
+  const ConstBlock e = block(smp.eps), a = block(smp.a);
+  const Array l = clampLogStd(raw), sd = l.exp(), inv_sd = (-l).exp();
+  const Array u = m + sd * e, z = (u - m) * inv_sd;
+  // d softplus(x) / dx at x = -2u, as torch's softplus_backward forms it (1 above the threshold)
+  const Array x = -2.0f * u, ex = x.exp();
+  const Array softplus_grad = (x > 20.0f).select(Array::Ones(batch, act_dim), ex / (ex + 1.0f));
+  // through u: the critics via tanh, the squashing's log-determinant and the Gaussian's density
+  const Array du = block(grad_a) * (1.0f - a.square()) + k * ((2.0f - 4.0f * softplus_grad) - z * inv_sd);
+  Array dm = du + k * z * inv_sd;
+  Array dl = du * sd * e + k * (z.square() - 1.0f);
+  if (eta > 0.0f) {
+    const ConstHalf m2 = means(previous_out, act_dim);
+    const Array var1 = (2.0f * l).exp(), var2 = (2.0f * clampLogStd(rawLogStds(previous_out, act_dim))).exp();
+    dm += kl_k * (m - m2) / var2;
+    dl += kl_k * (var1 / var2 - 1.0f);
   }
+  Half(d.data_ptr<float>(), batch, act_dim, Eigen::OuterStride<>(2 * act_dim)) = dm;
+  Half(d.data_ptr<float>() + act_dim, batch, act_dim, Eigen::OuterStride<>(2 * act_dim)) =
+      (raw >= kLogStdMin && raw <= kLogStdMax).select(dl, 0.0f);
   return d;
 }
 
 // the mean over the batch of KL(pi || pi_k) from the two trunks' outputs (gaussianKl's value)
 double klFromOutputs(const torch::Tensor& out, const torch::Tensor& previous_out, int act_dim) {
-  const float* o = out.data_ptr<float>();
-  const float* p = previous_out.data_ptr<float>();
-  const long batch = out.size(0);
-  double total = 0.0;
-  for (long b = 0; b < batch; ++b) {
-    for (int j = 0; j < act_dim; ++j) {
-      const long mi = b * 2 * act_dim + j, li = mi + act_dim;
-      const double l1 = clampLogStd(o[li]), l2 = clampLogStd(p[li]), dm = o[mi] - p[mi];
-      total += l2 - l1 + (std::exp(2 * l1) + dm * dm) / (2 * std::exp(2 * l2)) - 0.5;
-    }
-  }
-  return total / static_cast<double>(batch);
+  const Eigen::ArrayXXd l1 = clampLogStd(rawLogStds(out, act_dim)).cast<double>();
+  const Eigen::ArrayXXd l2 = clampLogStd(rawLogStds(previous_out, act_dim)).cast<double>();
+  const Eigen::ArrayXXd dm = (means(out, act_dim) - means(previous_out, act_dim)).cast<double>();
+  return (l2 - l1 + ((2.0 * l1).exp() + dm.square()) / (2.0 * (2.0 * l2).exp()) - 0.5).sum() /
+         static_cast<double>(out.size(0));
 }
 
 }  // namespace
@@ -291,48 +286,65 @@ void fusedSteps(Sac::Impl& s, const torch::Tensor& obs, const torch::Tensor& nex
   const int A = s.act_dim, O = s.obs_dim;
   const float alpha = alpha_t.item<float>();
 
+  // Independent passes run as tasks on torch's threads (fused::tasks): the policy on the next and
+  // on the current observations, then the two critics (targets, critic step, policy step) side by
+  // side. The normal draws keep their order: the next actions', then the policy step's.
+  torch::Tensor next_out, out;
+  fused::Trace policy_trace;
+  fused::tasks(2, [&](int i) {
+    if (i == 0)
+      next_out = fused::forward(s.pol, next);
+    else
+      out = fused::forward(s.pol, obs, &policy_trace);
+  });
+
   // critics: soft Bellman target with the twin minimum (discounted, or average reward)
-  const SquashedSample next_s = sampleSquashed(fused::forward(s.pol, next), A);
+  const SquashedSample next_s = sampleSquashed(next_out, A);
   const torch::Tensor next_x = torch::cat({next, next_s.a}, -1);
-  const torch::Tensor t1 = fused::forward(s.tq[0], next_x), t2 = fused::forward(s.tq[1], next_x);
-  const torch::Tensor target =
-      tdTarget(rew, torch::min(t1, t2) - alpha_t * next_s.logp, done, hooks && hooks->average_reward, c.gamma, m.rho);
+  torch::Tensor t[2];
+  fused::tasks(2, [&](int i) { t[i] = fused::forward(s.tq[i], next_x); });
+  const torch::Tensor target = tdTarget(rew, torch::min(t[0], t[1]) - alpha_t * next_s.logp, done,
+                                        hooks && hooks->average_reward, c.gamma, m.rho);
   const torch::Tensor x = torch::cat({obs, act}, -1);
   fused::Trace trace[2];
-  const torch::Tensor q1 = fused::forward(s.q[0], x, &trace[0]), q2 = fused::forward(s.q[1], x, &trace[1]);
-  m.q_loss = (torch::mse_loss(q1, target) + torch::mse_loss(q2, target)).item<double>();
-  m.q_mean = q1.mean().item<double>();
-  std::vector<torch::Tensor> critic_grads, grads(2 * s.q[1].layers.size());
-  for (int i = 0; i < 2; ++i) {
-    fused::backward(s.q[i], trace[i], ((i == 0 ? q1 : q2) - target) * (2.0 / batch), &grads);
-    critic_grads.insert(critic_grads.end(), grads.begin(), grads.end());
-  }
+  torch::Tensor q[2];
+  std::vector<torch::Tensor> grads[2];
+  fused::tasks(2, [&](int i) {
+    q[i] = fused::forward(s.q[i], x, &trace[i]);
+    grads[i].resize(2 * s.q[i].layers.size());
+    fused::backward(s.q[i], trace[i], (q[i] - target) * (2.0 / batch), &grads[i]);
+  });
+  m.q_loss = (torch::mse_loss(q[0], target) + torch::mse_loss(q[1], target)).item<double>();
+  m.q_mean = q[0].mean().item<double>();
+  std::vector<torch::Tensor> critic_grads = grads[0];
+  critic_grads.insert(critic_grads.end(), grads[1].begin(), grads[1].end());
   std::vector<torch::Tensor> critic_params = fused::parameters(s.q[0]), q2_params = fused::parameters(s.q[1]);
   critic_params.insert(critic_params.end(), q2_params.begin(), q2_params.end());
   fused::adamStep(s.critic_opt, critic_params, critic_grads);
 
   // policy: maximise the soft value through the updated critics (plus, for mirror descent, a KL
   // to the previous policy); the critics' weight gradients are not formed
-  fused::Trace policy_trace;
-  const torch::Tensor out = fused::forward(s.pol, obs, &policy_trace);
   const SquashedSample smp = sampleSquashed(out, A);
   const torch::Tensor xa = torch::cat({obs, smp.a}, -1);
-  const torch::Tensor p1 = fused::forward(s.q[0], xa, &trace[0]), p2 = fused::forward(s.q[1], xa, &trace[1]);
+  torch::Tensor p[2];
+  fused::tasks(2, [&](int i) { p[i] = fused::forward(s.q[i], xa, &trace[i]); });
+  const torch::Tensor &p1 = p[0], &p2 = p[1];
   // min(p1, p2)'s gradient as torch::min's: to the smaller, halved on a tie
-  torch::Tensor d1 = torch::empty({batch, 1}), d2 = torch::empty({batch, 1});
+  torch::Tensor dq[2] = {torch::empty({batch, 1}), torch::empty({batch, 1})};
   {
     const float* v1 = p1.data_ptr<float>();
     const float* v2 = p2.data_ptr<float>();
-    float* g1 = d1.data_ptr<float>();
-    float* g2 = d2.data_ptr<float>();
+    float* g1 = dq[0].data_ptr<float>();
+    float* g2 = dq[1].data_ptr<float>();
     const float share = -1.0f / static_cast<float>(batch);
     for (long b = 0; b < batch; ++b) {
       g1[b] = v1[b] < v2[b] ? share : (v1[b] == v2[b] ? 0.5f * share : 0.0f);
       g2[b] = v2[b] < v1[b] ? share : (v1[b] == v2[b] ? 0.5f * share : 0.0f);
     }
   }
-  const torch::Tensor grad_a = fused::backward(s.q[0], trace[0], d1, nullptr, O, O + A) +
-                               fused::backward(s.q[1], trace[1], d2, nullptr, O, O + A);
+  torch::Tensor ga[2];
+  fused::tasks(2, [&](int i) { ga[i] = fused::backward(s.q[i], trace[i], dq[i], nullptr, O, O + A); });
+  const torch::Tensor grad_a = ga[0] + ga[1];
   double policy_loss = (alpha_t * smp.logp - torch::min(p1, p2)).mean().item<double>();
   float eta = 0.0f;
   torch::Tensor previous_out;

@@ -58,7 +58,41 @@ void activationBackward(Activation act, const torch::Tensor& h, torch::Tensor& d
   });
 }
 
+using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// a layer of one output (a critic's head), y = x w^T + b: Eigen's matrix-vector product, where
+// sgemm with one column runs at a few GFLOP/s (39 us against 6 at batch 512, 256 wide)
+torch::Tensor headForward(const torch::Tensor& x_in, const torch::Tensor& w, const torch::Tensor& b) {
+  const torch::Tensor x = x_in.contiguous();
+  const long batch = x.size(0), in = x.size(1);
+  torch::Tensor y = torch::empty({batch, 1});
+  Eigen::Map<const RowMajor> xs(x.data_ptr<float>(), batch, in);
+  Eigen::Map<const Eigen::VectorXf> ws(w.data_ptr<float>(), in);
+  Eigen::Map<Eigen::VectorXf> ys(y.data_ptr<float>(), batch);
+  ys.noalias() = xs * ws;
+  ys.array() += b.data_ptr<float>()[0];
+  return y;
+}
+
+// dL/dw = dy^T x of such a layer (1 x in)
+torch::Tensor headWeightGrad(const torch::Tensor& dy_in, const torch::Tensor& x_in) {
+  const torch::Tensor dy = dy_in.contiguous(), x = x_in.contiguous();
+  const long batch = x.size(0), in = x.size(1);
+  torch::Tensor g = torch::empty({1, in});
+  Eigen::Map<const RowMajor> xs(x.data_ptr<float>(), batch, in);
+  Eigen::Map<const Eigen::VectorXf> ds(dy.data_ptr<float>(), batch);
+  Eigen::Map<Eigen::RowVectorXf> gs(g.data_ptr<float>(), in);
+  gs.noalias() = ds.transpose() * xs;
+  return g;
+}
+
 }  // namespace
+
+void tasks(int n, const std::function<void(int)>& task) {
+  at::parallel_for(0, n, 1, [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) task(static_cast<int>(i));
+  });
+}
 
 torch::Tensor forward(const Mlp& net, const torch::Tensor& x, Trace* trace) {
   torch::Tensor h = x;
@@ -68,7 +102,7 @@ torch::Tensor forward(const Mlp& net, const torch::Tensor& x, Trace* trace) {
   }
   for (std::size_t l = 0; l < net.layers.size(); ++l) {
     const auto& [w, b] = net.layers[l];
-    h = at::addmm(b, h, w.t());
+    h = w.size(0) == 1 ? headForward(h, w, b) : at::addmm(b, h, w.t());
     if (l + 1 < net.layers.size()) activate(net.activation, h);
     if (trace) trace->out.push_back(h);
   }
@@ -80,17 +114,20 @@ torch::Tensor backward(const Mlp& net, const Trace& trace, const torch::Tensor& 
   torch::Tensor d = dy;
   for (std::size_t k = net.layers.size(); k-- > 0;) {
     const torch::Tensor& w = net.layers[k].first;
-    if (grads) {
-      (*grads)[2 * k] = at::mm(d.t(), trace.out[k]);
-      (*grads)[2 * k + 1] = d.sum(0);
-    }
-    if (k > 0) {
-      torch::Tensor dx = at::mm(d, w);
-      activationBackward(net.activation, trace.out[k], dx);
-      d = dx;
-    } else if (c1 > c0) {
-      return at::mm(d, w.narrow(1, c0, c1 - c0));
-    }
+    torch::Tensor down;  // dL/d(this layer's input): the next d, or the returned columns
+    tasks(grads ? 2 : 1, [&](int task) {
+      if (task == 1) {
+        (*grads)[2 * k] = w.size(0) == 1 ? headWeightGrad(d, trace.out[k]) : at::mm(d.t(), trace.out[k]);
+        (*grads)[2 * k + 1] = d.sum(0);
+      } else if (k > 0) {
+        down = at::mm(d, w);
+        activationBackward(net.activation, trace.out[k], down);
+      } else if (c1 > c0) {
+        down = at::mm(d, w.narrow(1, c0, c1 - c0));
+      }
+    });
+    if (k == 0) return down;
+    d = down;
   }
   return {};
 }

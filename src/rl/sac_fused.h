@@ -9,6 +9,7 @@
 
 #include <torch/torch.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,12 +33,18 @@ struct Trace {
   std::vector<torch::Tensor> out;
 };
 
+// task(0), ..., task(n - 1) on torch's threads, one task per thread, each single-threaded inside
+// (torch's ops and OpenMP OpenBLAS run serially within a parallel region); in order on this thread
+// when there is one. The first exception a task throws is rethrown here.
+void tasks(int n, const std::function<void(int)>& task);
+
 // the MLP on a contiguous batch (batch x in); fills `trace` when given
 torch::Tensor forward(const Mlp& net, const torch::Tensor& x, Trace* trace = nullptr);
 
 // back-propagates dL/dy (batch x out) through the pass in `trace`. With `grads` (two entries per
 // layer: weight, bias) it stores dL/dW and dL/db there; it returns dL/dx for the input columns
-// [c0, c1), or an undefined tensor when c1 == c0 (the input gradient is not formed then)
+// [c0, c1), or an undefined tensor when c1 == c0 (the input gradient is not formed then). A layer's
+// weight gradient and the gradient it passes down are two tasks (tasks())
 torch::Tensor backward(const Mlp& net, const Trace& trace, const torch::Tensor& dy, std::vector<torch::Tensor>* grads,
                        int c0 = 0, int c1 = 0);
 
