@@ -69,17 +69,21 @@ double mlpFlops(int batch, const std::vector<int>& widths) {
   return f;
 }
 
-// FLOPs of one SAC update: target (policy + 2 Q forward), critic step (2 Q fwd + bwd), policy step
-// (policy and 2 Q forward and backward); a backward pass costs about twice its forward
+// FLOPs of one SAC update as PyTorch's reference executes it: target (policy + 2 Q forward),
+// critic step (2 Q forward, weight gradients, input gradients below the first layer), policy step
+// (policy and 2 Q forward; the critics' weight and input gradients, as their parameters require
+// grad; the policy's weight gradients and input gradients below its first layer). No gradient of
+// the observations is formed: they require none.
 double sacUpdateFlops(int batch, int obs, int act) {
   const double f_pol = mlpFlops(batch, {obs, 256, 256, 2 * act});
   const double f_q = mlpFlops(batch, {obs + act, 256, 256, 1});
-  return (f_pol + 2 * f_q) + 3 * (2 * f_q) + 3 * (f_pol + 2 * f_q);
+  const double first_q = mlpFlops(batch, {obs + act, 256}), first_pol = mlpFlops(batch, {obs, 256});
+  return (f_pol + 2 * f_q) + 2 * (3 * f_q - first_q) + (3 * f_pol - first_pol + 6 * f_q);
 }
 
 // the FLOPs the fused update executes: the same less the critics' weight gradients of the policy
 // step (autograd forms them and the next critic step discards them) and the critics' input
-// gradient for the observation columns
+// gradient for the observation columns there
 double fusedUpdateFlops(int batch, int obs, int act) {
   const double f_q = mlpFlops(batch, {obs + act, 256, 256, 1});
   const double first_in = mlpFlops(batch, {obs + act, 256}), first_act = mlpFlops(batch, {act, 256});
@@ -318,10 +322,17 @@ void referenceTable(int updates, int rounds, const std::string& python_flag, ben
   }
 
   std::cout << "  batch  threads  sgemm GFLOP/s  bound ms  fused ms (mean)  autograd ms  PyTorch ms (mean)"
-               "  fused/PyTorch  autograd/PyTorch  fused/autograd  % sgemm: fused (own FLOPs)  autograd  PyTorch\n";
+               "  fused/PyTorch  autograd/PyTorch  fused/autograd  % sgemm: fused (own FLOPs)  autograd  PyTorch"
+               "  fused % of T x 1-thread sgemm\n";
   for (const Cell& c : cells) {
     const double flops = sacUpdateFlops(c.batch, obs, act), own = fusedUpdateFlops(c.batch, obs, act);
     const double gflops = median(c.gflops), bound = flops / (gflops * 1e9) * 1e3;
+    // the stricter bound with T threads: T one-thread sgemms side by side (the fused update's tasks
+    // each run single-threaded GEMMs, which beat one sgemm split over the threads)
+    double single = 0.0;
+    for (const Cell& o : cells)
+      if (o.batch == c.batch && o.threads == 1) single = median(o.gflops);
+    const double side_by_side = single > 0.0 ? flops / (c.threads * single * 1e9) * 1e3 : 0.0;
     const double cpp = median(c.cpp), plain = median(c.plain), py = median(c.py);
     std::ostringstream line;
     line << std::fixed << std::setw(7) << c.batch << std::setw(9) << c.threads << std::setprecision(1) << std::setw(15)
@@ -339,6 +350,7 @@ void referenceTable(int updates, int rounds, const std::string& python_flag, ben
       line << std::setw(8) << 100.0 * bound / py << "%";
     else
       line << std::setw(9) << "-";
+    if (side_by_side > 0.0) line << std::setw(29) << 100.0 * side_by_side / cpp << "%";
     std::cout << line.str() << "\n";
     const std::string key = "sac_b" + std::to_string(c.batch) + "_t" + std::to_string(c.threads) + "_";
     record.figure(key + "sgemm_gflops", gflops, "GFLOP/s");
@@ -350,10 +362,15 @@ void referenceTable(int updates, int rounds, const std::string& python_flag, ben
       record.figure(key + "fused_over_pytorch", cpp / py, "x (aim <= 0.75)");
     }
     record.figure(key + "fused_percent_of_sgemm_bound", 100.0 * bound / cpp, "% (aim >= 70)");
+    if (side_by_side > 0.0) {
+      record.figure(key + "side_by_side_bound_ms", side_by_side, "ms (threads x the one-thread sgemm rate)");
+      record.figure(key + "fused_percent_of_side_by_side_bound", 100.0 * side_by_side / cpp, "%");
+    }
   }
   std::cout << "  bound = the update's " << std::setprecision(2) << std::fixed << sacUpdateFlops(512, obs, act) / 1e9
             << " GFLOP (batch 512; half at 256) at the sgemm rate "
             << "of batch x 256 x 256 with that thread count (median of the rounds); % sgemm = bound / measured; "
+            << "T x 1-thread sgemm: the bound at T times the one-thread rate; "
             << "the fused update executes " << std::setprecision(2) << fusedUpdateFlops(512, obs, act) / 1e9
             << " GFLOP of them at batch 512 (its own FLOPs in brackets)\n";
 
@@ -505,7 +522,7 @@ void concurrentEndToEnd(int batch, const std::string& update, bench::Record& rec
             << " samples/s, " << (t_sample > t_update * ratio ? "sampler" : "learner") << "-bound; measured " << rate
             << " samples/s, " << std::setprecision(1) << update_rate << " updates/s = " << std::setprecision(0)
             << 100.0 * rate / bound << "% of the bound (" << std::setprecision(1) << total << " s run)\n";
-  const std::string key = "e2e_" + update + "_";
+  const std::string key = "e2e_" + update + (batch == 512 ? "" : "_batch" + std::to_string(batch)) + "_";
   record.figure(key + "bound_samples_per_s", bound, "samples/s");
   record.figure(key + "measured_samples_per_s", rate, "samples/s");
   record.figure(key + "percent_of_bound", 100.0 * rate / bound, "% (aim >= 90)");
@@ -657,6 +674,7 @@ int main(int argc, char** argv) {
   // the fused update and the autograd one before it, in one run
   if (threads == 1) {
     for (const char* update : {"fused", "autograd"}) concurrentEndToEnd(batch, update, record);
+    concurrentEndToEnd(256, "fused", record);  // the expert's batch since issue 16
   }
   if (reference) {
     std::cout << "\n";

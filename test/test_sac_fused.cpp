@@ -4,6 +4,7 @@
 // mirror-descent KL); and a checkpoint written by either update continues in the other.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -144,6 +145,34 @@ TEST(SacFused, MatchesTheAutogradUpdate) {
     }
   }
   at::set_num_threads(1);
+}
+
+TEST(SacFused, AdamPassesAgreeWideAndPortable) {
+  // the AVX2 pass (taken where the CPU has it) against the portable one, with and without weight
+  // decay, over a length with a tail the wide pass does alone
+  if (!rl::fused::kWide) GTEST_SKIP() << "this CPU has no AVX2 and FMA: only the portable pass runs";
+  const long n = 1003;
+  std::mt19937 rng(2);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  for (const float decay : {0.0f, 0.01f}) {
+    std::vector<float> w(n), m(n), v(n), grad(n);
+    for (long i = 0; i < n; ++i) w[i] = g(rng), m[i] = 0.1f * g(rng), v[i] = 0.01f * std::abs(g(rng)), grad[i] = g(rng);
+    const std::vector<float> w0 = w;
+    std::vector<float> w2 = w, m2 = m, v2 = v;
+    const rl::fused::AdamConstants k{0.9f, 0.1f, 0.999f, 0.001f, 0.05f, 1e-8f, -3e-4f, decay};
+    for (int step = 0; step < 3; ++step) {
+      rl::fused::adamPass(w.data(), m.data(), v.data(), grad.data(), n, k, true);
+      rl::fused::adamPass(w2.data(), m2.data(), v2.data(), grad.data(), n, k, false);
+    }
+    double worst = 0.0, moved = 0.0;
+    for (long i = 0; i < n; ++i) {
+      worst = std::max(
+          {worst, std::abs(double(w[i]) - w2[i]), std::abs(double(m[i]) - m2[i]), std::abs(double(v[i]) - v2[i])});
+      moved = std::max(moved, std::abs(double(w[i]) - w0[i]));
+    }
+    EXPECT_LT(worst, 1e-6) << "decay " << decay;
+    EXPECT_GT(moved, 1e-4);  // the steps moved the weights
+  }
 }
 
 TEST(SacFused, TasksRunOncePerThreadSideBySide) {

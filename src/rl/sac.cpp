@@ -202,15 +202,19 @@ ConstHalf rawLogStds(const torch::Tensor& out, int act_dim) {
   return {out.data_ptr<float>() + act_dim, out.size(0), act_dim, Eigen::OuterStride<>(2 * act_dim)};
 }
 ConstBlock block(const torch::Tensor& t) { return {t.data_ptr<float>(), t.size(0), t.size(1)}; }
-// the clamp of the log-stds; a NaN stays NaN
-template <class X>
-auto clampLogStd(const X& raw) {
-  return (raw < kLogStdMin).select(kLogStdMin, (raw > kLogStdMax).select(kLogStdMax, raw));
+// the clamp of the log-stds, vectorised (Eigen 3.4's select() is not), with a NaN kept as
+// torch's clamp keeps it
+Array clampLogStd(const ConstHalf& raw) {
+  Array l = raw.max(kLogStdMin).min(kLogStdMax);
+  for (long i = 0; i < raw.rows(); ++i)
+    for (long j = 0; j < raw.cols(); ++j)
+      if (std::isnan(raw(i, j))) l(i, j) = raw(i, j);
+  return l;
 }
-// softplus with torch's default threshold (20)
+// softplus(x) = max(x, 0) + log1p(exp(-|x|)): above torch's threshold (20) that is x in float
 template <class X>
 auto softplus(const X& x) {
-  return (x > 20.0f).select(x, x.exp().log1p());
+  return x.max(0.0f) + (-x.abs()).exp().log1p();
 }
 
 // a reparameterised sample of SquashedGaussianPolicy from its trunk's output (batch x 2 act: the
@@ -223,8 +227,7 @@ SquashedSample sampleSquashed(const torch::Tensor& out, int act_dim) {
   const long batch = out.size(0);
   SquashedSample r{torch::empty({batch, act_dim}), torch::empty({batch, 1}), torch::randn({batch, act_dim})};
   const float log2 = static_cast<float>(std::log(2.0)), half_log_2pi = static_cast<float>(0.5 * std::log(2.0 * M_PI));
-  const ConstHalf m = means(out, act_dim);
-  const Array l = clampLogStd(rawLogStds(out, act_dim));
+  const Array m = means(out, act_dim), l = clampLogStd(rawLogStds(out, act_dim));
   const Array u = m + l.exp() * block(r.eps);
   const Array z = (u - m) * (-l).exp();
   const Array gauss = -0.5f * z.square() - l - half_log_2pi;
@@ -242,26 +245,27 @@ torch::Tensor policyOutputGrad(const torch::Tensor& out, const SquashedSample& s
   const int act_dim = static_cast<int>(smp.a.size(1));
   torch::Tensor d = torch::empty_like(out);
   const float k = alpha / static_cast<float>(batch), kl_k = eta / static_cast<float>(batch);
-  const ConstHalf m = means(out, act_dim), raw = rawLogStds(out, act_dim);
+  const ConstHalf raw = rawLogStds(out, act_dim);
+  const Array m = means(out, act_dim), l = clampLogStd(raw), sd = l.exp(), inv_sd = (-l).exp();
   const ConstBlock e = block(smp.eps), a = block(smp.a);
-  const Array l = clampLogStd(raw), sd = l.exp(), inv_sd = (-l).exp();
   const Array u = m + sd * e, z = (u - m) * inv_sd;
-  // d softplus(x) / dx at x = -2u, as torch's softplus_backward forms it (1 above the threshold)
-  const Array x = -2.0f * u, ex = x.exp();
-  const Array softplus_grad = (x > 20.0f).select(Array::Ones(batch, act_dim), ex / (ex + 1.0f));
+  // d softplus(x) / dx at x = -2u, the logistic function (1 in float above torch's threshold)
+  const Array softplus_grad = 1.0f / (1.0f + (2.0f * u).exp());
   // through u: the critics via tanh, the squashing's log-determinant and the Gaussian's density
   const Array du = block(grad_a) * (1.0f - a.square()) + k * ((2.0f - 4.0f * softplus_grad) - z * inv_sd);
   Array dm = du + k * z * inv_sd;
   Array dl = du * sd * e + k * (z.square() - 1.0f);
   if (eta > 0.0f) {
-    const ConstHalf m2 = means(previous_out, act_dim);
+    const Array m2 = means(previous_out, act_dim);
     const Array var1 = (2.0f * l).exp(), var2 = (2.0f * clampLogStd(rawLogStds(previous_out, act_dim))).exp();
     dm += kl_k * (m - m2) / var2;
     dl += kl_k * (var1 / var2 - 1.0f);
   }
   Half(d.data_ptr<float>(), batch, act_dim, Eigen::OuterStride<>(2 * act_dim)) = dm;
-  Half(d.data_ptr<float>() + act_dim, batch, act_dim, Eigen::OuterStride<>(2 * act_dim)) =
-      (raw >= kLogStdMin && raw <= kLogStdMax).select(dl, 0.0f);
+  Half dl_out(d.data_ptr<float>() + act_dim, batch, act_dim, Eigen::OuterStride<>(2 * act_dim));
+  for (long b = 0; b < batch; ++b)  // no gradient through the clamp where it holds
+    for (int j = 0; j < act_dim; ++j)
+      dl_out(b, j) = raw(b, j) >= kLogStdMin && raw(b, j) <= kLogStdMax ? dl(b, j) : 0.0f;
   return d;
 }
 

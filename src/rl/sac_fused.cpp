@@ -3,6 +3,7 @@
 #include <ATen/Parallel.h>
 #include <c10/util/string_utils.h>
 
+#include <immintrin.h>
 #include <Eigen/Core>
 
 #include <cmath>
@@ -132,6 +133,57 @@ torch::Tensor backward(const Mlp& net, const Trace& trace, const torch::Tensor& 
   return {};
 }
 
+namespace {
+
+// one Adam pass, 8 wide with AVX2 and FMA: the build targets plain x86-64, so this function alone is
+// compiled for them, and called where the CPU has them (a third of the time of the portable pass)
+__attribute__((target("avx2,fma"))) void adamAvx2(float* w, float* m, float* v, const float* g, long n,
+                                                  const AdamConstants& k) {
+  const __m256 b1 = _mm256_set1_ps(k.b1), c1 = _mm256_set1_ps(k.c1), b2 = _mm256_set1_ps(k.b2),
+               c2 = _mm256_set1_ps(k.c2), sqrt_bias2 = _mm256_set1_ps(k.sqrt_bias2), eps = _mm256_set1_ps(k.eps),
+               step = _mm256_set1_ps(k.step), decay = _mm256_set1_ps(k.decay);
+  const bool decays = k.decay != 0.0f;
+  long i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 wi = _mm256_loadu_ps(w + i);
+    __m256 gi = _mm256_loadu_ps(g + i);
+    if (decays) gi = _mm256_fmadd_ps(decay, wi, gi);
+    const __m256 mi = _mm256_fmadd_ps(_mm256_loadu_ps(m + i), b1, _mm256_mul_ps(c1, gi));
+    const __m256 vi = _mm256_fmadd_ps(_mm256_loadu_ps(v + i), b2, _mm256_mul_ps(c2, _mm256_mul_ps(gi, gi)));
+    const __m256 denom = _mm256_add_ps(_mm256_div_ps(_mm256_sqrt_ps(vi), sqrt_bias2), eps);
+    _mm256_storeu_ps(m + i, mi);
+    _mm256_storeu_ps(v + i, vi);
+    _mm256_storeu_ps(w + i, _mm256_fmadd_ps(step, _mm256_div_ps(mi, denom), wi));
+  }
+  if (i < n) adamPass(w + i, m + i, v + i, g + i, n - i, k, false);
+}
+
+}  // namespace
+
+const bool kWide = [] {
+  __builtin_cpu_init();  // this runs among the library's constructors
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}();
+
+void adamPass(float* w, float* m, float* v, const float* g, long n, const AdamConstants& k, bool wide) {
+  if (wide) {
+    adamAvx2(w, m, v, g, n, k);
+    return;
+  }
+  // Eigen's array expressions: vectorised (a plain loop's sqrt keeps errno and stays scalar)
+  Eigen::Map<Eigen::ArrayXf> ws(w, n), ms(m, n), vs(v, n);
+  const Eigen::Map<const Eigen::ArrayXf> raw(g, n);
+  auto update = [&](const auto& gj) {
+    ms = ms * k.b1 + k.c1 * gj;
+    vs = vs * k.b2 + k.c2 * gj.square();
+    ws += k.step * (ms / (vs.sqrt() / k.sqrt_bias2 + k.eps));
+  };
+  if (k.decay != 0.0f)
+    update((raw + k.decay * ws).eval());
+  else
+    update(raw);
+}
+
 void adamStep(torch::optim::Adam& optimizer, const std::vector<torch::Tensor>& params,
               const std::vector<torch::Tensor>& grads) {
   const auto& o = static_cast<const torch::optim::AdamOptions&>(optimizer.param_groups().at(0).options());
@@ -158,24 +210,13 @@ void adamStep(torch::optim::Adam& optimizer, const std::vector<torch::Tensor>& p
     const float sqrt_bias2 = static_cast<float>(std::sqrt(bias2)), eps = static_cast<float>(o.eps());
     const float step = static_cast<float>(-o.lr() / bias1), decay = static_cast<float>(o.weight_decay());
     const torch::Tensor g = grads[i].contiguous();
+    const AdamConstants k{b1, c1, b2, c2, sqrt_bias2, eps, step, decay};
     float* wp = p.data_ptr<float>();
     float* mp = st.exp_avg().data_ptr<float>();
     float* vp = st.exp_avg_sq().data_ptr<float>();
     const float* gp = g.data_ptr<float>();
-    // Eigen's array expressions: one vectorised pass (a plain loop's sqrt keeps errno and stays scalar)
     at::parallel_for(0, p.numel(), kGrain, [&](long begin, long end) {
-      const long n = end - begin;
-      Eigen::Map<Eigen::ArrayXf> w(wp + begin, n), m(mp + begin, n), v(vp + begin, n);
-      const Eigen::Map<const Eigen::ArrayXf> raw(gp + begin, n);
-      auto update = [&](const auto& gj) {
-        m = m * b1 + c1 * gj;
-        v = v * b2 + c2 * gj.square();
-        w += step * (m / (v.sqrt() / sqrt_bias2 + eps));
-      };
-      if (decay != 0.0f)
-        update((raw + decay * w).eval());
-      else
-        update(raw);
+      adamPass(wp + begin, mp + begin, vp + begin, gp + begin, end - begin, k, kWide);
     });
   }
 }

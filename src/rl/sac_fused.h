@@ -53,6 +53,16 @@ torch::Tensor backward(const Mlp& net, const Trace& trace, const torch::Tensor& 
 void adamStep(torch::optim::Adam& optimizer, const std::vector<torch::Tensor>& params,
               const std::vector<torch::Tensor>& grads);
 
+// one Adam step's constants (torch::optim::Adam's update, the bias corrections folded in): m <- b1 m
+// + c1 g, v <- b2 v + c2 g^2, w <- w + step m / (sqrt(v) / sqrt_bias2 + eps), g with decay w added
+struct AdamConstants {
+  float b1, c1, b2, c2, sqrt_bias2, eps, step, decay;
+};
+// that step over n parameters: 8 wide with AVX2 and FMA (wide; kWide says whether this CPU has
+// them), the portable vectorised pass otherwise. adamStep's kernel; the two agree to float rounding
+void adamPass(float* w, float* m, float* v, const float* g, long n, const AdamConstants& k, bool wide);
+extern const bool kWide;
+
 // target <- (1 - tau) target + tau source for each pair
 void polyak(const std::vector<torch::Tensor>& target, const std::vector<torch::Tensor>& source, double tau);
 
