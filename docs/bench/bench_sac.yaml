@@ -1,71 +1,82 @@
 bench_record_v1:
   bench: "bench_sac"
-  command: "catkin_ws/devel/lib/cassie_irl/bench_sac --updates 400 --rounds 8 --out docs/bench/bench_sac.yaml"
-  commit: "20eae53+dirty (its one uncommitted source change, src/rl/ipmd.cpp, is 5a001a5)"
+  command: "./catkin_ws/devel/lib/cassie_irl/bench_sac --updates 400 --rounds 8 --out docs/bench/bench_sac.yaml"
+  commit: "18948e2"
   machine: "2 cores, 23 GiB, AMD EPYC"
-  date: "2026-12-24T08:53:16Z"
-  load_before: 0.98
-  load_after: 1.32
+  date: "2026-12-24T14:00:14Z"
+  load_before: 1.13
+  load_after: 1.35
   figures:
-    sgemm_512x256x256_gflops: 132.522
-    sac_update_fused_ms: 11.9285
-    ipmd_update_fused_every1_ms: 16.8743
-    ipmd_update_fused_every10_ms: 13.068
-    sac_update_autograd_ms: 14.7439
-    ipmd_update_autograd_every1_ms: 20.4923
-    ipmd_update_autograd_every10_ms: 15.263
-    torch_policy_inference_batch1_us: 28.1459
-    sequential_e2e_samples_per_s: 293.027
-    e2e_fused_bound_samples_per_s: 337.599
-    e2e_fused_measured_samples_per_s: 323.741
-    e2e_fused_percent_of_bound: 95.8952
-    e2e_autograd_bound_samples_per_s: 286.626
-    e2e_autograd_measured_samples_per_s: 278.491
-    e2e_autograd_percent_of_bound: 97.1618
-    sac_b256_t1_sgemm_gflops: 133.737
-    sac_b256_t1_bound_ms: 5.96276
-    sac_b256_t1_fused_ms: 6.11587
-    sac_b256_t1_autograd_ms: 7.69803
-    sac_b256_t1_pytorch_ms: 8.16095
-    sac_b256_t1_fused_over_pytorch: 0.749407
-    sac_b256_t1_fused_percent_of_sgemm_bound: 97.4965
-    sac_b256_t2_sgemm_gflops: 209.175
-    sac_b256_t2_bound_ms: 3.81232
-    sac_b256_t2_fused_ms: 5.14469
-    sac_b256_t2_autograd_ms: 6.34703
-    sac_b256_t2_pytorch_ms: 6.83715
-    sac_b256_t2_fused_over_pytorch: 0.752461
-    sac_b256_t2_fused_percent_of_sgemm_bound: 74.102
-    sac_b512_t1_sgemm_gflops: 135.021
-    sac_b512_t1_bound_ms: 11.8121
-    sac_b512_t1_fused_ms: 11.9376
-    sac_b512_t1_autograd_ms: 14.5796
-    sac_b512_t1_pytorch_ms: 14.8826
-    sac_b512_t1_fused_over_pytorch: 0.802114
-    sac_b512_t1_fused_percent_of_sgemm_bound: 98.9487
-    sac_b512_t2_sgemm_gflops: 222.542
-    sac_b512_t2_bound_ms: 7.16667
-    sac_b512_t2_fused_ms: 9.2763
-    sac_b512_t2_autograd_ms: 11.0696
-    sac_b512_t2_pytorch_ms: 11.5078
-    sac_b512_t2_fused_over_pytorch: 0.806088
-    sac_b512_t2_fused_percent_of_sgemm_bound: 77.2578
-    ipmd_every1_t1_fused_ms: 18.6727
-    ipmd_every1_t1_autograd_ms: 22.2931
-    ipmd_every1_t1_pytorch_ms: 22.5954
-    ipmd_every1_t1_fused_over_pytorch: 0.826393
-    ipmd_every1_t2_fused_ms: 11.6155
-    ipmd_every1_t2_autograd_ms: 14.0665
-    ipmd_every1_t2_pytorch_ms: 14.1436
-    ipmd_every1_t2_fused_over_pytorch: 0.821255
-    ipmd_every10_t1_fused_ms: 14.1629
-    ipmd_every10_t1_autograd_ms: 17.1671
-    ipmd_every10_t1_pytorch_ms: 17.7157
-    ipmd_every10_t1_fused_over_pytorch: 0.799451
-    ipmd_every10_t2_fused_ms: 10.2865
-    ipmd_every10_t2_autograd_ms: 12.1861
-    ipmd_every10_t2_pytorch_ms: 12.3168
-    ipmd_every10_t2_fused_over_pytorch: 0.835162
+    sgemm_512x256x256_gflops: 121.595
+    sac_update_fused_ms: 12.8797
+    ipmd_update_fused_every1_ms: 17.8186
+    ipmd_update_fused_every10_ms: 13.8441
+    sac_update_autograd_ms: 15.9618
+    ipmd_update_autograd_every1_ms: 20.9875
+    ipmd_update_autograd_every10_ms: 16.8018
+    torch_policy_inference_batch1_us: 30.5121
+    sequential_e2e_samples_per_s: 275.271
+    e2e_fused_bound_samples_per_s: 304.616
+    e2e_fused_measured_samples_per_s: 314.142
+    e2e_fused_percent_of_bound: 103.127
+    e2e_autograd_bound_samples_per_s: 251.432
+    e2e_autograd_measured_samples_per_s: 257.964
+    e2e_autograd_percent_of_bound: 102.598
+    e2e_fused_batch256_bound_samples_per_s: 613.544
+    e2e_fused_batch256_measured_samples_per_s: 627.246
+    e2e_fused_batch256_percent_of_bound: 102.233
+    sac_b256_t1_sgemm_gflops: 120.808
+    sac_b256_t1_bound_ms: 6.35464
+    sac_b256_t1_fused_ms: 6.33138
+    sac_b256_t1_autograd_ms: 8.29253
+    sac_b256_t1_pytorch_ms: 8.8577
+    sac_b256_t1_fused_over_pytorch: 0.714788
+    sac_b256_t1_fused_percent_of_sgemm_bound: 100.367
+    sac_b256_t1_side_by_side_bound_ms: 6.35464
+    sac_b256_t1_fused_percent_of_side_by_side_bound: 100.367
+    sac_b256_t2_sgemm_gflops: 217.117
+    sac_b256_t2_bound_ms: 3.53583
+    sac_b256_t2_fused_ms: 3.60277
+    sac_b256_t2_autograd_ms: 5.4365
+    sac_b256_t2_pytorch_ms: 5.97485
+    sac_b256_t2_fused_over_pytorch: 0.602989
+    sac_b256_t2_fused_percent_of_sgemm_bound: 98.142
+    sac_b256_t2_side_by_side_bound_ms: 3.17732
+    sac_b256_t2_fused_percent_of_side_by_side_bound: 88.1911
+    sac_b512_t1_sgemm_gflops: 122.649
+    sac_b512_t1_bound_ms: 12.5184
+    sac_b512_t1_fused_ms: 12.5154
+    sac_b512_t1_autograd_ms: 15.7308
+    sac_b512_t1_pytorch_ms: 16.2717
+    sac_b512_t1_fused_over_pytorch: 0.769154
+    sac_b512_t1_fused_percent_of_sgemm_bound: 100.024
+    sac_b512_t1_side_by_side_bound_ms: 12.5184
+    sac_b512_t1_fused_percent_of_side_by_side_bound: 100.024
+    sac_b512_t2_sgemm_gflops: 224.489
+    sac_b512_t2_bound_ms: 6.83942
+    sac_b512_t2_fused_ms: 6.91355
+    sac_b512_t2_autograd_ms: 9.68196
+    sac_b512_t2_pytorch_ms: 9.97155
+    sac_b512_t2_fused_over_pytorch: 0.693328
+    sac_b512_t2_fused_percent_of_sgemm_bound: 98.9278
+    sac_b512_t2_side_by_side_bound_ms: 6.25922
+    sac_b512_t2_fused_percent_of_side_by_side_bound: 90.5355
+    ipmd_every1_t1_fused_ms: 17.9871
+    ipmd_every1_t1_autograd_ms: 22.8838
+    ipmd_every1_t1_pytorch_ms: 24.2251
+    ipmd_every1_t1_fused_over_pytorch: 0.742499
+    ipmd_every1_t2_fused_ms: 10.1895
+    ipmd_every1_t2_autograd_ms: 13.9667
+    ipmd_every1_t2_pytorch_ms: 14.9345
+    ipmd_every1_t2_fused_over_pytorch: 0.682276
+    ipmd_every10_t1_fused_ms: 14.2209
+    ipmd_every10_t1_autograd_ms: 17.9591
+    ipmd_every10_t1_pytorch_ms: 18.9783
+    ipmd_every10_t1_fused_over_pytorch: 0.749324
+    ipmd_every10_t2_fused_ms: 7.76658
+    ipmd_every10_t2_autograd_ms: 10.8718
+    ipmd_every10_t2_pytorch_ms: 11.5634
+    ipmd_every10_t2_fused_over_pytorch: 0.671652
   units:
     sgemm_512x256x256_gflops: "GFLOP/s"
     sac_update_fused_ms: "ms (batch 512, mean)"
@@ -82,6 +93,9 @@ bench_record_v1:
     e2e_autograd_bound_samples_per_s: "samples/s"
     e2e_autograd_measured_samples_per_s: "samples/s"
     e2e_autograd_percent_of_bound: "% (aim >= 90)"
+    e2e_fused_batch256_bound_samples_per_s: "samples/s"
+    e2e_fused_batch256_measured_samples_per_s: "samples/s"
+    e2e_fused_batch256_percent_of_bound: "% (aim >= 90)"
     sac_b256_t1_sgemm_gflops: "GFLOP/s"
     sac_b256_t1_bound_ms: "ms"
     sac_b256_t1_fused_ms: "ms (median)"
@@ -89,6 +103,8 @@ bench_record_v1:
     sac_b256_t1_pytorch_ms: "ms (median)"
     sac_b256_t1_fused_over_pytorch: "x (aim <= 0.75)"
     sac_b256_t1_fused_percent_of_sgemm_bound: "% (aim >= 70)"
+    sac_b256_t1_side_by_side_bound_ms: "ms (threads x the one-thread sgemm rate)"
+    sac_b256_t1_fused_percent_of_side_by_side_bound: "%"
     sac_b256_t2_sgemm_gflops: "GFLOP/s"
     sac_b256_t2_bound_ms: "ms"
     sac_b256_t2_fused_ms: "ms (median)"
@@ -96,6 +112,8 @@ bench_record_v1:
     sac_b256_t2_pytorch_ms: "ms (median)"
     sac_b256_t2_fused_over_pytorch: "x (aim <= 0.75)"
     sac_b256_t2_fused_percent_of_sgemm_bound: "% (aim >= 70)"
+    sac_b256_t2_side_by_side_bound_ms: "ms (threads x the one-thread sgemm rate)"
+    sac_b256_t2_fused_percent_of_side_by_side_bound: "%"
     sac_b512_t1_sgemm_gflops: "GFLOP/s"
     sac_b512_t1_bound_ms: "ms"
     sac_b512_t1_fused_ms: "ms (median)"
@@ -103,6 +121,8 @@ bench_record_v1:
     sac_b512_t1_pytorch_ms: "ms (median)"
     sac_b512_t1_fused_over_pytorch: "x (aim <= 0.75)"
     sac_b512_t1_fused_percent_of_sgemm_bound: "% (aim >= 70)"
+    sac_b512_t1_side_by_side_bound_ms: "ms (threads x the one-thread sgemm rate)"
+    sac_b512_t1_fused_percent_of_side_by_side_bound: "%"
     sac_b512_t2_sgemm_gflops: "GFLOP/s"
     sac_b512_t2_bound_ms: "ms"
     sac_b512_t2_fused_ms: "ms (median)"
@@ -110,6 +130,8 @@ bench_record_v1:
     sac_b512_t2_pytorch_ms: "ms (median)"
     sac_b512_t2_fused_over_pytorch: "x (aim <= 0.75)"
     sac_b512_t2_fused_percent_of_sgemm_bound: "% (aim >= 70)"
+    sac_b512_t2_side_by_side_bound_ms: "ms (threads x the one-thread sgemm rate)"
+    sac_b512_t2_fused_percent_of_side_by_side_bound: "%"
     ipmd_every1_t1_fused_ms: "ms (median, batch 512)"
     ipmd_every1_t1_autograd_ms: "ms (median, batch 512)"
     ipmd_every1_t1_pytorch_ms: "ms (median, batch 512)"
@@ -127,5 +149,5 @@ bench_record_v1:
     ipmd_every10_t2_pytorch_ms: "ms (median, batch 512)"
     ipmd_every10_t2_fused_over_pytorch: "x (aim <= 0.75)"
   notes:
+    blas: "OpenBLAS, Haswell kernels (OPENBLAS_CORETYPE=Haswell)"
     reference: "/usr/bin/python3, torch 1.13.0a0"
-    blas: "OpenBLAS, Haswell (AVX2) kernels (OPENBLAS_CORETYPE=Haswell, set by this VM's environment; added by hand: bench_sac prints it since the next commit)"
