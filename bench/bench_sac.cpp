@@ -7,6 +7,7 @@
 // 1 and 2 torch threads, the two measured in alternating rounds in one run.
 //
 //   bench_sac [--updates N] [--threads T] [--reference | --no-reference] [--rounds R] [--python PATH]
+//   bench_sac --loop N [--threads T]   (the fused update alone, for a profiler)
 #include <malloc.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -41,7 +42,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: bench_sac [--updates N] [--threads T] [--reference | --no-reference] [--rounds R] [--python PATH]\n"
-    "                 [--out FILE.yaml]\n"
+    "                 [--out FILE.yaml] | --loop N [--threads T]\n"
     "  --updates N     timed updates per figure (default 200); with the reference, per side and\n"
     "                  configuration, split over the rounds\n"
     "  --threads T     torch threads of the figures before the reference table (default 1)\n"
@@ -55,7 +56,9 @@ constexpr const char* kUsage =
     "  --rounds R      alternating rounds of the reference table (default 4)\n"
     "  --python PATH   the interpreter of the reference (default /usr/bin/python3, Debian's\n"
     "                  python3-torch, then python3 on PATH)\n"
-    "  --out FILE.yaml every figure also to this file (bench/bench_record.h; docs/bench/ for the report)\n";
+    "  --out FILE.yaml every figure also to this file (bench/bench_record.h; docs/bench/ for the report)\n"
+    "  --loop N        only N fused SAC updates (batch 512) and their median, for a profiler:\n"
+    "                  perf record --call-graph dwarf -D 1500 bench_sac --loop 300\n";
 
 // glibc's mmap and trim thresholds, as train_sac sets them: big blocks stay mapped between updates
 constexpr int kMallocThreshold = 256 * 1024 * 1024;
@@ -534,7 +537,7 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, kMallocThreshold);
   mallopt(M_TRIM_THRESHOLD, kMallocThreshold);
   bench::Record record("bench_sac", argc, argv);
-  int updates = 200, threads = 1, rounds = 4;
+  int updates = 200, threads = 1, rounds = 4, loop = 0;
   bool figures = true, reference = true;
   std::string python;
   for (int i = 1; i < argc; ++i) {
@@ -550,6 +553,8 @@ int main(int argc, char** argv) {
       figures = false;
     else if (!std::strcmp(argv[i], "--no-reference"))
       reference = false;
+    else if (!std::strcmp(argv[i], "--loop") && i + 1 < argc)
+      loop = std::max(1, std::stoi(argv[++i]));
     else {
       std::cerr << kUsage;
       return std::strcmp(argv[i], "--help") && std::strcmp(argv[i], "-h") ? 1 : 0;
@@ -563,6 +568,23 @@ int main(int argc, char** argv) {
   if (!figures) {
     referenceTable(updates, rounds, python, record);
     return record.write() ? 0 : 1;
+  }
+  if (loop > 0) {  // the fused update alone, N times, for a profiler (perf record -D past the set-up)
+    rl::SacConfig sc;
+    sc.torch_threads = threads;
+    rl::Sac sac(env::kObsDim, env::kActDim, sc);
+    rl::ReplayBuffer buffer(20000, env::kObsDim, env::kActDim);
+    fillRandom(buffer, 20000, env::kObsDim, env::kActDim);
+    for (int i = 0; i < 20; ++i) sac.update(buffer);
+    std::vector<double> ms;
+    for (int i = 0; i < loop; ++i) {
+      const auto t0 = Clock::now();
+      sac.update(buffer);
+      ms.push_back(seconds(t0) * 1e3);
+    }
+    std::cout << "  " << loop << " fused updates, batch " << sc.batch << ", " << threads << " thread(s): median "
+              << std::fixed << std::setprecision(2) << median(ms) << " ms\n";
+    return 0;
   }
   at::set_num_threads(threads);
   const int obs = env::kObsDim, act = env::kActDim, batch = 512;

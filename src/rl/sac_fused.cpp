@@ -3,8 +3,10 @@
 #include <ATen/Parallel.h>
 #include <c10/util/string_utils.h>
 
-#include <immintrin.h>
 #include <Eigen/Core>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include <cmath>
 #include <stdexcept>
@@ -133,6 +135,7 @@ torch::Tensor backward(const Mlp& net, const Trace& trace, const torch::Tensor& 
   return {};
 }
 
+#if defined(__x86_64__)
 namespace {
 
 // one Adam pass, 8 wide with AVX2 and FMA: the build targets plain x86-64, so this function alone is
@@ -164,12 +167,17 @@ const bool kWide = [] {
   __builtin_cpu_init();  // this runs among the library's constructors
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }();
+#else
+const bool kWide = false;  // the portable pass only
+#endif
 
 void adamPass(float* w, float* m, float* v, const float* g, long n, const AdamConstants& k, bool wide) {
+#if defined(__x86_64__)
   if (wide) {
     adamAvx2(w, m, v, g, n, k);
     return;
   }
+#endif
   // Eigen's array expressions: vectorised (a plain loop's sqrt keeps errno and stays scalar)
   Eigen::Map<Eigen::ArrayXf> ws(w, n), ms(m, n), vs(v, n);
   const Eigen::Map<const Eigen::ArrayXf> raw(g, n);

@@ -58,7 +58,7 @@ void adamStep(torch::optim::Adam& optimizer, const std::vector<torch::Tensor>& p
 struct AdamConstants {
   float b1, c1, b2, c2, sqrt_bias2, eps, step, decay;
 };
-// that step over n parameters: 8 wide with AVX2 and FMA (wide; kWide says whether this CPU has
+// that step over n parameters: 8 wide with AVX2 and FMA (wide, only where kWide: this CPU has
 // them), the portable vectorised pass otherwise. adamStep's kernel; the two agree to float rounding
 void adamPass(float* w, float* m, float* v, const float* g, long n, const AdamConstants& k, bool wide);
 extern const bool kWide;
