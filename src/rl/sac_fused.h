@@ -1,6 +1,8 @@
 // The SAC update without autograd (SacConfig::update "fused"): the gradients of the MLPs derived
-// by hand, each GEMM one BLAS call on the modules' own parameter tensors, the elementwise work of
-// a layer in one loop, and Adam and Polyak averaging as one pass over each parameter. Only the
+// by hand, each GEMM one BLAS call on the modules' own parameter tensors (a 1-wide head Eigen's
+// matrix-vector product), the elementwise work of a layer in one loop, Adam and Polyak averaging
+// as one pass over each parameter, and the passes that do not depend on each other as tasks side
+// by side on torch's threads (tasks(); the library is built with OpenMP for it). Only the
 // gradients the update needs are computed: the policy step back-propagates through the critics to
 // their action inputs without forming the critics' weight gradients (autograd forms and discards
 // them). The optimiser states are torch::optim::Adam's own, so checkpoints are the same files
