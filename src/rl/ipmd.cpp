@@ -116,8 +116,7 @@ struct Ipmd::Impl {
   torch::Tensor batchReward(const torch::Tensor& obs, const torch::Tensor& act) {
     torch::NoGradGuard no_grad;
     kept.reset();
-    const bool step_due = (calls + 1) % config.reward_every == 0;
-    if (!fused || !step_due || !obs.is_cpu() || obs.size(0) > config.reward_batch)
+    if (!fused || !stepDue(calls + 1) || !obs.is_cpu() || obs.size(0) > config.reward_batch)
       return r(obs.cpu(), act.cpu()).to(obs.device());
     const long na = obs.size(0);
     Pass pass{obs, act, {}};
@@ -127,26 +126,23 @@ struct Ipmd::Impl {
     return batch_reward;
   }
 
+  // whether the update-th update (counting from 1) ends in a reward step
+  bool stepDue(long update) const { return update % config.reward_every == 0; }
+
   // one reward step on the agent's batch and an expert batch
   void step(const torch::Tensor& agent_obs, const torch::Tensor& agent_act) {
     const long na = std::min<long>(agent_obs.size(0), config.reward_batch);
-    if (kept && kept->obs.is_same(agent_obs) && kept->act.is_same(agent_act) && agent_obs.size(0) == na) {
-      const Pass pass = std::move(*kept);
-      kept.reset();
-      if (!fusedStep(pass.trace, na)) return;
-      if (!nn::allFinite(*net)) broken = true;
-      ++steps;
-      return;
-    }
+    const std::optional<Pass> pass = std::move(kept);  // only the fused update keeps one
     kept.reset();
-    const torch::Tensor x = stepInput(agent_obs, agent_act, na);
     if (fused) {
-      if (!fusedStep(x, na)) return;
+      const bool reuse =
+          pass && pass->obs.is_same(agent_obs) && pass->act.is_same(agent_act) && agent_obs.size(0) == na;
+      if (!(reuse ? fusedStep(pass->trace, na) : fusedStep(stepInput(agent_obs, agent_act, na), na))) return;
       if (!nn::allFinite(*net)) broken = true;
       ++steps;
       return;
     }
-    const torch::Tensor all = net->forward(x);
+    const torch::Tensor all = net->forward(stepInput(agent_obs, agent_act, na));
     const torch::Tensor r_agent = all.slice(0, 0, na), r_expert = all.slice(0, na);
     const torch::Tensor square = all.pow(2).mean();
     const torch::Tensor penalty = config.reward_penalty == "square" ? square : square.sqrt();
@@ -218,7 +214,7 @@ Ipmd::Ipmd(int obs_dim, int act_dim, const IpmdConfig& config, const ReplayBuffe
   };
   s->hooks.healthy = [s] { return !s->broken; };
   s->hooks.after_update = [s](const torch::Tensor& obs, const torch::Tensor& act) {
-    if (++s->calls % s->config.reward_every == 0)
+    if (s->stepDue(++s->calls))
       s->step(obs, act);
     else
       s->kept.reset();
