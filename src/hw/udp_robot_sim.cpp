@@ -363,8 +363,9 @@ void UdpRobotSim::run(const std::atomic<bool>& stop) {
       while (!stop.load() && std::chrono::steady_clock::now() < on_at) receiveAll(10);
       placeAtStart();  // a power cycle, not an unstable episode's reset
       ++counters_.power_cycles;
-      counters_.min_pelvis_height = 1e9;
-      counters_.fell_at = -1.0;
+      const UdpRobotSimCounters never;  // the walk's fall figures start again as at construction
+      counters_.min_pelvis_height = never.min_pelvis_height;
+      counters_.fell_at = never.fell_at;
       publishCounters();
       if (config_.wait_for_driver) awaitDriver(stop);
       clock_gettime(CLOCK_MONOTONIC, &next);
